@@ -1,0 +1,27 @@
+#pragma once
+// Walker parameters from YAML: any field of walker::WalkerParams by name, e.g.
+//   N: 32
+//   alpha: 1.0
+//   first_swing: left
+//   placement_x: [-0.28, -0.2, 0, 0.2, 0.28]
+// Unknown keys and values out of range are errors naming the file, line and field.
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "walker/params.h"
+
+namespace walksim {
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Applies the overrides in `path` to p; throws ConfigError.
+void loadConfig(const std::string& path, walker::WalkerParams& p);
+void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p);
+
+nlohmann::json toJson(const walker::WalkerParams& p);
+
+}  // namespace walksim

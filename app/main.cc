@@ -1,0 +1,49 @@
+// walksim: a humanoid driven by velocity, walking "without thinking about it".
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "app/config.h"
+#include "app/open_loop_run.h"
+#include "app/session.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"walksim: the linear MPC walker of Herdt, Perrin and Wieber (2010), driven by velocity"};
+  app.require_subcommand(1);
+
+  walksim::RunOptions opt;
+  bool no_physics = false;
+  CLI::App* run = app.add_subcommand("run", "Run a session: writes trace.csv, footsteps.csv, run.json and plots");
+  run->add_option("session", opt.session_path, "Session YAML (duration and timed velocity events)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_flag("--no-physics", no_physics, "Run the walker alone, open loop (no simulated robot)");
+  run->add_option("--out", opt.out_dir, "Output folder (default: out/<session name>/)");
+  run->add_option("--config", opt.config_path, "YAML file overriding walker parameters")->check(CLI::ExistingFile);
+  run->add_option("--trace-rate", opt.trace_rate, "Trace rows per simulated second (a divisor of 1000)")
+      ->capture_default_str();
+  run->add_option("--dump-qp", opt.dump_qp, "Write every translation QP of the run to this file");
+  bool no_plots = false;
+  run->add_flag("--no-plots", no_plots, "Skip the PNG plots");
+
+  CLI11_PARSE(app, argc, argv);
+  opt.plots = !no_plots;
+  try {
+    if (!no_physics) {
+      std::fprintf(stderr, "walksim run: the physics simulation is not available in this build; "
+                           "pass --no-physics to run the walker open loop\n");
+      return 2;
+    }
+    return walksim::runOpenLoop(opt);
+  } catch (const walksim::SessionError& e) {
+    std::fprintf(stderr, "walksim: session error: %s\n", e.what());
+    return 2;
+  } catch (const walksim::ConfigError& e) {
+    std::fprintf(stderr, "walksim: config error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walksim: error: %s\n", e.what());
+    return 1;
+  }
+}

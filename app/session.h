@@ -1,0 +1,41 @@
+#pragma once
+// A scripted teleop session (YAML):
+//   duration: 20.0
+//   events:
+//     - {t: 0.0, set: {vx: 0.25, vy: 0.0, wz: 0.0}}   # trunk-frame reference; omitted fields keep their value
+//     - {t: 6.0, push: {force: [0, 50, 0], duration: 0.1, link: trunk}}
+//     - {t: 17.0, stop: {}}                           # every reference back to zero
+// Bad input throws SessionError with "file:line: what was expected".
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace walksim {
+
+struct SessionError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct SessionEvent {
+  enum class Kind { Set, Stop, Push } kind = Kind::Set;
+  double t = 0.0;
+  int line = 0;  // 1-based line in the session file
+  std::optional<double> vx, vy, wz;  // Set
+  std::array<double, 3> force{0, 0, 0};  // Push [N], world frame
+  double push_duration = 0.0;            // Push [s]
+  std::string link;                      // Push: empty = the trunk
+};
+
+struct Session {
+  std::string name;  // file name without extension
+  std::string path;
+  double duration = 0.0;
+  std::vector<SessionEvent> events;  // sorted by t (stable)
+};
+
+Session loadSession(const std::string& path);
+Session parseSession(const std::string& text, const std::string& path);
+
+}  // namespace walksim

@@ -1,0 +1,34 @@
+#pragma once
+// A CSV file with a header row; numbers printed with %.17g so that they read back exactly
+// and two identical runs give byte-identical files.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace telemetry {
+
+class CsvWriter {
+ public:
+  CsvWriter() = default;
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  ~CsvWriter() { close(); }
+
+  // Throws std::runtime_error naming the file when it cannot be opened.
+  void open(const std::string& path, const std::vector<std::string>& columns);
+  void close();
+
+  CsvWriter& num(double v);
+  CsvWriter& integer(long long v);
+  CsvWriter& text(const char* s);
+  CsvWriter& empty();
+  void endRow();
+
+ private:
+  void sep();
+  std::FILE* f_ = nullptr;
+  std::string path_;
+  size_t columns_ = 0, field_ = 0;
+};
+
+}  // namespace telemetry

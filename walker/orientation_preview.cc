@@ -1,0 +1,198 @@
+#include "walker/orientation_preview.h"
+
+#include <cmath>
+
+namespace walker {
+
+void meanVelocityRows(int N, int S2, double T, Eigen::MatrixXd& Ep, Eigen::VectorXd& e0) {
+  const int rows = std::max(0, N - S2 + 1);
+  Ep.setZero(rows, N);
+  e0.setZero(rows);
+  const double w = 1.0 / (S2 * T);
+  for (int r = 0; r < rows; ++r) {
+    const int j = S2 + r;  // 1-based sample index
+    Ep(r, j - 1) = w;
+    if (j - S2 >= 1) Ep(r, j - S2 - 1) = -w;
+    else e0[r] = -w;
+  }
+}
+
+OrientationPreview::OrientationPreview(const WalkerParams& p, const JerkIntegration& m) : p_(p), m_(m) {
+  QpSolver::Options o;
+  o.max_iter = p.qp_max_iter;
+  solver_.setOptions(o);
+  meanVelocityRows(m.N, 2 * p.samplesPerStep(), m.T, Ep_, e0_);
+  const Eigen::MatrixXd EU = Ep_ * m.Up;
+  Htrunk_ = p.alpha_yaw * m.Uv.transpose() * m.Uv + p.beta_yaw * EU.transpose() * EU +
+            2.0 * p.gamma_yaw * m.Up.transpose() * m.Up;
+  Htrunk_.diagonal().array() += p.epsilon_yaw;
+  for (int f = 0; f < 2; ++f) {
+    free_[f].reserve(m.N);
+    freeOf_[f].resize(m.N);
+  }
+}
+
+void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const Eigen::Vector3d& trunk,
+                               const Eigen::Vector3d foot[2], double wz, int relax) {
+  const int N = m_.N;
+  // which intervals each foot spends in the air: its only free jerks (29)
+  for (int f = 0; f < 2; ++f) {
+    free_[f].clear();
+    for (int c = 0; c < N; ++c) {
+      const bool air = fsm.swinging(pv.state[c], pv.sample + c, static_cast<Foot>(f));
+      freeOf_[f][c] = air ? static_cast<int>(free_[f].size()) : -1;
+      if (air) free_[f].push_back(c);
+    }
+  }
+  const int nL = static_cast<int>(free_[0].size()), nR = static_cast<int>(free_[1].size());
+  const int n = N + nL + nR;
+  const int off[2] = {N, N + nL};
+
+  // equalities: touch-down with zero yaw rate and acceleration; equal yaws at a stop
+  int meq = 0;
+  int touch[2][4], ntouch[2] = {0, 0};  // samples j at which foot f touches down
+  for (int f = 0; f < 2; ++f)
+    for (int c = 0; c < N; ++c) {
+      if (freeOf_[f][c] < 0) continue;
+      const bool next_air = c + 1 < N ? freeOf_[f][c + 1] >= 0
+                                      : fsm.swinging(pv.state[N], pv.sample + N, static_cast<Foot>(f));
+      if (!next_air && ntouch[f] < 4) touch[f][ntouch[f]++] = c + 1;
+    }
+  meq = 2 * (ntouch[0] + ntouch[1]);
+  int stop_j = -1;
+  if (relax < 1)
+    for (int j = 1; j <= N; ++j)
+      if (pv.state[j].phase == SupportPhase::Double && pv.state[j - 1].phase == SupportPhase::Single &&
+          nL + nR > 0) {
+        stop_j = j;
+        ++meq;
+        break;
+      }
+  const int mA = relax < 2 ? 7 * N : 0;
+  qp_.resize(n, meq, mA, false);
+
+  // objective (27)-(28)
+  const Eigen::VectorXd trunkP = m_.Sp * trunk;  // trunk yaw with zero jerk
+  qp_.Q.topLeftCorner(N, N) = Htrunk_;
+  const Eigen::VectorXd ref = Eigen::VectorXd::Constant(N, wz);
+  Eigen::VectorXd g = p_.alpha_yaw * m_.Uv.transpose() * (m_.Sv * trunk - ref);
+  if (Ep_.rows() > 0)
+    g += p_.beta_yaw * (Ep_ * m_.Up).transpose() *
+         (Ep_ * trunkP + e0_ * trunk[0] - Eigen::VectorXd::Constant(Ep_.rows(), wz));
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::VectorXd dev0 = m_.Sp * foot[f] - trunkP;  // foot minus trunk, zero jerks
+    g -= p_.gamma_yaw * m_.Up.transpose() * dev0;
+    const int nf = static_cast<int>(free_[f].size());
+    for (int a = 0; a < nf; ++a) {
+      const int ca = free_[f][a];
+      for (int b = 0; b < nf; ++b)
+        qp_.Q(off[f] + a, off[f] + b) = p_.gamma_yaw * m_.Up.col(ca).dot(m_.Up.col(free_[f][b]));
+      qp_.Q(off[f] + a, off[f] + a) += p_.epsilon_yaw;
+      const Eigen::VectorXd cross = -p_.gamma_yaw * m_.Up.transpose() * m_.Up.col(ca);
+      qp_.Q.col(off[f] + a).head(N) = cross;
+      qp_.Q.row(off[f] + a).head(N) = cross.transpose();
+      qp_.p[off[f] + a] = p_.gamma_yaw * m_.Up.col(ca).dot(dev0);
+    }
+  }
+  qp_.p.head(N) = g;
+
+  // equalities (29)
+  int e = 0;
+  for (int f = 0; f < 2; ++f)
+    for (int t = 0; t < ntouch[f]; ++t) {
+      const int j = touch[f][t];
+      for (int a = 0; a < static_cast<int>(free_[f].size()); ++a) {
+        qp_.Aeq(e, off[f] + a) = m_.Uv(j - 1, free_[f][a]);
+        qp_.Aeq(e + 1, off[f] + a) = m_.Ua(j - 1, free_[f][a]);
+      }
+      qp_.beq[e] = -m_.Sv.row(j - 1).dot(foot[f]);
+      qp_.beq[e + 1] = -m_.Sa.row(j - 1).dot(foot[f]);
+      e += 2;
+    }
+  if (stop_j > 0) {  // yaw_L(j) - yaw_R(j) = 0
+    for (int f = 0; f < 2; ++f)
+      for (int a = 0; a < static_cast<int>(free_[f].size()); ++a)
+        qp_.Aeq(e, off[f] + a) = (f == 0 ? 1.0 : -1.0) * m_.Up(stop_j - 1, free_[f][a]);
+    qp_.beq[e] = -(m_.Sp.row(stop_j - 1).dot(foot[0]) - m_.Sp.row(stop_j - 1).dot(foot[1]));
+    ++e;
+  }
+
+  if (mA == 0) return;
+  // inequalities (30)-(33), seven rows per sample
+  const double lo[2] = {-p_.foot_trunk_angle_in, -p_.foot_trunk_angle_out};
+  const double hi[2] = {p_.foot_trunk_angle_out, p_.foot_trunk_angle_in};
+  const Eigen::MatrixXd* U[3] = {&m_.Up, &m_.Uv, &m_.Ua};
+  const Eigen::MatrixXd* S[3] = {&m_.Sp, &m_.Sv, &m_.Sa};
+  for (int j = 1; j <= N; ++j) {
+    const int r0 = 7 * (j - 1);
+    for (int d = 0; d < 3; ++d) {       // angle, rate, acceleration
+      for (int f = 0; f < 2; ++f) {     // foot minus trunk
+        const int r = r0 + 2 * d + f;
+        qp_.A.row(r).head(N) = -U[d]->row(j - 1);
+        for (int a = 0; a < static_cast<int>(free_[f].size()); ++a)
+          qp_.A(r, off[f] + a) = (*U[d])(j - 1, free_[f][a]);
+        const double shift = S[d]->row(j - 1).dot(foot[f]) - S[d]->row(j - 1).dot(trunk);
+        const double l = d == 0 ? lo[f] : d == 1 ? -p_.foot_trunk_rate_max : -p_.foot_trunk_acc_max;
+        const double h = d == 0 ? hi[f] : d == 1 ? p_.foot_trunk_rate_max : p_.foot_trunk_acc_max;
+        qp_.lA[r] = l - shift;
+        qp_.uA[r] = h - shift;
+      }
+    }
+    const int r = r0 + 6;  // (30): yaw_R - yaw_L
+    for (int f = 0; f < 2; ++f)
+      for (int a = 0; a < static_cast<int>(free_[f].size()); ++a)
+        qp_.A(r, off[f] + a) = (f == 1 ? 1.0 : -1.0) * m_.Up(j - 1, free_[f][a]);
+    const double shift = m_.Sp.row(j - 1).dot(foot[1]) - m_.Sp.row(j - 1).dot(foot[0]);
+    qp_.lA[r] = -p_.feet_angle_max - shift;
+    qp_.uA[r] = p_.feet_angle_max - shift;
+  }
+}
+
+void OrientationPreview::solve(const SupportFsm& fsm, const Preview& pv, const Eigen::Vector3d& trunk,
+                               const Eigen::Vector3d foot[2], double wz, OrientationPlan& out) {
+  const int N = m_.N;
+  out.iterations = 0;
+  for (int relax = 0; relax < 3; ++relax) {
+    build(fsm, pv, trunk, foot, wz, relax);
+    // hot start: last solve's active rows, moved one sample earlier
+    shifted_.clear();
+    const int shift = static_cast<int>(pv.sample - prev_sample_);
+    if (relax < 2)
+      for (int id : warm_) {
+        const int row = (id - prev_meq_) / 2 - 7 * shift;
+        if (id >= prev_meq_ && row >= 0 && row < qp_.mA()) shifted_.push_back(qp_.meq() + 2 * row + (id - prev_meq_) % 2);
+      }
+    solver_.solve(qp_, shifted_, res_);
+    out.iterations += res_.iterations;
+    out.status = res_.status;
+    out.relaxed = relax;
+    if (res_.status == QpStatus::Optimal) break;
+  }
+  warm_ = res_.active;
+  prev_meq_ = qp_.meq();
+  prev_sample_ = pv.sample;
+
+  Eigen::VectorXd jt = Eigen::VectorXd::Zero(N);
+  Eigen::VectorXd jf[2] = {Eigen::VectorXd::Zero(N), Eigen::VectorXd::Zero(N)};
+  if (res_.status == QpStatus::Optimal) {
+    jt = res_.x.head(N);
+    int o = N;
+    for (int f = 0; f < 2; ++f)
+      for (int c : free_[f]) jf[f][c] = res_.x[o++];
+  }
+  out.trunk.resize(N + 1);
+  out.trunk_rate.resize(N + 1);
+  out.trunk[0] = trunk[0];
+  out.trunk_rate[0] = trunk[1];
+  out.trunk.tail(N) = m_.Sp * trunk + m_.Up * jt;
+  out.trunk_rate.tail(N) = m_.Sv * trunk + m_.Uv * jt;
+  out.jerk_trunk = jt[0];
+  for (int f = 0; f < 2; ++f) {
+    out.foot[f].resize(N + 1);
+    out.foot[f][0] = foot[f][0];
+    out.foot[f].tail(N) = m_.Sp * foot[f] + m_.Up * jf[f];
+    out.jerk_foot[f] = jf[f][0];
+  }
+}
+
+}  // namespace walker

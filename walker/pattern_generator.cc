@@ -1,0 +1,219 @@
+#include "walker/pattern_generator.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace walker {
+
+namespace {
+const WalkerParams& validated(const WalkerParams& p) {
+  validate(p);
+  return p;
+}
+}  // namespace
+
+PatternGenerator::PatternGenerator(const WalkerParams& p)
+    : p_(validated(p)),
+      m_(p.N, p.T, p.com_height / p.g),
+      fsm_(p),
+      cop_(p),
+      place_(p),
+      oqp_(p_, m_),
+      tqp_(p_, m_, cop_, place_),
+      tps_(p.ticksPerSample()) {
+  ground_[0] = {0.0, p.feet_distance / 2.0, 0.0};
+  ground_[1] = {0.0, -p.feet_distance / 2.0, 0.0};
+  support_.phase = SupportPhase::Double;
+  support_.foot = other(p.first_swing);
+  for (int a = 0; a < 2; ++a) {
+    c_[a].setZero();
+    footyaw_[a].setZero();
+  }
+  footsteps_.reserve(1024);
+  for (int f = 0; f < 2; ++f) {
+    Footstep s;
+    s.index = f;
+    s.foot = static_cast<Foot>(f);
+    s.x = ground_[f].x;
+    s.y = ground_[f].y;
+    footsteps_.push_back(s);
+  }
+  prev_u_ = Eigen::VectorXd::Zero(2 * p.N);
+}
+
+FootPose PatternGenerator::stanceBeside(Foot stance) const {
+  const FootPose& s = ground_[static_cast<int>(stance)];
+  const Eigen::Vector2d o = rot2(footyaw_[static_cast<int>(stance)][0]) *
+                            Eigen::Vector2d(0.0, -side(stance) * p_.feet_distance);
+  return {s.x + o.x(), s.y + o.y(), footyaw_[static_cast<int>(stance)][0]};
+}
+
+const WalkingReference& PatternGenerator::tick() {
+  const int64_t n = n_;
+  if (n % tps_ == 0) {
+    if (n > 0) {  // the state at the new sample, exactly as (2)-(4) predicted it
+      for (int a = 0; a < 2; ++a) {
+        c_[a] = integrateJerk(c_[a], jerk_[a], p_.T);
+        footyaw_[a] = integrateJerk(footyaw_[a], foot_jerk_[a], p_.T);
+      }
+      trunk_ = integrateJerk(trunk_, trunk_jerk_, p_.T);
+    }
+    if (swinging_ && n == touch_tick_) {  // touch-down, always on a sample instant
+      const int f = static_cast<int>(swing_);
+      footyaw_[f][1] = footyaw_[f][2] = 0.0;  // (29) made these zero up to rounding
+      ground_[f] = {target_.x(), target_.y(), footyaw_[f][0]};
+      swinging_ = false;
+      Footstep s;
+      s.index = static_cast<int>(footsteps_.size());
+      s.foot = swing_;
+      s.t_liftoff = lift_tick_ * p_.control_dt;
+      s.t_touchdown = n * p_.control_dt;
+      s.x = target_.x();
+      s.y = target_.y();
+      s.yaw = footyaw_[f][0];
+      footsteps_.push_back(s);
+    }
+    runMpc(n / tps_);
+  }
+  interpolate(n);
+  ++n_;
+  return ref_;
+}
+
+void PatternGenerator::runMpc(int64_t i) {
+  const bool reference = !cmd_.isZero();
+  const int64_t now = i * tps_;
+  fsm_.advance(support_, i, reference);
+  if (support_.phase == SupportPhase::Single && support_.start == i) {
+    // a step begins: the foot that is not the stance foot lifts off now
+    swing_ = other(support_.foot);
+    swinging_ = true;
+    lift_tick_ = now;
+    touch_tick_ = (i + fsm_.swingSamples()) * tps_;
+    const FootPose& g = ground_[static_cast<int>(swing_)];
+    target_ = {g.x, g.y};
+    qx_.plan(g.x, 0, 0, g.x, (touch_tick_ - now) * p_.control_dt);
+    qy_.plan(g.y, 0, 0, g.y, (touch_tick_ - now) * p_.control_dt);
+    plan_tick_ = now;
+  }
+  preview_.build(fsm_, support_, i, p_.N, reference);
+
+  // §IV first: the yaws of trunk and feet over the preview
+  oqp_.solve(fsm_, preview_, trunk_, footyaw_, cmd_.wz, yaw_);
+  trunk_jerk_ = yaw_.jerk_trunk;
+  foot_jerk_[0] = yaw_.jerk_foot[0];
+  foot_jerk_[1] = yaw_.jerk_foot[1];
+
+  // then §III/§V: CoM jerks and footsteps
+  TranslationInput in;
+  in.cx = c_[0];
+  in.cy = c_[1];
+  in.support = ground_[static_cast<int>(support_.foot)];
+  in.vref = {cmd_.vx, cmd_.vy};
+  const bool single = support_.phase == SupportPhase::Single;
+  in.swing_lands_as_step1 = single && preview_.steps() >= 1 && i + preview_.step_begin[0] == support_.end;
+  Eigen::Vector3d sx(target_.x(), 0, 0), sy(target_.y(), 0, 0);  // swing state now
+  if (swinging_) {
+    const double tq = (now - plan_tick_) * p_.control_dt;
+    sx = qx_.at(tq);
+    sy = qy_.at(tq);
+  }
+  in.swing_pos = {sx[0], sy[0]};
+  in.swing_target = swinging_ ? target_ : Eigen::Vector2d(ground_[static_cast<int>(swing_)].x,
+                                                            ground_[static_cast<int>(swing_)].y);
+  in.time_to_touchdown = swinging_ ? (touch_tick_ - now) * p_.control_dt : 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  tqp_.solve(preview_, yaw_, in, sol_);
+  qp_us_ = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+
+  stats_.sample = i;
+  stats_.status = sol_.status;
+  stats_.iterations = sol_.iterations;
+  stats_.active = sol_.active;
+  stats_.yaw_status = yaw_.status;
+  stats_.yaw_iterations = yaw_.iterations;
+  stats_.yaw_relaxed = yaw_.relaxed;
+  stats_.fallback = sol_.status != QpStatus::Optimal;
+  const int N = p_.N;
+  if (!stats_.fallback) {
+    const Eigen::VectorXd& u = tqp_.result().x;
+    const int m = preview_.steps();
+    prev_u_.head(N) = u.head(N);
+    prev_u_.tail(N) = u.segment(N + m, N);
+    fallback_age_ = 0;
+    jerk_[0] = sol_.jerk_x;
+    jerk_[1] = sol_.jerk_y;
+  } else {
+    // keep following the last feasible plan, shifted by the samples since it was made
+    ++fallback_age_;
+    const bool have = fallback_age_ < N;
+    jerk_[0] = have ? prev_u_[fallback_age_] : 0.0;
+    jerk_[1] = have ? prev_u_[N + fallback_age_] : 0.0;
+    events_.push_back({now * p_.control_dt, std::string("translation QP ") + toString(sol_.status) +
+                                                 ": following the previous plan"});
+  }
+  if (yaw_.relaxed > 0)
+    events_.push_back({now * p_.control_dt, "orientation QP relaxed to level " + std::to_string(yaw_.relaxed)});
+
+  // re-aim the swing foot at its landing point
+  if (swinging_) {
+    if (in.swing_lands_as_step1 && !stats_.fallback) {
+      target_ = {sol_.steps[0].x, sol_.steps[0].y};
+    } else {
+      for (int j = 1; j <= p_.N; ++j)
+        if (preview_.state[j].start != support_.start) {
+          if (preview_.state[j].phase == SupportPhase::Double) {
+            const FootPose b = stanceBeside(support_.foot);
+            target_ = {b.x, b.y};
+          }
+          break;
+        }
+    }
+    const double D = (touch_tick_ - now) * p_.control_dt;
+    qx_.plan(sx[0], sx[1], sx[2], target_.x(), D);
+    qy_.plan(sy[0], sy[1], sy[2], target_.y(), D);
+    plan_tick_ = now;
+  }
+}
+
+void PatternGenerator::interpolate(int64_t n) {
+  const int64_t i = n / tps_;
+  const double tau = (n - i * tps_) * p_.control_dt;
+  ref_.tick = n;
+  ref_.t = n * p_.control_dt;
+  for (int a = 0; a < 2; ++a) {
+    const Eigen::Vector3d s = integrateJerk(c_[a], jerk_[a], tau);
+    ref_.com[a] = s[0];
+    ref_.com_vel[a] = s[1];
+    ref_.com_acc[a] = s[2];
+  }
+  ref_.com[2] = p_.com_height;
+  ref_.com_vel[2] = ref_.com_acc[2] = 0.0;
+  const Eigen::Vector3d tr = integrateJerk(trunk_, trunk_jerk_, tau);
+  ref_.trunk_yaw = tr[0];
+  ref_.trunk_rate = tr[1];
+  const double hg = p_.com_height / p_.g;
+  ref_.cop = {ref_.com[0] - hg * ref_.com_acc[0], ref_.com[1] - hg * ref_.com_acc[1]};  // (7)-(8)
+
+  const bool in_air = swinging_ && n > lift_tick_ && n < touch_tick_;
+  ref_.phase = in_air ? name(support_.foot).data() : "double";
+  for (int f = 0; f < 2; ++f) {
+    FootReference& fr = ref_.foot[f];
+    fr.yaw = integrateJerk(footyaw_[f], foot_jerk_[f], tau)[0];
+    if (in_air && f == static_cast<int>(swing_)) {
+      const double tq = (n - plan_tick_) * p_.control_dt;
+      fr.x = qx_.at(tq)[0];
+      fr.y = qy_.at(tq)[0];
+      const double D = (touch_tick_ - lift_tick_) * p_.control_dt;
+      fr.z = swingHeight(p_.swing_height, (n - lift_tick_) * p_.control_dt / D, D)[0];
+      fr.contact = false;
+    } else {
+      fr.x = ground_[f].x;
+      fr.y = ground_[f].y;
+      fr.z = 0.0;
+      fr.contact = true;
+    }
+  }
+}
+
+}  // namespace walker

@@ -1,0 +1,141 @@
+#pragma once
+// The walker: every T the support FSM (§VI), the orientation preview (§IV) and the
+// translation QP (§III, §V); every control tick the exact interpolation of the
+// piecewise-constant jerk and the swing-foot trajectories. Open loop: each sample starts
+// from the state the previous one predicted (a closed-loop scheme may reset it).
+#include <string>
+#include <vector>
+
+#include "walker/cop_constraints.h"
+#include "walker/foot_placement.h"
+#include "walker/jerk_integration.h"
+#include "walker/orientation_preview.h"
+#include "walker/params.h"
+#include "walker/preview.h"
+#include "walker/support_fsm.h"
+#include "walker/swing_trajectory.h"
+#include "walker/translation_qp.h"
+#include "walker/types.h"
+
+namespace walker {
+
+struct FootReference {
+  double x = 0, y = 0, z = 0, yaw = 0;
+  bool contact = true;
+};
+
+// What the walker asks of the robot at one control tick.
+struct WalkingReference {
+  int64_t tick = 0;
+  double t = 0.0;
+  Eigen::Vector3d com{0, 0, 0}, com_vel{0, 0, 0}, com_acc{0, 0, 0};
+  double trunk_yaw = 0.0, trunk_rate = 0.0;
+  FootReference foot[2];
+  Eigen::Vector2d cop{0, 0};  // planned CoP, eq. (7)-(8)
+  // "double", "left" or "right": the foot or feet on the ground
+  const char* phase = "double";
+};
+
+// One landed footstep (footsteps.csv).
+struct Footstep {
+  int index = 0;
+  Foot foot = Foot::Left;
+  double t_liftoff = -1.0;  // < 0: an initial stance
+  double t_touchdown = 0.0;
+  double x = 0, y = 0, yaw = 0;
+};
+
+// Statistics of the last MPC sample.
+struct MpcSample {
+  int64_t sample = 0;
+  QpStatus status = QpStatus::Optimal;  // translation QP
+  int iterations = 0, active = 0;
+  QpStatus yaw_status = QpStatus::Optimal;
+  int yaw_iterations = 0, yaw_relaxed = 0;
+  bool fallback = false;  // the translation QP failed and the previous plan was kept
+};
+
+// Something out of the ordinary (a QP failure and its fallback).
+struct WalkerEvent {
+  double t;
+  std::string what;
+};
+
+class PatternGenerator {
+ public:
+  // Both feet side by side around the origin, the CoM above their middle, at rest.
+  explicit PatternGenerator(const WalkerParams& p);
+
+  void setCommand(const VelocityCommand& c) { cmd_ = c; }
+  const VelocityCommand& command() const { return cmd_; }
+
+  // Advance one control tick and return the reference for the new tick's time; the first
+  // call returns t = 0.
+  const WalkingReference& tick();
+
+  const WalkingReference& reference() const { return ref_; }
+  const MpcSample& lastSample() const { return stats_; }
+  const std::vector<Footstep>& footsteps() const { return footsteps_; }
+  const std::vector<WalkerEvent>& events() const { return events_; }
+  const SupportState& support() const { return support_; }
+  const Preview& preview() const { return preview_; }
+  const OrientationPlan& orientation() const { return yaw_; }
+  const TranslationQp& translation() const { return tqp_; }
+  const OrientationPreview& orientationQp() const { return oqp_; }
+  const CopPolygons& copPolygons() const { return cop_; }
+  const FootPlacement& placement() const { return place_; }
+  const WalkerParams& params() const { return p_; }
+  const JerkIntegration& matrices() const { return m_; }
+  // The CoM state (position, velocity, acceleration) at the last sample, per axis.
+  const Eigen::Vector3d& comState(int axis) const { return c_[axis]; }
+  // Wall time of the last translation QP solve [us] (diagnostics only; never traced).
+  double lastQpMicroseconds() const { return qp_us_; }
+
+ private:
+  void runMpc(int64_t i);
+  void interpolate(int64_t n);
+  FootPose stanceBeside(Foot stance) const;
+
+  const WalkerParams p_;
+  const JerkIntegration m_;
+  const SupportFsm fsm_;
+  const CopPolygons cop_;
+  const FootPlacement place_;
+  OrientationPreview oqp_;
+  TranslationQp tqp_;
+
+  VelocityCommand cmd_;
+  int64_t n_ = 0;  // next tick to produce
+  int tps_;        // ticks per sample
+  SupportState support_;
+  Preview preview_;
+  OrientationPlan yaw_;
+  TranslationSolution sol_;
+  MpcSample stats_;
+
+  // state at the last sample t_i, and the jerks on [t_i, t_{i+1})
+  Eigen::Vector3d c_[2];        // CoM x, y
+  double jerk_[2] = {0, 0};
+  Eigen::Vector3d trunk_{0, 0, 0};
+  double trunk_jerk_ = 0;
+  Eigen::Vector3d footyaw_[2];  // (yaw, rate, acc) of each foot
+  double foot_jerk_[2] = {0, 0};
+  Eigen::VectorXd prev_u_;      // the last good translation plan (fallback)
+  int fallback_age_ = 0;
+  double qp_us_ = 0.0;
+
+  // feet on the ground, and the swing foot
+  FootPose ground_[2];
+  bool swinging_ = false;
+  Foot swing_ = Foot::Right;
+  int64_t lift_tick_ = 0, touch_tick_ = 0;
+  Quintic qx_, qy_;
+  int64_t plan_tick_ = 0;       // tick at which the quintics start
+  Eigen::Vector2d target_{0, 0};
+
+  WalkingReference ref_;
+  std::vector<Footstep> footsteps_;
+  std::vector<WalkerEvent> events_;
+};
+
+}  // namespace walker

@@ -1,0 +1,101 @@
+#pragma once
+// A dense convex QP solver made for the walker's problems:
+//
+//   minimise   1/2 x'Qx + p'x
+//   subject to Aeq x = beq,   lA <= A x <= uA,   lb <= x <= ub
+//
+// Dual active-set method of Goldfarb and Idnani (1983), the family the paper's reference [4]
+// recommends for MPC: it needs no feasible starting point, it detects infeasibility as a
+// status, and it is hot-started from a guessed active set (the previous solution's). The
+// factorisation J = L^-T Q_R (Q = LL') is updated by Givens rotations as constraints enter
+// and leave, never recomputed. A Q that is only positive semidefinite is handled by proximal
+// point iterations on Q + mu I. Infeasibility is a status, never an exception or a NaN.
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+namespace walker {
+
+struct QpProblem {
+  Eigen::MatrixXd Q;    // n x n, symmetric positive (semi)definite
+  Eigen::VectorXd p;    // n
+  Eigen::MatrixXd Aeq;  // meq x n (0 rows: none)
+  Eigen::VectorXd beq;
+  Eigen::MatrixXd A;    // mA x n general inequalities (0 rows: none)
+  Eigen::VectorXd lA, uA;  // +-infinity for a one-sided row
+  Eigen::VectorXd lb, ub;  // empty: no bounds; else n entries, +-infinity allowed
+
+  int n() const { return static_cast<int>(p.size()); }
+  int meq() const { return static_cast<int>(Aeq.rows()); }
+  int mA() const { return static_cast<int>(A.rows()); }
+  bool hasBounds() const { return lb.size() != 0; }
+  // Resize everything for n variables, meq equalities and mA inequalities, filled with
+  // zeros and infinite bounds. Allocates only when a size grows.
+  void resize(int n, int meq, int mA, bool bounds);
+};
+
+enum class QpStatus { Optimal, Infeasible, MaxIterations, Unbounded };
+const char* toString(QpStatus s);
+
+// Constraints are numbered: equalities [0, meq), then each row r of A as 2r (lower) and
+// 2r+1 (upper) after meq, then each bound k as 2k (lower) and 2k+1 (upper) after those.
+struct QpConstraintId {
+  static int equality(int r) { return r; }
+  static int lower(int meq, int r) { return meq + 2 * r; }
+  static int upper(int meq, int r) { return meq + 2 * r + 1; }
+  static int boundLower(int meq, int mA, int k) { return meq + 2 * mA + 2 * k; }
+  static int boundUpper(int meq, int mA, int k) { return meq + 2 * mA + 2 * k + 1; }
+};
+
+struct QpResult {
+  QpStatus status = QpStatus::Infeasible;
+  Eigen::VectorXd x;
+  int iterations = 0;             // constraints added or dropped
+  std::vector<int> active;        // active constraint ids (QpConstraintId numbering)
+  std::vector<double> multipliers;  // >= 0 for inequalities, one per active id
+};
+
+class QpSolver {
+ public:
+  struct Options {
+    int max_iter = 200;              // add/drop steps before MaxIterations
+    double feas_tol = 1e-10;         // accepted violation, scaled by the row's norm
+    double dependence_tol = 1e-12;   // a new row this close to the active span is dependent
+    double psd_mu = 1e-6;            // proximal weight (relative to max diag Q) when Q is singular
+    int psd_max_outer = 200;         // proximal iterations
+  };
+  QpSolver() = default;
+  explicit QpSolver(const Options& o) : opt_(o) {}
+
+  // Solves qp; `warm` is a guessed active set (e.g. the previous result's `active`).
+  // The result is written into `out` (reused storage, no allocation once sizes settle).
+  void solve(const QpProblem& qp, const std::vector<int>& warm, QpResult& out);
+
+  const Options& options() const { return opt_; }
+  void setOptions(const Options& o) { opt_ = o; }
+
+ private:
+  // one pass of the dual method on Q (factor in llt_), linear term lin
+  QpStatus dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin,
+                         const std::vector<int>& warm, QpResult& out);
+  void normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd> a, double& b) const;
+  double slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) const;
+  bool addToFactor(int k);  // uses d_ (J' a), appends column to R
+  void dropFromFactor(int pos);
+  void solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin);
+
+  Options opt_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd Qreg_;
+  Eigen::MatrixXd J_;    // n x n
+  Eigen::MatrixXd R_;    // n x n, upper triangle of the first k columns used
+  Eigen::VectorXd d_, z_, r_, a_, lam_, bW_, w_, lin_, xs_;
+  Eigen::VectorXd rownorm_;
+  std::vector<int> W_;   // active ids, in factor order
+  std::vector<char> isActive_;
+  int k_ = 0;            // size of the active set
+  int n_ = 0;
+};
+
+}  // namespace walker

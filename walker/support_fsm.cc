@@ -1,0 +1,34 @@
+#include "walker/support_fsm.h"
+
+namespace walker {
+
+void SupportFsm::advance(SupportState& st, int64_t s, bool reference) const {
+  // a reference arriving while standing ends the double support ds_to_ss_delay later
+  if (reference && st.phase == SupportPhase::Double && st.end - s > ds_ss_) st.end = s + ds_ss_;
+  if (s < st.end) return;
+  if (st.phase == SupportPhase::Single && !reference && st.steps_left == 0) {
+    // SS -> DS: the last swing foot has landed beside the stance foot
+    st.phase = SupportPhase::Double;
+    st.start = s;
+    st.end = std::numeric_limits<int64_t>::max();
+  } else if (st.phase == SupportPhase::Double) {
+    // DS -> SS: the foot beside the stance foot lifts
+    if (!reference && st.steps_left == 0) {  // the reference came and went: keep standing
+      st.end = std::numeric_limits<int64_t>::max();
+      return;
+    }
+    st.phase = SupportPhase::Single;
+    st.start = s;
+    st.end = s + step_;
+    st.steps_left = sl_;
+  } else {
+    // SS -> SS: the swing foot has landed and becomes the stance foot
+    st.foot = other(st.foot);
+    st.start = s;
+    st.end = s + step_;
+    st.steps_left = reference ? sl_ : st.steps_left - 1;
+    ++st.step_number;
+  }
+}
+
+}  // namespace walker

@@ -1,0 +1,181 @@
+#include "walker/translation_qp.h"
+
+#include <cmath>
+
+namespace walker {
+
+TranslationQp::TranslationQp(const WalkerParams& p, const JerkIntegration& m, const CopPolygons& cop,
+                             const FootPlacement& place)
+    : p_(p), m_(m), cop_(cop), place_(place) {
+  QpSolver::Options o;
+  o.max_iter = p.qp_max_iter;
+  solver_.setOptions(o);
+  meanVelocityRows(m.N, 2 * p.samplesPerStep(), m.T, Ep_, e0_);
+  EpUp_ = Ep_ * m.Up;
+  Hjj_ = p.alpha * m.Uv.transpose() * m.Uv + p.beta * EpUp_.transpose() * EpUp_ +
+         p.gamma * m.Uz.transpose() * m.Uz;
+  Hjj_.diagonal().array() += p.epsilon;
+}
+
+void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in) {
+  const int N = m_.N, m = pv.steps();
+  const int n = 2 * (N + m);
+  const int ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;  // blocks of u, eq. (18)
+  const int ncop = 4 * N, nplace = 5 * m;
+  qp_.resize(n, 0, ncop + nplace, true);
+
+  // per-sample references: velocity rotated by the previewed trunk yaw, and the known part
+  // of the CoP target F = V f_i + V-bar F-bar + centre offset (eq. 13, §VI)
+  refx_.resize(N); refy_.resize(N); fx_.resize(N); fy_.resize(N);
+  for (int j = 1; j <= N; ++j) {
+    const Eigen::Vector2d v = rot2(yaw.trunk[j]) * in.vref;
+    refx_[j - 1] = v.x();
+    refy_[j - 1] = v.y();
+    const SupportState& s = pv.state[j];
+    const double th = yaw.foot[static_cast<int>(s.foot)][j];
+    const Eigen::Vector2d c = rot2(th) * cop_.centre(s.phase, s.foot);
+    fx_[j - 1] = c.x() + (pv.column[j] == 0 ? in.support.x : 0.0);
+    fy_[j - 1] = c.y() + (pv.column[j] == 0 ? in.support.y : 0.0);
+  }
+  // mean reference over each two-step window of (16)
+  const int S2 = 2 * p_.samplesPerStep();
+  mx_.resize(Ep_.rows()); my_.resize(Ep_.rows());
+  for (int r = 0; r < Ep_.rows(); ++r) {
+    const int j = S2 + r;
+    mx_[r] = refx_.segment(j - S2, S2).mean();
+    my_[r] = refy_.segment(j - S2, S2).mean();
+  }
+
+  // Hessian (19)-(20): the same block for x and y
+  for (int b = 0; b < 2; ++b) {
+    const int oj = b == 0 ? ox : oy, of = b == 0 ? fxo : fyo;
+    qp_.Q.block(oj, oj, N, N) = Hjj_;
+    for (int j = 1; j <= N; ++j) {
+      const int col = pv.column[j];
+      if (col == 0) continue;
+      // -gamma Uz' V-bar and gamma V-bar' V-bar
+      qp_.Q.col(of + col - 1).segment(oj, N) -= p_.gamma * m_.Uz.row(j - 1).transpose();
+      qp_.Q(of + col - 1, of + col - 1) += p_.gamma;
+    }
+    qp_.Q.block(of, oj, m, N) = qp_.Q.block(oj, of, N, m).transpose();
+  }
+
+  // linear term (21)
+  for (int b = 0; b < 2; ++b) {
+    const Eigen::Vector3d& c = b == 0 ? in.cx : in.cy;
+    const Eigen::VectorXd& ref = b == 0 ? refx_ : refy_;
+    const Eigen::VectorXd& mref = b == 0 ? mx_ : my_;
+    const Eigen::VectorXd& f = b == 0 ? fx_ : fy_;
+    const int oj = b == 0 ? ox : oy, of = b == 0 ? fxo : fyo;
+    Eigen::VectorXd& z = b == 0 ? zx_ : zy_;
+    z = m_.Sz * c - f;  // CoP minus its target with zero jerk and zero footsteps
+    Eigen::VectorXd& g = b == 0 ? gx_ : gy_;
+    g = p_.alpha * m_.Uv.transpose() * (m_.Sv * c - ref) + p_.gamma * m_.Uz.transpose() * z;
+    if (Ep_.rows() > 0) g += p_.beta * EpUp_.transpose() * (Ep_ * (m_.Sp * c) + e0_ * c[0] - mref);
+    qp_.p.segment(oj, N) = g;
+    for (int j = 1; j <= N; ++j)
+      if (pv.column[j] > 0) qp_.p[of + pv.column[j] - 1] -= p_.gamma * z[j - 1];
+  }
+
+  // CoP constraints (26): rows 4(j-1)+e
+  for (int j = 1; j <= N; ++j) {
+    const SupportState& s = pv.state[j];
+    const ConvexPolygon& poly = cop_.of(s.phase, s.foot);
+    const Eigen::Matrix2d R = rot2(yaw.foot[static_cast<int>(s.foot)][j]);
+    const int col = pv.column[j];
+    const double zx0 = m_.Sz.row(j - 1).dot(in.cx), zy0 = m_.Sz.row(j - 1).dot(in.cy);
+    for (int e = 0; e < 4; ++e) {
+      const Eigen::Vector2d nr = R * poly.normals[e];
+      const int row = 4 * (j - 1) + e;
+      qp_.A.row(row).segment(ox, N) = nr.x() * m_.Uz.row(j - 1);
+      qp_.A.row(row).segment(oy, N) = nr.y() * m_.Uz.row(j - 1);
+      double rhs = poly.offsets[e] - nr.x() * zx0 - nr.y() * zy0;
+      if (col == 0) rhs += nr.x() * in.support.x + nr.y() * in.support.y;
+      else {
+        qp_.A(row, fxo + col - 1) = -nr.x();
+        qp_.A(row, fyo + col - 1) = -nr.y();
+      }
+      qp_.uA[row] = rhs;
+    }
+  }
+
+  // foot placement (34)-(35): footstep k inside the polygon of the previous support
+  for (int k = 1; k <= m; ++k) {
+    const Foot landing = pv.step_foot[k - 1];
+    const int jb = pv.step_begin[k - 1];
+    const ConvexPolygon& poly = place_.of(landing);
+    const Eigen::Matrix2d R = rot2(yaw.foot[static_cast<int>(other(landing))][jb]);
+    for (int e = 0; e < poly.edges(); ++e) {
+      const Eigen::Vector2d nr = R * poly.normals[e];
+      const int row = ncop + 5 * (k - 1) + e;
+      qp_.A(row, fxo + k - 1) = nr.x();
+      qp_.A(row, fyo + k - 1) = nr.y();
+      double rhs = poly.offsets[e];
+      if (k == 1) rhs += nr.x() * in.support.x + nr.y() * in.support.y;
+      else {
+        qp_.A(row, fxo + k - 2) = -nr.x();
+        qp_.A(row, fyo + k - 2) = -nr.y();
+      }
+      qp_.uA[row] = rhs;
+    }
+  }
+
+  // swing-foot reach (36), and the frozen landing point just before touch-down
+  if (in.swing_lands_as_step1 && m >= 1) {
+    if (landingFrozen(p_, in.time_to_touchdown)) {
+      qp_.lb[fxo] = qp_.ub[fxo] = in.swing_target.x();
+      qp_.lb[fyo] = qp_.ub[fyo] = in.swing_target.y();
+    } else {
+      const Eigen::Vector2d reach = swingReach(p_, in.time_to_touchdown);
+      qp_.lb[fxo] = in.swing_pos.x() - reach.x();
+      qp_.ub[fxo] = in.swing_pos.x() + reach.x();
+      qp_.lb[fyo] = in.swing_pos.y() - reach.y();
+      qp_.ub[fyo] = in.swing_pos.y() + reach.y();
+    }
+  }
+}
+
+void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
+                          TranslationSolution& out) {
+  build(pv, yaw, in);
+  const int N = m_.N, m = pv.steps();
+  // hot start: the last active set, CoP rows moved one sample earlier, placement rows one
+  // footstep earlier when a step was taken in between
+  shifted_.clear();
+  const int ds = static_cast<int>(pv.sample - prev_sample_);
+  const int dk = static_cast<int>(pv.state[0].step_number - prev_step_);
+  const int prev_ncop = 4 * N;
+  for (int id : warm_) {
+    if (id >= 2 * (prev_ncop + 5 * prev_m_)) continue;  // bounds: rebuilt every sample
+    int row = id / 2;
+    const int side = id % 2;
+    if (row < prev_ncop) {
+      row -= 4 * ds;
+      if (row < 0) continue;
+    } else {
+      row -= prev_ncop + 5 * dk;
+      if (row < 0 || row >= 5 * m) continue;
+      row += 4 * N;
+    }
+    shifted_.push_back(2 * row + side);
+  }
+  solver_.solve(qp_, shifted_, res_);
+  out.status = res_.status;
+  out.iterations = res_.iterations;
+  out.active = static_cast<int>(res_.active.size());
+  warm_ = res_.active;
+  prev_m_ = m;
+  prev_sample_ = pv.sample;
+  prev_step_ = pv.state[0].step_number;
+  if (res_.status != QpStatus::Optimal) return;
+  out.jerk_x = res_.x[0];
+  out.jerk_y = res_.x[N + m];
+  out.steps.resize(m);
+  for (int k = 0; k < m; ++k) {
+    out.steps[k].x = res_.x[N + k];
+    out.steps[k].y = res_.x[2 * N + m + k];
+    out.steps[k].yaw = yaw.foot[static_cast<int>(pv.step_foot[k])][pv.step_begin[k]];
+  }
+}
+
+}  // namespace walker

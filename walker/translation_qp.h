@@ -1,0 +1,69 @@
+#pragma once
+// Paper §III-A, eq. (15)-(21): the translation QP over u = (jerk_x, F-bar_x, jerk_y, F-bar_y)
+// (18), with the CoP constraints (26) of §III-B, the foot-placement polygon (34)-(35) and
+// the swing-foot reach (36) of §V. Foot and trunk yaws come from the orientation preview.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "walker/cop_constraints.h"
+#include "walker/foot_placement.h"
+#include "walker/jerk_integration.h"
+#include "walker/orientation_preview.h"
+#include "walker/params.h"
+#include "walker/preview.h"
+#include "walker/qp_solver.h"
+
+namespace walker {
+
+struct TranslationInput {
+  Eigen::Vector3d cx, cy;          // CoM (position, velocity, acceleration) at t_i, eq. (6)
+  FootPose support;                // f_i: the present support foot (column 0 of V)
+  bool swing_lands_as_step1 = false;  // the foot now in the air lands as footstep 1
+  Eigen::Vector2d swing_pos{0, 0};    // its position now, eq. (36)
+  Eigen::Vector2d swing_target{0, 0}; // where it is aimed now
+  double time_to_touchdown = 0.0;
+  Eigen::Vector2d vref{0, 0};      // (vx, vy) in the trunk frame
+};
+
+struct TranslationSolution {
+  double jerk_x = 0.0, jerk_y = 0.0;  // on [t_i, t_{i+1})
+  std::vector<FootPose> steps;        // previewed footsteps F-bar, with their yaws
+  QpStatus status = QpStatus::Optimal;
+  int iterations = 0;
+  int active = 0;
+};
+
+class TranslationQp {
+ public:
+  TranslationQp(const WalkerParams& p, const JerkIntegration& m, const CopPolygons& cop,
+                const FootPlacement& place);
+
+  void solve(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
+             TranslationSolution& out);
+
+  const QpProblem& problem() const { return qp_; }
+  const QpResult& result() const { return res_; }
+  int nJerk() const { return m_.N; }
+
+ private:
+  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in);
+
+  const WalkerParams& p_;
+  const JerkIntegration& m_;
+  const CopPolygons& cop_;
+  const FootPlacement& place_;
+  Eigen::MatrixXd Ep_;   // eq. (16) rows
+  Eigen::VectorXd e0_;
+  Eigen::MatrixXd Hjj_;  // alpha Uv'Uv + beta Up'E'EUp + gamma Uz'Uz + eps I, eq. (20)
+  Eigen::MatrixXd EpUp_;
+  Eigen::VectorXd refx_, refy_, fx_, fy_, gx_, gy_, zx_, zy_, rx_, ry_, mx_, my_;
+  QpProblem qp_;
+  QpSolver solver_;
+  QpResult res_;
+  std::vector<int> warm_, shifted_;
+  int prev_m_ = 0;
+  int64_t prev_sample_ = -1, prev_step_ = 0;
+};
+
+}  // namespace walker
