@@ -35,17 +35,19 @@ void applyConfig(const std::string& text, const std::string& path, walker::Walke
       if (key != name) return;
       found = true;
       using T = std::remove_reference_t<decltype(field)>;
-      if (!v.IsScalar()) throw ConfigError(at(path, v) + key + ": expected a number");
+      if (!v.IsScalar()) throw ConfigError(at(path, v) + key + ": expected a single value");
       try {
         if constexpr (std::is_same_v<T, int>) {
           field = v.as<int>();
+        } else if constexpr (std::is_same_v<T, bool>) {
+          field = v.as<bool>();
         } else {
           field = v.as<double>();
           if (!std::isfinite(field)) throw ConfigError(at(path, v) + key + ": expected a finite number");
         }
       } catch (const YAML::Exception&) {
         throw ConfigError(at(path, v) + key + ": expected " +
-                          (std::is_same_v<T, int> ? "an integer" : "a number") + ", got '" + v.Scalar() + "'");
+                          (std::is_same_v<T, int> ? "an integer" : std::is_same_v<T, bool> ? "true or false" : "a number") + ", got '" + v.Scalar() + "'");
       }
     });
     if (found) continue;

@@ -91,23 +91,13 @@ int runOpenLoop(const RunOptions& opt) {
   qp_us.reserve(ticks / tps + 1);
   int failures = 0, iters_max = 0, solves = 0;
   double max_violation = 0.0;
-  size_t next_event = 0;
-  walker::VelocityCommand cmd;
+  SessionPlayer player(session);
   std::vector<double> plot_t, plot_vx, plot_vy, plot_rvx, plot_rvy, plot_cx, plot_cy, plot_zx, plot_zy, plot_yaw,
       plot_lyaw, plot_ryaw;
 
   for (int64_t n = 0; n <= ticks; ++n) {
     const double t = n * params.control_dt;
-    while (next_event < session.events.size() && session.events[next_event].t <= t + 1e-9) {
-      const SessionEvent& e = session.events[next_event++];
-      if (e.kind == SessionEvent::Kind::Set) {
-        if (e.vx) cmd.vx = *e.vx;
-        if (e.vy) cmd.vy = *e.vy;
-        if (e.wz) cmd.wz = *e.wz;
-      } else if (e.kind == SessionEvent::Kind::Stop) {
-        cmd = {};
-      }  // pushes act on the physics only
-    }
+    const walker::VelocityCommand& cmd = player.commandAt(t);
     pg.setCommand(cmd);
     const bool sample = n % tps == 0;
     const auto t0 = Clock::now();

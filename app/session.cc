@@ -105,6 +105,20 @@ Session parseSession(const std::string& text, const std::string& path) {
   return s;
 }
 
+const walker::VelocityCommand& SessionPlayer::commandAt(double t) {
+  while (next_ < s_.events.size() && s_.events[next_].t <= t + 1e-9) {
+    const SessionEvent& e = s_.events[next_++];
+    if (e.kind == SessionEvent::Kind::Set) {
+      if (e.vx) cmd_.vx = *e.vx;
+      if (e.vy) cmd_.vy = *e.vy;
+      if (e.wz) cmd_.wz = *e.wz;
+    } else if (e.kind == SessionEvent::Kind::Stop) {
+      cmd_ = {};
+    }  // pushes act on the physics only
+  }
+  return cmd_;
+}
+
 Session loadSession(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SessionError(path + ": cannot open the session file");

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "walker/types.h"
+
 namespace walksim {
 
 struct SessionError : std::runtime_error {
@@ -33,6 +35,19 @@ struct Session {
   std::string path;
   double duration = 0.0;
   std::vector<SessionEvent> events;  // sorted by t (stable)
+};
+
+// Plays a session's velocity events forward in time.
+class SessionPlayer {
+ public:
+  explicit SessionPlayer(const Session& s) : s_(s) {}
+  // The reference in force at time t (t must not decrease between calls).
+  const walker::VelocityCommand& commandAt(double t);
+
+ private:
+  const Session& s_;
+  size_t next_ = 0;
+  walker::VelocityCommand cmd_;
 };
 
 Session loadSession(const std::string& path);

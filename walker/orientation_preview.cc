@@ -65,7 +65,7 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
       if (pv.state[j].phase == SupportPhase::Double && pv.state[j - 1].phase == SupportPhase::Single &&
           nL + nR > 0) {
         stop_j = j;
-        ++meq;
+        meq += 2;
         break;
       }
   const int mA = relax < 2 ? 7 * N : 0;
@@ -109,12 +109,14 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
       qp_.beq[e + 1] = -m_.Sa.row(j - 1).dot(foot[f]);
       e += 2;
     }
-  if (stop_j > 0) {  // yaw_L(j) - yaw_R(j) = 0
-    for (int f = 0; f < 2; ++f)
+  if (stop_j > 0) {  // at the stop, yaw_L(j) = yaw_R(j) = trunk yaw(j): feet side by side under the trunk
+    for (int f = 0; f < 2; ++f) {
+      qp_.Aeq.row(e + f).head(N) = -m_.Up.row(stop_j - 1);
       for (int a = 0; a < static_cast<int>(free_[f].size()); ++a)
-        qp_.Aeq(e, off[f] + a) = (f == 0 ? 1.0 : -1.0) * m_.Up(stop_j - 1, free_[f][a]);
-    qp_.beq[e] = -(m_.Sp.row(stop_j - 1).dot(foot[0]) - m_.Sp.row(stop_j - 1).dot(foot[1]));
-    ++e;
+        qp_.Aeq(e + f, off[f] + a) = m_.Up(stop_j - 1, free_[f][a]);
+      qp_.beq[e + f] = -(m_.Sp.row(stop_j - 1).dot(foot[f]) - m_.Sp.row(stop_j - 1).dot(trunk));
+    }
+    e += 2;
   }
 
   if (mA == 0) return;

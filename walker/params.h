@@ -15,7 +15,7 @@ struct WalkerParams {
   double step_period = 0.8;        // one step: single + double support [s]
   double double_support = 0.1;     // double support at the end of each step [s], a multiple of T
   double ds_to_ss_delay = 0.4;     // standing double support ends this long after a reference arrives [s]
-  int sl = 1;                      // steps made before stopping once the references vanish (paper §VI)
+  int sl = 2;                      // steps made before stopping once the references vanish (paper §VI)
   Foot first_swing = Foot::Right;  // the foot that lifts first when walking starts
 
   // model (constant-height LIPM, eq. 7-12)
@@ -26,6 +26,7 @@ struct WalkerParams {
   double alpha = 1.0;     // instantaneous velocity tracking
   double beta = 1.0;      // mean velocity over two steps, eq. (16)
   double gamma = 1e-4;    // CoP centring on the feet
+  double gamma_double = 0.1;   // CoP centring in double support (brings a standing CoM between the feet)
   double epsilon = 1e-5;  // CoM jerk
 
   // orientation preview weights, eq. (27)-(28)
@@ -55,6 +56,10 @@ struct WalkerParams {
   // in the support foot's frame; mirrored in y for the left foot.
   Eigen::Matrix<double, 5, 1> placement_x = (Eigen::Matrix<double, 5, 1>() << -0.28, -0.2, 0.0, 0.2, 0.28).finished();
   Eigen::Matrix<double, 5, 1> placement_y = (Eigen::Matrix<double, 5, 1>() << -0.2, -0.3, -0.4, -0.3, -0.2).finished();
+
+  // capturability at the horizon's end (not in the paper): the divergent component of
+  // motion c + dc/omega at t_{i+N} stays in the last support polygon
+  bool terminal_dcm = true;
 
   // solver
   int qp_max_iter = 200;  // active-set iterations before giving up

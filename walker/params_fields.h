@@ -20,6 +20,7 @@ void forEachParam(P& p, F&& f) {
   f("alpha", p.alpha);
   f("beta", p.beta);
   f("gamma", p.gamma);
+  f("gamma_double", p.gamma_double);
   f("epsilon", p.epsilon);
   f("alpha_yaw", p.alpha_yaw);
   f("beta_yaw", p.beta_yaw);
@@ -39,6 +40,7 @@ void forEachParam(P& p, F&& f) {
   f("swing_vmax_x", p.swing_vmax_x);
   f("swing_vmax_y", p.swing_vmax_y);
   f("qp_max_iter", p.qp_max_iter);
+  f("terminal_dcm", p.terminal_dcm);
 }
 
 }  // namespace walker

@@ -152,6 +152,8 @@ void PatternGenerator::runMpc(int64_t i) {
     events_.push_back({now * p_.control_dt, std::string("translation QP ") + toString(sol_.status) +
                                                  ": following the previous plan"});
   }
+  if (sol_.relaxed && !stats_.fallback)
+    events_.push_back({now * p_.control_dt, "translation QP solved without the terminal capturability rows"});
   if (yaw_.relaxed > 0)
     events_.push_back({now * p_.control_dt, "orientation QP relaxed to level " + std::to_string(yaw_.relaxed)});
 

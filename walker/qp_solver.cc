@@ -144,11 +144,25 @@ void QpSolver::solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin) 
   lam_.head(k) = Rk.solve(d_.head(k) + w_.head(k));
 }
 
+// The active set in the caller's numbering; an equality-like row or bound is reported on the
+// side whose multiplier is non-negative.
+void QpSolver::exportActiveSet(QpResult& out) const {
+  out.active.resize(k_);
+  out.multipliers.resize(k_);
+  for (int j = 0; j < k_; ++j) {
+    const int id = W_[j];
+    const bool twin = fixed_[id] && id >= meq_ && lam_[j] < 0.0;
+    out.active[j] = twin ? id + 1 : id;
+    out.multipliers[j] = twin ? -lam_[j] : lam_[j];
+  }
+}
+
 QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin,
                                  const std::vector<int>& warm, QpResult& out) {
   const int n = qp.n(), meq = qp.meq(), mA = qp.mA();
   const int total = meq + 2 * mA + (qp.hasBounds() ? 2 * n : 0);
   n_ = n;
+  meq_ = meq;
   k_ = 0;
   W_.clear();
   isActive_.assign(total, 0);
@@ -172,14 +186,25 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   auto a = a_.head(n);
   double b = 0.0;
 
-  // equalities first; they stay active for good
-  for (int id = 0; id < meq; ++id) {
+  // equalities first, and rows or bounds whose two sides coincide; they stay active for good
+  fixed_.assign(total, 0);
+  eqlike_.clear();
+  for (int id = 0; id < meq; ++id) eqlike_.push_back(id);
+  for (int r = 0; r < mA; ++r)
+    if (qp.lA[r] == qp.uA[r]) eqlike_.push_back(QpConstraintId::lower(meq, r));
+  if (qp.hasBounds())
+    for (int k = 0; k < n; ++k)
+      if (qp.lb[k] == qp.ub[k]) eqlike_.push_back(QpConstraintId::boundLower(meq, mA, k));
+  for (int id : eqlike_) {
+    fixed_[id] = 1;
+    if (id >= meq) isActive_[id + 1] = 1;  // the upper side is the same hyperplane
     normalOf(qp, id, a, b);
     d_.noalias() = J_.transpose() * a;
     const double s = a.dot(x) - b;
     const double dep = d_.tail(n - k_).norm();
     if (dep <= opt_.dependence_tol * rownorm_[id]) {
       if (std::abs(s) > opt_.feas_tol * rownorm_[id] * (1.0 + std::abs(b))) return QpStatus::Infeasible;
+      isActive_[id] = 2;
       continue;  // redundant equality
     }
     z_.noalias() = J_.rightCols(n - k_) * d_.tail(n - k_);
@@ -188,9 +213,9 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     x += t * z_;
     lam_.head(k_) -= t * r_.head(k_);
     addToFactor(id);
+    isActive_[id] = 1;
     lam_[k_ - 1] = t;
     W_.push_back(id);
-    isActive_[id] = 1;
     ++out.iterations;
   }
 
@@ -216,7 +241,7 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       int worst = -1;
       double most = 0.0;
       for (int j = 0; j < k_; ++j)
-        if (W_[j] >= meq && lam_[j] < most) { most = lam_[j]; worst = j; }
+        if (!fixed_[W_[j]] && lam_[j] < most) { most = lam_[j]; worst = j; }
       if (worst < 0) break;
       dropFromFactor(worst);
     }
@@ -237,8 +262,7 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     double lam_p = 0.0;
     for (;;) {
       if (++out.iterations > opt_.max_iter) {
-        out.active = W_;
-        out.multipliers.assign(lam_.data(), lam_.data() + k_);
+        exportActiveSet(out);
         return QpStatus::MaxIterations;
       }
       d_.noalias() = J_.transpose() * a;
@@ -248,7 +272,7 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       double t1 = kInf;
       int l = -1;
       for (int j = 0; j < k_; ++j) {
-        if (W_[j] < meq || r_[j] <= 0.0) continue;
+        if (fixed_[W_[j]] || r_[j] <= 0.0) continue;
         const double tj = lam_[j] / r_[j];
         if (tj < t1) { t1 = tj; l = j; }
       }
@@ -256,8 +280,11 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       const double zn = z_.dot(a);
       const double t2 = zn > opt_.dependence_tol * rownorm_[p] * rownorm_[p] ? -slack(qp, p, x) / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
-        out.active = W_;
-        out.multipliers.assign(lam_.data(), lam_.data() + k_);
+        if (-slack(qp, p, x) <= 1e3 * opt_.feas_tol * rownorm_[p] * (1.0 + std::abs(b))) {
+          isActive_[p] = 2;  // dependent and violated by rounding only: accept as is
+          break;
+        }
+        exportActiveSet(out);
         return QpStatus::Infeasible;
       }
       const double t = std::min(t1, t2);
@@ -266,8 +293,7 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       lam_p += t;
       if (t2 <= t1) {
         if (!addToFactor(p)) {  // numerically dependent: treat as infeasible
-          out.active = W_;
-          out.multipliers.assign(lam_.data(), lam_.data() + k_);
+          exportActiveSet(out);
           return QpStatus::Infeasible;
         }
         lam_[k_ - 1] = lam_p;
@@ -279,8 +305,7 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       dropFromFactor(l);
     }
   }
-  out.active = W_;
-  out.multipliers.assign(lam_.data(), lam_.data() + k_);
+  exportActiveSet(out);
   return QpStatus::Optimal;
 }
 
@@ -295,6 +320,12 @@ void QpSolver::solve(const QpProblem& qp, const std::vector<int>& warm, QpResult
   }
   if (pd) {
     out.status = dualActiveSet(qp, qp.p, warm, out);
+    if (out.status != QpStatus::Optimal && !warm.empty()) {
+      // a poor guess can lead the dual method through badly scaled iterates: start afresh
+      const int it = out.iterations;
+      out.status = dualActiveSet(qp, qp.p, {}, out);
+      out.iterations += it;
+    }
     return;
   }
   // proximal point on the semidefinite problem: x+ = argmin f(x) + mu/2 |x - x_k|^2

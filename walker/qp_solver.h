@@ -84,6 +84,7 @@ class QpSolver {
   bool addToFactor(int k);  // uses d_ (J' a), appends column to R
   void dropFromFactor(int pos);
   void solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin);
+  void exportActiveSet(QpResult& out) const;
 
   Options opt_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
@@ -93,9 +94,12 @@ class QpSolver {
   Eigen::VectorXd d_, z_, r_, a_, lam_, bW_, w_, lin_, xs_;
   Eigen::VectorXd rownorm_;
   std::vector<int> W_;   // active ids, in factor order
-  std::vector<char> isActive_;
+  std::vector<char> isActive_;  // 1: active (or its twin is), 2: accepted within rounding
+  std::vector<char> fixed_;     // equality-like: never dropped, multiplier of either sign
+  std::vector<int> eqlike_;
   int k_ = 0;            // size of the active set
   int n_ = 0;
+  int meq_ = 0;
 };
 
 }  // namespace walker

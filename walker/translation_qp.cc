@@ -12,17 +12,19 @@ TranslationQp::TranslationQp(const WalkerParams& p, const JerkIntegration& m, co
   solver_.setOptions(o);
   meanVelocityRows(m.N, 2 * p.samplesPerStep(), m.T, Ep_, e0_);
   EpUp_ = Ep_ * m.Up;
-  Hjj_ = p.alpha * m.Uv.transpose() * m.Uv + p.beta * EpUp_.transpose() * EpUp_ +
-         p.gamma * m.Uz.transpose() * m.Uz;
+  Hjj_ = p.alpha * m.Uv.transpose() * m.Uv + p.beta * EpUp_.transpose() * EpUp_;
   Hjj_.diagonal().array() += p.epsilon;
+  gamma_.resize(m.N);
+  UzG_.resize(m.N, m.N);
 }
 
-void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in) {
+void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
+                          bool terminal) {
   const int N = m_.N, m = pv.steps();
   const int n = 2 * (N + m);
   const int ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;  // blocks of u, eq. (18)
-  const int ncop = 4 * N, nplace = 5 * m;
-  qp_.resize(n, 0, ncop + nplace, true);
+  const int ncop = 4 * N, nplace = 5 * m, nterm = terminal ? 4 : 0;
+  qp_.resize(n, 0, ncop + nplace + nterm, true);
 
   // per-sample references: velocity rotated by the previewed trunk yaw, and the known part
   // of the CoP target F = V f_i + V-bar F-bar + centre offset (eq. 13, §VI)
@@ -37,6 +39,11 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     fx_[j - 1] = c.x() + (pv.column[j] == 0 ? in.support.x : 0.0);
     fy_[j - 1] = c.y() + (pv.column[j] == 0 ? in.support.y : 0.0);
   }
+  // CoP-centring weight per sample: stronger in double support, so that a robot at rest
+  // brings its CoM back between its feet rather than stopping wherever it is
+  for (int j = 1; j <= N; ++j)
+    gamma_[j - 1] = pv.state[j].phase == SupportPhase::Double ? p_.gamma_double : p_.gamma;
+  UzG_ = gamma_.asDiagonal() * m_.Uz;
   // mean reference over each two-step window of (16)
   const int S2 = 2 * p_.samplesPerStep();
   mx_.resize(Ep_.rows()); my_.resize(Ep_.rows());
@@ -50,12 +57,13 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   for (int b = 0; b < 2; ++b) {
     const int oj = b == 0 ? ox : oy, of = b == 0 ? fxo : fyo;
     qp_.Q.block(oj, oj, N, N) = Hjj_;
+    qp_.Q.block(oj, oj, N, N).noalias() += m_.Uz.transpose() * UzG_;
     for (int j = 1; j <= N; ++j) {
       const int col = pv.column[j];
       if (col == 0) continue;
       // -gamma Uz' V-bar and gamma V-bar' V-bar
-      qp_.Q.col(of + col - 1).segment(oj, N) -= p_.gamma * m_.Uz.row(j - 1).transpose();
-      qp_.Q(of + col - 1, of + col - 1) += p_.gamma;
+      qp_.Q.col(of + col - 1).segment(oj, N) -= UzG_.row(j - 1).transpose();
+      qp_.Q(of + col - 1, of + col - 1) += gamma_[j - 1];
     }
     qp_.Q.block(of, oj, m, N) = qp_.Q.block(oj, of, N, m).transpose();
   }
@@ -70,11 +78,11 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     Eigen::VectorXd& z = b == 0 ? zx_ : zy_;
     z = m_.Sz * c - f;  // CoP minus its target with zero jerk and zero footsteps
     Eigen::VectorXd& g = b == 0 ? gx_ : gy_;
-    g = p_.alpha * m_.Uv.transpose() * (m_.Sv * c - ref) + p_.gamma * m_.Uz.transpose() * z;
+    g = p_.alpha * m_.Uv.transpose() * (m_.Sv * c - ref) + UzG_.transpose() * z;
     if (Ep_.rows() > 0) g += p_.beta * EpUp_.transpose() * (Ep_ * (m_.Sp * c) + e0_ * c[0] - mref);
     qp_.p.segment(oj, N) = g;
     for (int j = 1; j <= N; ++j)
-      if (pv.column[j] > 0) qp_.p[of + pv.column[j] - 1] -= p_.gamma * z[j - 1];
+      if (pv.column[j] > 0) qp_.p[of + pv.column[j] - 1] -= gamma_[j - 1] * z[j - 1];
   }
 
   // CoP constraints (26): rows 4(j-1)+e
@@ -120,6 +128,34 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     }
   }
 
+  // capturability at the end of the horizon (our addition to the paper): the divergent
+  // component of motion xi = c + dc / omega at t_{i+N} inside the last support polygon, so
+  // that the robot could still stop there. Without it an unreachable speed reference makes
+  // the CoM run ahead of the feet just beyond the horizon; with it the speed saturates
+  // (paper Fig. 4, right).
+  if (nterm > 0) {
+    const SupportState& s = pv.state[N];
+    const ConvexPolygon& poly = cop_.of(s.phase, s.foot);
+    const Eigen::Matrix2d R = rot2(yaw.foot[static_cast<int>(s.foot)][N]);
+    const int col = pv.column[N];
+    const double iw = std::sqrt(p_.com_height / p_.g);
+    const double xx0 = m_.Sp.row(N - 1).dot(in.cx) + iw * m_.Sv.row(N - 1).dot(in.cx);
+    const double xy0 = m_.Sp.row(N - 1).dot(in.cy) + iw * m_.Sv.row(N - 1).dot(in.cy);
+    for (int e = 0; e < 4; ++e) {
+      const Eigen::Vector2d nr = R * poly.normals[e];
+      const int row = ncop + nplace + e;
+      qp_.A.row(row).segment(ox, N) = nr.x() * (m_.Up.row(N - 1) + iw * m_.Uv.row(N - 1));
+      qp_.A.row(row).segment(oy, N) = nr.y() * (m_.Up.row(N - 1) + iw * m_.Uv.row(N - 1));
+      double rhs = poly.offsets[e] - nr.x() * xx0 - nr.y() * xy0;
+      if (col == 0) rhs += nr.x() * in.support.x + nr.y() * in.support.y;
+      else {
+        qp_.A(row, fxo + col - 1) = -nr.x();
+        qp_.A(row, fyo + col - 1) = -nr.y();
+      }
+      qp_.uA[row] = rhs;
+    }
+  }
+
   // swing-foot reach (36), and the frozen landing point just before touch-down
   if (in.swing_lands_as_step1 && m >= 1) {
     if (landingFrozen(p_, in.time_to_touchdown)) {
@@ -137,7 +173,7 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
 
 void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
                           TranslationSolution& out) {
-  build(pv, yaw, in);
+  build(pv, yaw, in, p_.terminal_dcm);
   const int N = m_.N, m = pv.steps();
   // hot start: the last active set, CoP rows moved one sample earlier, placement rows one
   // footstep earlier when a step was taken in between
@@ -146,7 +182,7 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   const int dk = static_cast<int>(pv.state[0].step_number - prev_step_);
   const int prev_ncop = 4 * N;
   for (int id : warm_) {
-    if (id >= 2 * (prev_ncop + 5 * prev_m_)) continue;  // bounds: rebuilt every sample
+    if (id >= 2 * (prev_ncop + 5 * prev_m_)) continue;  // terminal rows and bounds: rebuilt
     int row = id / 2;
     const int side = id % 2;
     if (row < prev_ncop) {
@@ -160,8 +196,16 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
     shifted_.push_back(2 * row + side);
   }
   solver_.solve(qp_, shifted_, res_);
-  out.status = res_.status;
   out.iterations = res_.iterations;
+  out.relaxed = false;
+  if (res_.status != QpStatus::Optimal && p_.terminal_dcm) {
+    // the capturability rows are ours, not the paper's: give them up before anything else
+    build(pv, yaw, in, false);
+    solver_.solve(qp_, shifted_, res_);
+    out.iterations += res_.iterations;
+    out.relaxed = true;
+  }
+  out.status = res_.status;
   out.active = static_cast<int>(res_.active.size());
   warm_ = res_.active;
   prev_m_ = m;

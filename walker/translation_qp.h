@@ -32,6 +32,7 @@ struct TranslationSolution {
   QpStatus status = QpStatus::Optimal;
   int iterations = 0;
   int active = 0;
+  bool relaxed = false;  // solved without the terminal capturability rows
 };
 
 class TranslationQp {
@@ -47,7 +48,7 @@ class TranslationQp {
   int nJerk() const { return m_.N; }
 
  private:
-  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in);
+  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, bool terminal);
 
   const WalkerParams& p_;
   const JerkIntegration& m_;
@@ -57,6 +58,8 @@ class TranslationQp {
   Eigen::VectorXd e0_;
   Eigen::MatrixXd Hjj_;  // alpha Uv'Uv + beta Up'E'EUp + gamma Uz'Uz + eps I, eq. (20)
   Eigen::MatrixXd EpUp_;
+  Eigen::VectorXd gamma_;  // CoP-centring weight per sample
+  Eigen::MatrixXd UzG_;    // diag(gamma) Uz
   Eigen::VectorXd refx_, refy_, fx_, fy_, gx_, gy_, zx_, zy_, rx_, ry_, mx_, my_;
   QpProblem qp_;
   QpSolver solver_;

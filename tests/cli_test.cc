@@ -1,0 +1,109 @@
+// The walksim command line as a user runs it: outputs, their contracts, determinism, errors.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "telemetry/qp_dump.h"
+#include "tests/kkt.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kBin = WALKSIM_BINARY;
+const std::string kSrc = WALKSIM_SOURCE_DIR;
+
+int run(const std::string& args) {
+  const int rc = std::system((kBin + " " + args + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+std::string firstLine(const fs::path& p) {
+  std::ifstream in(p);
+  std::string l;
+  std::getline(in, l);
+  return l;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("walksim_cli_" + std::to_string(::getpid()));
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+TEST_F(Cli, RunWritesTheContractedFilesByteIdenticallyTwice) {
+  const std::string session = kSrc + "/assets/sessions/paper-fig3.yaml";
+  ASSERT_EQ(run("run " + session + " --no-physics --out " + (dir / "a").string() + " --dump-qp " +
+                (dir / "qp.txt").string()),
+            0);
+  ASSERT_EQ(run("run " + session + " --no-physics --no-plots --out " + (dir / "b").string()), 0);
+  const std::string header = firstLine(dir / "a" / "trace.csv");
+  const std::string expected =
+      "t,phase,ref_vx,ref_vy,ref_wz,com_x,com_y,com_z,com_vx,com_vy,com_ax,com_ay,trunk_yaw,trunk_wz,cop_x,cop_y,"
+      "lfoot_x,lfoot_y,lfoot_z,lfoot_yaw,rfoot_x,rfoot_y,rfoot_z,rfoot_yaw,qp_iters,qp_active,qp_status";
+  EXPECT_EQ(header.substr(0, expected.size()), expected);
+  EXPECT_EQ(firstLine(dir / "a" / "footsteps.csv"), "index,foot,t_liftoff,t_touchdown,x,y,yaw");
+  EXPECT_EQ(slurp(dir / "a" / "trace.csv"), slurp(dir / "b" / "trace.csv"));
+  EXPECT_EQ(slurp(dir / "a" / "footsteps.csv"), slurp(dir / "b" / "footsteps.csv"));
+  // 200 Hz for 20 s, plus the row at t = 0
+  const std::string trace = slurp(dir / "a" / "trace.csv");
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 1 + 4001);
+  for (const char* png : {"topview.png", "velocity.png", "orientation.png"})
+    EXPECT_GT(fs::file_size(dir / "a" / png), 10000u) << png;
+
+  const auto j = nlohmann::json::parse(slurp(dir / "a" / "run.json"));
+  EXPECT_EQ(j["params"]["N"], 16);
+  EXPECT_EQ(j["cop_polygon"]["left"].size(), 4u);
+  EXPECT_EQ(j["placement_polygon"].size(), 5u);
+  const auto& s = j["summary"];
+  for (const char* k : {"sim_time_s", "wall_time_s", "steps", "qp", "mpc_step_us", "max_cop_violation_m"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_EQ(s["qp"]["solves"], 201);
+  EXPECT_EQ(s["qp"]["failures"], 0);
+  EXPECT_LT(s["max_cop_violation_m"].get<double>(), 0.01);
+
+  // the QP dump reads back, and every problem in it is solved to KKT optimality
+  std::FILE* f = std::fopen((dir / "qp.txt").string().c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  walker::QpProblem qp;
+  walker::QpResult dumped, again;
+  walker::QpSolver solver;
+  double t;
+  int blocks = 0;
+  while (telemetry::readQpBlock(f, qp, dumped, t)) {
+    solver.solve(qp, {}, again);
+    ASSERT_EQ(again.status, walker::QpStatus::Optimal);
+    EXPECT_LT(walker::test::kkt(qp, again).worst(), 1e-8);
+    EXPECT_LT((again.x - dumped.x).lpNorm<Eigen::Infinity>(), 1e-6) << "qp at t=" << t;
+    ++blocks;
+  }
+  std::fclose(f);
+  EXPECT_EQ(blocks, 201);
+}
+
+TEST_F(Cli, TraceRateAndBadInput) {
+  const std::string session = kSrc + "/assets/sessions/paper-fig4-slow.yaml";
+  ASSERT_EQ(run("run " + session + " --no-physics --no-plots --trace-rate 10 --out " + dir.string()), 0);
+  const std::string trace = slurp(dir / "trace.csv");
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 1 + 101);
+  EXPECT_NE(run("run " + session + " --no-physics --trace-rate 300 --out " + dir.string()), 0);
+  EXPECT_NE(run("run /nonexistent.yaml --no-physics"), 0);
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "duration: 5\nevents:\n  - {t: 1, set: {vq: 1}}\n";
+  EXPECT_EQ(run("run " + (dir / "bad.yaml").string() + " --no-physics"), 2);
+  std::ofstream(dir / "cfg.yaml") << "alpha: -1\n";
+  EXPECT_EQ(run("run " + session + " --no-physics --config " + (dir / "cfg.yaml").string()), 2);
+  EXPECT_EQ(run("--help"), 0);
+  EXPECT_EQ(run("run --help"), 0);
+}
+
+}  // namespace

@@ -1,0 +1,100 @@
+// Bad sessions and configs are errors that name the file, the line and what was expected.
+#include <gtest/gtest.h>
+
+#include "app/config.h"
+#include "app/session.h"
+
+namespace walksim {
+namespace {
+
+std::string sessionError(const std::string& text) {
+  try {
+    parseSession(text, "s.yaml");
+  } catch (const SessionError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Session, ParsesEventsInTimeOrderAndKeepsOmittedFields) {
+  const Session s = parseSession(
+      "duration: 5\nevents:\n  - {t: 2.0, set: {vy: 0.1}}\n  - {t: 0.0, set: {vx: 0.25, wz: 0.1}}\n"
+      "  - {t: 3.0, stop: {}}\n  - {t: 4.0, push: {force: [0, 50, 0], duration: 0.1}}\n",
+      "dir/walk.yaml");
+  EXPECT_EQ(s.name, "walk");
+  ASSERT_EQ(s.events.size(), 4u);
+  EXPECT_EQ(s.events[0].t, 0.0);
+  SessionPlayer play(s);
+  EXPECT_EQ(play.commandAt(1.0).vx, 0.25);
+  const walker::VelocityCommand c = play.commandAt(2.5);
+  EXPECT_EQ(c.vx, 0.25);  // kept
+  EXPECT_EQ(c.vy, 0.1);
+  EXPECT_EQ(c.wz, 0.1);
+  EXPECT_TRUE(play.commandAt(3.0).isZero());
+  EXPECT_EQ(s.events[3].force[1], 50.0);
+}
+
+TEST(Session, ErrorsNameFileLineAndWhatWasExpected) {
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: -1, set: {vx: 0.1}}\n"),
+            "s.yaml:3: t: expected a time >= 0");
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vz: 0.1}}\n"),
+            "s.yaml:3: unknown key 'vz' in 'set' (expected one of: vx, vy, wz)");
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 6, stop: {}}\n"),
+            "s.yaml:3: t: this event comes after the session's duration");
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vx: .nan}}\n"),
+            "s.yaml:3: vx: expected a finite number, got '.nan'");
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vx: fast}}\n"),
+            "s.yaml:3: vx: expected a number, got 'fast'");
+  EXPECT_EQ(sessionError("duration: 5\nspeed: 3\n"),
+            "s.yaml:2: unknown key 'speed' in the session (expected one of: duration, events)");
+  EXPECT_EQ(sessionError("duration: -2\n"), "s.yaml:1: duration: expected a positive number of seconds");
+  EXPECT_EQ(sessionError("events: []\n"), "s.yaml:1: missing 'duration' (simulated seconds)");
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vx: 1}, stop: {}}\n"),
+            "s.yaml:3: event: expected exactly one of 'set', 'stop' or 'push'");
+  EXPECT_NE(sessionError("duration: [1\n").find("s.yaml:"), std::string::npos);
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, push: {force: [1, 2], duration: 0.1}}\n"),
+            "s.yaml:3: force: expected [fx, fy, fz] in newtons");
+}
+
+TEST(Session, MissingFileIsAClearError) {
+  try {
+    loadSession("/nonexistent/x.yaml");
+    FAIL();
+  } catch (const SessionError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/x.yaml: cannot open the session file");
+  }
+}
+
+std::string configError(const std::string& text) {
+  walker::WalkerParams p;
+  try {
+    applyConfig(text, "c.yaml", p);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, OverridesFieldsByName) {
+  walker::WalkerParams p;
+  applyConfig("N: 32\nalpha: 2.5\nfirst_swing: left\nterminal_dcm: false\n", "c.yaml", p);
+  EXPECT_EQ(p.N, 32);
+  EXPECT_EQ(p.alpha, 2.5);
+  EXPECT_EQ(p.first_swing, walker::Foot::Left);
+  EXPECT_FALSE(p.terminal_dcm);
+}
+
+TEST(Config, ErrorsNameFileLineAndField) {
+  EXPECT_EQ(configError("alpha: 1\nbogus: 3\n"), "c.yaml:2: unknown parameter 'bogus'");
+  EXPECT_EQ(configError("N: 2.5\n"), "c.yaml:1: N: expected an integer, got '2.5'");
+  EXPECT_EQ(configError("T: 0.15\n"),
+            "c.yaml: parameter 'step_period': expected a positive multiple of T");
+  EXPECT_EQ(configError("first_swing: middle\n"), "c.yaml:1: first_swing: expected 'left' or 'right'");
+  EXPECT_EQ(configError("epsilon: 0\n"),
+            "c.yaml: parameter 'epsilon': expected a positive weight (it keeps the QP strictly convex)");
+  EXPECT_EQ(configError("placement_x: [1, 2]\n"), "c.yaml:1: placement_x: expected a list of 5 numbers");
+  EXPECT_EQ(configError("N: 4\n"), "c.yaml: parameter 'N': expected at least one step of samples (step_period / T)");
+}
+
+}  // namespace
+}  // namespace walksim
