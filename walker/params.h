@@ -24,7 +24,7 @@ struct WalkerParams {
 
   // translation QP weights, eq. (15)
   double alpha = 1.0;     // instantaneous velocity tracking
-  double beta = 1.0;      // mean velocity over two steps, eq. (16)
+  double beta = 50.0;    // mean velocity over two steps, eq. (16); outweighs the swaying instantaneous term
   double gamma = 1e-4;    // CoP centring on the feet
   double gamma_double = 0.1;   // CoP centring in double support (brings a standing CoM between the feet)
   double epsilon = 1e-5;  // CoM jerk
