@@ -17,3 +17,7 @@ walksim_test(walker_properties_test)
 walksim_test(session_config_test)
 walksim_test(cli_test)
 add_dependencies(cli_test walksim)
+
+find_package(benchmark REQUIRED)
+add_executable(bench_mpc bench_mpc.cc)
+target_link_libraries(bench_mpc PRIVATE walker benchmark::benchmark)

@@ -1,0 +1,77 @@
+// One MPC sample of the walker (support FSM, orientation QP, translation QP assembly and
+// solve) in steady walking at 0.2 m/s, for N = 16, 32, 64; and, as the floor, one dense
+// Cholesky factorisation and solve of the same unconstrained translation Hessian.
+#include <chrono>
+
+#include <Eigen/Cholesky>
+#include <benchmark/benchmark.h>
+
+#include "walker/pattern_generator.h"
+
+namespace {
+
+walker::PatternGenerator walking(int N) {
+  walker::WalkerParams p;
+  p.N = N;
+  walker::PatternGenerator pg(p);
+  pg.setCommand({0.2, 0.0, 0.0});
+  for (int n = 0; n < 5000; ++n) pg.tick();  // into steady walking
+  return pg;
+}
+
+void MpcSample(benchmark::State& st) {
+  walker::PatternGenerator pg = walking(static_cast<int>(st.range(0)));
+  const int tps = pg.params().ticksPerSample();
+  int64_t iters = 0, n = 5000;
+  for (auto _ : st) {
+    // the ticks between samples are interpolation only: run them untimed
+    while (n % tps != 0) {
+      pg.tick();
+      ++n;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    pg.tick();
+    const auto t1 = std::chrono::steady_clock::now();
+    ++n;
+    st.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    iters += pg.lastSample().iterations;
+  }
+  st.counters["qp_iters"] = benchmark::Counter(static_cast<double>(iters), benchmark::Counter::kAvgIterations);
+  st.counters["n_vars"] = pg.translation().problem().n();
+}
+BENCHMARK(MpcSample)->Arg(16)->Arg(32)->Arg(64)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+void CholeskyFloor(benchmark::State& st) {
+  walker::PatternGenerator pg = walking(static_cast<int>(st.range(0)));
+  const Eigen::MatrixXd Q = pg.translation().problem().Q;
+  const Eigen::VectorXd p = pg.translation().problem().p;
+  Eigen::LLT<Eigen::MatrixXd> llt(Q.rows());
+  Eigen::VectorXd x(p.size());
+  for (auto _ : st) {
+    llt.compute(Q);
+    x = llt.solve(-p);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(CholeskyFloor)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+
+void InterpolationTick(benchmark::State& st) {
+  walker::PatternGenerator pg = walking(16);
+  const int tps = pg.params().ticksPerSample();
+  int64_t n = 5000;
+  for (auto _ : st) {
+    if (n % tps == 0) {  // skip the MPC ticks: this measures the 1 kHz interpolation alone
+      st.PauseTiming();
+      pg.tick();
+      ++n;
+      st.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(pg.tick());
+    ++n;
+  }
+}
+BENCHMARK(InterpolationTick)->Unit(benchmark::kNanosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
