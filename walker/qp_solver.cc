@@ -1,6 +1,9 @@
 #include "walker/qp_solver.h"
 
 #include <cmath>
+
+#include <Eigen/Jacobi>
+#include <cstring>
 #include <limits>
 
 namespace walker {
@@ -44,10 +47,10 @@ void QpSolver::normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd>
   } else if (id < meq + 2 * mA) {
     const int r = (id - meq) / 2;
     if ((id - meq) % 2 == 0) {
-      a = qp.A.row(r).transpose();
+      a = At_.col(r);
       b = qp.lA[r];
     } else {
-      a = -qp.A.row(r).transpose();
+      a = -At_.col(r);
       b = -qp.uA[r];
     }
   } else {
@@ -69,54 +72,58 @@ double QpSolver::slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) co
   if (id < meq) return qp.Aeq.row(id).dot(x) - qp.beq[id];
   if (id < meq + 2 * mA) {
     const int r = (id - meq) / 2;
-    const double ax = qp.A.row(r).dot(x);
+    const double ax = At_.col(r).dot(x);
     return (id - meq) % 2 == 0 ? ax - qp.lA[r] : qp.uA[r] - ax;
   }
   const int k = (id - meq - 2 * mA) / 2;
   return (id - meq - 2 * mA) % 2 == 0 ? x[k] - qp.lb[k] : qp.ub[k] - x[k];
 }
 
-// Appends the constraint whose d_ = J'a was computed: Givens rotations zero d_[k+1..n)
-// (rotating J's columns alike), and d_[0..k] becomes R's new column.
-bool QpSolver::addToFactor(int /*unused*/) {
-  const int n = n_;
-  for (int i = n - 1; i > k_; --i) {
-    const double a = d_[i - 1], b = d_[i];
-    if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
-    const double c = a / h, s = b / h;
-    d_[i - 1] = h;
-    d_[i] = 0.0;
-    for (int row = 0; row < n; ++row) {
-      const double j0 = J_(row, i - 1), j1 = J_(row, i);
-      J_(row, i - 1) = c * j0 + s * j1;
-      J_(row, i) = -s * j0 + c * j1;
-    }
-  }
-  if (std::abs(d_[k_]) <= opt_.dependence_tol) return false;
-  R_.col(k_).head(k_ + 1) = d_.head(k_ + 1);
+// Range-space factorisation of the active set: W = L^-1 A_W' (n x k, one column per active
+// constraint) and S = A_W Q^-1 A_W' = W'W = Rs'Rs (Rs upper triangular, k x k).
+
+// dir_ = L^-1 a, then u = W' dir_, v_ = Rs^-T u, r_ = Rs^-1 v_ (the dual direction),
+// z_ = L^-T (dir_ - W r_) (the primal direction); returns rho^2 = |dir_|^2 - |v_|^2 = a'z.
+double QpSolver::direction(const Eigen::Ref<const Eigen::VectorXd>& a) {
+  const int n = n_, k = k_;
+  dir_.head(n) = a;
+  L_->triangularView<Eigen::Lower>().solveInPlace(dir_.head(n));
+  v_.head(k).noalias() = Wm_.leftCols(k).transpose() * dir_.head(n);
+  Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().transpose().solveInPlace(v_.head(k));
+  r_.head(k) = v_.head(k);
+  Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(r_.head(k));
+  z_.head(n) = dir_.head(n);
+  z_.head(n).noalias() -= Wm_.leftCols(k) * r_.head(k);
+  L_->triangularView<Eigen::Lower>().transpose().solveInPlace(z_.head(n));
+  return dir_.head(n).squaredNorm() - v_.head(k).squaredNorm();
+}
+
+// Appends the constraint whose direction() was just computed; false if it is dependent.
+bool QpSolver::addToFactor(double rho2) {
+  const double nn = dir_.head(n_).squaredNorm();
+  if (!(rho2 > opt_.dependence_tol * nn) || k_ >= n_) return false;
+  Wm_.col(k_).head(n_) = dir_.head(n_);
+  Rs_.col(k_).head(k_) = v_.head(k_);
+  Rs_(k_, k_) = std::sqrt(rho2);
   ++k_;
   return true;
 }
 
-// Removes the active constraint at factor position pos and restores R's triangle.
+// Removes the active constraint at position pos; Givens rotations restore Rs's triangle.
 void QpSolver::dropFromFactor(int pos) {
-  const int n = n_;
-  for (int j = pos; j < k_ - 1; ++j) R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
   for (int j = pos; j < k_ - 1; ++j) {
-    const double a = R_(j, j), b = R_(j + 1, j);
+    Wm_.col(j).head(n_) = Wm_.col(j + 1).head(n_);
+    Rs_.col(j).head(j + 2) = Rs_.col(j + 1).head(j + 2);
+  }
+  for (int j = pos; j < k_ - 1; ++j) {
+    const double a = Rs_(j, j), b = Rs_(j + 1, j);
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double h = std::sqrt(a * a + b * b);
     const double c = a / h, s = b / h;
     for (int col = j; col < k_ - 1; ++col) {
-      const double r0 = R_(j, col), r1 = R_(j + 1, col);
-      R_(j, col) = c * r0 + s * r1;
-      R_(j + 1, col) = -s * r0 + c * r1;
-    }
-    for (int row = 0; row < n; ++row) {
-      const double j0 = J_(row, j), j1 = J_(row, j + 1);
-      J_(row, j) = c * j0 + s * j1;
-      J_(row, j + 1) = -s * j0 + c * j1;
+      const double r0 = Rs_(j, col), r1 = Rs_(j + 1, col);
+      Rs_(j, col) = c * r0 + s * r1;
+      Rs_(j + 1, col) = -s * r0 + c * r1;
     }
   }
   isActive_[W_[pos]] = 0;
@@ -126,7 +133,7 @@ void QpSolver::dropFromFactor(int pos) {
 }
 
 // x and multipliers of min 1/2 x'Qx + lin'x s.t. the active rows as equalities:
-//   x = J1 R^-T bW - J2 J2' lin,   lambda = R^-1 (R^-T bW + J1' lin).
+//   lambda = S^-1 (bW + W' L^-1 lin),   x = L^-T (W lambda - L^-1 lin).
 void QpSolver::solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin) {
   const int n = n_, k = k_;
   auto a = a_.head(n);
@@ -135,13 +142,16 @@ void QpSolver::solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin) 
     normalOf(qp, W_[j], a, b);
     bW_[j] = b;
   }
-  w_.head(n).noalias() = J_.transpose() * lin;
-  auto Rk = R_.topLeftCorner(k, k).triangularView<Eigen::Upper>();
+  w_.head(n) = lin;
+  L_->triangularView<Eigen::Lower>().solveInPlace(w_.head(n));
+  lam_.head(k) = bW_.head(k);
+  lam_.head(k).noalias() += Wm_.leftCols(k).transpose() * w_.head(n);
+  Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().transpose().solveInPlace(lam_.head(k));
+  Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(lam_.head(k));
   Eigen::VectorXd& x = xs_;  // the caller copies it out
-  d_.head(k) = Rk.transpose().solve(bW_.head(k));
-  x.head(n).noalias() = J_.leftCols(k) * d_.head(k);
-  x.head(n).noalias() -= J_.rightCols(n - k) * w_.segment(k, n - k);
-  lam_.head(k) = Rk.solve(d_.head(k) + w_.head(k));
+  x.head(n) = -w_.head(n);
+  x.head(n).noalias() += Wm_.leftCols(k) * lam_.head(k);
+  L_->triangularView<Eigen::Lower>().transpose().solveInPlace(x.head(n));
 }
 
 // The active set in the caller's numbering; an equality-like row or bound is reported on the
@@ -166,22 +176,22 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   k_ = 0;
   W_.clear();
   isActive_.assign(total, 0);
-  J_.setIdentity(n, n);
-  llt_.matrixU().solveInPlace(J_);  // J = L^-T
-  R_.resize(n, n);
-  d_.resize(n); z_.resize(n); r_.resize(n); a_.resize(n);
+  Wm_.resize(n, n);
+  Rs_.resize(n, n);
+  dir_.resize(n); v_.resize(n); z_.resize(n); r_.resize(n); a_.resize(n);
   lam_.resize(n); bW_.resize(n); w_.resize(n); xs_.resize(n);
   rownorm_.resize(total);
   for (int id = 0; id < total; ++id) {
     if (id < meq) rownorm_[id] = qp.Aeq.row(id).norm();
-    else if (id < meq + 2 * mA) rownorm_[id] = qp.A.row((id - meq) / 2).norm();
+    else if (id < meq + 2 * mA) rownorm_[id] = At_.col((id - meq) / 2).norm();
     else rownorm_[id] = 1.0;
     if (rownorm_[id] == 0.0) rownorm_[id] = 1.0;
   }
   Eigen::VectorXd& x = out.x;
   x.resize(n);
-  w_.noalias() = J_.transpose() * lin;
-  x.noalias() = -J_ * w_;  // unconstrained minimum
+  x = -lin;  // unconstrained minimum -Q^-1 lin
+  L_->triangularView<Eigen::Lower>().solveInPlace(x);
+  L_->triangularView<Eigen::Lower>().transpose().solveInPlace(x);
   out.iterations = 0;
   auto a = a_.head(n);
   double b = 0.0;
@@ -199,20 +209,17 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     fixed_[id] = 1;
     if (id >= meq) isActive_[id + 1] = 1;  // the upper side is the same hyperplane
     normalOf(qp, id, a, b);
-    d_.noalias() = J_.transpose() * a;
     const double s = a.dot(x) - b;
-    const double dep = d_.tail(n - k_).norm();
-    if (dep <= opt_.dependence_tol * rownorm_[id]) {
+    const double rho2 = direction(a);
+    if (!(rho2 > opt_.dependence_tol * dir_.head(n).squaredNorm())) {
       if (std::abs(s) > opt_.feas_tol * rownorm_[id] * (1.0 + std::abs(b))) return QpStatus::Infeasible;
       isActive_[id] = 2;
       continue;  // redundant equality
     }
-    z_.noalias() = J_.rightCols(n - k_) * d_.tail(n - k_);
-    r_.head(k_) = R_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().solve(d_.head(k_));
     const double t = -s / z_.dot(a);
     x += t * z_;
     lam_.head(k_) -= t * r_.head(k_);
-    addToFactor(id);
+    addToFactor(rho2);
     isActive_[id] = 1;
     lam_[k_ - 1] = t;
     W_.push_back(id);
@@ -228,9 +235,9 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     if (k_ >= n) break;
     normalOf(qp, id, a, b);
     if (!std::isfinite(b)) continue;
-    d_.noalias() = J_.transpose() * a;
-    if (d_.tail(n - k_).norm() <= 1e-9 * rownorm_[id]) continue;  // dependent on the set
-    addToFactor(id);
+    const double rho2 = direction(a);
+    if (!(rho2 > 1e-9 * dir_.head(n).squaredNorm())) continue;  // (nearly) dependent on the set
+    addToFactor(rho2);
     W_.push_back(id);
     isActive_[id] = 1;
     warmed = true;
@@ -252,9 +259,16 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   for (;;) {
     int p = -1;
     double worst = -opt_.feas_tol;
-    for (int id = meq; id < total; ++id) {
+    Ax_.noalias() = qp.A * x;
+    for (int r = 0; r < mA; ++r) {
+      const int lo = meq + 2 * r;
+      const double sl = (Ax_[r] - qp.lA[r]) / rownorm_[lo], su = (qp.uA[r] - Ax_[r]) / rownorm_[lo];
+      if (!isActive_[lo] && sl < worst) { worst = sl; p = lo; }
+      if (!isActive_[lo + 1] && su < worst) { worst = su; p = lo + 1; }
+    }
+    for (int id = meq + 2 * mA; id < total; ++id) {
       if (isActive_[id]) continue;
-      const double s = slack(qp, id, x) / rownorm_[id];
+      const double s = slack(qp, id, x);
       if (s < worst) { worst = s; p = id; }
     }
     if (p < 0) break;  // optimal
@@ -265,9 +279,7 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
         exportActiveSet(out);
         return QpStatus::MaxIterations;
       }
-      d_.noalias() = J_.transpose() * a;
-      z_.noalias() = J_.rightCols(n - k_) * d_.tail(n - k_);
-      r_.head(k_) = R_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().solve(d_.head(k_));
+      const double rho2 = direction(a);
       // dual step: largest t keeping the active inequalities' multipliers >= 0
       double t1 = kInf;
       int l = -1;
@@ -277,8 +289,9 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
         if (tj < t1) { t1 = tj; l = j; }
       }
       // primal step: the t that makes constraint p active
-      const double zn = z_.dot(a);
-      const double t2 = zn > opt_.dependence_tol * rownorm_[p] * rownorm_[p] ? -slack(qp, p, x) / zn : kInf;
+      const bool independent = rho2 > opt_.dependence_tol * dir_.head(n).squaredNorm();
+      const double zn = z_.head(n).dot(a);
+      const double t2 = independent && zn > 0.0 ? -slack(qp, p, x) / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
         if (-slack(qp, p, x) <= 1e3 * opt_.feas_tol * rownorm_[p] * (1.0 + std::abs(b))) {
           isActive_[p] = 2;  // dependent and violated by rounding only: accept as is
@@ -288,11 +301,11 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
         return QpStatus::Infeasible;
       }
       const double t = std::min(t1, t2);
-      if (t2 != kInf) x += t * z_;
+      if (t2 != kInf) x += t * z_.head(n);
       lam_.head(k_) -= t * r_.head(k_);
       lam_p += t;
       if (t2 <= t1) {
-        if (!addToFactor(p)) {  // numerically dependent: treat as infeasible
+        if (!addToFactor(rho2)) {  // numerically dependent: treat as infeasible
           exportActiveSet(out);
           return QpStatus::Infeasible;
         }
@@ -309,15 +322,40 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   return QpStatus::Optimal;
 }
 
+// The Cholesky factor of Q, reused when the same Q comes again (the walker's Hessian
+// cycles with the support phases). Compared bit for bit, so a hit is exact.
+const QpSolver::Factor& QpSolver::factorOf(const Eigen::MatrixXd& Q) {
+  ++clock_;
+  for (Factor& f : cache_)
+    if (f.Q.rows() == Q.rows() && f.Q.cols() == Q.cols() &&
+        std::memcmp(f.Q.data(), Q.data(), sizeof(double) * Q.size()) == 0) {
+      f.used = clock_;
+      return f;
+    }
+  Factor* slot = &cache_[0];
+  for (Factor& f : cache_)
+    if (f.used < slot->used) slot = &f;
+  slot->Q = Q;
+  slot->used = clock_;
+  slot->llt.compute(Q);
+  const int n = static_cast<int>(Q.rows());
+  const double maxdiag = n > 0 ? Q.diagonal().cwiseAbs().maxCoeff() : 1.0;
+  slot->pd = slot->llt.info() == Eigen::Success;
+  if (slot->pd && n > 0) {
+    const double mindiag = slot->llt.matrixLLT().diagonal().cwiseAbs().minCoeff();
+    slot->pd = mindiag * mindiag > 1e-13 * std::max(maxdiag, 1e-300);
+  }
+  return *slot;
+}
+
 void QpSolver::solve(const QpProblem& qp, const std::vector<int>& warm, QpResult& out) {
   const int n = qp.n();
   const double maxdiag = n > 0 ? qp.Q.diagonal().cwiseAbs().maxCoeff() : 1.0;
-  llt_.compute(qp.Q);
-  bool pd = llt_.info() == Eigen::Success;
-  if (pd) {
-    const double mindiag = llt_.matrixLLT().diagonal().cwiseAbs().minCoeff();
-    pd = mindiag * mindiag > 1e-13 * std::max(maxdiag, 1e-300);
-  }
+  At_ = qp.A.transpose();
+  Ax_.resize(qp.mA());
+  const Factor& fac = factorOf(qp.Q);
+  const bool pd = fac.pd;
+  L_ = &fac.llt.matrixLLT();
   if (pd) {
     out.status = dualActiveSet(qp, qp.p, warm, out);
     if (out.status != QpStatus::Optimal && !warm.empty()) {
@@ -337,6 +375,7 @@ void QpSolver::solve(const QpProblem& qp, const std::vector<int>& warm, QpResult
     out.status = QpStatus::Unbounded;  // Q is not even semidefinite
     return;
   }
+  L_ = &llt_.matrixLLT();
   Eigen::VectorXd xk = Eigen::VectorXd::Zero(n);
   std::vector<int> act = warm;
   int iters = 0;

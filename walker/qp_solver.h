@@ -7,9 +7,13 @@
 // Dual active-set method of Goldfarb and Idnani (1983), the family the paper's reference [4]
 // recommends for MPC: it needs no feasible starting point, it detects infeasibility as a
 // status, and it is hot-started from a guessed active set (the previous solution's). The
-// factorisation J = L^-T Q_R (Q = LL') is updated by Givens rotations as constraints enter
-// and leave, never recomputed. A Q that is only positive semidefinite is handled by proximal
-// point iterations on Q + mu I. Infeasibility is a status, never an exception or a NaN.
+// active set is factorised in range-space form, W = L^-1 A_W' and W'W = Rs'Rs (Q = LL'),
+// updated as constraints enter and leave, never recomputed: an added constraint costs two
+// triangular solves, a dropped one a few k x k rotations; the Cholesky factor of Q is cached,
+// since the walker's Hessian cycles with the support phases. A Q that is only positive
+// semidefinite is handled by proximal point iterations on Q + mu I. Infeasibility is a status, never an exception or a NaN.
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -62,7 +66,7 @@ class QpSolver {
     int max_iter = 200;              // add/drop steps before MaxIterations
     double feas_tol = 1e-10;         // accepted violation, scaled by the row's norm
     double dependence_tol = 1e-12;   // a new row this close to the active span is dependent
-    double psd_mu = 1e-6;            // proximal weight (relative to max diag Q) when Q is singular
+    double psd_mu = 1e-2;            // proximal weight (relative to max diag Q) when Q is singular
     int psd_max_outer = 200;         // proximal iterations
   };
   QpSolver() = default;
@@ -81,17 +85,32 @@ class QpSolver {
                          const std::vector<int>& warm, QpResult& out);
   void normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd> a, double& b) const;
   double slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) const;
-  bool addToFactor(int k);  // uses d_ (J' a), appends column to R
+  double direction(const Eigen::Ref<const Eigen::VectorXd>& a);
+  bool addToFactor(double rho2);
   void dropFromFactor(int pos);
+
   void solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin);
   void exportActiveSet(QpResult& out) const;
 
+  struct Factor {
+    Eigen::MatrixXd Q;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    bool pd = false;
+    uint64_t used = 0;
+  };
+  const Factor& factorOf(const Eigen::MatrixXd& Q);
+
   Options opt_;
+  std::array<Factor, 12> cache_;
+  uint64_t clock_ = 0;
+  const Eigen::MatrixXd* L_ = nullptr;  // lower Cholesky factor of the Q being solved
+  Eigen::MatrixXd At_;                  // A' (its rows as contiguous columns)
+  Eigen::VectorXd Ax_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::MatrixXd Qreg_;
-  Eigen::MatrixXd J_;    // n x n
-  Eigen::MatrixXd R_;    // n x n, upper triangle of the first k columns used
-  Eigen::VectorXd d_, z_, r_, a_, lam_, bW_, w_, lin_, xs_;
+  Eigen::MatrixXd Wm_;   // n x n, first k columns: L^-1 a_j of the active constraints
+  Eigen::MatrixXd Rs_;   // n x n, upper triangle of the first k columns: chol(W'W)
+  Eigen::VectorXd dir_, v_, z_, r_, a_, lam_, bW_, w_, lin_, xs_;
   Eigen::VectorXd rownorm_;
   std::vector<int> W_;   // active ids, in factor order
   std::vector<char> isActive_;  // 1: active (or its twin is), 2: accepted within rounding
