@@ -181,12 +181,11 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   dir_.resize(n); v_.resize(n); z_.resize(n); r_.resize(n); a_.resize(n);
   lam_.resize(n); bW_.resize(n); w_.resize(n); xs_.resize(n);
   rownorm_.resize(total);
-  for (int id = 0; id < total; ++id) {
-    if (id < meq) rownorm_[id] = qp.Aeq.row(id).norm();
-    else if (id < meq + 2 * mA) rownorm_[id] = At_.col((id - meq) / 2).norm();
-    else rownorm_[id] = 1.0;
+  for (int id = 0; id < meq; ++id) rownorm_[id] = qp.Aeq.row(id).norm();
+  for (int r = 0; r < mA; ++r) rownorm_[meq + 2 * r] = rownorm_[meq + 2 * r + 1] = At_.col(r).norm();
+  for (int id = meq + 2 * mA; id < total; ++id) rownorm_[id] = 1.0;
+  for (int id = 0; id < total; ++id)
     if (rownorm_[id] == 0.0) rownorm_[id] = 1.0;
-  }
   Eigen::VectorXd& x = out.x;
   x.resize(n);
   x = -lin;  // unconstrained minimum -Q^-1 lin
@@ -226,21 +225,55 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     ++out.iterations;
   }
 
-  // hot start: enter the guessed inequalities, then drop those with negative multipliers
+  // hot start: enter the guessed inequalities all at once (W = L^-1 A_W' by one triangular
+  // solve, their block of Rs by one Cholesky), then drop those with negative multipliers
   bool warmed = false;
+  int kw = 0;
+  warmIds_.clear();
   for (int id : warm) {
     if (id < meq || id >= total || isActive_[id]) continue;
     if (id < meq + 2 * mA && isActive_[meq + ((id - meq) ^ 1)]) continue;  // never both sides of one row
     if (id >= meq + 2 * mA && isActive_[meq + 2 * mA + (((id - meq - 2 * mA) ^ 1))]) continue;
-    if (k_ >= n) break;
-    normalOf(qp, id, a, b);
+    if (k_ + kw >= n) break;
+    normalOf(qp, id, Wm_.col(k_ + kw).head(n), b);
     if (!std::isfinite(b)) continue;
-    const double rho2 = direction(a);
-    if (!(rho2 > 1e-9 * dir_.head(n).squaredNorm())) continue;  // (nearly) dependent on the set
-    addToFactor(rho2);
-    W_.push_back(id);
-    isActive_[id] = 1;
-    warmed = true;
+    isActive_[id] = 1;  // provisionally, so that a duplicate in `warm` is skipped
+    warmIds_.push_back(id);
+    ++kw;
+  }
+  if (kw > 0) {
+    auto Wn = Wm_.middleCols(k_, kw).topRows(n);
+    L_->triangularView<Eigen::Lower>().solveInPlace(Wn);
+    auto X = Rs_.block(0, k_, k_, kw);
+    X.noalias() = Wm_.leftCols(k_).topRows(n).transpose() * Wn;
+    Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(X);
+    Sw_.noalias() = Wn.transpose().lazyProduct(Wn);
+    Sw_.noalias() -= X.transpose() * X;
+    lltS_.compute(Sw_);
+    bool ok = lltS_.info() == Eigen::Success;
+    if (ok) {
+      const auto& U = lltS_.matrixLLT();
+      for (int j = 0; j < kw && ok; ++j) ok = U(j, j) * U(j, j) > 1e-9 * Wn.col(j).squaredNorm();
+    }
+    if (ok) {
+      Rs_.block(k_, k_, kw, kw).triangularView<Eigen::Upper>() = lltS_.matrixU();
+      Rs_.block(k_, k_, kw, kw).triangularView<Eigen::StrictlyLower>().setZero();
+      for (int id : warmIds_) W_.push_back(id);
+      k_ += kw;
+      warmed = true;
+    } else {
+      // (nearly) dependent guesses: enter them one by one, skipping the dependent ones
+      for (int id : warmIds_) isActive_[id] = 0;
+      for (int id : warmIds_) {
+        normalOf(qp, id, a, b);
+        const double rho2 = direction(a);
+        if (!(rho2 > 1e-9 * dir_.head(n).squaredNorm())) continue;
+        addToFactor(rho2);
+        W_.push_back(id);
+        isActive_[id] = 1;
+        warmed = true;
+      }
+    }
   }
   if (warmed) {
     for (;;) {
