@@ -22,9 +22,10 @@ OrientationPreview::OrientationPreview(const WalkerParams& p, const JerkIntegrat
   o.max_iter = p.qp_max_iter;
   solver_.setOptions(o);
   meanVelocityRows(m.N, 2 * p.samplesPerStep(), m.T, Ep_, e0_);
-  const Eigen::MatrixXd EU = Ep_ * m.Up;
-  Htrunk_ = p.alpha_yaw * m.Uv.transpose() * m.Uv + p.beta_yaw * EU.transpose() * EU +
-            2.0 * p.gamma_yaw * m.Up.transpose() * m.Up;
+  EpUp_ = Ep_ * m.Up;
+  UpTUp_ = m.Up.transpose() * m.Up;
+  Htrunk_ = p.alpha_yaw * m.Uv.transpose() * m.Uv + p.beta_yaw * EpUp_.transpose() * EpUp_ +
+            2.0 * p.gamma_yaw * UpTUp_;
   Htrunk_.diagonal().array() += p.epsilon_yaw;
   for (int f = 0; f < 2; ++f) {
     free_[f].reserve(m.N);
@@ -35,88 +36,88 @@ OrientationPreview::OrientationPreview(const WalkerParams& p, const JerkIntegrat
 void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const Eigen::Vector3d& trunk,
                                const Eigen::Vector3d foot[2], double wz, int relax) {
   const int N = m_.N;
-  // which intervals each foot spends in the air: its only free jerks (29)
+  // Fixed layout, so that the problem keeps its size from sample to sample: trunk jerks,
+  // then N jerks per foot. A foot's jerk on an interval it spends on the ground is zero by
+  // (29): such a variable appears in no constraint and costs epsilon/2 x^2, so it is 0.
   for (int f = 0; f < 2; ++f) {
     free_[f].clear();
     for (int c = 0; c < N; ++c) {
       const bool air = fsm.swinging(pv.state[c], pv.sample + c, static_cast<Foot>(f));
-      freeOf_[f][c] = air ? static_cast<int>(free_[f].size()) : -1;
+      freeOf_[f][c] = air ? c : -1;
       if (air) free_[f].push_back(c);
     }
   }
-  const int nL = static_cast<int>(free_[0].size()), nR = static_cast<int>(free_[1].size());
-  const int n = N + nL + nR;
-  const int off[2] = {N, N + nL};
+  const int n = 3 * N;
+  const int off[2] = {N, 2 * N};
 
-  // equalities: touch-down with zero yaw rate and acceleration; equal yaws at a stop
-  int meq = 0;
-  int touch[2][4], ntouch[2] = {0, 0};  // samples j at which foot f touches down
+  // equalities: touch-down with zero yaw rate and acceleration; equal yaws at a stop. Unused
+  // rows stay zero (redundant, consistent), again to keep the size fixed.
+  int touch[2][2], ntouch[2] = {0, 0};  // samples j at which foot f touches down
   for (int f = 0; f < 2; ++f)
     for (int c = 0; c < N; ++c) {
       if (freeOf_[f][c] < 0) continue;
       const bool next_air = c + 1 < N ? freeOf_[f][c + 1] >= 0
                                       : fsm.swinging(pv.state[N], pv.sample + N, static_cast<Foot>(f));
-      if (!next_air && ntouch[f] < 4) touch[f][ntouch[f]++] = c + 1;
+      if (!next_air && ntouch[f] < 2) touch[f][ntouch[f]++] = c + 1;
     }
-  meq = 2 * (ntouch[0] + ntouch[1]);
   int stop_j = -1;
-  if (relax < 1)
+  const bool any_free = !free_[0].empty() || !free_[1].empty();
+  if (relax < 1 && any_free)
     for (int j = 1; j <= N; ++j)
-      if (pv.state[j].phase == SupportPhase::Double && pv.state[j - 1].phase == SupportPhase::Single &&
-          nL + nR > 0) {
+      if (pv.state[j].phase == SupportPhase::Double && pv.state[j - 1].phase == SupportPhase::Single) {
         stop_j = j;
-        meq += 2;
         break;
       }
+  const int meq = 10;
   const int mA = relax < 2 ? 7 * N : 0;
   qp_.resize(n, meq, mA, false);
 
   // objective (27)-(28)
-  const Eigen::VectorXd trunkP = m_.Sp * trunk;  // trunk yaw with zero jerk
+  tp_.noalias() = m_.Sp * trunk;  // trunk yaw with zero jerk
   qp_.Q.topLeftCorner(N, N) = Htrunk_;
-  const Eigen::VectorXd ref = Eigen::VectorXd::Constant(N, wz);
-  Eigen::VectorXd g = p_.alpha_yaw * m_.Uv.transpose() * (m_.Sv * trunk - ref);
-  if (Ep_.rows() > 0)
-    g += p_.beta_yaw * (Ep_ * m_.Up).transpose() *
-         (Ep_ * trunkP + e0_ * trunk[0] - Eigen::VectorXd::Constant(Ep_.rows(), wz));
+  vr_.noalias() = m_.Sv * trunk;
+  vr_.array() -= wz;
+  g_.noalias() = p_.alpha_yaw * (m_.Uv.transpose() * vr_);
+  if (Ep_.rows() > 0) {
+    mr_.noalias() = Ep_ * tp_;
+    mr_ += e0_ * trunk[0];
+    mr_.array() -= wz;
+    g_.noalias() += p_.beta_yaw * (EpUp_.transpose() * mr_);
+  }
   for (int f = 0; f < 2; ++f) {
-    const Eigen::VectorXd dev0 = m_.Sp * foot[f] - trunkP;  // foot minus trunk, zero jerks
-    g -= p_.gamma_yaw * m_.Up.transpose() * dev0;
-    const int nf = static_cast<int>(free_[f].size());
-    for (int a = 0; a < nf; ++a) {
-      const int ca = free_[f][a];
-      for (int b = 0; b < nf; ++b)
-        qp_.Q(off[f] + a, off[f] + b) = p_.gamma_yaw * m_.Up.col(ca).dot(m_.Up.col(free_[f][b]));
-      qp_.Q(off[f] + a, off[f] + a) += p_.epsilon_yaw;
-      const Eigen::VectorXd cross = -p_.gamma_yaw * m_.Up.transpose() * m_.Up.col(ca);
-      qp_.Q.col(off[f] + a).head(N) = cross;
-      qp_.Q.row(off[f] + a).head(N) = cross.transpose();
-      qp_.p[off[f] + a] = p_.gamma_yaw * m_.Up.col(ca).dot(dev0);
+    dev_.noalias() = m_.Sp * foot[f];
+    dev_ -= tp_;  // foot minus trunk, zero jerks
+    g_.noalias() -= p_.gamma_yaw * (m_.Up.transpose() * dev_);
+    for (int c = 0; c < N; ++c) qp_.Q(off[f] + c, off[f] + c) = p_.epsilon_yaw;
+    for (int ca : free_[f]) {
+      for (int cb : free_[f]) qp_.Q(off[f] + ca, off[f] + cb) += p_.gamma_yaw * UpTUp_(ca, cb);
+      qp_.Q.col(off[f] + ca).head(N) = -p_.gamma_yaw * UpTUp_.col(ca);
+      qp_.Q.row(off[f] + ca).head(N) = -p_.gamma_yaw * UpTUp_.col(ca).transpose();
+      qp_.p[off[f] + ca] = p_.gamma_yaw * m_.Up.col(ca).dot(dev_);
     }
   }
-  qp_.p.head(N) = g;
+  qp_.p.head(N) = g_;
 
   // equalities (29)
   int e = 0;
   for (int f = 0; f < 2; ++f)
     for (int t = 0; t < ntouch[f]; ++t) {
       const int j = touch[f][t];
-      for (int a = 0; a < static_cast<int>(free_[f].size()); ++a) {
-        qp_.Aeq(e, off[f] + a) = m_.Uv(j - 1, free_[f][a]);
-        qp_.Aeq(e + 1, off[f] + a) = m_.Ua(j - 1, free_[f][a]);
+      for (int c : free_[f]) {
+        qp_.Aeq(e, off[f] + c) = m_.Uv(j - 1, c);
+        qp_.Aeq(e + 1, off[f] + c) = m_.Ua(j - 1, c);
       }
       qp_.beq[e] = -m_.Sv.row(j - 1).dot(foot[f]);
       qp_.beq[e + 1] = -m_.Sa.row(j - 1).dot(foot[f]);
       e += 2;
     }
+  e = 8;
   if (stop_j > 0) {  // at the stop, yaw_L(j) = yaw_R(j) = trunk yaw(j): feet side by side under the trunk
     for (int f = 0; f < 2; ++f) {
       qp_.Aeq.row(e + f).head(N) = -m_.Up.row(stop_j - 1);
-      for (int a = 0; a < static_cast<int>(free_[f].size()); ++a)
-        qp_.Aeq(e + f, off[f] + a) = m_.Up(stop_j - 1, free_[f][a]);
+      for (int c : free_[f]) qp_.Aeq(e + f, off[f] + c) = m_.Up(stop_j - 1, c);
       qp_.beq[e + f] = -(m_.Sp.row(stop_j - 1).dot(foot[f]) - m_.Sp.row(stop_j - 1).dot(trunk));
     }
-    e += 2;
   }
 
   if (mA == 0) return;
@@ -131,8 +132,7 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
       for (int f = 0; f < 2; ++f) {     // foot minus trunk
         const int r = r0 + 2 * d + f;
         qp_.A.row(r).head(N) = -U[d]->row(j - 1);
-        for (int a = 0; a < static_cast<int>(free_[f].size()); ++a)
-          qp_.A(r, off[f] + a) = (*U[d])(j - 1, free_[f][a]);
+        for (int c : free_[f]) qp_.A(r, off[f] + c) = (*U[d])(j - 1, c);
         const double shift = S[d]->row(j - 1).dot(foot[f]) - S[d]->row(j - 1).dot(trunk);
         const double l = d == 0 ? lo[f] : d == 1 ? -p_.foot_trunk_rate_max : -p_.foot_trunk_acc_max;
         const double h = d == 0 ? hi[f] : d == 1 ? p_.foot_trunk_rate_max : p_.foot_trunk_acc_max;
@@ -142,8 +142,7 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
     }
     const int r = r0 + 6;  // (30): yaw_R - yaw_L
     for (int f = 0; f < 2; ++f)
-      for (int a = 0; a < static_cast<int>(free_[f].size()); ++a)
-        qp_.A(r, off[f] + a) = (f == 1 ? 1.0 : -1.0) * m_.Up(j - 1, free_[f][a]);
+      for (int c : free_[f]) qp_.A(r, off[f] + c) = (f == 1 ? 1.0 : -1.0) * m_.Up(j - 1, c);
     const double shift = m_.Sp.row(j - 1).dot(foot[1]) - m_.Sp.row(j - 1).dot(foot[0]);
     qp_.lA[r] = -p_.feet_angle_max - shift;
     qp_.uA[r] = p_.feet_angle_max - shift;
@@ -174,25 +173,30 @@ void OrientationPreview::solve(const SupportFsm& fsm, const Preview& pv, const E
   prev_meq_ = qp_.meq();
   prev_sample_ = pv.sample;
 
-  Eigen::VectorXd jt = Eigen::VectorXd::Zero(N);
-  Eigen::VectorXd jf[2] = {Eigen::VectorXd::Zero(N), Eigen::VectorXd::Zero(N)};
+  Eigen::VectorXd& jt = jt_;
+  Eigen::VectorXd* jf = jf_;
+  jt.setZero(N);
+  jf[0].setZero(N);
+  jf[1].setZero(N);
   if (res_.status == QpStatus::Optimal) {
     jt = res_.x.head(N);
-    int o = N;
     for (int f = 0; f < 2; ++f)
-      for (int c : free_[f]) jf[f][c] = res_.x[o++];
+      for (int c : free_[f]) jf[f][c] = res_.x[N + f * N + c];
   }
   out.trunk.resize(N + 1);
   out.trunk_rate.resize(N + 1);
   out.trunk[0] = trunk[0];
   out.trunk_rate[0] = trunk[1];
-  out.trunk.tail(N) = m_.Sp * trunk + m_.Up * jt;
-  out.trunk_rate.tail(N) = m_.Sv * trunk + m_.Uv * jt;
+  out.trunk.tail(N).noalias() = m_.Up * jt;
+  out.trunk.tail(N).noalias() += m_.Sp * trunk;
+  out.trunk_rate.tail(N).noalias() = m_.Uv * jt;
+  out.trunk_rate.tail(N).noalias() += m_.Sv * trunk;
   out.jerk_trunk = jt[0];
   for (int f = 0; f < 2; ++f) {
     out.foot[f].resize(N + 1);
     out.foot[f][0] = foot[f][0];
-    out.foot[f].tail(N) = m_.Sp * foot[f] + m_.Up * jf[f];
+    out.foot[f].tail(N).noalias() = m_.Up * jf[f];
+    out.foot[f].tail(N).noalias() += m_.Sp * foot[f];
     out.jerk_foot[f] = jf[f][0];
   }
 }

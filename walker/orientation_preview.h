@@ -50,8 +50,10 @@ class OrientationPreview {
   Eigen::MatrixXd Ep_;         // mean-rate rows of (16) on C_{i+1}
   Eigen::VectorXd e0_;         // ... and on c_i
   Eigen::MatrixXd Htrunk_;     // the trunk's constant Hessian block
+  Eigen::MatrixXd EpUp_, UpTUp_;
+  Eigen::VectorXd tp_, vr_, mr_, g_, dev_, jt_, jf_[2];  // workspace
   std::vector<int> free_[2];   // intervals on which each foot turns (is in the air)
-  std::vector<int> freeOf_[2]; // interval -> variable index within the foot block, or -1
+  std::vector<int> freeOf_[2]; // interval -> itself when the foot is in the air, else -1
   QpProblem qp_;
   QpSolver solver_;
   QpResult res_;

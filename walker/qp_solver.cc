@@ -247,17 +247,19 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     auto X = Rs_.block(0, k_, k_, kw);
     X.noalias() = Wm_.leftCols(k_).topRows(n).transpose() * Wn;
     Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(X);
-    Sw_.noalias() = Wn.transpose().lazyProduct(Wn);
-    Sw_.noalias() -= X.transpose() * X;
-    lltS_.compute(Sw_);
-    bool ok = lltS_.info() == Eigen::Success;
-    if (ok) {
-      const auto& U = lltS_.matrixLLT();
-      for (int j = 0; j < kw && ok; ++j) ok = U(j, j) * U(j, j) > 1e-9 * Wn.col(j).squaredNorm();
+    auto S = Rs_.block(k_, k_, kw, kw);
+    S.noalias() = Wn.transpose().lazyProduct(Wn);
+    S.noalias() -= X.transpose() * X;
+    // in-place Cholesky S = U'U (upper), refusing pivots that reveal a dependent guess
+    bool ok = true;
+    for (int j = 0; j < kw && ok; ++j) {
+      for (int i = 0; i < j; ++i) S(i, j) = (S(i, j) - S.col(i).head(i).dot(S.col(j).head(i))) / S(i, i);
+      const double d = S(j, j) - S.col(j).head(j).squaredNorm();
+      ok = d > 1e-9 * Wn.col(j).squaredNorm();
+      if (ok) S(j, j) = std::sqrt(d);
     }
     if (ok) {
-      Rs_.block(k_, k_, kw, kw).triangularView<Eigen::Upper>() = lltS_.matrixU();
-      Rs_.block(k_, k_, kw, kw).triangularView<Eigen::StrictlyLower>().setZero();
+      S.triangularView<Eigen::StrictlyLower>().setZero();
       for (int id : warmIds_) W_.push_back(id);
       k_ += kw;
       warmed = true;

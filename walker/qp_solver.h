@@ -116,8 +116,7 @@ class QpSolver {
   std::vector<char> isActive_;  // 1: active (or its twin is), 2: accepted within rounding
   std::vector<char> fixed_;     // equality-like: never dropped, multiplier of either sign
   std::vector<int> eqlike_, warmIds_;
-  Eigen::MatrixXd Sw_;                   // Schur block of the hot-start constraints
-  Eigen::LLT<Eigen::MatrixXd> lltS_;
+
   int k_ = 0;            // size of the active set
   int n_ = 0;
   int meq_ = 0;

@@ -76,10 +76,20 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     const Eigen::VectorXd& f = b == 0 ? fx_ : fy_;
     const int oj = b == 0 ? ox : oy, of = b == 0 ? fxo : fyo;
     Eigen::VectorXd& z = b == 0 ? zx_ : zy_;
-    z = m_.Sz * c - f;  // CoP minus its target with zero jerk and zero footsteps
+    z.noalias() = m_.Sz * c;
+    z -= f;  // CoP minus its target with zero jerk and zero footsteps
     Eigen::VectorXd& g = b == 0 ? gx_ : gy_;
-    g = p_.alpha * m_.Uv.transpose() * (m_.Sv * c - ref) + UzG_.transpose() * z;
-    if (Ep_.rows() > 0) g += p_.beta * EpUp_.transpose() * (Ep_ * (m_.Sp * c) + e0_ * c[0] - mref);
+    t1_.noalias() = m_.Sv * c;
+    t1_ -= ref;
+    g.noalias() = p_.alpha * (m_.Uv.transpose() * t1_);
+    g.noalias() += UzG_.transpose() * z;
+    if (Ep_.rows() > 0) {
+      t2_.noalias() = m_.Sp * c;
+      t3_.noalias() = Ep_ * t2_;
+      t3_ += e0_ * c[0];
+      t3_ -= mref;
+      g.noalias() += p_.beta * (EpUp_.transpose() * t3_);
+    }
     qp_.p.segment(oj, N) = g;
     for (int j = 1; j <= N; ++j)
       if (pv.column[j] > 0) qp_.p[of + pv.column[j] - 1] -= gamma_[j - 1] * z[j - 1];

@@ -60,6 +60,7 @@ class TranslationQp {
   Eigen::MatrixXd EpUp_;
   Eigen::VectorXd gamma_;  // CoP-centring weight per sample
   Eigen::MatrixXd UzG_;    // diag(gamma) Uz
+  Eigen::VectorXd t1_, t2_, t3_;  // workspace
   Eigen::VectorXd refx_, refy_, fx_, fy_, gx_, gy_, zx_, zy_, rx_, ry_, mx_, my_;
   QpProblem qp_;
   QpSolver solver_;
