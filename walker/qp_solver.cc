@@ -209,6 +209,11 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     if (id >= meq) isActive_[id + 1] = 1;  // the upper side is the same hyperplane
     normalOf(qp, id, a, b);
     const double s = a.dot(x) - b;
+    if (a.squaredNorm() == 0.0) {  // an empty row: consistent or infeasible, nothing to factor
+      if (std::abs(b) > opt_.feas_tol) return QpStatus::Infeasible;
+      isActive_[id] = 2;
+      continue;
+    }
     const double rho2 = direction(a);
     if (!(rho2 > opt_.dependence_tol * dir_.head(n).squaredNorm())) {
       if (std::abs(s) > opt_.feas_tol * rownorm_[id] * (1.0 + std::abs(b))) return QpStatus::Infeasible;
