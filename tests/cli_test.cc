@@ -90,6 +90,52 @@ TEST_F(Cli, RunWritesTheContractedFilesByteIdenticallyTwice) {
   EXPECT_EQ(blocks, 201);
 }
 
+// Rows of a CSV file as strings.
+std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (!line.empty() && line.back() == ',') f.push_back("");
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+void expectMatchesGolden(const fs::path& got, const fs::path& golden) {
+  const auto a = readCsv(got), b = readCsv(golden);
+  ASSERT_EQ(a.size(), b.size()) << got;
+  ASSERT_FALSE(b.empty());
+  const auto& header = b[0];
+  ASSERT_EQ(a[0], header);
+  for (size_t r = 1; r < b.size(); ++r) {
+    ASSERT_EQ(a[r].size(), header.size()) << got << " row " << r;
+    for (size_t c = 0; c < header.size(); ++c) {
+      const std::string& h = header[c];
+      if (h == "qp_iters" || h == "qp_active" || h == "yaw_qp_iters") continue;  // solver path, not behaviour
+      char* end = nullptr;
+      const double x = std::strtod(b[r][c].c_str(), &end);
+      if (b[r][c].empty() || *end != '\0') {
+        EXPECT_EQ(a[r][c], b[r][c]) << h << " row " << r;
+      } else {
+        EXPECT_NEAR(std::strtod(a[r][c].c_str(), nullptr), x, 1e-6) << h << " row " << r;
+      }
+    }
+  }
+}
+
+TEST_F(Cli, PaperFig3MatchesTheReviewedGoldenTrace) {
+  ASSERT_EQ(run("run " + kSrc + "/assets/sessions/paper-fig3.yaml --no-physics --no-plots --trace-rate 10 --out " +
+                dir.string()),
+            0);
+  expectMatchesGolden(dir / "trace.csv", kSrc + "/tests/golden/paper-fig3-trace-10hz.csv");
+  expectMatchesGolden(dir / "footsteps.csv", kSrc + "/tests/golden/paper-fig3-footsteps.csv");
+}
+
 TEST_F(Cli, TraceRateAndBadInput) {
   const std::string session = kSrc + "/assets/sessions/paper-fig4-slow.yaml";
   ASSERT_EQ(run("run " + session + " --no-physics --no-plots --trace-rate 10 --out " + dir.string()), 0);
