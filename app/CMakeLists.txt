@@ -2,7 +2,10 @@ add_library(walksim_app STATIC
   session.cc
   config.cc
   open_loop_run.cc
+  robot_description.cc
+  robot_info.cc
 )
+target_compile_definitions(walksim_app PUBLIC WALKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(walksim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(walksim_app PUBLIC walker telemetry yaml-cpp nlohmann_json::nlohmann_json)
 

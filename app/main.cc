@@ -6,6 +6,8 @@
 
 #include "app/config.h"
 #include "app/open_loop_run.h"
+#include "app/robot_description.h"
+#include "app/robot_info.h"
 #include "app/session.h"
 
 int main(int argc, char** argv) {
@@ -27,9 +29,16 @@ int main(int argc, char** argv) {
   bool no_plots = false;
   run->add_flag("--no-plots", no_plots, "Skip the PNG plots");
 
+  std::string robot_path = walksim::defaultRobotPath();
+  CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
+  info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   opt.plots = !no_plots;
   try {
+    if (info->parsed()) return walksim::robotInfo(robot_path);
     if (!no_physics) {
       std::fprintf(stderr, "walksim run: the physics simulation is not available in this build; "
                            "pass --no-physics to run the walker open loop\n");
@@ -41,6 +50,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const walksim::ConfigError& e) {
     std::fprintf(stderr, "walksim: config error: %s\n", e.what());
+    return 2;
+  } catch (const walker::RobotModelError& e) {
+    std::fprintf(stderr, "walksim: robot error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walksim: error: %s\n", e.what());

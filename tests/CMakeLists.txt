@@ -5,8 +5,7 @@ function(walksim_test name)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE walksim_app GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE WALKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             WALKSIM_BINARY="$<TARGET_FILE:walksim>")
+  target_compile_definitions(${name} PRIVATE WALKSIM_BINARY="$<TARGET_FILE:walksim>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

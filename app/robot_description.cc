@@ -1,0 +1,109 @@
+#include "app/robot_description.h"
+
+#include <filesystem>
+
+#include <yaml-cpp/yaml.h>
+
+namespace walksim {
+namespace {
+
+std::string at(const std::string& path, const YAML::Node& n) {
+  return path + ":" + std::to_string(n.Mark().line + 1) + ": ";
+}
+
+double num(const std::string& path, const YAML::Node& n, const std::string& what) {
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw walker::RobotModelError(at(path, n) + what + ": expected a number");
+  }
+}
+
+}  // namespace
+
+std::string defaultRobotPath() { return std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_humanoid.yaml"; }
+
+RobotDescription loadRobot(const std::string& given) {
+  namespace fs = std::filesystem;
+  fs::path path = given;
+  if (path.extension() == ".urdf") path.replace_extension(".yaml");
+  if (!fs::exists(path))
+    throw walker::RobotModelError(path.string() + ": no robot description (expected a YAML file naming the feet and trunk)");
+  const std::string p = path.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(p);
+  } catch (const YAML::ParserException& e) {
+    throw walker::RobotModelError(p + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw walker::RobotModelError(p + ":1: expected a mapping with urdf, trunk, feet, postures");
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "urdf" && k != "trunk" && k != "camera" && k != "feet" && k != "postures")
+      throw walker::RobotModelError(at(p, kv.first) + "unknown key '" + k +
+                                    "' (expected urdf, trunk, camera, feet, postures)");
+  }
+  for (const char* k : {"urdf", "trunk", "feet"})
+    if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
+  RobotDescription r;
+  r.path = p;
+  r.urdf_path = (path.parent_path() / root["urdf"].as<std::string>()).string();
+  r.model = walker::RobotModel::fromUrdfFile(r.urdf_path);
+  const auto& m = r.model;
+  r.trunk = root["trunk"].as<std::string>();
+  r.trunk_index = m.linkIndex(r.trunk);
+  if (r.trunk_index < 0) throw walker::RobotModelError(at(p, root["trunk"]) + "trunk: no link '" + r.trunk + "' in " + r.urdf_path);
+  if (root["camera"]) {
+    r.camera = root["camera"].as<std::string>();
+    if (m.linkIndex(r.camera) < 0)
+      throw walker::RobotModelError(at(p, root["camera"]) + "camera: no link '" + r.camera + "' in " + r.urdf_path);
+  }
+  const YAML::Node feet = root["feet"];
+  for (int f = 0; f < 2; ++f) {
+    const char* side = f == 0 ? "left" : "right";
+    const YAML::Node n = feet[side];
+    if (!n) throw walker::RobotModelError(at(p, feet) + "feet: missing '" + side + "'");
+    SoleDescription& s = r.feet[f];
+    if (!n["link"]) throw walker::RobotModelError(at(p, n) + "feet." + side + ": missing 'link'");
+    s.link = n["link"].as<std::string>();
+    s.link_index = m.linkIndex(s.link);
+    if (s.link_index < 0)
+      throw walker::RobotModelError(at(p, n["link"]) + "feet." + side + ".link: no link '" + s.link + "' in " + r.urdf_path);
+    if (!n["sole_length"] || !n["sole_width"])
+      throw walker::RobotModelError(at(p, n) + "feet." + side + ": expected sole_length and sole_width");
+    s.length = num(p, n["sole_length"], "sole_length");
+    s.width = num(p, n["sole_width"], "sole_width");
+    if (!(s.length > 0 && s.width > 0))
+      throw walker::RobotModelError(at(p, n) + "feet." + side + ": sole dimensions must be positive");
+    if (const YAML::Node c = n["sole_center"]) {
+      if (!c.IsSequence() || c.size() != 3)
+        throw walker::RobotModelError(at(p, c) + "sole_center: expected [x, y, z] in the foot frame");
+      for (int k = 0; k < 3; ++k) s.center[k] = num(p, c[k], "sole_center");
+    }
+  }
+  r.half_sitting = Eigen::VectorXd::Zero(m.nq());
+  if (const YAML::Node hs = root["postures"]["half_sitting"]) {
+    for (const auto& kv : hs) {
+      const std::string j = kv.first.as<std::string>();
+      const int ji = m.jointIndex(j);
+      if (ji < 0 || m.joints()[ji].q < 0)
+        throw walker::RobotModelError(at(p, kv.first) + "half_sitting: no actuated joint '" + j + "' in " + r.urdf_path);
+      const double v = num(p, kv.second, j);
+      const auto& jt = m.joints()[ji];
+      if (v < jt.lower || v > jt.upper)
+        throw walker::RobotModelError(at(p, kv.second) + "half_sitting: " + j + " = " + std::to_string(v) +
+                                      " is outside its limits [" + std::to_string(jt.lower) + ", " +
+                                      std::to_string(jt.upper) + "]");
+      r.half_sitting[jt.q] = v;
+    }
+  }
+  // the base pose that puts both soles on the ground, centred on the origin
+  walker::RobotData d(m);
+  walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), r.half_sitting, d);
+  const Eigen::Vector3d s0 = d.pose[r.feet[0].link_index] * r.feet[0].center;
+  const Eigen::Vector3d s1 = d.pose[r.feet[1].link_index] * r.feet[1].center;
+  r.half_sitting_base.translation() = -0.5 * (s0 + s1);
+  return r;
+}
+
+}  // namespace walksim

@@ -1,0 +1,36 @@
+#pragma once
+// A robot for walksim: its URDF (through walker::RobotModel) and a small YAML description
+// beside it saying which links are the feet (with their soles) and the trunk, and its named
+// postures -- so that another humanoid needs no code change.
+#include <string>
+
+#include "walker/robot_model.h"
+
+namespace walksim {
+
+struct SoleDescription {
+  std::string link;
+  int link_index = -1;
+  double length = 0, width = 0;
+  Eigen::Vector3d center{0, 0, 0};  // sole centre in the foot link frame (its z axis points up)
+};
+
+struct RobotDescription {
+  std::string path;       // the YAML description
+  std::string urdf_path;
+  walker::RobotModel model;
+  std::string trunk;
+  int trunk_index = -1;
+  std::string camera;     // may be empty
+  SoleDescription feet[2];  // left, right
+  Eigen::VectorXd half_sitting;  // q of the "half_sitting" posture
+  Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
+};
+
+// `path`: the YAML description, or a URDF with its description beside it (same stem, .yaml).
+// Throws walker::RobotModelError naming the file, line and field.
+RobotDescription loadRobot(const std::string& path);
+
+std::string defaultRobotPath();  // assets/robots/walksim_humanoid.yaml of this source tree
+
+}  // namespace walksim

@@ -1,0 +1,47 @@
+#include "app/robot_info.h"
+
+#include <cstdio>
+
+#include "app/robot_description.h"
+
+namespace walksim {
+
+int robotInfo(const std::string& path) {
+  const RobotDescription r = loadRobot(path);
+  const auto& m = r.model;
+  walker::RobotData d(m);
+  walker::forwardKinematics(m, r.half_sitting_base, r.half_sitting, d);
+  const Eigen::Vector3d com = walker::centerOfMass(m, d);
+  std::printf("robot %s (%s)\n", m.name().c_str(), r.urdf_path.c_str());
+  std::printf("links %zu, joints %zu, degrees of freedom %d actuated + 6 floating base\n", m.links().size(),
+              m.joints().size(), m.nq());
+  std::printf("mass %.3f kg\n", m.mass());
+  std::printf("half-sitting CoM (%.4f, %.4f, %.4f) m above the middle of the soles\n", com.x(), com.y(), com.z());
+  double top = 0;
+  for (size_t k = 0; k < m.links().size(); ++k)
+    for (const auto& g : m.links()[k].visuals) {
+      const Eigen::Vector3d c = d.pose[k] * g.origin.translation();
+      top = std::max(top, c.z() + (g.kind == walker::Geometry::Kind::Box ? g.size.z() / 2 : g.radius));
+    }
+  std::printf("height in half-sitting %.3f m\n", top);
+  std::printf("trunk %s%s%s\n", r.trunk.c_str(), r.camera.empty() ? "" : ", camera ", r.camera.c_str());
+  for (int f = 0; f < 2; ++f) {
+    const auto& s = r.feet[f];
+    const Eigen::Vector3d c = d.pose[s.link_index] * s.center;
+    std::printf("%s foot %s: sole %.3f x %.3f m, sole centre (%.3f, %.3f, %.3f) in the foot frame, at (%.3f, %.3f)\n",
+                f == 0 ? "left" : "right", s.link.c_str(), s.length, s.width, s.center.x(), s.center.y(),
+                s.center.z(), c.x(), c.y());
+  }
+  std::printf("\n%-20s %-10s %9s %9s %8s %8s %9s\n", "joint", "type", "lower", "upper", "effort", "vel", "half-sit");
+  for (int k = 0; k < m.nq(); ++k) {
+    const auto& j = m.qJoint(k);
+    const char* type = j.type == walker::RobotJoint::Type::Revolute     ? "revolute"
+                       : j.type == walker::RobotJoint::Type::Continuous ? "continuous"
+                                                                        : "prismatic";
+    std::printf("%-20s %-10s %9.3f %9.3f %8.1f %8.2f %9.3f\n", j.name.c_str(), type, j.lower, j.upper, j.effort,
+                j.velocity, r.half_sitting[k]);
+  }
+  return 0;
+}
+
+}  // namespace walksim

@@ -1,0 +1,19 @@
+# Which links of walksim_humanoid.urdf play which part, and its named postures.
+urdf: walksim_humanoid.urdf
+trunk: torso
+camera: camera
+feet:
+  left:  {link: l_foot, sole_length: 0.22, sole_width: 0.14, sole_center: [0, 0, -0.105]}
+  right: {link: r_foot, sole_length: 0.22, sole_width: 0.14, sole_center: [0, 0, -0.105]}
+postures:
+  half_sitting:   # knees bent, CoM about 0.81 m above the soles; joints not named are 0
+    l_hip_pitch: -0.45
+    l_knee: 0.9
+    l_ankle_pitch: -0.45
+    r_hip_pitch: -0.45
+    r_knee: 0.9
+    r_ankle_pitch: -0.45
+    l_shoulder_roll: 0.1
+    r_shoulder_roll: -0.1
+    l_elbow: -0.3
+    r_elbow: -0.3
