@@ -23,6 +23,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 enable_testing()
 
 add_subdirectory(walker)
+add_subdirectory(physics)
 add_subdirectory(telemetry)
 add_subdirectory(app)
 add_subdirectory(tests)

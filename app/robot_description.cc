@@ -39,9 +39,9 @@ RobotDescription loadRobot(const std::string& given) {
   if (!root.IsMap()) throw walker::RobotModelError(p + ":1: expected a mapping with urdf, trunk, feet, postures");
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
-    if (k != "urdf" && k != "trunk" && k != "camera" && k != "feet" && k != "postures")
+    if (k != "urdf" && k != "trunk" && k != "camera" && k != "feet" && k != "postures" && k != "servo")
       throw walker::RobotModelError(at(p, kv.first) + "unknown key '" + k +
-                                    "' (expected urdf, trunk, camera, feet, postures)");
+                                    "' (expected urdf, trunk, camera, feet, postures, servo)");
   }
   for (const char* k : {"urdf", "trunk", "feet"})
     if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
@@ -79,6 +79,17 @@ RobotDescription loadRobot(const std::string& given) {
       if (!c.IsSequence() || c.size() != 3)
         throw walker::RobotModelError(at(p, c) + "sole_center: expected [x, y, z] in the foot frame");
       for (int k = 0; k < 3; ++k) s.center[k] = num(p, c[k], "sole_center");
+    }
+  }
+  if (const YAML::Node s = root["servo"]) {
+    for (const auto& kv : s) {
+      const std::string k = kv.first.as<std::string>();
+      double* dst = k == "kp_leg" ? &r.kp_leg : k == "kd_leg" ? &r.kd_leg : k == "kp_other" ? &r.kp_other
+                  : k == "kd_other" ? &r.kd_other : nullptr;
+      if (!dst) throw walker::RobotModelError(at(p, kv.first) + "servo: unknown gain '" + k +
+                                              "' (expected kp_leg, kd_leg, kp_other, kd_other)");
+      *dst = num(p, kv.second, "servo." + k);
+      if (!(*dst >= 0)) throw walker::RobotModelError(at(p, kv.second) + "servo." + k + ": expected a gain >= 0");
     }
   }
   r.half_sitting = Eigen::VectorXd::Zero(m.nq());

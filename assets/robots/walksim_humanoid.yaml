@@ -17,3 +17,8 @@ postures:
     r_shoulder_roll: -0.1
     l_elbow: -0.3
     r_elbow: -0.3
+servo:            # torque PD gains of the joint servo [Nm/rad, Nms/rad]
+  kp_leg: 3000
+  kd_leg: 60
+  kp_other: 300
+  kd_other: 6

@@ -1,0 +1,271 @@
+#include "physics/humanoid.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+namespace physics {
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion btq(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+btTransform btT(const Eigen::Isometry3d& T) { return btTransform(btq(T.linear()), bt(T.translation())); }
+Eigen::Isometry3d eigT(const btTransform& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const btQuaternion q = t.getRotation();
+  T.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  T.translation() = eig(t.getOrigin());
+  return T;
+}
+
+}  // namespace
+
+struct Humanoid::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  btStaticPlaneShape plane{btVector3(0, 0, 1), 0};
+  std::unique_ptr<btRigidBody> ground;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<int> collider_link;  // model link of each collider
+};
+
+Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const PhysicsParams& p,
+                   const Eigen::Isometry3d& base, const Eigen::VectorXd& q0)
+    : m_(m), p_(p), w_impl_(std::make_unique<Impl>()) {
+  feet_link_[0] = feet[0];
+  feet_link_[1] = feet[1];
+  auto& W = *w_impl_;
+  const auto& links = m.links();
+  const int nl = static_cast<int>(links.size()) - 1;
+  auto inertia = [&](const walker::RobotLink& l) {
+    const Eigen::Matrix3d& I = l.inertia;
+    if ((I - Eigen::Matrix3d(I.diagonal().asDiagonal())).cwiseAbs().maxCoeff() > 1e-9 * I.diagonal().maxCoeff())
+      throw walker::RobotModelError("link '" + l.name + "': the physics needs an inertia diagonal in the link frame");
+    return l.mass > 0 ? bt(I.diagonal()) : btVector3(1e-8, 1e-8, 1e-8);
+  };
+  auto mass = [](const walker::RobotLink& l) { return l.mass > 0 ? l.mass : 1e-4; };
+
+  W.mb = std::make_unique<btMultiBody>(nl, mass(links[0]), inertia(links[0]), false, false);
+  mb_ = W.mb.get();
+  for (int k = 1; k <= nl; ++k) {
+    const walker::RobotJoint& j = m.joints()[links[k].parent_joint];
+    const walker::RobotLink& parent = links[j.parent];
+    const btQuaternion rot = btq(j.origin.linear().transpose());  // parent -> this, at q = 0
+    const btVector3 pivot = bt(j.origin.translation() - parent.com);  // parent CoM to pivot, parent frame
+    const btVector3 com = bt(links[k].com);                          // pivot to this CoM, this frame
+    switch (j.type) {
+      case walker::RobotJoint::Type::Revolute:
+      case walker::RobotJoint::Type::Continuous:
+        mb_->setupRevolute(k - 1, mass(links[k]), inertia(links[k]), j.parent - 1, rot, bt(j.axis), pivot, com, true);
+        break;
+      case walker::RobotJoint::Type::Prismatic:
+        mb_->setupPrismatic(k - 1, mass(links[k]), inertia(links[k]), j.parent - 1, rot, bt(j.axis), pivot, com, true);
+        break;
+      case walker::RobotJoint::Type::Fixed:
+        mb_->setupFixed(k - 1, mass(links[k]), inertia(links[k]), j.parent - 1, rot, pivot, com, true);
+        break;
+    }
+  }
+  mb_->finalizeMultiDof();
+  mb_->setLinearDamping(0.0);
+  mb_->setAngularDamping(0.0);
+  mb_->setHasSelfCollision(false);
+  mb_->setUseGyroTerm(true);
+  W.world.addMultiBody(mb_);
+  W.world.setGravity(btVector3(0, 0, -9.81));
+  W.world.getSolverInfo().m_numIterations = p.solver_iterations;
+
+  // collision shapes, in each link's CoM frame
+  for (int k = 0; k <= nl; ++k) {
+    if (links[k].collisions.empty()) continue;
+    auto compound = std::make_unique<btCompoundShape>();
+    Eigen::Isometry3d com_inv = Eigen::Isometry3d::Identity();
+    com_inv.translation() = -links[k].com;
+    for (const auto& g : links[k].collisions) {
+      std::unique_ptr<btCollisionShape> s;
+      if (g.kind == walker::Geometry::Kind::Box) s = std::make_unique<btBoxShape>(bt(g.size / 2));
+      else if (g.kind == walker::Geometry::Kind::Sphere) s = std::make_unique<btSphereShape>(g.radius);
+      else if (g.kind == walker::Geometry::Kind::Cylinder)
+        s = std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.length / 2));
+      else continue;  // meshes collide as nothing
+      s->setMargin(0.001);
+      compound->addChildShape(btT(com_inv * g.origin), s.get());
+      W.shapes.push_back(std::move(s));
+    }
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb_, k - 1);
+    col->setCollisionShape(compound.get());
+    col->setFriction(p.friction);
+    col->setRollingFriction(0.0);
+    W.shapes.push_back(std::move(compound));
+    W.world.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                               btBroadphaseProxy::StaticFilter);  // robot against the ground only
+    if (k == 0) mb_->setBaseCollider(col.get());
+    else mb_->getLink(k - 1).m_collider = col.get();
+    W.collider_link.push_back(k);
+    W.colliders.push_back(std::move(col));
+  }
+  btRigidBody::btRigidBodyConstructionInfo gi(0.0, nullptr, &W.plane);
+  W.ground = std::make_unique<btRigidBody>(gi);
+  W.ground->setFriction(p.friction);
+  W.world.addRigidBody(W.ground.get(), btBroadphaseProxy::StaticFilter, btBroadphaseProxy::AllFilter);
+
+  // initial state
+  Eigen::Isometry3d com0 = Eigen::Isometry3d::Identity();
+  com0.translation() = links[0].com;
+  mb_->setBaseWorldTransform(btT(base * com0));
+  const int nq = m.nq();
+  q_ = q0;
+  dq_ = Eigen::VectorXd::Zero(nq);
+  qref_ = q0;
+  dqref_ = Eigen::VectorXd::Zero(nq);
+  tau_ = Eigen::VectorXd::Zero(nq);
+  kp_.resize(nq);
+  kd_.resize(nq);
+  for (int k = 0; k < nq; ++k) {
+    const walker::RobotJoint& j = m.qJoint(k);
+    mb_->setJointPos(j.child - 1, q0[k]);
+    // a leg joint lies on the chain from the base to a foot
+    bool leg = false;
+    for (int f = 0; f < 2; ++f)
+      for (int l = feet[f]; l > 0; l = m.joints()[m.links()[l].parent_joint].parent)
+        if (l == j.child) leg = true;
+    kp_[k] = leg ? p.kp_leg : p.kp_other;
+    kd_[k] = leg ? p.kd_leg : p.kd_other;
+  }
+  btAlignedObjectArray<btQuaternion> wq;
+  btAlignedObjectArray<btVector3> wv;
+  mb_->forwardKinematics(wq, wv);
+  mb_->updateCollisionObjectWorldTransforms(wq, wv);
+  readState();
+}
+
+Humanoid::~Humanoid() {
+  auto& W = *w_impl_;
+  for (auto& c : W.colliders) W.world.removeCollisionObject(c.get());
+  W.world.removeRigidBody(W.ground.get());
+  W.world.removeMultiBody(mb_);
+}
+
+void Humanoid::setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
+  qref_ = q;
+  dqref_ = dq;
+}
+
+void Humanoid::push(int link, const Eigen::Vector3d& force, double duration) {
+  pushes_.push_back({link, force, steps_ + std::lround(duration / p_.dt)});
+}
+
+void Humanoid::step() {
+  // torque PD, within the effort limits, re-applied every step
+  for (int k = 0; k < m_.nq(); ++k) {
+    const walker::RobotJoint& j = m_.qJoint(k);
+    double t = kp_[k] * (qref_[k] - q_[k]) + kd_[k] * (dqref_[k] - dq_[k]);
+    if (j.effort > 0) t = std::clamp(t, -j.effort, j.effort);
+    tau_[k] = t;
+    mb_->addJointTorque(j.child - 1, t);
+  }
+  for (const Push& ps : pushes_)
+    if (steps_ < ps.until) {
+      if (ps.link == 0) mb_->addBaseForce(bt(ps.force));
+      else mb_->addLinkForce(ps.link - 1, bt(ps.force));
+    }
+  w_impl_->world.stepSimulation(p_.dt, 0);  // maxSubSteps = 0: exactly one step of dt
+  ++steps_;
+  readState();
+}
+
+void Humanoid::readState() {
+  const auto& links = m_.links();
+  Eigen::Isometry3d com0 = Eigen::Isometry3d::Identity();
+  com0.translation() = -links[0].com;
+  base_ = eigT(mb_->getBaseWorldTransform()) * com0;
+  w_ = eig(mb_->getBaseOmega());
+  v_ = eig(mb_->getBaseVel()) + w_.cross(base_.linear() * (-links[0].com));
+  for (int k = 0; k < m_.nq(); ++k) {
+    const int l = m_.qJoint(k).child - 1;
+    q_[k] = mb_->getJointPos(l);
+    dq_[k] = mb_->getJointVel(l);
+  }
+  // contact forces per foot: the impulses of the last step over dt
+  for (auto& f : feet_) f = FootSensor{};
+  Eigen::Vector3d moment[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  auto& W = *w_impl_;
+  const int nm = W.dispatcher.getNumManifolds();
+  for (int i = 0; i < nm; ++i) {
+    btPersistentManifold* man = W.dispatcher.getManifoldByIndexInternal(i);
+    const auto* a = btMultiBodyLinkCollider::upcast(man->getBody0());
+    const auto* b = btMultiBodyLinkCollider::upcast(man->getBody1());
+    const btMultiBodyLinkCollider* robot = a ? a : b;
+    if (!robot || (a && b)) continue;
+    const int link = robot->m_link + 1;
+    int f = -1;
+    for (int s = 0; s < 2; ++s)
+      if (link == feet_link_[s]) f = s;
+    if (f < 0) continue;
+    for (int c = 0; c < man->getNumContacts(); ++c) {
+      const btManifoldPoint& pt = man->getContactPoint(c);
+      if (pt.getAppliedImpulse() <= 0) continue;
+      // the force on the robot: the normal points from B to A
+      Eigen::Vector3d n = eig(pt.m_normalWorldOnB);
+      if (robot == b) n = -n;
+      Eigen::Vector3d fc = n * (pt.getAppliedImpulse() / p_.dt);
+      fc += eig(pt.m_lateralFrictionDir1) * (pt.m_appliedImpulseLateral1 / p_.dt) * (robot == b ? -1.0 : 1.0);
+      fc += eig(pt.m_lateralFrictionDir2) * (pt.m_appliedImpulseLateral2 / p_.dt) * (robot == b ? -1.0 : 1.0);
+      const Eigen::Vector3d pos = eig(robot == a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
+      feet_[f].force += fc;
+      moment[f] += pos * fc.z();
+      ++feet_[f].points;
+    }
+  }
+  for (int f = 0; f < 2; ++f)
+    if (feet_[f].force.z() > 1e-9) feet_[f].cop = (moment[f] / feet_[f].force.z()).head<2>();
+}
+
+bool Humanoid::cop(Eigen::Vector2d& out) const {
+  const double fz = normalForce();
+  if (!(fz > 1e-9)) return false;
+  out = (feet_[0].cop * feet_[0].force.z() + feet_[1].cop * feet_[1].force.z()) / fz;
+  return true;
+}
+
+Eigen::Isometry3d Humanoid::linkPose(int link) const {
+  const auto& links = m_.links();
+  Eigen::Isometry3d com_inv = Eigen::Isometry3d::Identity();
+  com_inv.translation() = -links[link].com;
+  if (link == 0) return eigT(mb_->getBaseWorldTransform()) * com_inv;
+  return eigT(mb_->getLink(link - 1).m_cachedWorldTransform) * com_inv;
+}
+
+Eigen::Vector3d Humanoid::bulletCom() const {
+  Eigen::Vector3d c = eig(mb_->getBaseWorldTransform().getOrigin()) * mb_->getBaseMass();
+  double M = mb_->getBaseMass();
+  for (int i = 0; i < mb_->getNumLinks(); ++i) {
+    c += eig(mb_->getLink(i).m_cachedWorldTransform.getOrigin()) * mb_->getLink(i).m_mass;
+    M += mb_->getLink(i).m_mass;
+  }
+  return c / M;
+}
+
+}  // namespace physics

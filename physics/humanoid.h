@@ -1,0 +1,93 @@
+#pragma once
+// The humanoid simulated by Bullet: a btMultiBodyDynamicsWorld with a floating-base
+// btMultiBody built from walker::RobotModel (same masses, inertias, axes, limits), a ground
+// plane with friction, a fixed 1 ms step, a torque PD servo re-applied every step within the
+// URDF's effort limits, sensors that report what a real robot's would, and pushes.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "walker/robot_model.h"
+
+class btMultiBody;
+class btMultiBodyDynamicsWorld;
+
+namespace physics {
+
+// The servo is an explicit torque PD: its gains must suit the robot (a light robot's light
+// links go unstable under a heavy robot's damping), so the robot description may set them.
+struct PhysicsParams {
+  double dt = 0.001;            // physics step [s]
+  double friction = 1.0;        // ground and sole friction coefficient
+  double kp_leg = 3000.0;       // servo stiffness of the joints between the base and a foot [Nm/rad]
+  double kd_leg = 60.0;         // their damping [Nms/rad]
+  double kp_other = 300.0;      // arms, head, ... [Nm/rad]
+  double kd_other = 6.0;
+  int solver_iterations = 50;   // contact solver iterations per step
+};
+
+struct FootSensor {
+  Eigen::Vector3d force{0, 0, 0};  // total contact force on the sole, world frame [N]
+  Eigen::Vector2d cop{0, 0};       // centre of pressure on the ground (valid when force.z() > 0)
+  int points = 0;
+};
+
+class Humanoid {
+ public:
+  // feet: the link indices of the two soles' links (left, right), for the contact sensors.
+  Humanoid(const walker::RobotModel& model, const int feet[2], const PhysicsParams& p,
+           const Eigen::Isometry3d& base, const Eigen::VectorXd& q0);
+  ~Humanoid();
+  Humanoid(const Humanoid&) = delete;
+  Humanoid& operator=(const Humanoid&) = delete;
+
+  // Servo targets (positions and feed-forward velocities), held until changed.
+  void setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
+  // A force at the CoM of `link`, world frame, for `duration` seconds from now.
+  void push(int link, const Eigen::Vector3d& force, double duration);
+  // One physics step: servo torques, pushes, Bullet, then the sensors.
+  void step();
+
+  // sensors (after the last step)
+  const Eigen::Isometry3d& basePose() const { return base_; }   // root link frame
+  const Eigen::Vector3d& baseLinearVelocity() const { return v_; }  // of the root link frame origin
+  const Eigen::Vector3d& baseAngularVelocity() const { return w_; }
+  const Eigen::VectorXd& q() const { return q_; }
+  const Eigen::VectorXd& dq() const { return dq_; }
+  const Eigen::VectorXd& torques() const { return tau_; }
+  const FootSensor& foot(int f) const { return feet_[f]; }
+  // CoP of all contact forces together; false when nothing touches the ground.
+  bool cop(Eigen::Vector2d& out) const;
+  double normalForce() const { return feet_[0].force.z() + feet_[1].force.z(); }
+  // World pose of a link frame as Bullet has it.
+  Eigen::Isometry3d linkPose(int link) const;
+  // Whole-body CoM from Bullet's own link poses and masses.
+  Eigen::Vector3d bulletCom() const;
+  double time() const { return steps_ * p_.dt; }
+
+ private:
+  void readState();
+
+  const walker::RobotModel& m_;
+  PhysicsParams p_;
+  int feet_link_[2];
+  struct Impl;
+  std::unique_ptr<Impl> w_impl_;
+  btMultiBody* mb_ = nullptr;
+  Eigen::VectorXd q_, dq_, qref_, dqref_, tau_, kp_, kd_;
+  Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
+  FootSensor feet_[2];
+  struct Push {
+    int link;
+    Eigen::Vector3d force;
+    long until;
+  };
+  std::vector<Push> pushes_;
+  long steps_ = 0;
+};
+
+}  // namespace physics

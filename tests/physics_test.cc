@@ -1,0 +1,113 @@
+// The humanoid in Bullet against the model: the same kinematics and mass, and it stands.
+#include "physics/humanoid.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "app/robot_description.h"
+
+namespace physics {
+namespace {
+
+const std::string kSrc = WALKSIM_SOURCE_DIR;
+
+struct Robot {
+  walksim::RobotDescription r;
+  int feet[2];
+  PhysicsParams params;
+  explicit Robot(const std::string& path) : r(walksim::loadRobot(path)) {
+    feet[0] = r.feet[0].link_index;
+    feet[1] = r.feet[1].link_index;
+    params.kp_leg = r.kp_leg;
+    params.kd_leg = r.kd_leg;
+    params.kp_other = r.kp_other;
+    params.kd_other = r.kd_other;
+  }
+};
+
+TEST(Physics, LinkPosesMassAndComMatchTheModel) {
+  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml"}) {
+    Robot rb(path);
+    const auto& m = rb.r.model;
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> U(0, 1);
+    walker::RobotData d(m);
+    for (int trial = 0; trial < 10; ++trial) {
+      Eigen::VectorXd q(m.nq());
+      for (int k = 0; k < m.nq(); ++k) q[k] = m.qJoint(k).lower + (m.qJoint(k).upper - m.qJoint(k).lower) * U(rng);
+      Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+      base.linear() = Eigen::Quaterniond(U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5, 1).normalized().toRotationMatrix();
+      base.translation() = Eigen::Vector3d(U(rng), U(rng), 2.0 + U(rng));
+      Humanoid h(m, rb.feet, PhysicsParams{}, base, q);
+      walker::forwardKinematics(m, base, q, d);
+      for (size_t k = 0; k < m.links().size(); ++k) {
+        const Eigen::Isometry3d b = h.linkPose(static_cast<int>(k));
+        EXPECT_LT((b.translation() - d.pose[k].translation()).norm(), 1e-9) << m.links()[k].name;
+        EXPECT_LT((b.linear() - d.pose[k].linear()).norm(), 1e-9) << m.links()[k].name;
+      }
+      EXPECT_LT((h.bulletCom() - walker::centerOfMass(m, d)).norm(), 1e-9);
+      EXPECT_LT((h.q() - q).norm(), 1e-12);
+    }
+  }
+}
+
+struct StandResult {
+  double com_drift = 0, cop_offset = 0, force_error = 0;
+};
+
+StandResult stand(const Robot& rb, double seconds) {
+  const auto& m = rb.r.model;
+  Humanoid h(m, rb.feet, rb.params, rb.r.half_sitting_base, rb.r.half_sitting);
+  walker::RobotData d(m);
+  walker::forwardKinematics(m, h.basePose(), h.q(), d);
+  const Eigen::Vector3d c0 = walker::centerOfMass(m, d);  // drift counts from the very start
+  StandResult s;
+  const long steps = std::lround(seconds / 0.001);
+  for (long n = 1; n <= steps; ++n) {
+    h.step();
+    // the servo sags under the weight and the body sways on its ankles before it settles
+    if (n < 3000) continue;
+    walker::forwardKinematics(m, h.basePose(), h.q(), d);
+    const Eigen::Vector3d c = walker::centerOfMass(m, d);
+    s.com_drift = std::max(s.com_drift, (c - c0).norm());
+    Eigen::Vector2d cop;
+    EXPECT_TRUE(h.cop(cop));
+    s.cop_offset = std::max(s.cop_offset, (cop - c.head<2>()).norm());
+    s.force_error = std::max(s.force_error, std::abs(h.normalForce() / (m.mass() * 9.81) - 1.0));
+  }
+  return s;
+}
+
+TEST(Physics, OurHumanoidStandsThirtySeconds) {
+  const StandResult s = stand(Robot(walksim::defaultRobotPath()), 30.0);
+  EXPECT_LT(s.com_drift, 0.005);
+  EXPECT_LT(s.cop_offset, 0.005);
+  EXPECT_LT(s.force_error, 0.01);
+}
+
+TEST(Physics, AnotherBipedWithOtherNamesStands) {
+  const StandResult s = stand(Robot(kSrc + "/tests/assets/mini_biped.yaml"), 10.0);
+  EXPECT_LT(s.com_drift, 0.005);
+  EXPECT_LT(s.cop_offset, 0.005);
+  EXPECT_LT(s.force_error, 0.01);
+}
+
+TEST(Physics, APushMovesTheRobotAndContactsReportIt) {
+  Robot rb(walksim::defaultRobotPath());
+  const auto& m = rb.r.model;
+  Humanoid h(m, rb.feet, rb.params, rb.r.half_sitting_base, rb.r.half_sitting);
+  for (int n = 0; n < 3000; ++n) h.step();
+  Eigen::Vector2d before;
+  ASSERT_TRUE(h.cop(before));
+  h.push(rb.r.trunk_index, Eigen::Vector3d(40, 0, 0), 0.1);
+  for (int n = 0; n < 50; ++n) h.step();
+  Eigen::Vector2d during;
+  ASSERT_TRUE(h.cop(during));
+  EXPECT_GT(during.x() - before.x(), 0.01);  // the ankles resist: the CoP moves toward the toes
+  EXPECT_GT(h.foot(0).force.x() + h.foot(1).force.x(), -1e9);
+  EXPECT_LT(h.foot(0).force.x() + h.foot(1).force.x(), 0.0);  // friction pushes back
+}
+
+}  // namespace
+}  // namespace physics

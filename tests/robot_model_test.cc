@@ -1,0 +1,204 @@
+// The robot model: kinematic identities, Jacobians against finite differences, and every
+// kind of bad input with an error that names the file and the element.
+#include "walker/robot_model.h"
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "app/robot_description.h"
+
+namespace walker {
+namespace {
+
+const std::string kSrc = WALKSIM_SOURCE_DIR;
+
+Eigen::Isometry3d randomBase(std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1, 1);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(U(rng), U(rng), U(rng), U(rng)).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(U(rng), U(rng), 1 + U(rng));
+  return T;
+}
+
+Eigen::VectorXd randomQ(const RobotModel& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(0, 1);
+  Eigen::VectorXd q(m.nq());
+  for (int k = 0; k < m.nq(); ++k) {
+    const auto& j = m.qJoint(k);
+    q[k] = j.lower + (j.upper - j.lower) * U(rng);
+  }
+  return q;
+}
+
+// exp map of a world-frame rotation vector, applied on the left
+Eigen::Isometry3d perturbBase(const Eigen::Isometry3d& T, int k, double h) {
+  Eigen::Isometry3d P = T;
+  if (k < 3) P.translation()[k] += h;
+  else P.linear() = Eigen::AngleAxisd(h, Eigen::Vector3d::Unit(k - 3)).toRotationMatrix() * T.linear();
+  return P;
+}
+
+TEST(RobotModel, LoadsOurHumanoid) {
+  const walksim::RobotDescription r = walksim::loadRobot(walksim::defaultRobotPath());
+  const RobotModel& m = r.model;
+  EXPECT_EQ(m.nq(), 18);
+  EXPECT_NEAR(m.mass(), 58.65, 1e-9);
+  // legs: hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll, from the pelvis
+  const char* chain[] = {"l_hip_yaw", "l_hip_roll", "l_hip_pitch", "l_knee", "l_ankle_pitch", "l_ankle_roll"};
+  int parent = m.linkIndex("pelvis");
+  for (const char* name : chain) {
+    const int j = m.jointIndex(name);
+    ASSERT_GE(j, 0) << name;
+    EXPECT_EQ(m.joints()[j].parent, parent) << name;
+    parent = m.joints()[j].child;
+  }
+  EXPECT_EQ(parent, m.linkIndex("l_foot"));
+  for (const auto& l : m.links()) {
+    ASSERT_GT(l.mass, 0) << l.name;
+    const Eigen::Vector3d I = l.inertia.diagonal();
+    EXPECT_GE(I[0] + I[1], I[2]);  // triangle inequality
+    EXPECT_GE(I[1] + I[2], I[0]);
+    EXPECT_GE(I[0] + I[2], I[1]);
+  }
+  // half-sitting: CoM near 0.81 m, feet 0.2 m apart and flat
+  RobotData d(m);
+  forwardKinematics(m, r.half_sitting_base, r.half_sitting, d);
+  EXPECT_NEAR(centerOfMass(m, d).z(), 0.81, 0.01);
+  const Eigen::Vector3d l = d.pose[r.feet[0].link_index] * r.feet[0].center;
+  const Eigen::Vector3d rr = d.pose[r.feet[1].link_index] * r.feet[1].center;
+  EXPECT_NEAR((l - rr).norm(), 0.2, 1e-12);
+  EXPECT_NEAR(l.z(), 0.0, 1e-12);
+  EXPECT_TRUE(d.pose[r.feet[0].link_index].linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
+}
+
+TEST(RobotModel, JacobiansMatchFiniteDifferences) {
+  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml"}) {
+    const walksim::RobotDescription r = walksim::loadRobot(path);
+    const RobotModel& m = r.model;
+    RobotData d(m), d2(m);
+    std::mt19937 rng(3);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::Isometry3d base = randomBase(rng);
+      const Eigen::VectorXd q = randomQ(m, rng);
+      forwardKinematics(m, base, q, d);
+      centerOfMass(m, d);
+      comJacobian(m, d);
+      const int link = r.feet[trial % 2].link_index;
+      const Eigen::Vector3d p_local(0.05, -0.02, -0.1);
+      frameJacobian(m, d, link, p_local);
+      const double h = 1e-6;
+      for (int k = 0; k < m.nv(); ++k) {
+        Eigen::Isometry3d bp = base, bm = base;
+        Eigen::VectorXd qp = q, qm = q;
+        if (k < 6) {
+          bp = perturbBase(base, k, h);
+          bm = perturbBase(base, k, -h);
+        } else {
+          qp[k - 6] += h;
+          qm[k - 6] -= h;
+        }
+        forwardKinematics(m, bp, qp, d2);
+        const Eigen::Vector3d pp = d2.pose[link] * p_local, cp = centerOfMass(m, d2);
+        const Eigen::Matrix3d Rp = d2.pose[link].linear();
+        forwardKinematics(m, bm, qm, d2);
+        const Eigen::Vector3d pm = d2.pose[link] * p_local, cm = centerOfMass(m, d2);
+        const Eigen::Matrix3d Rm = d2.pose[link].linear();
+        EXPECT_LT(((pp - pm) / (2 * h) - d.J.block<3, 1>(0, k)).norm(), 1e-7) << path << " col " << k;
+        EXPECT_LT(((cp - cm) / (2 * h) - d.Jcom.col(k)).norm(), 1e-7) << path << " col " << k;
+        // angular: the rotation vector of Rp Rm' over 2h
+        const Eigen::AngleAxisd aa(Rp * Rm.transpose());
+        EXPECT_LT((aa.axis() * aa.angle() / (2 * h) - d.J.block<3, 1>(3, k)).norm(), 1e-6) << path << " col " << k;
+      }
+    }
+  }
+}
+
+TEST(RobotModel, ForwardKinematicsIdentities) {
+  const walksim::RobotDescription r = walksim::loadRobot(walksim::defaultRobotPath());
+  const RobotModel& m = r.model;
+  RobotData d(m), d2(m);
+  std::mt19937 rng(5);
+  const Eigen::VectorXd q = randomQ(m, rng);
+  const Eigen::Isometry3d base = randomBase(rng);
+  // moving the base moves every link rigidly; the CoM too
+  forwardKinematics(m, Eigen::Isometry3d::Identity(), q, d);
+  const Eigen::Vector3d c0 = centerOfMass(m, d);
+  forwardKinematics(m, base, q, d2);
+  for (size_t k = 0; k < m.links().size(); ++k)
+    EXPECT_TRUE((base * d.pose[k]).isApprox(d2.pose[k], 1e-12)) << m.links()[k].name;
+  EXPECT_LT((base * c0 - centerOfMass(m, d2)).norm(), 1e-12);
+  // a revolute joint keeps the distance between its axis and any child point
+  const int knee = m.jointIndex("l_knee");
+  const int foot = m.linkIndex("l_foot");
+  Eigen::VectorXd q2 = q;
+  q2[m.joints()[knee].q] += 0.3;
+  forwardKinematics(m, base, q2, d);
+  const Eigen::Vector3d a = d2.pose[m.joints()[knee].child].translation();
+  EXPECT_NEAR((d.pose[foot].translation() - a).norm(), (d2.pose[foot].translation() - a).norm(), 1e-12);
+}
+
+std::string modelError(const std::string& xml) {
+  try {
+    RobotModel::fromUrdfString(xml, "bad.urdf");
+  } catch (const RobotModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kLink = R"(<link name="%s"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)";
+
+std::string link(const std::string& name) {
+  std::string s = kLink;
+  return s.replace(s.find("%s"), 2, name);
+}
+
+TEST(RobotModel, BadInputNamesTheFileAndTheElement) {
+  EXPECT_NE(modelError("<robot name='x'><link name='a'>").find("bad.urdf: not a valid URDF"), std::string::npos);
+  EXPECT_NE(modelError("<robot name='x'>" + link("a") + link("b") +
+                       "<joint name='j' type='fixed'><parent link='nope'/><child link='b'/></joint></robot>")
+                .find("bad.urdf: not a valid URDF"),
+            std::string::npos);
+  // two roots
+  EXPECT_NE(modelError("<robot name='x'>" + link("a") + link("b") + "</robot>").find("bad.urdf"), std::string::npos);
+  EXPECT_EQ(modelError("<robot name='x'><link name='a'><inertial><mass value='0'/><inertia ixx='1' ixy='0' ixz='0' "
+                       "iyy='1' iyz='0' izz='1'/></inertial></link></robot>"),
+            "bad.urdf: link 'a': mass must be positive, got 0.000000");
+  EXPECT_NE(modelError("<robot name='x'><link name='a'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' "
+                       "iyy='-1' iyz='0' izz='1'/></inertial></link></robot>")
+                .find("bad.urdf: link 'a': inertia is not positive definite"),
+            std::string::npos);
+  EXPECT_NE(modelError("<robot name='x'><link name='a'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' "
+                       "iyy='1' iyz='0' izz='3'/></inertial></link></robot>")
+                .find("bad.urdf: link 'a': inertia violates the triangle inequality"),
+            std::string::npos);
+  EXPECT_EQ(modelError("<robot name='x'>" + link("a") + link("b") +
+                       "<joint name='j' type='floating'><parent link='a'/><child link='b'/></joint></robot>"),
+            "bad.urdf: joint 'j': unsupported joint type (expected revolute, continuous, prismatic or fixed)");
+  try {
+    RobotModel::fromUrdfFile("/nonexistent.urdf");
+    FAIL();
+  } catch (const RobotModelError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent.urdf: cannot open the URDF file");
+  }
+}
+
+TEST(RobotDescription, MissingFootLinkIsAnError) {
+  const std::string dir = testing::TempDir() + "walksim_robot_desc";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/r.urdf") << "<robot name='x'>" << link("a") << "</robot>";
+  std::ofstream(dir + "/r.yaml") << "urdf: r.urdf\ntrunk: a\nfeet:\n  left: {link: a, sole_length: 0.2, sole_width: 0.1}\n"
+                                    "  right: {link: toe, sole_length: 0.2, sole_width: 0.1}\n";
+  try {
+    walksim::loadRobot(dir + "/r.yaml");
+    FAIL();
+  } catch (const RobotModelError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + "/r.yaml:5: feet.right.link: no link 'toe' in " + dir + "/r.urdf");
+  }
+}
+
+}  // namespace
+}  // namespace walker
