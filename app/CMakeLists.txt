@@ -1,7 +1,7 @@
 add_library(walksim_app STATIC
   session.cc
   config.cc
-  open_loop_run.cc
+  run.cc
   robot_description.cc
   robot_info.cc
 )

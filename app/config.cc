@@ -18,7 +18,8 @@ std::string at(const std::string& path, const YAML::Node& n) {
 
 }  // namespace
 
-void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p) {
+void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p,
+                 std::set<std::string>* keys) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -29,6 +30,7 @@ void applyConfig(const std::string& text, const std::string& path, walker::Walke
   if (!root.IsMap()) throw ConfigError(path + ":1: expected a mapping of parameter names to values");
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
+    if (keys) keys->insert(key);
     const YAML::Node& v = kv.second;
     bool found = false;
     walker::forEachParam(p, [&](const char* name, auto& field) {
@@ -77,12 +79,12 @@ void applyConfig(const std::string& text, const std::string& path, walker::Walke
   }
 }
 
-void loadConfig(const std::string& path, walker::WalkerParams& p) {
+void loadConfig(const std::string& path, walker::WalkerParams& p, std::set<std::string>* keys) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the config file");
   std::stringstream ss;
   ss << in.rdbuf();
-  applyConfig(ss.str(), path, p);
+  applyConfig(ss.str(), path, p, keys);
 }
 
 nlohmann::json toJson(const walker::WalkerParams& p) {

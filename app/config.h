@@ -5,6 +5,7 @@
 //   first_swing: left
 //   placement_x: [-0.28, -0.2, 0, 0.2, 0.28]
 // Unknown keys and values out of range are errors naming the file, line and field.
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -18,9 +19,11 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Applies the overrides in `path` to p; throws ConfigError.
-void loadConfig(const std::string& path, walker::WalkerParams& p);
-void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p);
+// Applies the overrides in `path` to p; throws ConfigError. `keys`, if given, receives the
+// names of the parameters the file set.
+void loadConfig(const std::string& path, walker::WalkerParams& p, std::set<std::string>* keys = nullptr);
+void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p,
+                 std::set<std::string>* keys = nullptr);
 
 nlohmann::json toJson(const walker::WalkerParams& p);
 

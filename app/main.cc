@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/config.h"
-#include "app/open_loop_run.h"
+#include "app/run.h"
 #include "app/robot_description.h"
 #include "app/robot_info.h"
 #include "app/session.h"
@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   run->add_flag("--no-physics", no_physics, "Run the walker alone, open loop (no simulated robot)");
+  run->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
+      ->check(CLI::ExistingFile);
   run->add_option("--out", opt.out_dir, "Output folder (default: out/<session name>/)");
   run->add_option("--config", opt.config_path, "YAML file overriding walker parameters")->check(CLI::ExistingFile);
   run->add_option("--trace-rate", opt.trace_rate, "Trace rows per simulated second (a divisor of 1000)")
@@ -39,12 +41,8 @@ int main(int argc, char** argv) {
   opt.plots = !no_plots;
   try {
     if (info->parsed()) return walksim::robotInfo(robot_path);
-    if (!no_physics) {
-      std::fprintf(stderr, "walksim run: the physics simulation is not available in this build; "
-                           "pass --no-physics to run the walker open loop\n");
-      return 2;
-    }
-    return walksim::runOpenLoop(opt);
+    opt.physics = !no_physics;
+    return walksim::runSession(opt);
   } catch (const walksim::SessionError& e) {
     std::fprintf(stderr, "walksim: session error: %s\n", e.what());
     return 2;

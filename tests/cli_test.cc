@@ -1,4 +1,5 @@
 // The walksim command line as a user runs it: outputs, their contracts, determinism, errors.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -134,6 +135,52 @@ TEST_F(Cli, PaperFig3MatchesTheReviewedGoldenTrace) {
             0);
   expectMatchesGolden(dir / "trace.csv", kSrc + "/tests/golden/paper-fig3-trace-10hz.csv");
   expectMatchesGolden(dir / "footsteps.csv", kSrc + "/tests/golden/paper-fig3-footsteps.csv");
+}
+
+TEST_F(Cli, StandingInPhysicsWritesTheMeasuredColumns) {
+  ASSERT_EQ(run("run " + kSrc + "/assets/sessions/stand.yaml --no-plots --trace-rate 20 --out " + dir.string()), 0);
+  const auto rows = readCsv(dir / "trace.csv");
+  ASSERT_EQ(rows.size(), 1u + 601u);
+  const auto& h = rows[0];
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(h.begin(), h.end(), name);
+    EXPECT_NE(it, h.end()) << name;
+    return static_cast<size_t>(it - h.begin());
+  };
+  for (const char* c : {"meas_com_x", "meas_com_y", "meas_com_z", "meas_cop_x", "meas_cop_y", "lcontact_fz",
+                        "rcontact_fz", "fallen", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
+                        "base_qz", "q_l_hip_yaw", "q_r_ankle_roll", "q_l_elbow"})
+    col(c);
+  // standing still: the measured CoM stays put and the feet carry the weight
+  const auto& last = rows.back();
+  const double fz = std::stod(last[col("lcontact_fz")]) + std::stod(last[col("rcontact_fz")]);
+  EXPECT_NEAR(fz, 58.65 * 9.81, 0.01 * 58.65 * 9.81);
+  EXPECT_LT(std::abs(std::stod(last[col("meas_com_x")]) - std::stod(rows[1][col("meas_com_x")])), 0.005);
+  EXPECT_EQ(last[col("fallen")], "0");
+  const auto j = nlohmann::json::parse(slurp(dir / "run.json"));
+  EXPECT_EQ(j["mode"], "physics");
+  EXPECT_EQ(j["robot"]["dof"], 18);
+  EXPECT_EQ(j["summary"]["fallen"], false);
+  EXPECT_GT(j["summary"]["realtime_factor"].get<double>(), 0.0);
+  EXPECT_TRUE(j["summary"]["physics_tick_us"].contains("median"));
+  // the walker plans for the robot's CoM height
+  EXPECT_NEAR(j["params"]["com_height"].get<double>(), 0.81, 0.01);
+}
+
+TEST_F(Cli, RobotInfoAndBadRobots) {
+  const std::string out = (dir / "info.txt").string();
+  fs::create_directories(dir);
+  ASSERT_EQ(std::system((kBin + " robot-info > " + out).c_str()), 0);
+  const std::string info = slurp(out);
+  EXPECT_NE(info.find("degrees of freedom 18"), std::string::npos);
+  EXPECT_NE(info.find("mass 58.650 kg"), std::string::npos);
+  EXPECT_NE(info.find("l_knee"), std::string::npos);
+  EXPECT_EQ(run("robot-info " + kSrc + "/tests/assets/mini_biped.urdf"), 0);
+  std::ofstream(dir / "broken.urdf") << "<robot name='x'><link name='a'>";
+  std::ofstream(dir / "broken.yaml") << "urdf: broken.urdf\ntrunk: a\nfeet: {}\n";
+  EXPECT_EQ(run("robot-info " + (dir / "broken.yaml").string()), 2);
+  std::ofstream(dir / "push.yaml") << "duration: 1\nevents:\n  - {t: 0.5, push: {force: [0, 50, 0], duration: 0.1, link: wing}}\n";
+  EXPECT_EQ(run("run " + (dir / "push.yaml").string() + " --no-plots --out " + (dir / "p").string()), 2);
 }
 
 TEST_F(Cli, TraceRateAndBadInput) {

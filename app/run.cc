@@ -1,4 +1,4 @@
-#include "app/open_loop_run.h"
+#include "app/run.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,10 +6,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "app/config.h"
+#include "app/robot_description.h"
+#include "physics/humanoid.h"
 #include "telemetry/csv_writer.h"
 #include "telemetry/plots.h"
 #include "telemetry/qp_dump.h"
@@ -59,13 +63,49 @@ const std::vector<std::string> kTraceColumns = {
     // extra columns
     "yaw_qp_iters", "yaw_qp_status", "lcontact", "rcontact"};
 
+// The simulated robot and what its sensors say, tick by tick.
+struct Rig {
+  RobotDescription robot;
+  std::unique_ptr<physics::Humanoid> h;
+  walker::RobotData data;
+  double nominal_height = 0;  // trunk link height in half-sitting
+  explicit Rig(const std::string& path) : robot(loadRobot(path)), data(robot.model) {
+    physics::PhysicsParams pp;
+    pp.kp_leg = robot.kp_leg;
+    pp.kd_leg = robot.kd_leg;
+    pp.kp_other = robot.kp_other;
+    pp.kd_other = robot.kd_other;
+    const int feet[2] = {robot.feet[0].link_index, robot.feet[1].link_index};
+    h = std::make_unique<physics::Humanoid>(robot.model, feet, pp, robot.half_sitting_base, robot.half_sitting);
+    walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
+    nominal_height = data.pose[robot.trunk_index].translation().z();
+  }
+  double comHeight() {
+    walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
+    return walker::centerOfMass(robot.model, data).z();
+  }
+  // A fall: the trunk below 80% of its nominal height or tilted more than 30 degrees.
+  bool fallen() const {
+    const Eigen::Isometry3d T = h->linkPose(robot.trunk_index);
+    const double tilt = std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
+    return T.translation().z() < 0.8 * nominal_height || tilt > 30.0 * M_PI / 180.0;
+  }
+};
+
 }  // namespace
 
-int runOpenLoop(const RunOptions& opt) {
+int runSession(const RunOptions& opt) {
   const auto wall0 = Clock::now();
   const Session session = loadSession(opt.session_path);
   walker::WalkerParams params;
-  if (!opt.config_path.empty()) loadConfig(opt.config_path, params);
+  std::set<std::string> keys;
+  if (!opt.config_path.empty()) loadConfig(opt.config_path, params, &keys);
+  std::unique_ptr<Rig> rig;
+  if (opt.physics) {
+    rig = std::make_unique<Rig>(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path);
+    // the walker plans for the robot's own CoM height unless the config says otherwise
+    if (!keys.count("com_height")) params.com_height = rig->comHeight();
+  }
   walker::validate(params);
   if (!(opt.trace_rate > 0) || !std::isfinite(opt.trace_rate))
     throw std::runtime_error("--trace-rate: expected a positive rate in Hz");
@@ -80,13 +120,36 @@ int runOpenLoop(const RunOptions& opt) {
 
   walker::PatternGenerator pg(params);
   telemetry::CsvWriter trace;
-  trace.open((out / "trace.csv").string(), kTraceColumns);
+  std::vector<std::string> columns = kTraceColumns;
+  if (rig) {
+    for (const char* c : {"meas_com_x", "meas_com_y", "meas_com_z", "meas_cop_x", "meas_cop_y", "lcontact_fz",
+                          "rcontact_fz", "fallen", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
+                          "base_qz"})
+      columns.push_back(c);
+    for (int k = 0; k < rig->robot.model.nq(); ++k) columns.push_back("q_" + rig->robot.model.qJoint(k).name);
+  }
+  trace.open((out / "trace.csv").string(), columns);
   telemetry::QpDump dump;
   if (!opt.dump_qp.empty()) dump.open(opt.dump_qp);
 
   const int64_t ticks = std::llround(session.duration / params.control_dt);
   const int tps = params.ticksPerSample();
-  std::vector<double> mpc_us, qp_us;
+  std::vector<double> mpc_us, qp_us, physics_us;
+  if (rig) physics_us.reserve(ticks + 1);
+  bool fallen = false;
+  double fall_time = -1.0;
+  Eigen::VectorXd zero_dq;
+  if (rig) zero_dq = Eigen::VectorXd::Zero(rig->robot.model.nq());
+  // pushes, in time order, become forces on the simulated robot
+  size_t next_push = 0;
+  std::vector<const SessionEvent*> pushes;
+  for (const auto& e : session.events)
+    if (e.kind == SessionEvent::Kind::Push) {
+      if (rig && !e.link.empty() && rig->robot.model.linkIndex(e.link) < 0)
+        throw SessionError(session.path + ":" + std::to_string(e.line) + ": push: no link '" + e.link +
+                           "' in the robot " + rig->robot.model.name());
+      pushes.push_back(&e);
+    }
   mpc_us.reserve(ticks / tps + 1);
   qp_us.reserve(ticks / tps + 1);
   int failures = 0, iters_max = 0, solves = 0;
@@ -113,6 +176,27 @@ int runOpenLoop(const RunOptions& opt) {
       if (!opt.dump_qp.empty()) dump.write(solves - 1, t, pg.translation().problem(), pg.translation().result());
     }
     max_violation = std::max(max_violation, copViolation(r, pg.copPolygons()));
+    Eigen::Vector3d meas_com(0, 0, 0);
+    Eigen::Vector2d meas_cop(0, 0);
+    if (rig) {
+      while (next_push < pushes.size() && pushes[next_push]->t <= t + 1e-9) {
+        const SessionEvent& e = *pushes[next_push++];
+        const int link = e.link.empty() ? rig->robot.trunk_index : rig->robot.model.linkIndex(e.link);
+        rig->h->push(link, Eigen::Vector3d(e.force[0], e.force[1], e.force[2]), e.push_duration);
+      }
+      // until the walker drives the robot (IK), the servo holds the half-sitting posture
+      rig->h->setTargets(rig->robot.half_sitting, zero_dq);
+      const auto p0 = Clock::now();
+      if (n > 0) rig->h->step();
+      physics_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - p0).count());
+      walker::forwardKinematics(rig->robot.model, rig->h->basePose(), rig->h->q(), rig->data);
+      meas_com = walker::centerOfMass(rig->robot.model, rig->data);
+      if (!rig->h->cop(meas_cop)) meas_cop = meas_com.head<2>();
+      if (!fallen && rig->fallen()) {
+        fallen = true;
+        fall_time = t;
+      }
+    }
     if (n % every != 0) continue;
     const auto& s = pg.lastSample();
     trace.num(t).text(r.phase).num(cmd.vx).num(cmd.vy).num(cmd.wz);
@@ -122,6 +206,15 @@ int runOpenLoop(const RunOptions& opt) {
     trace.integer(s.iterations).integer(s.active).text(walker::toString(s.status));
     trace.integer(s.yaw_iterations).text(walker::toString(s.yaw_status));
     trace.integer(r.foot[0].contact).integer(r.foot[1].contact);
+    if (rig) {
+      const auto& h = *rig->h;
+      trace.num(meas_com.x()).num(meas_com.y()).num(meas_com.z()).num(meas_cop.x()).num(meas_cop.y());
+      trace.num(h.foot(0).force.z()).num(h.foot(1).force.z()).integer(fallen ? 1 : 0);
+      const Eigen::Quaterniond bq(h.basePose().linear());
+      const Eigen::Vector3d bp = h.basePose().translation();
+      trace.num(bp.x()).num(bp.y()).num(bp.z()).num(bq.w()).num(bq.x()).num(bq.y()).num(bq.z());
+      for (int k = 0; k < rig->robot.model.nq(); ++k) trace.num(h.q()[k]);
+    }
     trace.endRow();
     if (opt.plots) {
       plot_t.push_back(t);
@@ -192,7 +285,20 @@ int runOpenLoop(const RunOptions& opt) {
     ev.push_back(x);
   }
   j["session"] = {{"name", session.name}, {"path", session.path}, {"duration", session.duration}, {"events", ev}};
-  j["mode"] = "open_loop";
+  j["mode"] = rig ? "physics" : "open_loop";
+  if (rig) {
+    nlohmann::json joints = nlohmann::json::array();
+    for (int k = 0; k < rig->robot.model.nq(); ++k) {
+      const auto& jt = rig->robot.model.qJoint(k);
+      joints.push_back({{"name", jt.name}, {"lower", jt.lower}, {"upper", jt.upper}, {"effort", jt.effort},
+                        {"velocity", jt.velocity}, {"half_sitting", rig->robot.half_sitting[k]}});
+    }
+    j["robot"] = {{"name", rig->robot.model.name()}, {"description", rig->robot.path},
+                  {"urdf", rig->robot.urdf_path}, {"mass", rig->robot.model.mass()},
+                  {"dof", rig->robot.model.nq()}, {"com_height", params.com_height},
+                  {"trunk", rig->robot.trunk}, {"feet", {rig->robot.feet[0].link, rig->robot.feet[1].link}},
+                  {"joints", joints}};
+  }
   j["params"] = toJson(params);
   j["cop_polygon"] = {{"left", vertices(pg.copPolygons().single)},
                       {"right", vertices(pg.copPolygons().single)},
@@ -209,11 +315,17 @@ int runOpenLoop(const RunOptions& opt) {
                           {"solve_us", percentiles(qp_us)}}},
                   {"mpc_step_us", percentiles(mpc_us)},
                   {"max_cop_violation_m", std::max(0.0, max_violation)}};
+  if (rig) {
+    j["summary"]["fallen"] = fallen;
+    j["summary"]["fall_time_s"] = fallen ? nlohmann::json(fall_time) : nlohmann::json(nullptr);
+    j["summary"]["realtime_factor"] = ticks * params.control_dt / wall;
+    j["summary"]["physics_tick_us"] = percentiles(physics_us);
+  }
   std::ofstream(out / "run.json") << j.dump(2) << "\n";
-  std::printf("walksim: %s: %.1f s simulated in %.2f s wall, %d steps, %d QP failures; outputs in %s\n",
-              session.name.c_str(), ticks * params.control_dt, wall, static_cast<int>(pg.footsteps().size()) - 2,
-              failures, out.string().c_str());
-  return 0;
+  std::printf("walksim: %s: %.1f s simulated in %.2f s wall (%s), %d steps, %d QP failures%s; outputs in %s\n",
+              session.name.c_str(), ticks * params.control_dt, wall, rig ? "physics" : "open loop",
+              static_cast<int>(pg.footsteps().size()) - 2, failures, fallen ? ", FELL" : "", out.string().c_str());
+  return kExitOk;
 }
 
 }  // namespace walksim

@@ -1,0 +1,33 @@
+#pragma once
+// `walksim run SESSION`: the walker plans and, unless --no-physics, the humanoid is simulated
+// in Bullet; writes trace.csv, footsteps.csv, run.json and the plots into the output folder.
+// Until the walker drives the robot through IK, the physics holds the robot's half-sitting
+// posture while the walker plans.
+#include <string>
+
+#include "app/session.h"
+#include "walker/params.h"
+
+namespace walksim {
+
+struct RunOptions {
+  std::string session_path;
+  std::string out_dir;       // empty: out/<session name>/
+  std::string config_path;   // empty: defaults
+  double trace_rate = 200.0; // rows per simulated second
+  std::string dump_qp;       // empty: no dump
+  bool plots = true;
+  bool physics = true;
+  std::string robot_path;    // empty: the default humanoid
+};
+
+// Exit codes
+constexpr int kExitOk = 0;
+constexpr int kExitError = 1;
+constexpr int kExitBadInput = 2;
+
+// Returns the process exit code; throws SessionError / ConfigError / std::runtime_error
+// for bad input.
+int runSession(const RunOptions& opt);
+
+}  // namespace walksim
