@@ -15,6 +15,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 namespace physics {
@@ -48,6 +49,7 @@ struct Humanoid::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::unique_ptr<btMultiBody> mb;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<int> collider_link;  // model link of each collider
 };
 
@@ -94,6 +96,12 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   mb_->setHasSelfCollision(false);
   mb_->setUseGyroTerm(true);
   W.world.addMultiBody(mb_);
+  // the URDF's joint limits, as unilateral constraints
+  for (const auto& j : m.joints())
+    if (j.q >= 0 && j.type != walker::RobotJoint::Type::Continuous && j.lower > -1e299 && j.upper < 1e299) {
+      W.limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(mb_, j.child - 1, j.lower, j.upper));
+      W.world.addMultiBodyConstraint(W.limits.back().get());
+    }
   W.world.setGravity(btVector3(0, 0, -9.81));
   W.world.getSolverInfo().m_numIterations = p.solver_iterations;
 
@@ -163,6 +171,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
 
 Humanoid::~Humanoid() {
   auto& W = *w_impl_;
+  for (auto& l : W.limits) W.world.removeMultiBodyConstraint(l.get());
   for (auto& c : W.colliders) W.world.removeCollisionObject(c.get());
   W.world.removeRigidBody(W.ground.get());
   W.world.removeMultiBody(mb_);
@@ -266,6 +275,12 @@ Eigen::Vector3d Humanoid::bulletCom() const {
     M += mb_->getLink(i).m_mass;
   }
   return c / M;
+}
+
+double Humanoid::bulletMass() const {
+  double M = mb_->getBaseMass();
+  for (int i = 0; i < mb_->getNumLinks(); ++i) M += mb_->getLink(i).m_mass;
+  return M;
 }
 
 }  // namespace physics

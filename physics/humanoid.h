@@ -66,6 +66,7 @@ class Humanoid {
   Eigen::Isometry3d linkPose(int link) const;
   // Whole-body CoM from Bullet's own link poses and masses.
   Eigen::Vector3d bulletCom() const;
+  double bulletMass() const;
   double time() const { return steps_ * p_.dt; }
 
  private:

@@ -47,6 +47,7 @@ link("torso", 16.0, (0.18, 0.30, 0.40), (0, 0, 0.2), "body", collide=True)
 joint("waist", "fixed", "pelvis", "torso", (0, 0, 0.06))
 link("head", 4.0, (0.16, 0.14, 0.20), (0, 0, 0.12), "head", collide=True)
 joint("neck", "fixed", "torso", "head", (0, 0, 0.42))
+# the camera frame looks forward: optical axis along x, up along z (the trunk's convention)
 link("camera", 0.05, (0.03, 0.03, 0.03), (0, 0, 0), "joint")
 joint("camera_joint", "fixed", "head", "camera", (0.085, 0, 0.12))
 
@@ -60,10 +61,10 @@ for side, s in (("l", 1), ("r", -1)):
     roll = (-0.35, 0.6) if s > 0 else (-0.6, 0.35)
     joint(f"{side}_hip_roll", "revolute", f"{side}_hip_yaw_link", f"{side}_hip_roll_link", (0, 0, -0.06),
           (1, 0, 0), (*roll, 150, 4.0))
-    link(f"{side}_thigh", 5.0, (0.11, 0.10, LEG), (0, 0, -LEG / 2), color)
+    link(f"{side}_thigh", 5.0, (0.11, 0.10, LEG), (0, 0, -LEG / 2), color, collide=True)
     joint(f"{side}_hip_pitch", "revolute", f"{side}_hip_roll_link", f"{side}_thigh", (0, 0, 0), (0, 1, 0),
           (-2.0, 0.7, 200, 5.0))
-    link(f"{side}_shank", 3.5, (0.09, 0.09, LEG), (0, 0, -LEG / 2), color)
+    link(f"{side}_shank", 3.5, (0.09, 0.09, LEG), (0, 0, -LEG / 2), color, collide=True)
     joint(f"{side}_knee", "revolute", f"{side}_thigh", f"{side}_shank", (0, 0, -LEG), (0, 1, 0),
           (0.0, 2.4, 250, 6.0))
     link(f"{side}_ankle_link", 0.3, (0.06, 0.06, 0.06), (0, 0, 0), "joint")
@@ -77,11 +78,11 @@ for side, s in (("l", 1), ("r", -1)):
     link(f"{side}_shoulder_link", 0.4, (0.07, 0.07, 0.07), (0, 0, 0), "joint")
     joint(f"{side}_shoulder_pitch", "revolute", "torso", f"{side}_shoulder_link", (0, s * 0.19, 0.36), (0, 1, 0),
           (-3.0, 1.0, 40, 4.0))
-    link(f"{side}_upper_arm", 2.0, (0.07, 0.07, 0.25), (0, 0, -0.125), color)
+    link(f"{side}_upper_arm", 2.0, (0.07, 0.07, 0.25), (0, 0, -0.125), color, collide=True)
     sroll = (-0.2, 1.8) if s > 0 else (-1.8, 0.2)
     joint(f"{side}_shoulder_roll", "revolute", f"{side}_shoulder_link", f"{side}_upper_arm", (0, 0, 0), (1, 0, 0),
           (*sroll, 40, 4.0))
-    link(f"{side}_forearm", 1.5, (0.06, 0.06, 0.24), (0, 0, -0.12), color)
+    link(f"{side}_forearm", 1.5, (0.06, 0.06, 0.24), (0, 0, -0.12), color, collide=True)
     joint(f"{side}_elbow", "revolute", f"{side}_upper_arm", f"{side}_forearm", (0, 0, -0.25), (0, 1, 0),
           (-2.3, 0.0, 30, 4.0))
 out.append('</robot>')

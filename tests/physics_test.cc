@@ -47,6 +47,7 @@ TEST(Physics, LinkPosesMassAndComMatchTheModel) {
         EXPECT_LT((b.linear() - d.pose[k].linear()).norm(), 1e-9) << m.links()[k].name;
       }
       EXPECT_LT((h.bulletCom() - walker::centerOfMass(m, d)).norm(), 1e-9);
+      EXPECT_NEAR(h.bulletMass(), m.mass(), 1e-9);
       EXPECT_LT((h.q() - q).norm(), 1e-12);
     }
   }

@@ -50,6 +50,7 @@
   <link name="l_thigh">
     <inertial><origin xyz="0 0 -0.17" rpy="0 0 0"/><mass value="5"/><inertia ixx="0.0523333" ixy="0" ixz="0" iyy="0.0532083" iyz="0" izz="0.00920833"/></inertial>
     <visual><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><box size="0.11 0.1 0.34"/></geometry><material name="left"><color rgba="0.35 0.55 0.85 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><box size="0.11 0.1 0.34"/></geometry></collision>
   </link>
   <joint name="l_hip_pitch" type="revolute">
     <parent link="l_hip_roll_link"/><child link="l_thigh"/><origin xyz="0 0 0" rpy="0 0 0"/>
@@ -59,6 +60,7 @@
   <link name="l_shank">
     <inertial><origin xyz="0 0 -0.17" rpy="0 0 0"/><mass value="3.5"/><inertia ixx="0.0360792" ixy="0" ixz="0" iyy="0.0360792" iyz="0" izz="0.004725"/></inertial>
     <visual><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.34"/></geometry><material name="left"><color rgba="0.35 0.55 0.85 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.34"/></geometry></collision>
   </link>
   <joint name="l_knee" type="revolute">
     <parent link="l_thigh"/><child link="l_shank"/><origin xyz="0 0 -0.34" rpy="0 0 0"/>
@@ -96,6 +98,7 @@
   <link name="l_upper_arm">
     <inertial><origin xyz="0 0 -0.125" rpy="0 0 0"/><mass value="2"/><inertia ixx="0.0112333" ixy="0" ixz="0" iyy="0.0112333" iyz="0" izz="0.00163333"/></inertial>
     <visual><origin xyz="0 0 -0.125" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.25"/></geometry><material name="left"><color rgba="0.35 0.55 0.85 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.125" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.25"/></geometry></collision>
   </link>
   <joint name="l_shoulder_roll" type="revolute">
     <parent link="l_shoulder_link"/><child link="l_upper_arm"/><origin xyz="0 0 0" rpy="0 0 0"/>
@@ -105,6 +108,7 @@
   <link name="l_forearm">
     <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.5"/><inertia ixx="0.00765" ixy="0" ixz="0" iyy="0.00765" iyz="0" izz="0.0009"/></inertial>
     <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.24"/></geometry><material name="left"><color rgba="0.35 0.55 0.85 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.24"/></geometry></collision>
   </link>
   <joint name="l_elbow" type="revolute">
     <parent link="l_upper_arm"/><child link="l_forearm"/><origin xyz="0 0 -0.25" rpy="0 0 0"/>
@@ -132,6 +136,7 @@
   <link name="r_thigh">
     <inertial><origin xyz="0 0 -0.17" rpy="0 0 0"/><mass value="5"/><inertia ixx="0.0523333" ixy="0" ixz="0" iyy="0.0532083" iyz="0" izz="0.00920833"/></inertial>
     <visual><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><box size="0.11 0.1 0.34"/></geometry><material name="right"><color rgba="0.35 0.7 0.4 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><box size="0.11 0.1 0.34"/></geometry></collision>
   </link>
   <joint name="r_hip_pitch" type="revolute">
     <parent link="r_hip_roll_link"/><child link="r_thigh"/><origin xyz="0 0 0" rpy="0 0 0"/>
@@ -141,6 +146,7 @@
   <link name="r_shank">
     <inertial><origin xyz="0 0 -0.17" rpy="0 0 0"/><mass value="3.5"/><inertia ixx="0.0360792" ixy="0" ixz="0" iyy="0.0360792" iyz="0" izz="0.004725"/></inertial>
     <visual><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.34"/></geometry><material name="right"><color rgba="0.35 0.7 0.4 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.34"/></geometry></collision>
   </link>
   <joint name="r_knee" type="revolute">
     <parent link="r_thigh"/><child link="r_shank"/><origin xyz="0 0 -0.34" rpy="0 0 0"/>
@@ -178,6 +184,7 @@
   <link name="r_upper_arm">
     <inertial><origin xyz="0 0 -0.125" rpy="0 0 0"/><mass value="2"/><inertia ixx="0.0112333" ixy="0" ixz="0" iyy="0.0112333" iyz="0" izz="0.00163333"/></inertial>
     <visual><origin xyz="0 0 -0.125" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.25"/></geometry><material name="right"><color rgba="0.35 0.7 0.4 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.125" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.25"/></geometry></collision>
   </link>
   <joint name="r_shoulder_roll" type="revolute">
     <parent link="r_shoulder_link"/><child link="r_upper_arm"/><origin xyz="0 0 0" rpy="0 0 0"/>
@@ -187,6 +194,7 @@
   <link name="r_forearm">
     <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.5"/><inertia ixx="0.00765" ixy="0" ixz="0" iyy="0.00765" iyz="0" izz="0.0009"/></inertial>
     <visual><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.24"/></geometry><material name="right"><color rgba="0.35 0.7 0.4 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.12" rpy="0 0 0"/><geometry><box size="0.06 0.06 0.24"/></geometry></collision>
   </link>
   <joint name="r_elbow" type="revolute">
     <parent link="r_upper_arm"/><child link="r_forearm"/><origin xyz="0 0 -0.25" rpy="0 0 0"/>
