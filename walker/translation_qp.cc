@@ -18,6 +18,29 @@ TranslationQp::TranslationQp(const WalkerParams& p, const JerkIntegration& m, co
   UzG_.resize(m.N, m.N);
 }
 
+// Rows row0.. of "point inside the support polygon" (eq. 22-26): the point is
+// (u . jerk_x + px0, u . jerk_y + py0), the polygon belongs to the support foot of column
+// `col` (f_i when 0, else footstep col of F-bar) rotated by `yaw`.
+void TranslationQp::supportRows(int row0, const ConvexPolygon& poly, double yaw, const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
+                                double px0, double py0, int col, const TranslationInput& in, int m) {
+  const int N = m_.N, ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;
+  const Eigen::Matrix2d R = rot2(yaw);
+  for (int e = 0; e < poly.edges(); ++e) {
+    const Eigen::Vector2d nr = R * poly.normals[e];
+    const int row = row0 + e;
+    qp_.A.row(row).segment(ox, N) = nr.x() * u;
+    qp_.A.row(row).segment(oy, N) = nr.y() * u;
+    double rhs = poly.offsets[e] - nr.x() * px0 - nr.y() * py0;
+    if (col == 0) {
+      rhs += nr.x() * in.support.x + nr.y() * in.support.y;
+    } else {
+      qp_.A(row, fxo + col - 1) = -nr.x();
+      qp_.A(row, fyo + col - 1) = -nr.y();
+    }
+    qp_.uA[row] = rhs;
+  }
+}
+
 void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
                           bool terminal) {
   const int N = m_.N, m = pv.steps();
@@ -98,23 +121,9 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   // CoP constraints (26): rows 4(j-1)+e
   for (int j = 1; j <= N; ++j) {
     const SupportState& s = pv.state[j];
-    const ConvexPolygon& poly = cop_.of(s.phase, s.foot);
-    const Eigen::Matrix2d R = rot2(yaw.foot[static_cast<int>(s.foot)][j]);
-    const int col = pv.column[j];
     const double zx0 = m_.Sz.row(j - 1).dot(in.cx), zy0 = m_.Sz.row(j - 1).dot(in.cy);
-    for (int e = 0; e < 4; ++e) {
-      const Eigen::Vector2d nr = R * poly.normals[e];
-      const int row = 4 * (j - 1) + e;
-      qp_.A.row(row).segment(ox, N) = nr.x() * m_.Uz.row(j - 1);
-      qp_.A.row(row).segment(oy, N) = nr.y() * m_.Uz.row(j - 1);
-      double rhs = poly.offsets[e] - nr.x() * zx0 - nr.y() * zy0;
-      if (col == 0) rhs += nr.x() * in.support.x + nr.y() * in.support.y;
-      else {
-        qp_.A(row, fxo + col - 1) = -nr.x();
-        qp_.A(row, fyo + col - 1) = -nr.y();
-      }
-      qp_.uA[row] = rhs;
-    }
+    supportRows(4 * (j - 1), cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][j], m_.Uz.row(j - 1),
+                zx0, zy0, pv.column[j], in, m);
   }
 
   // foot placement (34)-(35): footstep k inside the polygon of the previous support
@@ -145,25 +154,12 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   // (paper Fig. 4, right).
   if (nterm > 0) {
     const SupportState& s = pv.state[N];
-    const ConvexPolygon& poly = cop_.of(s.phase, s.foot);
-    const Eigen::Matrix2d R = rot2(yaw.foot[static_cast<int>(s.foot)][N]);
-    const int col = pv.column[N];
     const double iw = std::sqrt(p_.com_height / p_.g);
+    xiRow_ = m_.Up.row(N - 1) + iw * m_.Uv.row(N - 1);
     const double xx0 = m_.Sp.row(N - 1).dot(in.cx) + iw * m_.Sv.row(N - 1).dot(in.cx);
     const double xy0 = m_.Sp.row(N - 1).dot(in.cy) + iw * m_.Sv.row(N - 1).dot(in.cy);
-    for (int e = 0; e < 4; ++e) {
-      const Eigen::Vector2d nr = R * poly.normals[e];
-      const int row = ncop + nplace + e;
-      qp_.A.row(row).segment(ox, N) = nr.x() * (m_.Up.row(N - 1) + iw * m_.Uv.row(N - 1));
-      qp_.A.row(row).segment(oy, N) = nr.y() * (m_.Up.row(N - 1) + iw * m_.Uv.row(N - 1));
-      double rhs = poly.offsets[e] - nr.x() * xx0 - nr.y() * xy0;
-      if (col == 0) rhs += nr.x() * in.support.x + nr.y() * in.support.y;
-      else {
-        qp_.A(row, fxo + col - 1) = -nr.x();
-        qp_.A(row, fyo + col - 1) = -nr.y();
-      }
-      qp_.uA[row] = rhs;
-    }
+    supportRows(ncop + nplace, cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][N], xiRow_, xx0, xy0,
+                pv.column[N], in, m);
   }
 
   // swing-foot reach (36), and the frozen landing point just before touch-down

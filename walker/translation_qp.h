@@ -49,6 +49,8 @@ class TranslationQp {
 
  private:
   void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, bool terminal);
+  void supportRows(int row0, const ConvexPolygon& poly, double yaw, const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
+                   double px0, double py0, int col, const TranslationInput& in, int m);
 
   const WalkerParams& p_;
   const JerkIntegration& m_;
@@ -61,6 +63,7 @@ class TranslationQp {
   Eigen::VectorXd gamma_;  // CoP-centring weight per sample
   Eigen::MatrixXd UzG_;    // diag(gamma) Uz
   Eigen::VectorXd t1_, t2_, t3_;  // workspace
+  Eigen::RowVectorXd xiRow_;
   Eigen::VectorXd refx_, refy_, fx_, fy_, gx_, gy_, zx_, zy_, rx_, ry_, mx_, my_;
   QpProblem qp_;
   QpSolver solver_;
