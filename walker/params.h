@@ -33,7 +33,7 @@ struct WalkerParams {
   double alpha_yaw = 1.0;     // trunk yaw-rate tracking
   double beta_yaw = 1.0;      // trunk mean yaw rate over two steps
   double gamma_yaw = 1e-2;    // feet yaw following the trunk, eq. (28)
-  double epsilon_yaw = 1e-5;  // yaw jerk of trunk and feet
+  double epsilon_yaw = 1e-6;  // yaw jerk of trunk and feet (small: else the feet lag and the trunk with them)
 
   // orientation limits, eq. (30)-(33)
   double feet_angle_max = 0.35;         // |yaw_R - yaw_L|, eq. (30) [rad]
