@@ -189,8 +189,7 @@ int runSession(const RunOptions& opt) {
       const auto p0 = Clock::now();
       if (n > 0) rig->h->step();
       physics_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - p0).count());
-      walker::forwardKinematics(rig->robot.model, rig->h->basePose(), rig->h->q(), rig->data);
-      meas_com = walker::centerOfMass(rig->robot.model, rig->data);
+      meas_com = rig->h->com();
       if (!rig->h->cop(meas_cop)) meas_cop = meas_com.head<2>();
       if (!fallen && rig->fallen()) {
         fallen = true;

@@ -55,7 +55,7 @@ struct Humanoid::Impl {
 
 Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const PhysicsParams& p,
                    const Eigen::Isometry3d& base, const Eigen::VectorXd& q0)
-    : m_(m), p_(p), w_impl_(std::make_unique<Impl>()) {
+    : m_(m), p_(p), w_impl_(std::make_unique<Impl>()), data_(m) {
   feet_link_[0] = feet[0];
   feet_link_[1] = feet[1];
   auto& W = *w_impl_;
@@ -245,11 +245,14 @@ void Humanoid::readState() {
       const Eigen::Vector3d pos = eig(robot == a ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
       feet_[f].force += fc;
       moment[f] += pos * fc.z();
+      if (feet_[f].points < FootSensor::kMaxPoints) feet_[f].point[feet_[f].points] = {pos, fc};
       ++feet_[f].points;
     }
   }
   for (int f = 0; f < 2; ++f)
     if (feet_[f].force.z() > 1e-9) feet_[f].cop = (moment[f] / feet_[f].force.z()).head<2>();
+  walker::forwardKinematics(m_, base_, q_, data_);
+  com_ = walker::centerOfMass(m_, data_);
 }
 
 bool Humanoid::cop(Eigen::Vector2d& out) const {

@@ -29,10 +29,17 @@ struct PhysicsParams {
   int solver_iterations = 50;   // contact solver iterations per step
 };
 
+struct ContactPoint {
+  Eigen::Vector3d position{0, 0, 0};  // on the ground, world frame [m]
+  Eigen::Vector3d force{0, 0, 0};     // on the robot, world frame [N]
+};
+
 struct FootSensor {
+  static constexpr int kMaxPoints = 8;
   Eigen::Vector3d force{0, 0, 0};  // total contact force on the sole, world frame [N]
   Eigen::Vector2d cop{0, 0};       // centre of pressure on the ground (valid when force.z() > 0)
-  int points = 0;
+  int points = 0;                  // contact points carrying force (the first kMaxPoints are kept)
+  ContactPoint point[kMaxPoints];
 };
 
 class Humanoid {
@@ -64,6 +71,8 @@ class Humanoid {
   double normalForce() const { return feet_[0].force.z() + feet_[1].force.z(); }
   // World pose of a link frame as Bullet has it.
   Eigen::Isometry3d linkPose(int link) const;
+  // Whole-body CoM of the model on the measured state (base pose and joint positions).
+  const Eigen::Vector3d& com() const { return com_; }
   // Whole-body CoM from Bullet's own link poses and masses.
   Eigen::Vector3d bulletCom() const;
   double bulletMass() const;
@@ -82,6 +91,8 @@ class Humanoid {
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
   FootSensor feet_[2];
+  walker::RobotData data_;
+  Eigen::Vector3d com_{0, 0, 0};
   struct Push {
     int link;
     Eigen::Vector3d force;

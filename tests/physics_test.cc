@@ -108,6 +108,25 @@ TEST(Physics, APushMovesTheRobotAndContactsReportIt) {
   EXPECT_GT(during.x() - before.x(), 0.01);  // the ankles resist: the CoP moves toward the toes
   EXPECT_GT(h.foot(0).force.x() + h.foot(1).force.x(), -1e9);
   EXPECT_LT(h.foot(0).force.x() + h.foot(1).force.x(), 0.0);  // friction pushes back
+  // the points add up to the foot's force and lie under the sole
+  for (int f = 0; f < 2; ++f) {
+    const FootSensor& s = h.foot(f);
+    ASSERT_GT(s.points, 0);
+    ASSERT_LE(s.points, FootSensor::kMaxPoints);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int k = 0; k < s.points; ++k) {
+      sum += s.point[k].force;
+      EXPECT_NEAR(s.point[k].position.z(), 0.0, 2e-3);
+      const Eigen::Vector3d local = h.linkPose(rb.feet[f]).inverse() * s.point[k].position - rb.r.feet[f].center;
+      EXPECT_LE(std::abs(local.x()), rb.r.feet[f].length / 2 + 1e-3);
+      EXPECT_LE(std::abs(local.y()), rb.r.feet[f].width / 2 + 1e-3);
+    }
+    EXPECT_LT((sum - s.force).norm(), 1e-9);
+  }
+  // the model's CoM on the measured state
+  walker::RobotData d(m);
+  walker::forwardKinematics(m, h.basePose(), h.q(), d);
+  EXPECT_LT((walker::centerOfMass(m, d) - h.com()).norm(), 1e-12);
 }
 
 }  // namespace
