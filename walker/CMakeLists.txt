@@ -6,6 +6,7 @@ find_package(console_bridge REQUIRED)
 
 add_library(walker STATIC
   robot_model.cc
+  ik.cc
   jerk_integration.cc
   support_fsm.cc
   cop_constraints.cc
