@@ -26,7 +26,7 @@ struct RobotDescription {
   Eigen::VectorXd half_sitting;  // q of the "half_sitting" posture
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
   // joint servo gains (physics::PhysicsParams' defaults unless the description sets them)
-  double kp_leg = 3000.0, kd_leg = 60.0, kp_other = 300.0, kd_other = 6.0;
+  double kp_leg = 8000.0, kd_leg = 60.0, kp_other = 300.0, kd_other = 6.0;
 };
 
 // `path`: the YAML description, or a URDF with its description beside it (same stem, .yaml).

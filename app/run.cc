@@ -14,6 +14,7 @@
 #include "app/config.h"
 #include "app/robot_description.h"
 #include "physics/humanoid.h"
+#include "walker/ik.h"
 #include "telemetry/csv_writer.h"
 #include "telemetry/plots.h"
 #include "telemetry/qp_dump.h"
@@ -67,8 +68,15 @@ const std::vector<std::string> kTraceColumns = {
 struct Rig {
   RobotDescription robot;
   std::unique_ptr<physics::Humanoid> h;
+  std::unique_ptr<walker::WholeBodyIk> ik;
   walker::RobotData data;
   double nominal_height = 0;  // trunk link height in half-sitting
+  // the IK's solution (warm start of the next tick) and the last servo target
+  Eigen::Isometry3d ik_base = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd ik_q, q_prev, dq_ref, v;
+  walker::IkTargets targets;
+  walker::IkResult ik_result;
+
   explicit Rig(const std::string& path) : robot(loadRobot(path)), data(robot.model) {
     physics::PhysicsParams pp;
     pp.kp_leg = robot.kp_leg;
@@ -76,13 +84,63 @@ struct Rig {
     pp.kp_other = robot.kp_other;
     pp.kd_other = robot.kd_other;
     const int feet[2] = {robot.feet[0].link_index, robot.feet[1].link_index};
+    const Eigen::Vector3d soles[2] = {robot.feet[0].center, robot.feet[1].center};
     h = std::make_unique<physics::Humanoid>(robot.model, feet, pp, robot.half_sitting_base, robot.half_sitting);
+    ik = std::make_unique<walker::WholeBodyIk>(robot.model, robot.trunk_index, feet, soles);
     walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
     nominal_height = data.pose[robot.trunk_index].translation().z();
+    ik_base = robot.half_sitting_base;
+    ik_q = q_prev = robot.half_sitting;
+    dq_ref = Eigen::VectorXd::Zero(robot.model.nq());
+    v.resize(robot.model.nv());
+  }
+  // The walker starts from the robot as it stands: its CoM and its soles.
+  walker::StartPose startPose() {
+    walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
+    walker::StartPose s;
+    s.com = walker::centerOfMass(robot.model, data).head<2>();
+    for (int f = 0; f < 2; ++f) {
+      const Eigen::Isometry3d& T = data.pose[robot.feet[f].link_index];
+      const Eigen::Vector3d c = T * robot.feet[f].center;
+      s.feet[f] = {c.x(), c.y(), std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
+    }
+    return s;
   }
   double comHeight() {
     walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
+    const walker::StartPose s = startPose();
+    (void)s;
+    walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
     return walker::centerOfMass(robot.model, data).z();
+  }
+  // The walker's reference becomes joint targets (IK), with feed-forward velocities.
+  void track(const walker::WalkingReference& r, double dt) {
+    targets.com = r.com;
+    targets.trunk = Eigen::AngleAxisd(r.trunk_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int f = 0; f < 2; ++f) {
+      targets.sole[f].linear() = Eigen::AngleAxisd(r.foot[f].yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      targets.sole[f].translation() = Eigen::Vector3d(r.foot[f].x, r.foot[f].y, r.foot[f].z);
+    }
+    ik_result = ik->solve(targets, ik_base, ik_q);
+    dq_ref = (ik_q - q_prev) / dt;
+    q_prev = ik_q;
+    h->setTargets(ik_q, dq_ref);
+  }
+  // Measured CoM velocity: the CoM Jacobian times the measured generalised velocity.
+  Eigen::Vector3d comVelocity() {
+    walker::forwardKinematics(robot.model, h->basePose(), h->q(), data);
+    walker::centerOfMass(robot.model, data);
+    walker::comJacobian(robot.model, data);
+    v.head<3>() = h->baseLinearVelocity();
+    v.segment<3>(3) = h->baseAngularVelocity();
+    v.tail(robot.model.nq()) = h->dq();
+    return data.Jcom * v;
+  }
+  // Measured sole pose: position of the sole centre and yaw.
+  Eigen::Vector4d sole(int f) const {
+    const Eigen::Isometry3d T = h->linkPose(robot.feet[f].link_index);
+    const Eigen::Vector3d c = T * robot.feet[f].center;
+    return {c.x(), c.y(), c.z(), std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
   }
   // A fall: the trunk below 80% of its nominal height or tilted more than 30 degrees.
   bool fallen() const {
@@ -118,13 +176,18 @@ int runSession(const RunOptions& opt) {
   const std::filesystem::path out = opt.out_dir.empty() ? std::filesystem::path("out") / session.name : std::filesystem::path(opt.out_dir);
   std::filesystem::create_directories(out);
 
-  walker::PatternGenerator pg(params);
+  // the walker starts from the simulated robot's stance, or from the nominal one
+  const auto pgp = rig ? std::make_unique<walker::PatternGenerator>(params, rig->startPose())
+                       : std::make_unique<walker::PatternGenerator>(params);
+  walker::PatternGenerator& pg = *pgp;
   telemetry::CsvWriter trace;
   std::vector<std::string> columns = kTraceColumns;
   if (rig) {
     for (const char* c : {"meas_com_x", "meas_com_y", "meas_com_z", "meas_cop_x", "meas_cop_y", "lcontact_fz",
                           "rcontact_fz", "fallen", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
-                          "base_qz"})
+                          "base_qz", "meas_com_vx", "meas_com_vy", "meas_trunk_roll", "meas_trunk_pitch",
+                          "meas_trunk_yaw", "meas_lfoot_x", "meas_lfoot_y", "meas_lfoot_z", "meas_lfoot_yaw",
+                          "meas_rfoot_x", "meas_rfoot_y", "meas_rfoot_z", "meas_rfoot_yaw", "ik_residual"})
       columns.push_back(c);
     for (int k = 0; k < rig->robot.model.nq(); ++k) columns.push_back("q_" + rig->robot.model.qJoint(k).name);
   }
@@ -138,8 +201,7 @@ int runSession(const RunOptions& opt) {
   if (rig) physics_us.reserve(ticks + 1);
   bool fallen = false;
   double fall_time = -1.0;
-  Eigen::VectorXd zero_dq;
-  if (rig) zero_dq = Eigen::VectorXd::Zero(rig->robot.model.nq());
+  int64_t last_tick = ticks;  // a fall ends the run early
   // pushes, in time order, become forces on the simulated robot
   size_t next_push = 0;
   std::vector<const SessionEvent*> pushes;
@@ -158,7 +220,7 @@ int runSession(const RunOptions& opt) {
   std::vector<double> plot_t, plot_vx, plot_vy, plot_rvx, plot_rvy, plot_cx, plot_cy, plot_zx, plot_zy, plot_yaw,
       plot_lyaw, plot_ryaw;
 
-  for (int64_t n = 0; n <= ticks; ++n) {
+  for (int64_t n = 0; n <= last_tick; ++n) {
     const double t = n * params.control_dt;
     const walker::VelocityCommand& cmd = player.commandAt(t);
     pg.setCommand(cmd);
@@ -184,8 +246,7 @@ int runSession(const RunOptions& opt) {
         const int link = e.link.empty() ? rig->robot.trunk_index : rig->robot.model.linkIndex(e.link);
         rig->h->push(link, Eigen::Vector3d(e.force[0], e.force[1], e.force[2]), e.push_duration);
       }
-      // until the walker drives the robot (IK), the servo holds the half-sitting posture
-      rig->h->setTargets(rig->robot.half_sitting, zero_dq);
+      rig->track(r, params.control_dt);
       const auto p0 = Clock::now();
       if (n > 0) rig->h->step();
       physics_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - p0).count());
@@ -194,9 +255,10 @@ int runSession(const RunOptions& opt) {
       if (!fallen && rig->fallen()) {
         fallen = true;
         fall_time = t;
+        last_tick = n;
       }
     }
-    if (n % every != 0) continue;
+    if (n % every != 0 && n != last_tick) continue;
     const auto& s = pg.lastSample();
     trace.num(t).text(r.phase).num(cmd.vx).num(cmd.vy).num(cmd.wz);
     trace.num(r.com[0]).num(r.com[1]).num(r.com[2]).num(r.com_vel[0]).num(r.com_vel[1]);
@@ -212,6 +274,17 @@ int runSession(const RunOptions& opt) {
       const Eigen::Quaterniond bq(h.basePose().linear());
       const Eigen::Vector3d bp = h.basePose().translation();
       trace.num(bp.x()).num(bp.y()).num(bp.z()).num(bq.w()).num(bq.x()).num(bq.y()).num(bq.z());
+      const Eigen::Vector3d cv = rig->comVelocity();
+      trace.num(cv.x()).num(cv.y());
+      const Eigen::Matrix3d Rt = h.linkPose(rig->robot.trunk_index).linear();
+      // roll-pitch-yaw (Z-Y-X): yaw first, then pitch, then roll
+      trace.num(std::atan2(Rt(2, 1), Rt(2, 2))).num(std::asin(std::clamp(-Rt(2, 0), -1.0, 1.0)));
+      trace.num(std::atan2(Rt(1, 0), Rt(0, 0)));
+      for (int f = 0; f < 2; ++f) {
+        const Eigen::Vector4d so = rig->sole(f);
+        trace.num(so[0]).num(so[1]).num(so[2]).num(so[3]);
+      }
+      trace.num(rig->ik_result.residual);
       for (int k = 0; k < rig->robot.model.nq(); ++k) trace.num(h.q()[k]);
     }
     trace.endRow();
@@ -317,6 +390,7 @@ int runSession(const RunOptions& opt) {
   if (rig) {
     j["summary"]["fallen"] = fallen;
     j["summary"]["fall_time_s"] = fallen ? nlohmann::json(fall_time) : nlohmann::json(nullptr);
+    j["summary"]["sim_time_s"] = last_tick * params.control_dt;
     j["summary"]["realtime_factor"] = ticks * params.control_dt / wall;
     j["summary"]["physics_tick_us"] = percentiles(physics_us);
   }
@@ -324,7 +398,7 @@ int runSession(const RunOptions& opt) {
   std::printf("walksim: %s: %.1f s simulated in %.2f s wall (%s), %d steps, %d QP failures%s; outputs in %s\n",
               session.name.c_str(), ticks * params.control_dt, wall, rig ? "physics" : "open loop",
               static_cast<int>(pg.footsteps().size()) - 2, failures, fallen ? ", FELL" : "", out.string().c_str());
-  return kExitOk;
+  return fallen ? kExitFell : kExitOk;
 }
 
 }  // namespace walksim

@@ -25,6 +25,7 @@ struct RunOptions {
 constexpr int kExitOk = 0;
 constexpr int kExitError = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitFell = 3;  // the robot fell: the run ended there
 
 // Returns the process exit code; throws SessionError / ConfigError / std::runtime_error
 // for bad input.

@@ -22,7 +22,7 @@ namespace physics {
 struct PhysicsParams {
   double dt = 0.001;            // physics step [s]
   double friction = 1.0;        // ground and sole friction coefficient
-  double kp_leg = 3000.0;       // servo stiffness of the joints between the base and a foot [Nm/rad]
+  double kp_leg = 8000.0;       // servo stiffness of the joints between the base and a foot [Nm/rad]
   double kd_leg = 60.0;         // their damping [Nms/rad]
   double kp_other = 300.0;      // arms, head, ... [Nm/rad]
   double kd_other = 6.0;

@@ -2,6 +2,7 @@
 // solve) in steady walking at 0.2 m/s, for N = 16, 32, 64; and, as the floor, one dense
 // Cholesky factorisation and solve of the same unconstrained translation Hessian.
 #include <chrono>
+#include <memory>
 
 #include <Eigen/Cholesky>
 #include <benchmark/benchmark.h>
@@ -10,17 +11,18 @@
 
 namespace {
 
-walker::PatternGenerator walking(int N) {
+std::unique_ptr<walker::PatternGenerator> walking(int N) {
   walker::WalkerParams p;
   p.N = N;
-  walker::PatternGenerator pg(p);
-  pg.setCommand({0.2, 0.0, 0.0});
-  for (int n = 0; n < 5000; ++n) pg.tick();  // into steady walking
+  auto pg = std::make_unique<walker::PatternGenerator>(p);
+  pg->setCommand({0.2, 0.0, 0.0});
+  for (int n = 0; n < 5000; ++n) pg->tick();  // into steady walking
   return pg;
 }
 
 void MpcSample(benchmark::State& st) {
-  walker::PatternGenerator pg = walking(static_cast<int>(st.range(0)));
+  auto pgp = walking(static_cast<int>(st.range(0)));
+  walker::PatternGenerator& pg = *pgp;
   const int tps = pg.params().ticksPerSample();
   int64_t iters = 0, n = 5000;
   for (auto _ : st) {
@@ -42,7 +44,8 @@ void MpcSample(benchmark::State& st) {
 BENCHMARK(MpcSample)->Arg(16)->Arg(32)->Arg(64)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 void CholeskyFloor(benchmark::State& st) {
-  walker::PatternGenerator pg = walking(static_cast<int>(st.range(0)));
+  auto pgp = walking(static_cast<int>(st.range(0)));
+  walker::PatternGenerator& pg = *pgp;
   const Eigen::MatrixXd Q = pg.translation().problem().Q;
   const Eigen::VectorXd p = pg.translation().problem().p;
   Eigen::LLT<Eigen::MatrixXd> llt(Q.rows());
@@ -56,7 +59,8 @@ void CholeskyFloor(benchmark::State& st) {
 BENCHMARK(CholeskyFloor)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
 
 void InterpolationTick(benchmark::State& st) {
-  walker::PatternGenerator pg = walking(16);
+  auto pgp = walking(16);
+  walker::PatternGenerator& pg = *pgp;
   const int tps = pg.params().ticksPerSample();
   int64_t n = 5000;
   for (auto _ : st) {

@@ -12,7 +12,18 @@ const WalkerParams& validated(const WalkerParams& p) {
 }
 }  // namespace
 
-PatternGenerator::PatternGenerator(const WalkerParams& p)
+namespace {
+StartPose sideBySide(const WalkerParams& p) {
+  StartPose s;
+  s.feet[0] = {0.0, p.feet_distance / 2.0, 0.0};
+  s.feet[1] = {0.0, -p.feet_distance / 2.0, 0.0};
+  return s;
+}
+}  // namespace
+
+PatternGenerator::PatternGenerator(const WalkerParams& p) : PatternGenerator(p, sideBySide(p)) {}
+
+PatternGenerator::PatternGenerator(const WalkerParams& p, const StartPose& start)
     : p_(validated(p)),
       m_(p.N, p.T, p.com_height / p.g),
       fsm_(p),
@@ -21,14 +32,15 @@ PatternGenerator::PatternGenerator(const WalkerParams& p)
       oqp_(p_, m_),
       tqp_(p_, m_, cop_, place_),
       tps_(p.ticksPerSample()) {
-  ground_[0] = {0.0, p.feet_distance / 2.0, 0.0};
-  ground_[1] = {0.0, -p.feet_distance / 2.0, 0.0};
+  ground_[0] = start.feet[0];
+  ground_[1] = start.feet[1];
   support_.phase = SupportPhase::Double;
   support_.foot = other(p.first_swing);
   for (int a = 0; a < 2; ++a) {
-    c_[a].setZero();
-    footyaw_[a].setZero();
+    c_[a] = Eigen::Vector3d(start.com[a], 0.0, 0.0);
+    footyaw_[a] = Eigen::Vector3d(start.feet[a].yaw, 0.0, 0.0);
   }
+  trunk_ = Eigen::Vector3d(0.5 * (start.feet[0].yaw + start.feet[1].yaw), 0.0, 0.0);
   footsteps_.reserve(1024);
   for (int f = 0; f < 2; ++f) {
     Footstep s;

@@ -61,10 +61,22 @@ struct WalkerEvent {
   std::string what;
 };
 
+// Where the robot stands when the walker starts: at rest, feet flat.
+struct StartPose {
+  Eigen::Vector2d com{0, 0};
+  FootPose feet[2] = {{0.0, 0.1, 0.0}, {0.0, -0.1, 0.0}};
+};
+
 class PatternGenerator {
  public:
-  // Both feet side by side around the origin, the CoM above their middle, at rest.
+  // Both feet side by side around the origin (feet_distance apart), the CoM above their
+  // middle, at rest.
   explicit PatternGenerator(const WalkerParams& p);
+  // From a given stance (a simulated robot's): the feet must stand side by side.
+  PatternGenerator(const WalkerParams& p, const StartPose& start);
+  // Its parts hold references to its model: it cannot be copied or moved.
+  PatternGenerator(const PatternGenerator&) = delete;
+  PatternGenerator& operator=(const PatternGenerator&) = delete;
 
   void setCommand(const VelocityCommand& c) { cmd_ = c; }
   const VelocityCommand& command() const { return cmd_; }

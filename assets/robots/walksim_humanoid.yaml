@@ -6,19 +6,19 @@ feet:
   left:  {link: l_foot, sole_length: 0.22, sole_width: 0.14, sole_center: [0, 0, -0.105]}
   right: {link: r_foot, sole_length: 0.22, sole_width: 0.14, sole_center: [0, 0, -0.105]}
 postures:
-  half_sitting:   # knees bent, CoM about 0.81 m above the soles; joints not named are 0
-    l_hip_pitch: -0.45
-    l_knee: 0.9
-    l_ankle_pitch: -0.45
-    r_hip_pitch: -0.45
-    r_knee: 0.9
-    r_ankle_pitch: -0.45
+  half_sitting:   # knees bent, CoM 0.81 m above the middle of the soles; joints not named are 0
+    l_hip_pitch: -0.4991
+    l_knee: 0.9038
+    l_ankle_pitch: -0.4047
+    r_hip_pitch: -0.4991
+    r_knee: 0.9038
+    r_ankle_pitch: -0.4047
     l_shoulder_roll: 0.1
     r_shoulder_roll: -0.1
     l_elbow: -0.3
     r_elbow: -0.3
 servo:            # torque PD gains of the joint servo [Nm/rad, Nms/rad]
-  kp_leg: 3000
+  kp_leg: 8000
   kd_leg: 60
   kp_other: 300
   kd_other: 6
