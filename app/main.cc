@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   run->add_flag("--no-physics", no_physics, "Run the walker alone, open loop (no simulated robot)");
+  run->add_flag("--drive-robot", opt.drive_robot,
+                "Let the walker drive the simulated robot through whole-body IK (experimental: no stabiliser "
+                "yet, the robot falls within a few steps)");
   run->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
       ->check(CLI::ExistingFile);
   run->add_option("--out", opt.out_dir, "Output folder (default: out/<session name>/)");

@@ -126,6 +126,12 @@ struct Rig {
     q_prev = ik_q;
     h->setTargets(ik_q, dq_ref);
   }
+  // Until the walker drives the robot, the servo holds the half-sitting posture.
+  void hold() {
+    dq_ref.setZero();
+    h->setTargets(robot.half_sitting, dq_ref);
+    ik_result = {};
+  }
   // Measured CoM velocity: the CoM Jacobian times the measured generalised velocity.
   Eigen::Vector3d comVelocity() {
     walker::forwardKinematics(robot.model, h->basePose(), h->q(), data);
@@ -246,7 +252,8 @@ int runSession(const RunOptions& opt) {
         const int link = e.link.empty() ? rig->robot.trunk_index : rig->robot.model.linkIndex(e.link);
         rig->h->push(link, Eigen::Vector3d(e.force[0], e.force[1], e.force[2]), e.push_duration);
       }
-      rig->track(r, params.control_dt);
+      if (opt.drive_robot) rig->track(r, params.control_dt);
+      else rig->hold();
       const auto p0 = Clock::now();
       if (n > 0) rig->h->step();
       physics_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - p0).count());
@@ -357,7 +364,7 @@ int runSession(const RunOptions& opt) {
     ev.push_back(x);
   }
   j["session"] = {{"name", session.name}, {"path", session.path}, {"duration", session.duration}, {"events", ev}};
-  j["mode"] = rig ? "physics" : "open_loop";
+  j["mode"] = rig ? (opt.drive_robot ? "physics_ik" : "physics") : "open_loop";
   if (rig) {
     nlohmann::json joints = nlohmann::json::array();
     for (int k = 0; k < rig->robot.model.nq(); ++k) {

@@ -1,8 +1,8 @@
 #pragma once
 // `walksim run SESSION`: the walker plans and, unless --no-physics, the humanoid is simulated
 // in Bullet; writes trace.csv, footsteps.csv, run.json and the plots into the output folder.
-// Until the walker drives the robot through IK, the physics holds the robot's half-sitting
-// posture while the walker plans.
+// By default the physics holds the robot's half-sitting posture while the walker plans;
+// with drive_robot the walker drives it through whole-body IK (no stabiliser yet).
 #include <string>
 
 #include "app/session.h"
@@ -18,6 +18,7 @@ struct RunOptions {
   std::string dump_qp;       // empty: no dump
   bool plots = true;
   bool physics = true;
+  bool drive_robot = false;  // walker -> IK -> servo targets (experimental)
   std::string robot_path;    // empty: the default humanoid
 };
 

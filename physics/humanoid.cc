@@ -104,6 +104,9 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     }
   W.world.setGravity(btVector3(0, 0, -9.81));
   W.world.getSolverInfo().m_numIterations = p.solver_iterations;
+  // Coulomb friction in both tangent directions (Bullet's default has one, along the
+  // sliding velocity, which lets a sole slip sideways and spin)
+  W.world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 
   // collision shapes, in each link's CoM frame
   for (int k = 0; k <= nl; ++k) {

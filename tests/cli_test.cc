@@ -167,6 +167,28 @@ TEST_F(Cli, StandingInPhysicsWritesTheMeasuredColumns) {
   EXPECT_NEAR(j["params"]["com_height"].get<double>(), 0.81, 0.01);
 }
 
+TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {
+  // No stabiliser yet: the robot may fall. Either way the contract holds: a fall ends the run
+  // with exit 3 and is in the trace and run.json; the IK meets its targets while upright.
+  const int rc = run("run " + kSrc + "/assets/sessions/paper-fig4-slow.yaml --drive-robot --no-plots --out " +
+                     dir.string());
+  ASSERT_TRUE(rc == 0 || rc == 3) << rc;
+  const auto rows = readCsv(dir / "trace.csv");
+  const auto& h = rows[0];
+  const size_t fallen = std::find(h.begin(), h.end(), "fallen") - h.begin();
+  const size_t ik = std::find(h.begin(), h.end(), "ik_residual") - h.begin();
+  ASSERT_LT(ik, h.size());
+  const auto j = nlohmann::json::parse(slurp(dir / "run.json"));
+  EXPECT_EQ(j["mode"], "physics_ik");
+  EXPECT_EQ(j["summary"]["fallen"].get<bool>(), rc == 3);
+  EXPECT_EQ(rows.back()[fallen], rc == 3 ? "1" : "0");
+  for (size_t r = 1; r < rows.size() && r < 200; ++r) EXPECT_LT(std::stod(rows[r][ik]), 1e-5) << "row " << r;
+  for (const char* c : {"meas_com_vx", "meas_com_vy", "meas_trunk_roll", "meas_trunk_pitch", "meas_trunk_yaw",
+                        "meas_lfoot_x", "meas_lfoot_y", "meas_lfoot_z", "meas_lfoot_yaw", "meas_rfoot_x",
+                        "meas_rfoot_y", "meas_rfoot_z", "meas_rfoot_yaw"})
+    EXPECT_NE(std::find(h.begin(), h.end(), c), h.end()) << c;
+}
+
 TEST_F(Cli, RobotInfoAndBadRobots) {
   const std::string out = (dir / "info.txt").string();
   fs::create_directories(dir);
