@@ -84,10 +84,25 @@ RobotDescription loadRobot(const std::string& given) {
   if (const YAML::Node s = root["servo"]) {
     for (const auto& kv : s) {
       const std::string k = kv.first.as<std::string>();
+      if (k == "joints") {  // per-joint gains: {name: [kp, kd]}
+        for (const auto& jv : kv.second) {
+          const std::string jn = jv.first.as<std::string>();
+          const int ji = r.model.jointIndex(jn);
+          if (ji < 0 || r.model.joints()[ji].q < 0)
+            throw walker::RobotModelError(at(p, jv.first) + "servo.joints: no actuated joint '" + jn + "'");
+          if (!jv.second.IsSequence() || jv.second.size() != 2)
+            throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected [kp, kd]");
+          const double kp = num(p, jv.second[0], "kp"), kd = num(p, jv.second[1], "kd");
+          if (!(kp >= 0 && kd >= 0))
+            throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected gains >= 0");
+          r.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
+        }
+        continue;
+      }
       double* dst = k == "kp_leg" ? &r.kp_leg : k == "kd_leg" ? &r.kd_leg : k == "kp_other" ? &r.kp_other
                   : k == "kd_other" ? &r.kd_other : nullptr;
       if (!dst) throw walker::RobotModelError(at(p, kv.first) + "servo: unknown gain '" + k +
-                                              "' (expected kp_leg, kd_leg, kp_other, kd_other)");
+                                              "' (expected kp_leg, kd_leg, kp_other, kd_other, joints)");
       *dst = num(p, kv.second, "servo." + k);
       if (!(*dst >= 0)) throw walker::RobotModelError(at(p, kv.second) + "servo." + k + ": expected a gain >= 0");
     }

@@ -3,6 +3,7 @@
 // beside it saying which links are the feet (with their soles) and the trunk, and its named
 // postures -- so that another humanoid needs no code change.
 #include <string>
+#include <vector>
 
 #include "walker/robot_model.h"
 
@@ -27,6 +28,11 @@ struct RobotDescription {
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
   // joint servo gains (physics::PhysicsParams' defaults unless the description sets them)
   double kp_leg = 8000.0, kd_leg = 60.0, kp_other = 300.0, kd_other = 6.0;
+  struct JointGain {
+    int q;
+    double kp, kd;
+  };
+  std::vector<JointGain> joint_gains;  // per-joint overrides
 };
 
 // `path`: the YAML description, or a URDF with its description beside it (same stem, .yaml).

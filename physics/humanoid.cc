@@ -165,6 +165,10 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     kp_[k] = leg ? p.kp_leg : p.kp_other;
     kd_[k] = leg ? p.kd_leg : p.kd_other;
   }
+  for (const auto& [k, kp, kd] : p.joint_gains) {
+    kp_[k] = kp;
+    kd_[k] = kd;
+  }
   btAlignedObjectArray<btQuaternion> wq;
   btAlignedObjectArray<btVector3> wv;
   mb_->forwardKinematics(wq, wv);

@@ -5,6 +5,7 @@
 // URDF's effort limits, sensors that report what a real robot's would, and pushes.
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,8 @@ struct PhysicsParams {
   double kp_other = 300.0;      // arms, head, ... [Nm/rad]
   double kd_other = 6.0;
   int solver_iterations = 50;   // contact solver iterations per step
+  // per-joint overrides: (q index, kp, kd)
+  std::vector<std::tuple<int, double, double>> joint_gains;
 };
 
 struct ContactPoint {
