@@ -1,5 +1,5 @@
 // One MPC sample of the walker (support FSM, orientation QP, translation QP assembly and
-// solve) in steady walking at 0.2 m/s, for N = 16, 32, 64; and, as the floor, one dense
+// solve) in steady walking at 0.2 m/s, straight and turning, for N = 16, 32, 64; and, as the floor, one dense
 // Cholesky factorisation and solve of the same unconstrained translation Hessian.
 #include <chrono>
 #include <memory>
@@ -11,17 +11,17 @@
 
 namespace {
 
-std::unique_ptr<walker::PatternGenerator> walking(int N) {
+std::unique_ptr<walker::PatternGenerator> walking(int N, double wz = 0.0) {
   walker::WalkerParams p;
   p.N = N;
   auto pg = std::make_unique<walker::PatternGenerator>(p);
-  pg->setCommand({0.2, 0.0, 0.0});
+  pg->setCommand({0.2, 0.0, wz});
   for (int n = 0; n < 5000; ++n) pg->tick();  // into steady walking
   return pg;
 }
 
 void MpcSample(benchmark::State& st) {
-  auto pgp = walking(static_cast<int>(st.range(0)));
+  auto pgp = walking(static_cast<int>(st.range(0)), st.range(1) / 100.0);
   walker::PatternGenerator& pg = *pgp;
   const int tps = pg.params().ticksPerSample();
   int64_t iters = 0, n = 5000;
@@ -41,7 +41,18 @@ void MpcSample(benchmark::State& st) {
   st.counters["qp_iters"] = benchmark::Counter(static_cast<double>(iters), benchmark::Counter::kAvgIterations);
   st.counters["n_vars"] = pg.translation().problem().n();
 }
-BENCHMARK(MpcSample)->Arg(16)->Arg(32)->Arg(64)->UseManualTime()->Unit(benchmark::kMicrosecond);
+// second argument: the yaw-rate reference in 1/100 rad/s (0: straight, where the orientation
+// preview has nothing to turn and is skipped; 20: turning, where it is solved every sample)
+BENCHMARK(MpcSample)
+    ->ArgNames({"N", "wz_centi"})
+    ->Args({16, 0})
+    ->Args({16, 20})
+    ->Args({32, 0})
+    ->Args({32, 20})
+    ->Args({64, 0})
+    ->Args({64, 20})
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
 
 void CholeskyFloor(benchmark::State& st) {
   auto pgp = walking(static_cast<int>(st.range(0)));

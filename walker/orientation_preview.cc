@@ -153,6 +153,22 @@ void OrientationPreview::solve(const SupportFsm& fsm, const Preview& pv, const E
                                const Eigen::Vector3d foot[2], double wz, OrientationPlan& out) {
   const int N = m_.N;
   out.iterations = 0;
+  // Nothing to turn: no yaw-rate reference, trunk and feet aligned and at rest. Zero jerks
+  // then cost nothing and break no constraint, so they are the exact optimum: skip the QP.
+  const bool still = wz == 0.0 && trunk[1] == 0.0 && trunk[2] == 0.0 &&
+                     foot[0] == Eigen::Vector3d(trunk[0], 0, 0) && foot[1] == Eigen::Vector3d(trunk[0], 0, 0);
+  if (still) {
+    out.status = QpStatus::Optimal;
+    out.relaxed = 0;
+    out.trunk.setConstant(N + 1, trunk[0]);
+    out.trunk_rate.setZero(N + 1);
+    out.foot[0].setConstant(N + 1, trunk[0]);
+    out.foot[1].setConstant(N + 1, trunk[0]);
+    out.jerk_trunk = out.jerk_foot[0] = out.jerk_foot[1] = 0.0;
+    warm_.clear();
+    prev_sample_ = pv.sample;
+    return;
+  }
   for (int relax = 0; relax < 3; ++relax) {
     build(fsm, pv, trunk, foot, wz, relax);
     // hot start: last solve's active rows, moved one sample earlier
