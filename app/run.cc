@@ -107,12 +107,15 @@ struct Rig {
     }
     return s;
   }
-  double comHeight() {
+  // The walker's parameters that describe the robot: taken from it unless the config set them.
+  void adapt(walker::WalkerParams& p, const std::set<std::string>& set_by_config) {
     walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
     const walker::StartPose s = startPose();
-    (void)s;
-    walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
-    return walker::centerOfMass(robot.model, data).z();
+    if (!set_by_config.count("com_height")) p.com_height = walker::centerOfMass(robot.model, data).z();
+    if (!set_by_config.count("feet_distance"))
+      p.feet_distance = std::hypot(s.feet[0].x - s.feet[1].x, s.feet[0].y - s.feet[1].y);
+    if (!set_by_config.count("foot_length")) p.foot_length = std::min(robot.feet[0].length, robot.feet[1].length);
+    if (!set_by_config.count("foot_width")) p.foot_width = std::min(robot.feet[0].width, robot.feet[1].width);
   }
   // The walker's reference becomes joint targets (IK), with feed-forward velocities.
   void track(const walker::WalkingReference& r, double dt) {
@@ -168,8 +171,8 @@ int runSession(const RunOptions& opt) {
   std::unique_ptr<Rig> rig;
   if (opt.physics) {
     rig = std::make_unique<Rig>(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path);
-    // the walker plans for the robot's own CoM height unless the config says otherwise
-    if (!keys.count("com_height")) params.com_height = rig->comHeight();
+    // the walker plans for the robot's CoM height, stance and soles unless the config says otherwise
+    rig->adapt(params, keys);
   }
   walker::validate(params);
   if (!(opt.trace_rate > 0) || !std::isfinite(opt.trace_rate))
