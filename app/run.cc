@@ -212,6 +212,9 @@ int runSession(const RunOptions& opt) {
   bool fallen = false;
   double fall_time = -1.0;
   int64_t last_tick = ticks;  // a fall ends the run early
+  // measured pose of each footstep's sole when it touched down (physics): x, y, yaw
+  std::vector<Eigen::Vector3d> landed;
+  landed.reserve(1024);
   // pushes, in time order, become forces on the simulated robot
   size_t next_push = 0;
   std::vector<const SessionEvent*> pushes;
@@ -263,6 +266,10 @@ int runSession(const RunOptions& opt) {
       physics_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - p0).count());
       meas_com = rig->h->com();
       if (!rig->h->cop(meas_cop)) meas_cop = meas_com.head<2>();
+      while (landed.size() < pg.footsteps().size()) {
+        const Eigen::Vector4d so = rig->sole(static_cast<int>(pg.footsteps()[landed.size()].foot));
+        landed.emplace_back(so[0], so[1], so[3]);
+      }
       if (!fallen && rig->fallen()) {
         fallen = true;
         fall_time = t;
@@ -320,12 +327,18 @@ int runSession(const RunOptions& opt) {
   // footsteps.csv
   {
     telemetry::CsvWriter fs;
-    fs.open((out / "footsteps.csv").string(), {"index", "foot", "t_liftoff", "t_touchdown", "x", "y", "yaw"});
+    std::vector<std::string> cols = {"index", "foot", "t_liftoff", "t_touchdown", "x", "y", "yaw"};
+    if (rig) cols.insert(cols.end(), {"meas_x", "meas_y", "meas_yaw"});
+    fs.open((out / "footsteps.csv").string(), cols);
     for (const auto& s : pg.footsteps()) {
       fs.integer(s.index).text(walker::name(s.foot).data());
       if (s.t_liftoff < 0) fs.empty();
       else fs.num(s.t_liftoff);
       fs.num(s.t_touchdown).num(s.x).num(s.y).num(s.yaw);
+      if (rig) {
+        const Eigen::Vector3d m = landed[s.index];
+        fs.num(m.x()).num(m.y()).num(m.z());
+      }
       fs.endRow();
     }
   }
