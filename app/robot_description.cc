@@ -100,9 +100,9 @@ RobotDescription loadRobot(const std::string& given) {
         continue;
       }
       double* dst = k == "kp_leg" ? &r.kp_leg : k == "kd_leg" ? &r.kd_leg : k == "kp_other" ? &r.kp_other
-                  : k == "kd_other" ? &r.kd_other : nullptr;
+                  : k == "kd_other" ? &r.kd_other : k == "motor_damping" ? &r.motor_damping : nullptr;
       if (!dst) throw walker::RobotModelError(at(p, kv.first) + "servo: unknown gain '" + k +
-                                              "' (expected kp_leg, kd_leg, kp_other, kd_other, joints)");
+                                              "' (expected kp_leg, kd_leg, kp_other, kd_other, motor_damping, joints)");
       *dst = num(p, kv.second, "servo." + k);
       if (!(*dst >= 0)) throw walker::RobotModelError(at(p, kv.second) + "servo." + k + ": expected a gain >= 0");
     }

@@ -28,6 +28,7 @@ struct RobotDescription {
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
   // joint servo gains (physics::PhysicsParams' defaults unless the description sets them)
   double kp_leg = 8000.0, kd_leg = 60.0, kp_other = 300.0, kd_other = 6.0;
+  double motor_damping = 0.0;  // see physics::PhysicsParams
   struct JointGain {
     int q;
     double kp, kd;

@@ -83,6 +83,7 @@ struct Rig {
     pp.kd_leg = robot.kd_leg;
     pp.kp_other = robot.kp_other;
     pp.kd_other = robot.kd_other;
+    pp.motor_damping = robot.motor_damping;
     for (const auto& g : robot.joint_gains) pp.joint_gains.emplace_back(g.q, g.kp, g.kd);
     const int feet[2] = {robot.feet[0].link_index, robot.feet[1].link_index};
     const Eigen::Vector3d soles[2] = {robot.feet[0].center, robot.feet[1].center};

@@ -16,6 +16,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 namespace physics {
@@ -50,6 +51,7 @@ struct Humanoid::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // by q index, when motor_damping > 0
   std::vector<int> collider_link;  // model link of each collider
 };
 
@@ -169,6 +171,13 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     kp_[k] = kp;
     kd_[k] = kd;
   }
+  if (p.motor_damping > 0)
+    for (int k = 0; k < nq; ++k) {
+      const walker::RobotJoint& j = m.qJoint(k);
+      W.motors.push_back(std::make_unique<btMultiBodyJointMotor>(mb_, j.child - 1, 0.0, j.effort * p.dt));
+      W.motors.back()->setVelocityTarget(0.0, p.motor_damping);
+      W.world.addMultiBodyConstraint(W.motors.back().get());
+    }
   btAlignedObjectArray<btQuaternion> wq;
   btAlignedObjectArray<btVector3> wv;
   mb_->forwardKinematics(wq, wv);
@@ -179,6 +188,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
 Humanoid::~Humanoid() {
   auto& W = *w_impl_;
   for (auto& l : W.limits) W.world.removeMultiBodyConstraint(l.get());
+  for (auto& mo : W.motors) W.world.removeMultiBodyConstraint(mo.get());
   for (auto& c : W.colliders) W.world.removeCollisionObject(c.get());
   W.world.removeRigidBody(W.ground.get());
   W.world.removeMultiBody(mb_);
@@ -197,7 +207,9 @@ void Humanoid::step() {
   // torque PD, within the effort limits, re-applied every step
   for (int k = 0; k < m_.nq(); ++k) {
     const walker::RobotJoint& j = m_.qJoint(k);
-    double t = kp_[k] * (qref_[k] - q_[k]) + kd_[k] * (dqref_[k] - dq_[k]);
+    const bool motor = !w_impl_->motors.empty();
+    double t = kp_[k] * (qref_[k] - q_[k]) + (motor ? 0.0 : kd_[k] * (dqref_[k] - dq_[k]));
+    if (motor) w_impl_->motors[k]->setVelocityTarget(dqref_[k], p_.motor_damping);
     if (j.effort > 0) t = std::clamp(t, -j.effort, j.effort);
     tau_[k] = t;
     mb_->addJointTorque(j.child - 1, t);

@@ -28,6 +28,9 @@ struct PhysicsParams {
   double kp_other = 300.0;      // arms, head, ... [Nm/rad]
   double kd_other = 6.0;
   int solver_iterations = 50;   // contact solver iterations per step
+  // implicit damping: a velocity motor per joint, solved with the contacts, removes this
+  // fraction of the velocity error each step (0: off; the explicit kd then applies alone)
+  double motor_damping = 0.0;
   // per-joint overrides: (q index, kp, kd)
   std::vector<std::tuple<int, double, double>> joint_gains;
 };

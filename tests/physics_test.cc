@@ -23,6 +23,7 @@ struct Robot {
     params.kd_leg = r.kd_leg;
     params.kp_other = r.kp_other;
     params.kd_other = r.kd_other;
+    params.motor_damping = r.motor_damping;
   }
 };
 
