@@ -187,17 +187,23 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   const int ds = static_cast<int>(pv.sample - prev_sample_);
   const int dk = static_cast<int>(pv.state[0].step_number - prev_step_);
   const int prev_ncop = 4 * N;
+  const int prev_rows = prev_ncop + 5 * prev_m_;
+  const int nterm = qp_.mA() - 4 * N - 5 * m;  // 4 with the terminal rows, else 0
   for (int id : warm_) {
-    if (id >= 2 * (prev_ncop + 5 * prev_m_)) continue;  // terminal rows and bounds: rebuilt
     int row = id / 2;
     const int side = id % 2;
-    if (row < prev_ncop) {
+    if (row < prev_ncop) {  // CoP rows: one sample earlier
       row -= 4 * ds;
       if (row < 0) continue;
-    } else {
+    } else if (row < prev_rows) {  // placement rows: one footstep earlier after a step
       row -= prev_ncop + 5 * dk;
       if (row < 0 || row >= 5 * m) continue;
       row += 4 * N;
+    } else if (row < prev_mA_) {  // terminal rows: the same edge of the new last polygon
+      if (nterm == 0) continue;
+      row += 4 * N + 5 * m - prev_rows;
+    } else {
+      continue;  // bounds are rebuilt every sample
     }
     shifted_.push_back(2 * row + side);
   }
@@ -215,6 +221,7 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   out.active = static_cast<int>(res_.active.size());
   warm_ = res_.active;
   prev_m_ = m;
+  prev_mA_ = qp_.mA();
   prev_sample_ = pv.sample;
   prev_step_ = pv.state[0].step_number;
   if (res_.status != QpStatus::Optimal) return;

@@ -69,7 +69,7 @@ class TranslationQp {
   QpSolver solver_;
   QpResult res_;
   std::vector<int> warm_, shifted_;
-  int prev_m_ = 0;
+  int prev_m_ = 0, prev_mA_ = 0;
   int64_t prev_sample_ = -1, prev_step_ = 0;
 };
 
