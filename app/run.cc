@@ -38,25 +38,6 @@ nlohmann::json vertices(const walker::ConvexPolygon& p) {
   return a;
 }
 
-// Distance of the planned CoP outside the support polygon at this tick (<= 0 inside):
-// the stance sole in single support, the hull of both soles in double support.
-double copViolation(const walker::WalkingReference& r, const walker::CopPolygons& cop) {
-  auto sole = [&](int f) {
-    std::vector<Eigen::Vector2d> pts;
-    const Eigen::Matrix2d R = walker::rot2(r.foot[f].yaw);
-    for (const auto& v : cop.single.vertices) pts.push_back(Eigen::Vector2d(r.foot[f].x, r.foot[f].y) + R * v);
-    return pts;
-  };
-  if (r.foot[0].contact && r.foot[1].contact) {
-    auto pts = sole(0);
-    const auto b = sole(1);
-    pts.insert(pts.end(), b.begin(), b.end());
-    return walker::convexHull(pts).violation(r.cop);
-  }
-  const int f = r.foot[0].contact ? 0 : 1;
-  return walker::ConvexPolygon::fromVertices(sole(f)).violation(r.cop);
-}
-
 const std::vector<std::string> kTraceColumns = {
     "t", "phase", "ref_vx", "ref_vy", "ref_wz", "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_ax", "com_ay",
     "trunk_yaw", "trunk_wz", "cop_x", "cop_y", "lfoot_x", "lfoot_y", "lfoot_z", "lfoot_yaw", "rfoot_x", "rfoot_y",
@@ -251,7 +232,7 @@ int runSession(const RunOptions& opt) {
       iters_max = std::max(iters_max, s.iterations);
       if (!opt.dump_qp.empty()) dump.write(solves - 1, t, pg.translation().problem(), pg.translation().result());
     }
-    max_violation = std::max(max_violation, copViolation(r, pg.copPolygons()));
+    max_violation = std::max(max_violation, r.copOutside(pg.copPolygons()));
     Eigen::Vector3d meas_com(0, 0, 0);
     Eigen::Vector2d meas_cop(0, 0);
     if (rig) {

@@ -11,6 +11,7 @@ endfunction()
 
 walksim_test(qp_solver_test)
 walksim_test(jerk_integration_test)
+walksim_test(polygon_test)
 walksim_test(support_fsm_test)
 walksim_test(walker_properties_test)
 walksim_test(session_config_test)

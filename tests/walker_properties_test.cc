@@ -30,16 +30,6 @@ struct Walk {
   std::vector<WalkerEvent> events;
 };
 
-ConvexPolygon soleHull(const WalkingReference& r, const CopPolygons& cop) {
-  std::vector<Eigen::Vector2d> pts;
-  for (int f = 0; f < 2; ++f) {
-    if (!r.foot[f].contact) continue;
-    for (const auto& v : cop.single.vertices)
-      pts.push_back(Eigen::Vector2d(r.foot[f].x, r.foot[f].y) + rot2(r.foot[f].yaw) * v);
-  }
-  return convexHull(pts);
-}
-
 Walk walk(const walksim::Session& s, const WalkerParams& p = {}) {
   PatternGenerator pg(p);
   walksim::SessionPlayer player(s);
@@ -54,7 +44,7 @@ Walk walk(const walksim::Session& s, const WalkerParams& p = {}) {
     pg.setCommand(cmd);
     const WalkingReference& r = pg.tick();
     w.ticks.push_back({r, cmd});
-    w.worst_cop_between = std::max(w.worst_cop_between, soleHull(r, pg.copPolygons()).violation(r.cop));
+    w.worst_cop_between = std::max(w.worst_cop_between, r.copOutside(pg.copPolygons()));
     if (n % tps != 0) continue;
     ++w.solves;
     const auto& res = pg.translation().result();

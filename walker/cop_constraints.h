@@ -28,4 +28,20 @@ struct CopPolygons {
   double feet_distance;
 };
 
+// How far the point p lies outside the feet on the ground (<= 0 inside): the sole polygon
+// `sole` (foot frame) placed at each foot whose `contact` is set, and the convex hull of both
+// when both are down. Allocates nothing.
+inline double outsideSupport(const ConvexPolygon& sole, const FootPose feet[2], const bool contact[2],
+                             const Eigen::Vector2d& p) {
+  std::array<Eigen::Vector2d, 16> pts;
+  size_t n = 0;
+  for (int f = 0; f < 2; ++f) {
+    if (!contact[f]) continue;
+    const Eigen::Matrix2d R = rot2(feet[f].yaw);
+    for (const auto& v : sole.vertices)
+      if (n < pts.size()) pts[n++] = Eigen::Vector2d(feet[f].x, feet[f].y) + R * v;
+  }
+  return n >= 3 ? hullViolation(pts, n, p) : 1e300;
+}
+
 }  // namespace walker

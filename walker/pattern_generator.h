@@ -34,6 +34,13 @@ struct WalkingReference {
   Eigen::Vector2d cop{0, 0};  // planned CoP, eq. (7)-(8)
   // "double", "left" or "right": the foot or feet on the ground
   const char* phase = "double";
+
+  // How far the planned CoP lies outside the soles on the ground (<= 0 inside).
+  double copOutside(const CopPolygons& cop) const {
+    const FootPose feet[2] = {{foot[0].x, foot[0].y, foot[0].yaw}, {foot[1].x, foot[1].y, foot[1].yaw}};
+    const bool contact[2] = {foot[0].contact, foot[1].contact};
+    return outsideSupport(cop.single, feet, contact, this->cop);
+  }
 };
 
 // One landed footstep (footsteps.csv).
