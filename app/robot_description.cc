@@ -21,6 +21,17 @@ double num(const std::string& path, const YAML::Node& n, const std::string& what
 
 }  // namespace
 
+physics::PhysicsParams RobotDescription::physicsParams() const {
+  physics::PhysicsParams pp;
+  pp.kp_leg = kp_leg;
+  pp.kd_leg = kd_leg;
+  pp.kp_other = kp_other;
+  pp.kd_other = kd_other;
+  pp.motor_damping = motor_damping;
+  for (const auto& g : joint_gains) pp.joint_gains.emplace_back(g.q, g.kp, g.kd);
+  return pp;
+}
+
 std::string defaultRobotPath() { return std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_humanoid.yaml"; }
 
 RobotDescription loadRobot(const std::string& given) {

@@ -2,9 +2,11 @@
 // A robot for walksim: its URDF (through walker::RobotModel) and a small YAML description
 // beside it saying which links are the feet (with their soles) and the trunk, and its named
 // postures -- so that another humanoid needs no code change.
+#include <array>
 #include <string>
 #include <vector>
 
+#include "physics/humanoid.h"
 #include "walker/robot_model.h"
 
 namespace walksim {
@@ -34,6 +36,11 @@ struct RobotDescription {
     double kp, kd;
   };
   std::vector<JointGain> joint_gains;  // per-joint overrides
+
+  // The servo of this robot as the physics takes it.
+  physics::PhysicsParams physicsParams() const;
+  std::array<int, 2> footLinks() const { return {feet[0].link_index, feet[1].link_index}; }
+  std::array<Eigen::Vector3d, 2> soleCenters() const { return {feet[0].center, feet[1].center}; }
 };
 
 // `path`: the YAML description, or a URDF with its description beside it (same stem, .yaml).

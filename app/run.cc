@@ -45,6 +45,9 @@ const std::vector<std::string> kTraceColumns = {
     // extra columns
     "yaw_qp_iters", "yaw_qp_status", "lcontact", "rcontact"};
 
+// Yaw of a rotation (Z-Y-X convention).
+double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
 // The simulated robot and what its sensors say, tick by tick.
 struct Rig {
   RobotDescription robot;
@@ -54,28 +57,21 @@ struct Rig {
   double nominal_height = 0;  // trunk link height in half-sitting
   // the IK's solution (warm start of the next tick) and the last servo target
   Eigen::Isometry3d ik_base = Eigen::Isometry3d::Identity();
-  Eigen::VectorXd ik_q, q_prev, dq_ref, v;
+  Eigen::VectorXd ik_q, q_prev, dq_ref;
   walker::IkTargets targets;
   walker::IkResult ik_result;
 
   explicit Rig(const std::string& path) : robot(loadRobot(path)), data(robot.model) {
-    physics::PhysicsParams pp;
-    pp.kp_leg = robot.kp_leg;
-    pp.kd_leg = robot.kd_leg;
-    pp.kp_other = robot.kp_other;
-    pp.kd_other = robot.kd_other;
-    pp.motor_damping = robot.motor_damping;
-    for (const auto& g : robot.joint_gains) pp.joint_gains.emplace_back(g.q, g.kp, g.kd);
-    const int feet[2] = {robot.feet[0].link_index, robot.feet[1].link_index};
-    const Eigen::Vector3d soles[2] = {robot.feet[0].center, robot.feet[1].center};
-    h = std::make_unique<physics::Humanoid>(robot.model, feet, pp, robot.half_sitting_base, robot.half_sitting);
-    ik = std::make_unique<walker::WholeBodyIk>(robot.model, robot.trunk_index, feet, soles);
+    const auto feet = robot.footLinks();
+    const auto soles = robot.soleCenters();
+    h = std::make_unique<physics::Humanoid>(robot.model, feet.data(), robot.physicsParams(), robot.half_sitting_base,
+                                            robot.half_sitting);
+    ik = std::make_unique<walker::WholeBodyIk>(robot.model, robot.trunk_index, feet.data(), soles.data());
     walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
     nominal_height = data.pose[robot.trunk_index].translation().z();
     ik_base = robot.half_sitting_base;
     ik_q = q_prev = robot.half_sitting;
     dq_ref = Eigen::VectorXd::Zero(robot.model.nq());
-    v.resize(robot.model.nv());
   }
   // The walker starts from the robot as it stands: its CoM and its soles.
   walker::StartPose startPose() {
@@ -85,14 +81,13 @@ struct Rig {
     for (int f = 0; f < 2; ++f) {
       const Eigen::Isometry3d& T = data.pose[robot.feet[f].link_index];
       const Eigen::Vector3d c = T * robot.feet[f].center;
-      s.feet[f] = {c.x(), c.y(), std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
+      s.feet[f] = {c.x(), c.y(), yawOf(T.linear())};
     }
     return s;
   }
   // The walker's parameters that describe the robot: taken from it unless the config set them.
   void adapt(walker::WalkerParams& p, const std::set<std::string>& set_by_config) {
-    walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
-    const walker::StartPose s = startPose();
+    const walker::StartPose s = startPose();  // also leaves the half-sitting kinematics in `data`
     if (!set_by_config.count("com_height")) p.com_height = walker::centerOfMass(robot.model, data).z();
     if (!set_by_config.count("feet_distance"))
       p.feet_distance = std::hypot(s.feet[0].x - s.feet[1].x, s.feet[0].y - s.feet[1].y);
@@ -118,21 +113,11 @@ struct Rig {
     h->setTargets(robot.half_sitting, dq_ref);
     ik_result = {};
   }
-  // Measured CoM velocity: the CoM Jacobian times the measured generalised velocity.
-  Eigen::Vector3d comVelocity() {
-    walker::forwardKinematics(robot.model, h->basePose(), h->q(), data);
-    walker::centerOfMass(robot.model, data);
-    walker::comJacobian(robot.model, data);
-    v.head<3>() = h->baseLinearVelocity();
-    v.segment<3>(3) = h->baseAngularVelocity();
-    v.tail(robot.model.nq()) = h->dq();
-    return data.Jcom * v;
-  }
   // Measured sole pose: position of the sole centre and yaw.
   Eigen::Vector4d sole(int f) const {
     const Eigen::Isometry3d T = h->linkPose(robot.feet[f].link_index);
     const Eigen::Vector3d c = T * robot.feet[f].center;
-    return {c.x(), c.y(), c.z(), std::atan2(T.linear()(1, 0), T.linear()(0, 0))};
+    return {c.x(), c.y(), c.z(), yawOf(T.linear())};
   }
   // A fall: the trunk below 80% of its nominal height or tilted more than 30 degrees.
   bool fallen() const {
@@ -214,6 +199,10 @@ int runSession(const RunOptions& opt) {
   SessionPlayer player(session);
   std::vector<double> plot_t, plot_vx, plot_vy, plot_rvx, plot_rvy, plot_cx, plot_cy, plot_zx, plot_zy, plot_yaw,
       plot_lyaw, plot_ryaw;
+  if (opt.plots)
+    for (auto* v : {&plot_t, &plot_vx, &plot_vy, &plot_rvx, &plot_rvy, &plot_cx, &plot_cy, &plot_zx, &plot_zy,
+                    &plot_yaw, &plot_lyaw, &plot_ryaw})
+      v->reserve(ticks / every + 2);
 
   for (int64_t n = 0; n <= last_tick; ++n) {
     const double t = n * params.control_dt;
@@ -274,12 +263,12 @@ int runSession(const RunOptions& opt) {
       const Eigen::Quaterniond bq(h.basePose().linear());
       const Eigen::Vector3d bp = h.basePose().translation();
       trace.num(bp.x()).num(bp.y()).num(bp.z()).num(bq.w()).num(bq.x()).num(bq.y()).num(bq.z());
-      const Eigen::Vector3d cv = rig->comVelocity();
+      const Eigen::Vector3d cv = rig->h->comVelocity();
       trace.num(cv.x()).num(cv.y());
       const Eigen::Matrix3d Rt = h.linkPose(rig->robot.trunk_index).linear();
       // roll-pitch-yaw (Z-Y-X): yaw first, then pitch, then roll
       trace.num(std::atan2(Rt(2, 1), Rt(2, 2))).num(std::asin(std::clamp(-Rt(2, 0), -1.0, 1.0)));
-      trace.num(std::atan2(Rt(1, 0), Rt(0, 0)));
+      trace.num(yawOf(Rt));
       for (int f = 0; f < 2; ++f) {
         const Eigen::Vector4d so = rig->sole(f);
         trace.num(so[0]).num(so[1]).num(so[2]).num(so[3]);
@@ -345,6 +334,7 @@ int runSession(const RunOptions& opt) {
   }
 
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  const double sim_time = last_tick * params.control_dt;  // less than the session after a fall
   nlohmann::json j;
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : session.events) {
@@ -386,7 +376,7 @@ int runSession(const RunOptions& opt) {
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : pg.events()) events.push_back({{"t", e.t}, {"what", e.what}});
   j["walker_events"] = events;
-  j["summary"] = {{"sim_time_s", ticks * params.control_dt},
+  j["summary"] = {{"sim_time_s", sim_time},
                   {"wall_time_s", wall},
                   {"steps", static_cast<int>(pg.footsteps().size()) - 2},
                   {"qp", {{"solves", solves}, {"failures", failures}, {"iters_max", iters_max},
@@ -396,13 +386,12 @@ int runSession(const RunOptions& opt) {
   if (rig) {
     j["summary"]["fallen"] = fallen;
     j["summary"]["fall_time_s"] = fallen ? nlohmann::json(fall_time) : nlohmann::json(nullptr);
-    j["summary"]["sim_time_s"] = last_tick * params.control_dt;
-    j["summary"]["realtime_factor"] = ticks * params.control_dt / wall;
+    j["summary"]["realtime_factor"] = sim_time / wall;
     j["summary"]["physics_tick_us"] = percentiles(physics_us);
   }
   std::ofstream(out / "run.json") << j.dump(2) << "\n";
   std::printf("walksim: %s: %.1f s simulated in %.2f s wall (%s), %d steps, %d QP failures%s; outputs in %s\n",
-              session.name.c_str(), ticks * params.control_dt, wall, rig ? "physics" : "open loop",
+              session.name.c_str(), sim_time, wall, rig ? "physics" : "open loop",
               static_cast<int>(pg.footsteps().size()) - 2, failures, fallen ? ", FELL" : "", out.string().c_str());
   return fallen ? kExitFell : kExitOk;
 }

@@ -299,6 +299,15 @@ Eigen::Vector3d Humanoid::bulletCom() const {
   return c / M;
 }
 
+Eigen::Vector3d Humanoid::comVelocity() {
+  walker::comJacobian(m_, data_);  // data_ holds the kinematics and CoM of the last readState
+  nu_.resize(m_.nv());
+  nu_.head<3>() = v_;
+  nu_.segment<3>(3) = w_;
+  nu_.tail(m_.nq()) = dq_;
+  return data_.Jcom * nu_;
+}
+
 double Humanoid::bulletMass() const {
   double M = mb_->getBaseMass();
   for (int i = 0; i < mb_->getNumLinks(); ++i) M += mb_->getLink(i).m_mass;

@@ -79,6 +79,8 @@ class Humanoid {
   Eigen::Isometry3d linkPose(int link) const;
   // Whole-body CoM of the model on the measured state (base pose and joint positions).
   const Eigen::Vector3d& com() const { return com_; }
+  // Its velocity: the model's CoM Jacobian times the measured generalised velocity.
+  Eigen::Vector3d comVelocity();
   // Whole-body CoM from Bullet's own link poses and masses.
   Eigen::Vector3d bulletCom() const;
   double bulletMass() const;
@@ -97,7 +99,8 @@ class Humanoid {
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
   FootSensor feet_[2];
-  walker::RobotData data_;
+  walker::RobotData data_;  // the model on the measured state (kinematics of the last step)
+  Eigen::VectorXd nu_;      // measured generalised velocity: base linear, base angular, dq
   Eigen::Vector3d com_{0, 0, 0};
   struct Push {
     int link;

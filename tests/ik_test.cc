@@ -12,9 +12,9 @@ namespace {
 
 struct Fixture {
   walksim::RobotDescription r = walksim::loadRobot(walksim::defaultRobotPath());
-  int feet[2] = {r.feet[0].link_index, r.feet[1].link_index};
-  Eigen::Vector3d soles[2] = {r.feet[0].center, r.feet[1].center};
-  WholeBodyIk ik{r.model, r.trunk_index, feet, soles};
+  std::array<int, 2> feet = r.footLinks();
+  std::array<Eigen::Vector3d, 2> soles = r.soleCenters();
+  WholeBodyIk ik{r.model, r.trunk_index, feet.data(), soles.data()};
   RobotData d{r.model};
 
   IkTargets targetsAt(const Eigen::Isometry3d& base, const Eigen::VectorXd& q) {

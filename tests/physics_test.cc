@@ -14,17 +14,12 @@ const std::string kSrc = WALKSIM_SOURCE_DIR;
 
 struct Robot {
   walksim::RobotDescription r;
-  int feet[2];
+  std::array<int, 2> links;
+  const int* feet;
   PhysicsParams params;
-  explicit Robot(const std::string& path) : r(walksim::loadRobot(path)) {
-    feet[0] = r.feet[0].link_index;
-    feet[1] = r.feet[1].link_index;
-    params.kp_leg = r.kp_leg;
-    params.kd_leg = r.kd_leg;
-    params.kp_other = r.kp_other;
-    params.kd_other = r.kd_other;
-    params.motor_damping = r.motor_damping;
-  }
+  explicit Robot(const std::string& path)
+      : r(walksim::loadRobot(path)), links(r.footLinks()), feet(links.data()), params(r.physicsParams()) {}
+  Robot(const Robot&) = delete;  // `feet` points into `links`
 };
 
 TEST(Physics, LinkPosesMassAndComMatchTheModel) {
