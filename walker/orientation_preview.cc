@@ -153,67 +153,60 @@ void OrientationPreview::solve(const SupportFsm& fsm, const Preview& pv, const E
                                const Eigen::Vector3d foot[2], double wz, OrientationPlan& out) {
   const int N = m_.N;
   out.iterations = 0;
+  out.status = QpStatus::Optimal;
+  out.relaxed = 0;
+  jt_.setZero(N);
+  jf_[0].setZero(N);
+  jf_[1].setZero(N);
   // Nothing to turn: no yaw-rate reference, trunk and feet aligned and at rest. Zero jerks
   // then cost nothing and break no constraint, so they are the exact optimum: skip the QP.
   const bool still = wz == 0.0 && trunk[1] == 0.0 && trunk[2] == 0.0 &&
                      foot[0] == Eigen::Vector3d(trunk[0], 0, 0) && foot[1] == Eigen::Vector3d(trunk[0], 0, 0);
   if (still) {
-    out.status = QpStatus::Optimal;
-    out.relaxed = 0;
-    out.trunk.setConstant(N + 1, trunk[0]);
-    out.trunk_rate.setZero(N + 1);
-    out.foot[0].setConstant(N + 1, trunk[0]);
-    out.foot[1].setConstant(N + 1, trunk[0]);
-    out.jerk_trunk = out.jerk_foot[0] = out.jerk_foot[1] = 0.0;
     warm_.clear();
-    prev_sample_ = pv.sample;
-    return;
+  } else {
+    for (int relax = 0; relax < 3; ++relax) {
+      build(fsm, pv, trunk, foot, wz, relax);
+      // hot start: last solve's active rows, moved one sample earlier (the equalities come
+      // first and are always as many)
+      shifted_.clear();
+      const int meq = qp_.meq(), shift = static_cast<int>(pv.sample - prev_sample_);
+      if (relax < 2)
+        for (int id : warm_) {
+          const int row = (id - meq) / 2 - 7 * shift;
+          if (id >= meq && row >= 0 && row < qp_.mA()) shifted_.push_back(meq + 2 * row + (id - meq) % 2);
+        }
+      solver_.solve(qp_, shifted_, res_);
+      out.iterations += res_.iterations;
+      out.status = res_.status;
+      out.relaxed = relax;
+      if (res_.status == QpStatus::Optimal) break;
+    }
+    warm_ = res_.active;
+    if (res_.status == QpStatus::Optimal) {  // else zero jerks: the yaws coast
+      jt_ = res_.x.head(N);
+      for (int f = 0; f < 2; ++f)
+        for (int c : free_[f]) jf_[f][c] = res_.x[N + f * N + c];
+    }
   }
-  for (int relax = 0; relax < 3; ++relax) {
-    build(fsm, pv, trunk, foot, wz, relax);
-    // hot start: last solve's active rows, moved one sample earlier
-    shifted_.clear();
-    const int shift = static_cast<int>(pv.sample - prev_sample_);
-    if (relax < 2)
-      for (int id : warm_) {
-        const int row = (id - prev_meq_) / 2 - 7 * shift;
-        if (id >= prev_meq_ && row >= 0 && row < qp_.mA()) shifted_.push_back(qp_.meq() + 2 * row + (id - prev_meq_) % 2);
-      }
-    solver_.solve(qp_, shifted_, res_);
-    out.iterations += res_.iterations;
-    out.status = res_.status;
-    out.relaxed = relax;
-    if (res_.status == QpStatus::Optimal) break;
-  }
-  warm_ = res_.active;
-  prev_meq_ = qp_.meq();
   prev_sample_ = pv.sample;
 
-  Eigen::VectorXd& jt = jt_;
-  Eigen::VectorXd* jf = jf_;
-  jt.setZero(N);
-  jf[0].setZero(N);
-  jf[1].setZero(N);
-  if (res_.status == QpStatus::Optimal) {
-    jt = res_.x.head(N);
-    for (int f = 0; f < 2; ++f)
-      for (int c : free_[f]) jf[f][c] = res_.x[N + f * N + c];
-  }
+  // the previewed yaws, (2)-(4)
   out.trunk.resize(N + 1);
   out.trunk_rate.resize(N + 1);
   out.trunk[0] = trunk[0];
   out.trunk_rate[0] = trunk[1];
-  out.trunk.tail(N).noalias() = m_.Up * jt;
+  out.trunk.tail(N).noalias() = m_.Up * jt_;
   out.trunk.tail(N).noalias() += m_.Sp * trunk;
-  out.trunk_rate.tail(N).noalias() = m_.Uv * jt;
+  out.trunk_rate.tail(N).noalias() = m_.Uv * jt_;
   out.trunk_rate.tail(N).noalias() += m_.Sv * trunk;
-  out.jerk_trunk = jt[0];
+  out.jerk_trunk = jt_[0];
   for (int f = 0; f < 2; ++f) {
     out.foot[f].resize(N + 1);
     out.foot[f][0] = foot[f][0];
-    out.foot[f].tail(N).noalias() = m_.Up * jf[f];
+    out.foot[f].tail(N).noalias() = m_.Up * jf_[f];
     out.foot[f].tail(N).noalias() += m_.Sp * foot[f];
-    out.jerk_foot[f] = jf[f][0];
+    out.jerk_foot[f] = jf_[f][0];
   }
 }
 

@@ -58,7 +58,6 @@ class OrientationPreview {
   QpSolver solver_;
   QpResult res_;
   std::vector<int> warm_, shifted_;
-  int prev_meq_ = 0;
   int64_t prev_sample_ = -1;
 };
 
