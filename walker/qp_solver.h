@@ -80,7 +80,7 @@ class QpSolver {
   void setOptions(const Options& o) { opt_ = o; }
 
  private:
-  // one pass of the dual method on Q (factor in llt_), linear term lin
+  // one pass of the dual method on the Q whose Cholesky factor is L_, linear term lin
   QpStatus dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin,
                          const std::vector<int>& warm, QpResult& out);
   void normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd> a, double& b) const;

@@ -76,20 +76,19 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     my_[r] = refy_.segment(j - S2, S2).mean();
   }
 
-  // Hessian (19)-(20): the same block for x and y
-  for (int b = 0; b < 2; ++b) {
-    const int oj = b == 0 ? ox : oy, of = b == 0 ? fxo : fyo;
-    qp_.Q.block(oj, oj, N, N) = Hjj_;
-    qp_.Q.block(oj, oj, N, N).noalias() += m_.Uz.transpose() * UzG_;
-    for (int j = 1; j <= N; ++j) {
-      const int col = pv.column[j];
-      if (col == 0) continue;
-      // -gamma Uz' V-bar and gamma V-bar' V-bar
-      qp_.Q.col(of + col - 1).segment(oj, N) -= UzG_.row(j - 1).transpose();
-      qp_.Q(of + col - 1, of + col - 1) += gamma_[j - 1];
-    }
-    qp_.Q.block(of, oj, m, N) = qp_.Q.block(oj, of, N, m).transpose();
+  // Hessian (19)-(20): Q' built once in the x block, then copied to the y block
+  auto Qx = qp_.Q.topLeftCorner(N + m, N + m);
+  Qx.topLeftCorner(N, N) = Hjj_;
+  Qx.topLeftCorner(N, N).noalias() += m_.Uz.transpose() * UzG_;
+  for (int j = 1; j <= N; ++j) {
+    const int col = pv.column[j];
+    if (col == 0) continue;
+    // -gamma Uz' V-bar and gamma V-bar' V-bar
+    Qx.col(fxo + col - 1).head(N) -= UzG_.row(j - 1).transpose();
+    Qx(fxo + col - 1, fxo + col - 1) += gamma_[j - 1];
   }
+  Qx.block(fxo, ox, m, N) = Qx.block(ox, fxo, N, m).transpose();
+  qp_.Q.bottomRightCorner(N + m, N + m) = Qx;
 
   // linear term (21)
   for (int b = 0; b < 2; ++b) {
