@@ -38,25 +38,24 @@ double WholeBodyIk::error(const IkTargets& t, const Eigen::Isometry3d& base, con
   forwardKinematics(m_, base, q, d_);
   centerOfMass(m_, d_);
   comJacobian(m_, d_);
+  // rows r0.. of J_: the given rows of a full (6 + nq)-column Jacobian, base and free joints
   const int nf = static_cast<int>(free_.size());
-  auto cols = [&](const auto& Jfull, int r0, int rows) {
-    J_.block(r0, 0, rows, 6) = Jfull.block(0, 0, rows, 6);
-    for (int k = 0; k < nf; ++k) J_.block(r0, 6 + k, rows, 1) = Jfull.block(0, 6 + free_[k], rows, 1);
+  auto take = [&](const auto& Jrows, int r0) {
+    J_.block(r0, 0, Jrows.rows(), 6) = Jrows.leftCols(6);
+    for (int k = 0; k < nf; ++k) J_.block(r0, 6 + k, Jrows.rows(), 1) = Jrows.col(6 + free_[k]);
   };
   e_.segment<3>(0) = t.com - d_.com;
-  cols(d_.Jcom, 0, 3);
+  take(d_.Jcom, 0);
   e_.segment<3>(3) = rotationVector(t.trunk * d_.pose[trunk_].linear().transpose());
   frameJacobian(m_, d_, trunk_, Eigen::Vector3d::Zero());
-  J_.block(3, 0, 3, 6) = d_.J.block(3, 0, 3, 6);
-  for (int k = 0; k < nf; ++k) J_.block(3, 6 + k, 3, 1) = d_.J.block(3, 6 + free_[k], 3, 1);
+  take(d_.J.bottomRows<3>(), 3);
   for (int f = 0; f < 2; ++f) {
     const int r0 = 6 + 6 * f;
     const Eigen::Isometry3d& T = d_.pose[feet_[f]];
     e_.segment<3>(r0) = t.sole[f].translation() - T * sole_[f];
     e_.segment<3>(r0 + 3) = rotationVector(t.sole[f].linear() * T.linear().transpose());
     frameJacobian(m_, d_, feet_[f], sole_[f]);
-    J_.block(r0, 0, 6, 6) = d_.J.block(0, 0, 6, 6);
-    for (int k = 0; k < nf; ++k) J_.block(r0, 6 + k, 6, 1) = d_.J.block(0, 6 + free_[k], 6, 1);
+    take(d_.J, r0);
   }
   return e_.norm();
 }
