@@ -51,12 +51,20 @@ void axes(cv::Mat& img, const Frame& f, const std::string& title, const std::str
 
 void draw(cv::Mat& img, const Frame& f, const std::vector<Series>& series) {
   int ly = f.T + 20;
+  int labels = 0;  // the legend is drawn last, on a white box, so that no curve runs through it
+  for (const Series& s : series) labels += !s.label.empty();
   for (const Series& s : series) {
     const cv::Scalar c(s.b, s.g, s.r);
     std::vector<cv::Point> pts;
     pts.reserve(s.x.size());
     for (size_t k = 0; k < s.x.size(); ++k) pts.push_back(f.px(s.x[k], s.y[k]));
     if (pts.size() > 1) cv::polylines(img, pts, false, c, s.thickness, cv::LINE_AA);
+  }
+  if (labels > 0)
+    cv::rectangle(img, {f.W - f.R - 200, f.T + 4}, {f.W - f.R - 8, f.T + 8 + 22 * labels},
+                  cv::Scalar(255, 255, 255), cv::FILLED);
+  for (const Series& s : series) {
+    const cv::Scalar c(s.b, s.g, s.r);
     if (!s.label.empty()) {
       cv::line(img, {f.W - f.R - 190, ly - 5}, {f.W - f.R - 160, ly - 5}, c, 3, cv::LINE_AA);
       cv::putText(img, s.label, {f.W - f.R - 150, ly}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {40, 40, 40}, 1, cv::LINE_AA);
