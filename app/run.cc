@@ -25,6 +25,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+double us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
+
 nlohmann::json percentiles(std::vector<double> v) {
   if (v.empty()) return {{"median", 0.0}, {"p99", 0.0}, {"max", 0.0}};
   std::sort(v.begin(), v.end());
@@ -37,6 +39,38 @@ nlohmann::json vertices(const walker::ConvexPolygon& p) {
   for (const auto& v : p.vertices) a.push_back({v.x(), v.y()});
   return a;
 }
+
+// Where each control tick's time goes: the walker (interpolation, and the MPC at its samples),
+// the IK and servo targets, the physics step with its sensors, and the trace and plot rows.
+struct TickTimes {
+  std::vector<double> mpc, ik, physics, telemetry;
+  void reserve(int64_t n, bool physics_on) {
+    mpc.reserve(n);
+    telemetry.reserve(n);
+    if (physics_on) {
+      ik.reserve(n);
+      physics.reserve(n);
+    }
+  }
+  static nlohmann::json part(const std::vector<double>& v) {
+    nlohmann::json j = percentiles(v);
+    double sum = 0;
+    for (double x : v) sum += x;
+    j["mean"] = v.empty() ? 0.0 : sum / v.size();
+    return j;
+  }
+  nlohmann::json json(bool physics_on) const {
+    nlohmann::json j = {{"mpc", part(mpc)}, {"telemetry", part(telemetry)}};
+    if (physics_on) {
+      j["ik"] = part(ik);
+      j["physics"] = part(physics);
+    }
+    double total = j["mpc"]["mean"].get<double>() + j["telemetry"]["mean"].get<double>();
+    if (physics_on) total += j["ik"]["mean"].get<double>() + j["physics"]["mean"].get<double>();
+    j["total_mean"] = total;
+    return j;
+  }
+};
 
 const std::vector<std::string> kTraceColumns = {
     "t", "phase", "ref_vx", "ref_vy", "ref_wz", "com_x", "com_y", "com_z", "com_vx", "com_vy", "com_ax", "com_ay",
@@ -174,8 +208,9 @@ int runSession(const RunOptions& opt) {
 
   const int64_t ticks = std::llround(session.duration / params.control_dt);
   const int tps = params.ticksPerSample();
-  std::vector<double> mpc_us, qp_us, physics_us;
-  if (rig) physics_us.reserve(ticks + 1);
+  std::vector<double> mpc_us, qp_us;
+  TickTimes tick_us;
+  tick_us.reserve(ticks + 1, rig != nullptr);
   bool fallen = false;
   double fall_time = -1.0;
   int64_t last_tick = ticks;  // a fall ends the run early
@@ -212,8 +247,9 @@ int runSession(const RunOptions& opt) {
     const auto t0 = Clock::now();
     const walker::WalkingReference& r = pg.tick();
     const auto t1 = Clock::now();
+    tick_us.mpc.push_back(us(t0, t1));
     if (sample) {
-      mpc_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      mpc_us.push_back(us(t0, t1));
       qp_us.push_back(pg.lastQpMicroseconds());
       ++solves;
       const auto& s = pg.lastSample();
@@ -230,11 +266,13 @@ int runSession(const RunOptions& opt) {
         const int link = e.link.empty() ? rig->robot.trunk_index : rig->robot.model.linkIndex(e.link);
         rig->h->push(link, Eigen::Vector3d(e.force[0], e.force[1], e.force[2]), e.push_duration);
       }
+      const auto k0 = Clock::now();
       if (opt.drive_robot) rig->track(r, params.control_dt);
       else rig->hold();
       const auto p0 = Clock::now();
+      tick_us.ik.push_back(us(k0, p0));
       if (n > 0) rig->h->step();
-      physics_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - p0).count());
+      tick_us.physics.push_back(us(p0, Clock::now()));
       meas_com = rig->h->com();
       if (!rig->h->cop(meas_cop)) meas_cop = meas_com.head<2>();
       while (landed.size() < pg.footsteps().size()) {
@@ -247,7 +285,8 @@ int runSession(const RunOptions& opt) {
         last_tick = n;
       }
     }
-    if (n % every != 0 && n != last_tick) continue;
+    const auto w0 = Clock::now();
+    if (n % every == 0 || n == last_tick) {
     const auto& s = pg.lastSample();
     trace.num(t).text(r.phase).num(cmd.vx).num(cmd.vy).num(cmd.wz);
     trace.num(r.com[0]).num(r.com[1]).num(r.com[2]).num(r.com_vel[0]).num(r.com_vel[1]);
@@ -292,6 +331,8 @@ int runSession(const RunOptions& opt) {
       plot_lyaw.push_back(r.foot[0].yaw);
       plot_ryaw.push_back(r.foot[1].yaw);
     }
+    }
+    tick_us.telemetry.push_back(us(w0, Clock::now()));
   }
   trace.close();
 
@@ -382,17 +423,22 @@ int runSession(const RunOptions& opt) {
                   {"qp", {{"solves", solves}, {"failures", failures}, {"iters_max", iters_max},
                           {"solve_us", percentiles(qp_us)}}},
                   {"mpc_step_us", percentiles(mpc_us)},
+                  {"tick_us", tick_us.json(rig != nullptr)},
                   {"max_cop_violation_m", std::max(0.0, max_violation)}};
   if (rig) {
     j["summary"]["fallen"] = fallen;
     j["summary"]["fall_time_s"] = fallen ? nlohmann::json(fall_time) : nlohmann::json(nullptr);
     j["summary"]["realtime_factor"] = sim_time / wall;
-    j["summary"]["physics_tick_us"] = percentiles(physics_us);
+    j["summary"]["physics_tick_us"] = percentiles(tick_us.physics);
   }
   std::ofstream(out / "run.json") << j.dump(2) << "\n";
   std::printf("walksim: %s: %.1f s simulated in %.2f s wall (%s), %d steps, %d QP failures%s; outputs in %s\n",
               session.name.c_str(), sim_time, wall, rig ? "physics" : "open loop",
               static_cast<int>(pg.footsteps().size()) - 2, failures, fallen ? ", FELL" : "", out.string().c_str());
+  const auto& tu = j["summary"]["tick_us"];
+  std::printf("walksim: mean per tick: walker %.1f us", tu["mpc"]["mean"].get<double>());
+  if (rig) std::printf(", IK %.1f us, physics %.1f us", tu["ik"]["mean"].get<double>(), tu["physics"]["mean"].get<double>());
+  std::printf(", telemetry %.1f us\n", tu["telemetry"]["mean"].get<double>());
   return fallen ? kExitFell : kExitOk;
 }
 

@@ -167,6 +167,33 @@ TEST_F(Cli, StandingInPhysicsWritesTheMeasuredColumns) {
   EXPECT_NEAR(j["params"]["com_height"].get<double>(), 0.81, 0.01);
 }
 
+TEST_F(Cli, TheShippedPushesReachTheRobotAndTheStandingServoAbsorbsThem) {
+  // In the default physics mode the servo holds half-sitting: each 50 N, 0.1 s push on the
+  // trunk moves the measured CoM in its direction, and the robot stays up.
+  const std::pair<const char*, Eigen::Vector2d> pushes[] = {
+      {"push-forward", {1, 0}}, {"push-backward", {-1, 0}}, {"push-sideways", {0, 1}}};
+  for (const auto& [name, dir2] : pushes) {
+    const auto out = dir / name;
+    ASSERT_EQ(run("run " + kSrc + "/assets/sessions/" + name + ".yaml --no-plots --out " + out.string()), 0) << name;
+    const auto rows = readCsv(out / "trace.csv");
+    const auto& h = rows[0];
+    const size_t t = 0, cx = std::find(h.begin(), h.end(), "meas_com_x") - h.begin(), cy = cx + 1;
+    ASSERT_EQ(h[cy], "meas_com_y");
+    double peak = -1;
+    Eigen::Vector2d c0(0, 0);
+    for (size_t r = 1; r < rows.size(); ++r) {
+      const double tr = std::stod(rows[r][t]);
+      const Eigen::Vector2d c(std::stod(rows[r][cx]), std::stod(rows[r][cy]));
+      if (tr <= 3.1) c0 = c;
+      if (tr > 3.1 && tr < 3.6) peak = std::max(peak, dir2.dot(c - c0));
+    }
+    EXPECT_GT(peak, 0.002) << name;  // the push moved the robot its way
+    const auto j = nlohmann::json::parse(slurp(out / "run.json"));
+    EXPECT_EQ(j["summary"]["fallen"], false) << name;
+    EXPECT_EQ(j["session"]["events"][1]["push"]["force"].size(), 3u) << name;
+  }
+}
+
 TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {
   // No stabiliser yet: the robot may fall. Either way the contract holds: a fall ends the run
   // with exit 3 and is in the trace and run.json; the IK meets its targets while upright.
@@ -182,6 +209,23 @@ TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {
   EXPECT_EQ(j["mode"], "physics_ik");
   EXPECT_EQ(j["summary"]["fallen"].get<bool>(), rc == 3);
   EXPECT_EQ(rows.back()[fallen], rc == 3 ? "1" : "0");
+  // where a tick's time goes: each part's statistics are ordered, their means add up to the
+  // total, which fits in the wall time per simulated tick
+  const auto& tu = j["summary"]["tick_us"];
+  double sum = 0;
+  for (const char* part : {"mpc", "ik", "physics", "telemetry"}) {
+    ASSERT_TRUE(tu.contains(part)) << part;
+    const auto& p = tu[part];
+    EXPECT_GE(p["median"].get<double>(), 0.0) << part;
+    EXPECT_LE(p["median"].get<double>(), p["p99"].get<double>()) << part;
+    EXPECT_LE(p["p99"].get<double>(), p["max"].get<double>()) << part;
+    EXPECT_LE(p["mean"].get<double>(), p["max"].get<double>()) << part;
+    sum += p["mean"].get<double>();
+  }
+  EXPECT_NEAR(tu["total_mean"].get<double>(), sum, 1e-9);
+  EXPECT_GT(tu["physics"]["mean"].get<double>(), 0.0);
+  const double ticks = j["summary"]["sim_time_s"].get<double>() / 0.001 + 1;  // control_dt = 1 ms
+  EXPECT_LT(sum * ticks * 1e-6, j["summary"]["wall_time_s"].get<double>());
   for (size_t r = 1; r < rows.size() && r < 200; ++r) EXPECT_LT(std::stod(rows[r][ik]), 1e-5) << "row " << r;
   // footsteps: the measured landing beside the planned one; the initial stances match exactly
   const auto steps = readCsv(dir / "footsteps.csv");

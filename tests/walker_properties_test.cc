@@ -117,7 +117,8 @@ INSTANTIATE_TEST_SUITE_P(Sessions, EverySession,
                          ::testing::Values("paper-fig3.yaml", "paper-fig4-slow.yaml", "paper-fig4-medium.yaml",
                                            "paper-fig4-fast.yaml", "paper-fig5-orientation.yaml",
                                            "paper-fig6-turn-in-place.yaml", "paper-fig7-lateral.yaml",
-                                           "stand.yaml"),
+                                           "stand.yaml", "push-forward.yaml", "push-backward.yaml",
+                                           "push-sideways.yaml"),
                          [](const auto& info) {
                            std::string n = info.param.substr(0, info.param.size() - 5);
                            for (char& ch : n)
