@@ -21,9 +21,10 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   run->add_flag("--no-physics", no_physics, "Run the walker alone, open loop (no simulated robot)");
-  run->add_flag("--drive-robot", opt.drive_robot,
-                "Let the walker drive the simulated robot through whole-body IK (experimental: no stabiliser "
-                "yet, the robot falls within a few steps)");
+  bool hold = false, drive = false, no_stabilizer = false;
+  run->add_flag("--hold", hold, "Physics: the servo holds the half-sitting posture while the walker plans");
+  run->add_flag("--drive-robot", drive, "Physics: the walker drives the robot through whole-body IK (the default)");
+  run->add_flag("--no-stabilizer", no_stabilizer, "Physics: drive the robot open loop, without the DCM stabiliser");
   run->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
       ->check(CLI::ExistingFile);
   run->add_option("--out", opt.out_dir, "Output folder (default: out/<session name>/)");
@@ -41,10 +42,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
+  if (hold && drive) {
+    std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");
+    return 2;
+  }
   opt.plots = !no_plots;
   try {
     if (info->parsed()) return walksim::robotInfo(robot_path);
     opt.physics = !no_physics;
+    opt.drive_robot = !hold;
+    opt.stabilizer = !no_stabilizer;
     return walksim::runSession(opt);
   } catch (const walksim::SessionError& e) {
     std::fprintf(stderr, "walksim: session error: %s\n", e.what());

@@ -1,3 +1,4 @@
+#include <cmath>
 #include "app/robot_description.h"
 
 #include <filesystem>
@@ -50,9 +51,10 @@ RobotDescription loadRobot(const std::string& given) {
   if (!root.IsMap()) throw walker::RobotModelError(p + ":1: expected a mapping with urdf, trunk, feet, postures");
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
-    if (k != "urdf" && k != "trunk" && k != "camera" && k != "feet" && k != "postures" && k != "servo")
+    if (k != "urdf" && k != "trunk" && k != "camera" && k != "feet" && k != "postures" && k != "servo" &&
+        k != "stabilizer")
       throw walker::RobotModelError(at(p, kv.first) + "unknown key '" + k +
-                                    "' (expected urdf, trunk, camera, feet, postures, servo)");
+                                    "' (expected urdf, trunk, camera, feet, postures, servo, stabilizer)");
   }
   for (const char* k : {"urdf", "trunk", "feet"})
     if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
@@ -116,6 +118,27 @@ RobotDescription loadRobot(const std::string& given) {
                                               "' (expected kp_leg, kd_leg, kp_other, kd_other, motor_damping, joints)");
       *dst = num(p, kv.second, "servo." + k);
       if (!(*dst >= 0)) throw walker::RobotModelError(at(p, kv.second) + "servo." + k + ": expected a gain >= 0");
+    }
+  }
+  if (const YAML::Node s = root["stabilizer"]) {
+    if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "stabilizer: expected a map of gains");
+    for (const auto& kv : s) {
+      const std::string k = kv.first.as<std::string>();
+      if (k == "enabled") {
+        try {
+          r.stabilizer.enabled = kv.second.as<bool>();
+        } catch (const YAML::Exception&) {
+          throw walker::RobotModelError(at(p, kv.second) + "stabilizer.enabled: expected true or false");
+        }
+        continue;
+      }
+      double* dst = k == "dcm_gain" ? &r.stabilizer.gain : k == "velocity_filter" ? &r.stabilizer.velocity_filter
+                  : k == "max_offset" ? &r.stabilizer.max_offset : nullptr;
+      if (!dst) throw walker::RobotModelError(at(p, kv.first) + "stabilizer: unknown key '" + k +
+                                              "' (expected enabled, dcm_gain, velocity_filter, max_offset)");
+      *dst = num(p, kv.second, "stabilizer." + k);
+      if (!(*dst >= 0) || !std::isfinite(*dst))
+        throw walker::RobotModelError(at(p, kv.second) + "stabilizer." + k + ": expected a finite number >= 0");
     }
   }
   r.half_sitting = Eigen::VectorXd::Zero(m.nq());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "physics/humanoid.h"
+#include "walker/dcm_stabilizer.h"
 #include "walker/robot_model.h"
 
 namespace walksim {
@@ -36,6 +37,7 @@ struct RobotDescription {
     double kp, kd;
   };
   std::vector<JointGain> joint_gains;  // per-joint overrides
+  walker::DcmStabilizerParams stabilizer;  // its gains suit this robot and servo
 
   // The servo of this robot as the physics takes it.
   physics::PhysicsParams physicsParams() const;

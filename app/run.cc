@@ -14,6 +14,7 @@
 #include "app/config.h"
 #include "app/robot_description.h"
 #include "physics/humanoid.h"
+#include "walker/dcm_stabilizer.h"
 #include "walker/ik.h"
 #include "telemetry/csv_writer.h"
 #include "telemetry/plots.h"
@@ -128,9 +129,14 @@ struct Rig {
     if (!set_by_config.count("foot_length")) p.foot_length = std::min(robot.feet[0].length, robot.feet[1].length);
     if (!set_by_config.count("foot_width")) p.foot_width = std::min(robot.feet[0].width, robot.feet[1].width);
   }
-  // The walker's reference becomes joint targets (IK), with feed-forward velocities.
+  std::unique_ptr<walker::DcmStabilizer> stabilizer;  // null: switched off
+  // The walker's reference becomes joint targets (IK), with feed-forward velocities; the
+  // stabiliser moves the CoM target against the measured DCM error.
   void track(const walker::WalkingReference& r, double dt) {
     targets.com = r.com;
+    if (stabilizer)
+      targets.com.head<2>() += stabilizer->offset(h->com().head<2>(), h->comVelocity().head<2>(), r.com.head<2>(),
+                                                  r.com_vel.head<2>(), dt);
     targets.trunk = Eigen::AngleAxisd(r.trunk_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     for (int f = 0; f < 2; ++f) {
       targets.sole[f].linear() = Eigen::AngleAxisd(r.foot[f].yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -174,6 +180,8 @@ int runSession(const RunOptions& opt) {
     rig = std::make_unique<Rig>(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path);
     // the walker plans for the robot's CoM height, stance and soles unless the config says otherwise
     rig->adapt(params, keys);
+    if (opt.stabilizer && rig->robot.stabilizer.enabled)
+      rig->stabilizer = std::make_unique<walker::DcmStabilizer>(rig->robot.stabilizer, params.com_height, params.g);
   }
   walker::validate(params);
   if (!(opt.trace_rate > 0) || !std::isfinite(opt.trace_rate))

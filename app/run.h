@@ -1,8 +1,8 @@
 #pragma once
 // `walksim run SESSION`: the walker plans and, unless --no-physics, the humanoid is simulated
 // in Bullet; writes trace.csv, footsteps.csv, run.json and the plots into the output folder.
-// By default the physics holds the robot's half-sitting posture while the walker plans;
-// with drive_robot the walker drives it through whole-body IK (no stabiliser yet).
+// By default the walker drives the simulated robot through whole-body IK, with the DCM
+// stabiliser; with hold the servo holds the half-sitting posture while the walker plans.
 #include <string>
 
 #include "app/session.h"
@@ -18,7 +18,8 @@ struct RunOptions {
   std::string dump_qp;       // empty: no dump
   bool plots = true;
   bool physics = true;
-  bool drive_robot = false;  // walker -> IK -> servo targets (experimental)
+  bool drive_robot = true;   // walker -> IK -> servo targets; false: hold half-sitting
+  bool stabilizer = true;    // the DCM stabiliser (when the robot description enables it)
   std::string robot_path;    // empty: the default humanoid
 };
 

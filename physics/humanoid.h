@@ -27,7 +27,7 @@ struct PhysicsParams {
   double kd_leg = 60.0;         // their damping [Nms/rad]
   double kp_other = 300.0;      // arms, head, ... [Nm/rad]
   double kd_other = 6.0;
-  int solver_iterations = 50;   // contact solver iterations per step
+  int solver_iterations = 30;   // contact solver iterations per step
   // implicit damping: a velocity motor per joint, solved with the contacts, removes this
   // fraction of the velocity error each step (0: off; the explicit kd then applies alone)
   double motor_damping = 0.0;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -138,7 +139,8 @@ TEST_F(Cli, PaperFig3MatchesTheReviewedGoldenTrace) {
 }
 
 TEST_F(Cli, StandingInPhysicsWritesTheMeasuredColumns) {
-  ASSERT_EQ(run("run " + kSrc + "/assets/sessions/stand.yaml --no-plots --trace-rate 20 --out " + dir.string()), 0);
+  ASSERT_EQ(run("run " + kSrc + "/assets/sessions/stand.yaml --hold --no-plots --trace-rate 20 --out " + dir.string()),
+            0);
   const auto rows = readCsv(dir / "trace.csv");
   ASSERT_EQ(rows.size(), 1u + 601u);
   const auto& h = rows[0];
@@ -167,37 +169,83 @@ TEST_F(Cli, StandingInPhysicsWritesTheMeasuredColumns) {
   EXPECT_NEAR(j["params"]["com_height"].get<double>(), 0.81, 0.01);
 }
 
-TEST_F(Cli, TheShippedPushesReachTheRobotAndTheStandingServoAbsorbsThem) {
-  // In the default physics mode the servo holds half-sitting: each 50 N, 0.1 s push on the
-  // trunk moves the measured CoM in its direction, and the robot stays up.
+// Reads a trace's columns by name.
+struct Trace {
+  std::vector<std::vector<std::string>> rows;
+  explicit Trace(const std::filesystem::path& p) : rows(readCsv(p)) {}
+  size_t col(const std::string& name) const {
+    const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(it, rows[0].end()) << name;
+    return static_cast<size_t>(it - rows[0].begin());
+  }
+  double at(size_t r, const std::string& name) const { return std::stod(rows[r][col(name)]); }
+};
+
+TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
+  // 50 N for 0.1 s on the trunk at mid single support, walking at 0.2 m/s: against the same
+  // walk unpushed (the physics is deterministic), the measured CoM moves the push's way, and
+  // the robot walks on and stops without falling.
   const std::pair<const char*, Eigen::Vector2d> pushes[] = {
       {"push-forward", {1, 0}}, {"push-backward", {-1, 0}}, {"push-sideways", {0, 1}}};
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "unpushed.yaml") << "duration: 8.0\nevents:\n  - {t: 0.0, set: {vx: 0.2}}\n"
+                                       << "  - {t: 5.0, stop: {}}\n";
+  ASSERT_EQ(run("run " + (dir / "unpushed.yaml").string() + " --no-plots --out " + (dir / "unpushed").string()), 0);
+  const Trace base(dir / "unpushed" / "trace.csv");
   for (const auto& [name, dir2] : pushes) {
     const auto out = dir / name;
     ASSERT_EQ(run("run " + kSrc + "/assets/sessions/" + name + ".yaml --no-plots --out " + out.string()), 0) << name;
-    const auto rows = readCsv(out / "trace.csv");
-    const auto& h = rows[0];
-    const size_t t = 0, cx = std::find(h.begin(), h.end(), "meas_com_x") - h.begin(), cy = cx + 1;
-    ASSERT_EQ(h[cy], "meas_com_y");
-    double peak = -1;
-    Eigen::Vector2d c0(0, 0);
-    for (size_t r = 1; r < rows.size(); ++r) {
-      const double tr = std::stod(rows[r][t]);
-      const Eigen::Vector2d c(std::stod(rows[r][cx]), std::stod(rows[r][cy]));
-      if (tr <= 3.1) c0 = c;
-      if (tr > 3.1 && tr < 3.6) peak = std::max(peak, dir2.dot(c - c0));
+    const Trace tr(out / "trace.csv");
+    ASSERT_EQ(tr.rows.size(), base.rows.size());
+    double before = 0, cop = 0;
+    for (size_t r = 1; r < tr.rows.size(); ++r) {
+      const double t = tr.at(r, "t");
+      const Eigen::Vector2d e(tr.at(r, "meas_com_x") - base.at(r, "meas_com_x"),
+                              tr.at(r, "meas_com_y") - base.at(r, "meas_com_y"));
+      const Eigen::Vector2d p(tr.at(r, "meas_cop_x") - base.at(r, "meas_cop_x"),
+                              tr.at(r, "meas_cop_y") - base.at(r, "meas_cop_y"));
+      if (t < 3.1) before = std::max(before, e.norm());
+      if (t > 3.1 && t < 3.2) cop = std::max(cop, dir2.dot(p));
     }
-    EXPECT_GT(peak, 0.002) << name;  // the push moved the robot its way
+    EXPECT_LT(before, 1e-12) << name;  // the same walk until the push
+    // the stiff body takes the push's moment about the stance sole by moving its CoP the push's way
+    EXPECT_GT(cop, 0.02) << name;
     const auto j = nlohmann::json::parse(slurp(out / "run.json"));
     EXPECT_EQ(j["summary"]["fallen"], false) << name;
     EXPECT_EQ(j["session"]["events"][1]["push"]["force"].size(), 3u) << name;
   }
 }
 
+TEST_F(Cli, EveryShippedSessionWalksInPhysicsWithoutFalling) {
+  // The whole of each session, walker -> IK -> Bullet with the DCM stabiliser; the Fig. 3 run
+  // ends standing still in double support with the feet side by side.
+  for (const auto& e : std::filesystem::directory_iterator(kSrc + "/assets/sessions")) {
+    const std::string name = e.path().stem().string();
+    if (name.rfind("push-", 0) == 0) continue;  // the push test above
+    const auto out = dir / name;
+    EXPECT_EQ(run("run " + e.path().string() + " --no-plots --trace-rate 100 --out " + out.string()), 0) << name;
+    const auto j = nlohmann::json::parse(slurp(out / "run.json"));
+    EXPECT_EQ(j["summary"]["fallen"], false) << name;
+    EXPECT_NEAR(j["summary"]["sim_time_s"].get<double>(), j["session"]["duration"].get<double>(), 1e-9) << name;
+    if (name != "paper-fig3") continue;
+    const Trace tr(out / "trace.csv");
+    const size_t last = tr.rows.size() - 1;
+    EXPECT_EQ(tr.rows[last][tr.col("phase")], "double");
+    EXPECT_EQ(tr.rows[last][tr.col("fallen")], "0");
+    const double yaw = tr.at(last, "meas_trunk_yaw");
+    const Eigen::Vector2d l(tr.at(last, "meas_lfoot_x"), tr.at(last, "meas_lfoot_y"));
+    const Eigen::Vector2d r(tr.at(last, "meas_rfoot_x"), tr.at(last, "meas_rfoot_y"));
+    const Eigen::Vector2d d = Eigen::Rotation2Dd(-yaw) * (l - r);  // left minus right, trunk frame
+    EXPECT_LT(std::abs(d.x()), 0.02);                               // side by side
+    EXPECT_NEAR(d.y(), 0.2, 0.02);                                  // at the stance width
+    EXPECT_LT(std::hypot(tr.at(last, "meas_com_vx"), tr.at(last, "meas_com_vy")), 0.02);  // still
+  }
+}
+
 TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {
-  // No stabiliser yet: the robot may fall. Either way the contract holds: a fall ends the run
-  // with exit 3 and is in the trace and run.json; the IK meets its targets while upright.
-  const int rc = run("run " + kSrc + "/assets/sessions/paper-fig4-slow.yaml --drive-robot --no-plots --out " +
+  // Open loop (no stabiliser) the robot may fall. Either way the contract holds: a fall ends
+  // the run with exit 3 and is in the trace and run.json; the IK meets its targets while upright.
+  const int rc = run("run " + kSrc + "/assets/sessions/paper-fig3.yaml --drive-robot --no-stabilizer --no-plots --out " +
                      dir.string());
   ASSERT_TRUE(rc == 0 || rc == 3) << rc;
   const auto rows = readCsv(dir / "trace.csv");

@@ -17,8 +17,13 @@ postures:
     r_shoulder_roll: -0.1
     l_elbow: -0.3
     r_elbow: -0.3
-servo:            # torque PD gains of the joint servo [Nm/rad, Nms/rad]
+servo:            # torque PD gains of the joint servo [Nm/rad, Nms/rad], and implicit damping
   kp_leg: 8000
   kd_leg: 60
   kp_other: 300
   kd_other: 6
+  motor_damping: 0.2  # implicit damping (a velocity motor per joint solved with the contacts): no contact chatter
+stabilizer:       # DCM stabiliser (walker/dcm_stabilizer.h); --no-stabilizer switches it off
+  dcm_gain: 0.6
+  velocity_filter: 0.01
+  max_offset: 0.05

@@ -1,0 +1,50 @@
+#pragma once
+// DCM stabiliser: closes the loop the paper leaves open between the planned and the measured
+// centre of mass. The divergent component of motion xi = c + c'/omega (omega = sqrt(g/h), the
+// unstable mode of eq. (7)-(8)'s cart-table) is what a fall grows in; when the measured xi runs
+// ahead of the planned one, the CoM target handed to the IK is moved back against the error, so
+// that the position-controlled body accelerates the other way and its real CoP moves to where
+// the LIPM needs it. The planned trajectory itself is untouched: the MPC keeps planning from its
+// own state, and this correction stays small (clamped) and local.
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace walker {
+
+struct DcmStabilizerParams {
+  bool enabled = true;
+  double gain = 0.6;             // CoM target offset per metre of DCM error [-]
+  double velocity_filter = 0.01; // time constant of the low-pass on the measured CoM velocity [s]
+  double max_offset = 0.05;      // the offset's norm is clamped here [m]
+};
+
+class DcmStabilizer {
+ public:
+  DcmStabilizer(const DcmStabilizerParams& p, double com_height, double gravity = 9.81)
+      : p_(p), omega_(std::sqrt(gravity / com_height)) {}
+
+  // Offset of the CoM target (xy) from the measured CoM and velocity and the planned ones.
+  Eigen::Vector2d offset(const Eigen::Vector2d& com, const Eigen::Vector2d& com_vel, const Eigen::Vector2d& ref,
+                         const Eigen::Vector2d& ref_vel, double dt) {
+    if (!p_.enabled) return Eigen::Vector2d::Zero();
+    vel_ += dt / (p_.velocity_filter + dt) * (com_vel - vel_);  // contact chatter rides on the velocity
+    error_ = (com + vel_ / omega_) - (ref + ref_vel / omega_);
+    Eigen::Vector2d d = -p_.gain * error_;
+    const double n = d.norm();
+    if (n > p_.max_offset) d *= p_.max_offset / n;
+    offset_ = d;
+    return d;
+  }
+  const Eigen::Vector2d& dcmError() const { return error_; }
+  const Eigen::Vector2d& lastOffset() const { return offset_; }
+  double omega() const { return omega_; }
+  const DcmStabilizerParams& params() const { return p_; }
+
+ private:
+  DcmStabilizerParams p_;
+  double omega_;
+  Eigen::Vector2d vel_{0, 0}, error_{0, 0}, offset_{0, 0};
+};
+
+}  // namespace walker
