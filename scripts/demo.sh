@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds (Release) and runs the paper's Fig. 3 session open loop,
-# writing trace, footsteps, run.json and plots into out/paper-fig3/.
+# Installs what is missing, builds (Release) and runs the paper's Fig. 3 session with the
+# humanoid walking in Bullet, writing trace, footsteps, run.json and plots into out/paper-fig3/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build
-./build/app/walksim run assets/sessions/paper-fig3.yaml --no-physics "$@"
+./build/app/walksim run assets/sessions/paper-fig3.yaml "$@"
