@@ -241,10 +241,10 @@ int runSession(const RunOptions& opt) {
   double max_violation = 0.0;
   SessionPlayer player(session);
   std::vector<double> plot_t, plot_vx, plot_vy, plot_rvx, plot_rvy, plot_cx, plot_cy, plot_zx, plot_zy, plot_yaw,
-      plot_lyaw, plot_ryaw;
+      plot_lyaw, plot_ryaw, plot_mx, plot_my;
   if (opt.plots)
     for (auto* v : {&plot_t, &plot_vx, &plot_vy, &plot_rvx, &plot_rvy, &plot_cx, &plot_cy, &plot_zx, &plot_zy,
-                    &plot_yaw, &plot_lyaw, &plot_ryaw})
+                    &plot_yaw, &plot_lyaw, &plot_ryaw, &plot_mx, &plot_my})
       v->reserve(ticks / every + 2);
 
   for (int64_t n = 0; n <= last_tick; ++n) {
@@ -332,6 +332,10 @@ int runSession(const RunOptions& opt) {
       plot_rvx.push_back(v.x());
       plot_rvy.push_back(v.y());
       plot_cx.push_back(r.com[0]);
+      if (rig) {
+        plot_mx.push_back(meas_com.x());
+        plot_my.push_back(meas_com.y());
+      }
       plot_cy.push_back(r.com[1]);
       plot_zx.push_back(r.cop[0]);
       plot_zy.push_back(r.cop[1]);
@@ -366,9 +370,11 @@ int runSession(const RunOptions& opt) {
   if (opt.plots) {
     std::vector<telemetry::FootRect> feet;
     for (const auto& s : pg.footsteps()) feet.push_back({s.x, s.y, s.yaw, s.foot == walker::Foot::Left});
-    telemetry::plotTopView((out / "topview.png").string(), session.name + ": CoM (red), CoP (black), footsteps",
-                           {{plot_zx, plot_zy, 0, 0, 0, "CoP", 1}, {plot_cx, plot_cy, 30, 30, 220, "CoM", 2}}, feet,
-                           params.foot_length, params.foot_width);
+    std::vector<telemetry::Series> top = {{plot_zx, plot_zy, 0, 0, 0, "CoP", 1}, {plot_cx, plot_cy, 30, 30, 220, "CoM", 2}};
+    if (rig) top.push_back({plot_mx, plot_my, 0, 150, 255, "measured CoM", 1});
+    telemetry::plotTopView((out / "topview.png").string(),
+                           session.name + ": CoM (red" + (rig ? ", measured orange" : "") + "), CoP (black), footsteps",
+                           top, feet, params.foot_length, params.foot_width);
     telemetry::plotLines((out / "velocity.png").string(), session.name + ": CoM velocity and reference (world frame)",
                          "t [s]", "m/s",
                          {{plot_t, plot_rvx, 220, 120, 30, "ref vx", 1},
