@@ -1,7 +1,9 @@
-#include <cmath>
 #include "app/robot_description.h"
 
+#include <cmath>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -20,18 +22,27 @@ double num(const std::string& path, const YAML::Node& n, const std::string& what
   }
 }
 
-}  // namespace
-
-physics::PhysicsParams RobotDescription::physicsParams() const {
-  physics::PhysicsParams pp;
-  pp.kp_leg = kp_leg;
-  pp.kd_leg = kd_leg;
-  pp.kp_other = kp_other;
-  pp.kd_other = kd_other;
-  pp.motor_damping = motor_damping;
-  for (const auto& g : joint_gains) pp.joint_gains.emplace_back(g.q, g.kp, g.kd);
-  return pp;
+// One entry of a section of named numbers: `section.key` sets *dst, which must be finite and
+// >= 0; `others` names the section's other keys, for the error on an unknown one.
+using NamedNumbers = std::vector<std::pair<const char*, double*>>;
+void readNumber(const std::string& path, const std::string& section, const YAML::Node& key, const YAML::Node& value,
+                const NamedNumbers& fields, const char* others) {
+  const std::string k = key.as<std::string>();
+  std::string expected;
+  for (const auto& [name, dst] : fields) {
+    if (k == name) {
+      *dst = num(path, value, section + "." + k);
+      if (!(*dst >= 0) || !std::isfinite(*dst))
+        throw walker::RobotModelError(at(path, value) + section + "." + k + ": expected a finite number >= 0");
+      return;
+    }
+    expected += (expected.empty() ? "" : ", ") + std::string(name);
+  }
+  throw walker::RobotModelError(at(path, key) + section + ": unknown key '" + k + "' (expected " + expected + ", " +
+                                others + ")");
 }
+
+}  // namespace
 
 std::string defaultRobotPath() { return std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_humanoid.yaml"; }
 
@@ -95,6 +106,7 @@ RobotDescription loadRobot(const std::string& given) {
     }
   }
   if (const YAML::Node s = root["servo"]) {
+    if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "servo: expected a map of gains");
     for (const auto& kv : s) {
       const std::string k = kv.first.as<std::string>();
       if (k == "joints") {  // per-joint gains: {name: [kp, kd]}
@@ -108,16 +120,15 @@ RobotDescription loadRobot(const std::string& given) {
           const double kp = num(p, jv.second[0], "kp"), kd = num(p, jv.second[1], "kd");
           if (!(kp >= 0 && kd >= 0))
             throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected gains >= 0");
-          r.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
+          r.servo.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
         }
         continue;
       }
-      double* dst = k == "kp_leg" ? &r.kp_leg : k == "kd_leg" ? &r.kd_leg : k == "kp_other" ? &r.kp_other
-                  : k == "kd_other" ? &r.kd_other : k == "motor_damping" ? &r.motor_damping : nullptr;
-      if (!dst) throw walker::RobotModelError(at(p, kv.first) + "servo: unknown gain '" + k +
-                                              "' (expected kp_leg, kd_leg, kp_other, kd_other, motor_damping, joints)");
-      *dst = num(p, kv.second, "servo." + k);
-      if (!(*dst >= 0)) throw walker::RobotModelError(at(p, kv.second) + "servo." + k + ": expected a gain >= 0");
+      auto& sv = r.servo;
+      readNumber(p, "servo", kv.first, kv.second,
+                 {{"kp_leg", &sv.kp_leg}, {"kd_leg", &sv.kd_leg}, {"kp_other", &sv.kp_other},
+                  {"kd_other", &sv.kd_other}, {"motor_damping", &sv.motor_damping}},
+                 "joints");
     }
   }
   if (const YAML::Node s = root["stabilizer"]) {
@@ -132,13 +143,10 @@ RobotDescription loadRobot(const std::string& given) {
         }
         continue;
       }
-      double* dst = k == "dcm_gain" ? &r.stabilizer.gain : k == "velocity_filter" ? &r.stabilizer.velocity_filter
-                  : k == "max_offset" ? &r.stabilizer.max_offset : nullptr;
-      if (!dst) throw walker::RobotModelError(at(p, kv.first) + "stabilizer: unknown key '" + k +
-                                              "' (expected enabled, dcm_gain, velocity_filter, max_offset)");
-      *dst = num(p, kv.second, "stabilizer." + k);
-      if (!(*dst >= 0) || !std::isfinite(*dst))
-        throw walker::RobotModelError(at(p, kv.second) + "stabilizer." + k + ": expected a finite number >= 0");
+      auto& st = r.stabilizer;
+      readNumber(p, "stabilizer", kv.first, kv.second,
+                 {{"dcm_gain", &st.gain}, {"velocity_filter", &st.velocity_filter}, {"max_offset", &st.max_offset}},
+                 "enabled");
     }
   }
   r.half_sitting = Eigen::VectorXd::Zero(m.nq());

@@ -29,18 +29,9 @@ struct RobotDescription {
   SoleDescription feet[2];  // left, right
   Eigen::VectorXd half_sitting;  // q of the "half_sitting" posture
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
-  // joint servo gains (physics::PhysicsParams' defaults unless the description sets them)
-  double kp_leg = 8000.0, kd_leg = 60.0, kp_other = 300.0, kd_other = 6.0;
-  double motor_damping = 0.0;  // see physics::PhysicsParams
-  struct JointGain {
-    int q;
-    double kp, kd;
-  };
-  std::vector<JointGain> joint_gains;  // per-joint overrides
+  physics::PhysicsParams servo;            // the physics' defaults where the description is silent
   walker::DcmStabilizerParams stabilizer;  // its gains suit this robot and servo
 
-  // The servo of this robot as the physics takes it.
-  physics::PhysicsParams physicsParams() const;
   std::array<int, 2> footLinks() const { return {feet[0].link_index, feet[1].link_index}; }
   std::array<Eigen::Vector3d, 2> soleCenters() const { return {feet[0].center, feet[1].center}; }
 };

@@ -53,6 +53,12 @@ struct TickTimes {
       physics.reserve(n);
     }
   }
+  // the walker's times at its MPC samples (every tps-th tick, from the first)
+  std::vector<double> mpcSamples(int tps) const {
+    std::vector<double> v;
+    for (size_t n = 0; n < mpc.size(); n += tps) v.push_back(mpc[n]);
+    return v;
+  }
   static nlohmann::json part(const std::vector<double>& v) {
     nlohmann::json j = percentiles(v);
     double sum = 0;
@@ -95,11 +101,12 @@ struct Rig {
   Eigen::VectorXd ik_q, q_prev, dq_ref;
   walker::IkTargets targets;
   walker::IkResult ik_result;
+  std::unique_ptr<walker::DcmStabilizer> stabilizer;  // null: switched off
 
   explicit Rig(const std::string& path) : robot(loadRobot(path)), data(robot.model) {
     const auto feet = robot.footLinks();
     const auto soles = robot.soleCenters();
-    h = std::make_unique<physics::Humanoid>(robot.model, feet.data(), robot.physicsParams(), robot.half_sitting_base,
+    h = std::make_unique<physics::Humanoid>(robot.model, feet.data(), robot.servo, robot.half_sitting_base,
                                             robot.half_sitting);
     ik = std::make_unique<walker::WholeBodyIk>(robot.model, robot.trunk_index, feet.data(), soles.data());
     walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
@@ -129,7 +136,6 @@ struct Rig {
     if (!set_by_config.count("foot_length")) p.foot_length = std::min(robot.feet[0].length, robot.feet[1].length);
     if (!set_by_config.count("foot_width")) p.foot_width = std::min(robot.feet[0].width, robot.feet[1].width);
   }
-  std::unique_ptr<walker::DcmStabilizer> stabilizer;  // null: switched off
   // The walker's reference becomes joint targets (IK), with feed-forward velocities; the
   // stabiliser moves the CoM target against the measured DCM error.
   void track(const walker::WalkingReference& r, double dt) {
@@ -216,7 +222,7 @@ int runSession(const RunOptions& opt) {
 
   const int64_t ticks = std::llround(session.duration / params.control_dt);
   const int tps = params.ticksPerSample();
-  std::vector<double> mpc_us, qp_us;
+  std::vector<double> qp_us;
   TickTimes tick_us;
   tick_us.reserve(ticks + 1, rig != nullptr);
   bool fallen = false;
@@ -235,7 +241,6 @@ int runSession(const RunOptions& opt) {
                            "' in the robot " + rig->robot.model.name());
       pushes.push_back(&e);
     }
-  mpc_us.reserve(ticks / tps + 1);
   qp_us.reserve(ticks / tps + 1);
   int failures = 0, iters_max = 0, solves = 0;
   double max_violation = 0.0;
@@ -247,6 +252,59 @@ int runSession(const RunOptions& opt) {
                     &plot_yaw, &plot_lyaw, &plot_ryaw, &plot_mx, &plot_my})
       v->reserve(ticks / every + 2);
 
+  // One trace row (and the plots' samples) of this tick.
+  auto writeRow = [&](double t, const walker::VelocityCommand& cmd, const walker::WalkingReference& r,
+                      const Eigen::Vector3d& meas_com, const Eigen::Vector2d& meas_cop) {
+    const auto& s = pg.lastSample();
+    trace.num(t).text(r.phase).num(cmd.vx).num(cmd.vy).num(cmd.wz);
+    trace.num(r.com[0]).num(r.com[1]).num(r.com[2]).num(r.com_vel[0]).num(r.com_vel[1]);
+    trace.num(r.com_acc[0]).num(r.com_acc[1]).num(r.trunk_yaw).num(r.trunk_rate).num(r.cop[0]).num(r.cop[1]);
+    for (int f = 0; f < 2; ++f) trace.num(r.foot[f].x).num(r.foot[f].y).num(r.foot[f].z).num(r.foot[f].yaw);
+    trace.integer(s.iterations).integer(s.active).text(walker::toString(s.status));
+    trace.integer(s.yaw_iterations).text(walker::toString(s.yaw_status));
+    trace.integer(r.foot[0].contact).integer(r.foot[1].contact);
+    if (rig) {
+      const auto& h = *rig->h;
+      trace.num(meas_com.x()).num(meas_com.y()).num(meas_com.z()).num(meas_cop.x()).num(meas_cop.y());
+      trace.num(h.foot(0).force.z()).num(h.foot(1).force.z()).integer(fallen ? 1 : 0);
+      const Eigen::Quaterniond bq(h.basePose().linear());
+      const Eigen::Vector3d bp = h.basePose().translation();
+      trace.num(bp.x()).num(bp.y()).num(bp.z()).num(bq.w()).num(bq.x()).num(bq.y()).num(bq.z());
+      const Eigen::Vector3d& cv = rig->h->comVelocity();
+      trace.num(cv.x()).num(cv.y());
+      const Eigen::Matrix3d Rt = h.linkPose(rig->robot.trunk_index).linear();
+      // roll-pitch-yaw (Z-Y-X): yaw first, then pitch, then roll
+      trace.num(std::atan2(Rt(2, 1), Rt(2, 2))).num(std::asin(std::clamp(-Rt(2, 0), -1.0, 1.0)));
+      trace.num(yawOf(Rt));
+      for (int f = 0; f < 2; ++f) {
+        const Eigen::Vector4d so = rig->sole(f);
+        trace.num(so[0]).num(so[1]).num(so[2]).num(so[3]);
+      }
+      trace.num(rig->ik_result.residual);
+      for (int k = 0; k < rig->robot.model.nq(); ++k) trace.num(h.q()[k]);
+    }
+    trace.endRow();
+    if (opt.plots) {
+      plot_t.push_back(t);
+      plot_vx.push_back(r.com_vel[0]);
+      plot_vy.push_back(r.com_vel[1]);
+      const Eigen::Vector2d v = walker::rot2(r.trunk_yaw) * Eigen::Vector2d(cmd.vx, cmd.vy);
+      plot_rvx.push_back(v.x());
+      plot_rvy.push_back(v.y());
+      plot_cx.push_back(r.com[0]);
+      plot_cy.push_back(r.com[1]);
+      if (rig) {
+        plot_mx.push_back(meas_com.x());
+        plot_my.push_back(meas_com.y());
+      }
+      plot_zx.push_back(r.cop[0]);
+      plot_zy.push_back(r.cop[1]);
+      plot_yaw.push_back(r.trunk_yaw);
+      plot_lyaw.push_back(r.foot[0].yaw);
+      plot_ryaw.push_back(r.foot[1].yaw);
+    }
+  };
+
   for (int64_t n = 0; n <= last_tick; ++n) {
     const double t = n * params.control_dt;
     const walker::VelocityCommand& cmd = player.commandAt(t);
@@ -257,7 +315,6 @@ int runSession(const RunOptions& opt) {
     const auto t1 = Clock::now();
     tick_us.mpc.push_back(us(t0, t1));
     if (sample) {
-      mpc_us.push_back(us(t0, t1));
       qp_us.push_back(pg.lastQpMicroseconds());
       ++solves;
       const auto& s = pg.lastSample();
@@ -294,56 +351,7 @@ int runSession(const RunOptions& opt) {
       }
     }
     const auto w0 = Clock::now();
-    if (n % every == 0 || n == last_tick) {
-    const auto& s = pg.lastSample();
-    trace.num(t).text(r.phase).num(cmd.vx).num(cmd.vy).num(cmd.wz);
-    trace.num(r.com[0]).num(r.com[1]).num(r.com[2]).num(r.com_vel[0]).num(r.com_vel[1]);
-    trace.num(r.com_acc[0]).num(r.com_acc[1]).num(r.trunk_yaw).num(r.trunk_rate).num(r.cop[0]).num(r.cop[1]);
-    for (int f = 0; f < 2; ++f) trace.num(r.foot[f].x).num(r.foot[f].y).num(r.foot[f].z).num(r.foot[f].yaw);
-    trace.integer(s.iterations).integer(s.active).text(walker::toString(s.status));
-    trace.integer(s.yaw_iterations).text(walker::toString(s.yaw_status));
-    trace.integer(r.foot[0].contact).integer(r.foot[1].contact);
-    if (rig) {
-      const auto& h = *rig->h;
-      trace.num(meas_com.x()).num(meas_com.y()).num(meas_com.z()).num(meas_cop.x()).num(meas_cop.y());
-      trace.num(h.foot(0).force.z()).num(h.foot(1).force.z()).integer(fallen ? 1 : 0);
-      const Eigen::Quaterniond bq(h.basePose().linear());
-      const Eigen::Vector3d bp = h.basePose().translation();
-      trace.num(bp.x()).num(bp.y()).num(bp.z()).num(bq.w()).num(bq.x()).num(bq.y()).num(bq.z());
-      const Eigen::Vector3d cv = rig->h->comVelocity();
-      trace.num(cv.x()).num(cv.y());
-      const Eigen::Matrix3d Rt = h.linkPose(rig->robot.trunk_index).linear();
-      // roll-pitch-yaw (Z-Y-X): yaw first, then pitch, then roll
-      trace.num(std::atan2(Rt(2, 1), Rt(2, 2))).num(std::asin(std::clamp(-Rt(2, 0), -1.0, 1.0)));
-      trace.num(yawOf(Rt));
-      for (int f = 0; f < 2; ++f) {
-        const Eigen::Vector4d so = rig->sole(f);
-        trace.num(so[0]).num(so[1]).num(so[2]).num(so[3]);
-      }
-      trace.num(rig->ik_result.residual);
-      for (int k = 0; k < rig->robot.model.nq(); ++k) trace.num(h.q()[k]);
-    }
-    trace.endRow();
-    if (opt.plots) {
-      plot_t.push_back(t);
-      plot_vx.push_back(r.com_vel[0]);
-      plot_vy.push_back(r.com_vel[1]);
-      const Eigen::Vector2d v = walker::rot2(r.trunk_yaw) * Eigen::Vector2d(cmd.vx, cmd.vy);
-      plot_rvx.push_back(v.x());
-      plot_rvy.push_back(v.y());
-      plot_cx.push_back(r.com[0]);
-      if (rig) {
-        plot_mx.push_back(meas_com.x());
-        plot_my.push_back(meas_com.y());
-      }
-      plot_cy.push_back(r.com[1]);
-      plot_zx.push_back(r.cop[0]);
-      plot_zy.push_back(r.cop[1]);
-      plot_yaw.push_back(r.trunk_yaw);
-      plot_lyaw.push_back(r.foot[0].yaw);
-      plot_ryaw.push_back(r.foot[1].yaw);
-    }
-    }
+    if (n % every == 0 || n == last_tick) writeRow(t, cmd, r, meas_com, meas_cop);
     tick_us.telemetry.push_back(us(w0, Clock::now()));
   }
   trace.close();
@@ -436,7 +444,7 @@ int runSession(const RunOptions& opt) {
                   {"steps", static_cast<int>(pg.footsteps().size()) - 2},
                   {"qp", {{"solves", solves}, {"failures", failures}, {"iters_max", iters_max},
                           {"solve_us", percentiles(qp_us)}}},
-                  {"mpc_step_us", percentiles(mpc_us)},
+                  {"mpc_step_us", percentiles(tick_us.mpcSamples(tps))},
                   {"tick_us", tick_us.json(rig != nullptr)},
                   {"max_cop_violation_m", std::max(0.0, max_violation)}};
   if (rig) {

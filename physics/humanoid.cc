@@ -167,9 +167,9 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     kp_[k] = leg ? p.kp_leg : p.kp_other;
     kd_[k] = leg ? p.kd_leg : p.kd_other;
   }
-  for (const auto& [k, kp, kd] : p.joint_gains) {
-    kp_[k] = kp;
-    kd_[k] = kd;
+  for (const auto& g : p.joint_gains) {
+    kp_[g.q] = g.kp;
+    kd_[g.q] = g.kd;
   }
   if (p.motor_damping > 0)
     for (int k = 0; k < nq; ++k) {
@@ -204,10 +204,11 @@ void Humanoid::push(int link, const Eigen::Vector3d& force, double duration) {
 }
 
 void Humanoid::step() {
-  // torque PD, within the effort limits, re-applied every step
+  // torque PD, within the effort limits, re-applied every step; with the damping motors the
+  // damping is theirs, solved with the contacts
+  const bool motor = !w_impl_->motors.empty();
   for (int k = 0; k < m_.nq(); ++k) {
     const walker::RobotJoint& j = m_.qJoint(k);
-    const bool motor = !w_impl_->motors.empty();
     double t = kp_[k] * (qref_[k] - q_[k]) + (motor ? 0.0 : kd_[k] * (dqref_[k] - dq_[k]));
     if (motor) w_impl_->motors[k]->setVelocityTarget(dqref_[k], p_.motor_damping);
     if (j.effort > 0) t = std::clamp(t, -j.effort, j.effort);
@@ -299,13 +300,16 @@ Eigen::Vector3d Humanoid::bulletCom() const {
   return c / M;
 }
 
-Eigen::Vector3d Humanoid::comVelocity() {
+const Eigen::Vector3d& Humanoid::comVelocity() {
+  if (com_vel_step_ == steps_) return com_vel_;
   walker::comJacobian(m_, data_);  // data_ holds the kinematics and CoM of the last readState
   nu_.resize(m_.nv());
   nu_.head<3>() = v_;
   nu_.segment<3>(3) = w_;
   nu_.tail(m_.nq()) = dq_;
-  return data_.Jcom * nu_;
+  com_vel_.noalias() = data_.Jcom * nu_;
+  com_vel_step_ = steps_;
+  return com_vel_;
 }
 
 double Humanoid::bulletMass() const {

@@ -5,7 +5,6 @@
 // URDF's effort limits, sensors that report what a real robot's would, and pushes.
 #include <memory>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,8 +30,12 @@ struct PhysicsParams {
   // implicit damping: a velocity motor per joint, solved with the contacts, removes this
   // fraction of the velocity error each step (0: off; the explicit kd then applies alone)
   double motor_damping = 0.0;
-  // per-joint overrides: (q index, kp, kd)
-  std::vector<std::tuple<int, double, double>> joint_gains;
+  // per-joint overrides
+  struct JointGain {
+    int q;  // index in q
+    double kp, kd;
+  };
+  std::vector<JointGain> joint_gains;
 };
 
 struct ContactPoint {
@@ -79,8 +82,9 @@ class Humanoid {
   Eigen::Isometry3d linkPose(int link) const;
   // Whole-body CoM of the model on the measured state (base pose and joint positions).
   const Eigen::Vector3d& com() const { return com_; }
-  // Its velocity: the model's CoM Jacobian times the measured generalised velocity.
-  Eigen::Vector3d comVelocity();
+  // Its velocity: the model's CoM Jacobian times the measured generalised velocity (computed
+  // once per step, on first use).
+  const Eigen::Vector3d& comVelocity();
   // Whole-body CoM from Bullet's own link poses and masses.
   Eigen::Vector3d bulletCom() const;
   double bulletMass() const;
@@ -102,6 +106,8 @@ class Humanoid {
   walker::RobotData data_;  // the model on the measured state (kinematics of the last step)
   Eigen::VectorXd nu_;      // measured generalised velocity: base linear, base angular, dq
   Eigen::Vector3d com_{0, 0, 0};
+  Eigen::Vector3d com_vel_{0, 0, 0};
+  long com_vel_step_ = -1;  // the step com_vel_ belongs to
   struct Push {
     int link;
     Eigen::Vector3d force;

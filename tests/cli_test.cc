@@ -130,6 +130,18 @@ void expectMatchesGolden(const fs::path& got, const fs::path& golden) {
   }
 }
 
+// Reads a trace's columns by name.
+struct Trace {
+  std::vector<std::vector<std::string>> rows;
+  explicit Trace(const fs::path& p) : rows(readCsv(p)) {}
+  size_t col(const std::string& name) const {
+    const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(it, rows[0].end()) << name;
+    return static_cast<size_t>(it - rows[0].begin());
+  }
+  double at(size_t r, const std::string& name) const { return std::stod(rows[r][col(name)]); }
+};
+
 TEST_F(Cli, PaperFig3MatchesTheReviewedGoldenTrace) {
   ASSERT_EQ(run("run " + kSrc + "/assets/sessions/paper-fig3.yaml --no-physics --no-plots --trace-rate 10 --out " +
                 dir.string()),
@@ -141,24 +153,18 @@ TEST_F(Cli, PaperFig3MatchesTheReviewedGoldenTrace) {
 TEST_F(Cli, StandingInPhysicsWritesTheMeasuredColumns) {
   ASSERT_EQ(run("run " + kSrc + "/assets/sessions/stand.yaml --hold --no-plots --trace-rate 20 --out " + dir.string()),
             0);
-  const auto rows = readCsv(dir / "trace.csv");
-  ASSERT_EQ(rows.size(), 1u + 601u);
-  const auto& h = rows[0];
-  auto col = [&](const std::string& name) {
-    const auto it = std::find(h.begin(), h.end(), name);
-    EXPECT_NE(it, h.end()) << name;
-    return static_cast<size_t>(it - h.begin());
-  };
+  const Trace tr(dir / "trace.csv");
+  ASSERT_EQ(tr.rows.size(), 1u + 601u);
   for (const char* c : {"meas_com_x", "meas_com_y", "meas_com_z", "meas_cop_x", "meas_cop_y", "lcontact_fz",
                         "rcontact_fz", "fallen", "base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
                         "base_qz", "q_l_hip_yaw", "q_r_ankle_roll", "q_l_elbow"})
-    col(c);
+    tr.col(c);
   // standing still: the measured CoM stays put and the feet carry the weight
-  const auto& last = rows.back();
-  const double fz = std::stod(last[col("lcontact_fz")]) + std::stod(last[col("rcontact_fz")]);
+  const size_t last = tr.rows.size() - 1;
+  const double fz = tr.at(last, "lcontact_fz") + tr.at(last, "rcontact_fz");
   EXPECT_NEAR(fz, 58.65 * 9.81, 0.01 * 58.65 * 9.81);
-  EXPECT_LT(std::abs(std::stod(last[col("meas_com_x")]) - std::stod(rows[1][col("meas_com_x")])), 0.005);
-  EXPECT_EQ(last[col("fallen")], "0");
+  EXPECT_LT(std::abs(tr.at(last, "meas_com_x") - tr.at(1, "meas_com_x")), 0.005);
+  EXPECT_EQ(tr.rows[last][tr.col("fallen")], "0");
   const auto j = nlohmann::json::parse(slurp(dir / "run.json"));
   EXPECT_EQ(j["mode"], "physics");
   EXPECT_EQ(j["robot"]["dof"], 18);
@@ -169,21 +175,9 @@ TEST_F(Cli, StandingInPhysicsWritesTheMeasuredColumns) {
   EXPECT_NEAR(j["params"]["com_height"].get<double>(), 0.81, 0.01);
 }
 
-// Reads a trace's columns by name.
-struct Trace {
-  std::vector<std::vector<std::string>> rows;
-  explicit Trace(const std::filesystem::path& p) : rows(readCsv(p)) {}
-  size_t col(const std::string& name) const {
-    const auto it = std::find(rows[0].begin(), rows[0].end(), name);
-    EXPECT_NE(it, rows[0].end()) << name;
-    return static_cast<size_t>(it - rows[0].begin());
-  }
-  double at(size_t r, const std::string& name) const { return std::stod(rows[r][col(name)]); }
-};
-
 TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
   // 50 N for 0.1 s on the trunk at mid single support, walking at 0.2 m/s: against the same
-  // walk unpushed (the physics is deterministic), the measured CoM moves the push's way, and
+  // walk unpushed (the physics is deterministic), the measured CoP moves the push's way, and
   // the robot walks on and stops without falling.
   const std::pair<const char*, Eigen::Vector2d> pushes[] = {
       {"push-forward", {1, 0}}, {"push-backward", {-1, 0}}, {"push-sideways", {0, 1}}};
@@ -248,11 +242,11 @@ TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {
   const int rc = run("run " + kSrc + "/assets/sessions/paper-fig3.yaml --drive-robot --no-stabilizer --no-plots --out " +
                      dir.string());
   ASSERT_TRUE(rc == 0 || rc == 3) << rc;
-  const auto rows = readCsv(dir / "trace.csv");
-  const auto& h = rows[0];
-  const size_t fallen = std::find(h.begin(), h.end(), "fallen") - h.begin();
-  const size_t ik = std::find(h.begin(), h.end(), "ik_residual") - h.begin();
-  ASSERT_LT(ik, h.size());
+  const Trace tr(dir / "trace.csv");
+  const auto& rows = tr.rows;
+  const size_t fallen = tr.col("fallen");
+  const size_t ik = tr.col("ik_residual");
+  ASSERT_LT(ik, rows[0].size());
   const auto j = nlohmann::json::parse(slurp(dir / "run.json"));
   EXPECT_EQ(j["mode"], "physics_ik");
   EXPECT_EQ(j["summary"]["fallen"].get<bool>(), rc == 3);
@@ -286,7 +280,7 @@ TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {
   for (const char* c : {"meas_com_vx", "meas_com_vy", "meas_trunk_roll", "meas_trunk_pitch", "meas_trunk_yaw",
                         "meas_lfoot_x", "meas_lfoot_y", "meas_lfoot_z", "meas_lfoot_yaw", "meas_rfoot_x",
                         "meas_rfoot_y", "meas_rfoot_z", "meas_rfoot_yaw"})
-    EXPECT_NE(std::find(h.begin(), h.end(), c), h.end()) << c;
+    tr.col(c);
 }
 
 TEST_F(Cli, RobotInfoAndBadRobots) {

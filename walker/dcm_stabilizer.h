@@ -13,7 +13,7 @@
 namespace walker {
 
 struct DcmStabilizerParams {
-  bool enabled = true;
+  bool enabled = true;           // whether a run builds one (walksim run --no-stabilizer: never)
   double gain = 0.6;             // CoM target offset per metre of DCM error [-]
   double velocity_filter = 0.01; // time constant of the low-pass on the measured CoM velocity [s]
   double max_offset = 0.05;      // the offset's norm is clamped here [m]
@@ -27,24 +27,18 @@ class DcmStabilizer {
   // Offset of the CoM target (xy) from the measured CoM and velocity and the planned ones.
   Eigen::Vector2d offset(const Eigen::Vector2d& com, const Eigen::Vector2d& com_vel, const Eigen::Vector2d& ref,
                          const Eigen::Vector2d& ref_vel, double dt) {
-    if (!p_.enabled) return Eigen::Vector2d::Zero();
     vel_ += dt / (p_.velocity_filter + dt) * (com_vel - vel_);  // contact chatter rides on the velocity
-    error_ = (com + vel_ / omega_) - (ref + ref_vel / omega_);
-    Eigen::Vector2d d = -p_.gain * error_;
+    const Eigen::Vector2d error = (com + vel_ / omega_) - (ref + ref_vel / omega_);
+    Eigen::Vector2d d = -p_.gain * error;
     const double n = d.norm();
     if (n > p_.max_offset) d *= p_.max_offset / n;
-    offset_ = d;
     return d;
   }
-  const Eigen::Vector2d& dcmError() const { return error_; }
-  const Eigen::Vector2d& lastOffset() const { return offset_; }
-  double omega() const { return omega_; }
-  const DcmStabilizerParams& params() const { return p_; }
 
  private:
   DcmStabilizerParams p_;
   double omega_;
-  Eigen::Vector2d vel_{0, 0}, error_{0, 0}, offset_{0, 0};
+  Eigen::Vector2d vel_{0, 0};  // filtered measured CoM velocity
 };
 
 }  // namespace walker
