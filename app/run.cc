@@ -309,6 +309,14 @@ int runSession(const RunOptions& opt) {
     const double t = n * params.control_dt;
     const walker::VelocityCommand& cmd = player.commandAt(t);
     pg.setCommand(cmd);
+    // foot feedback: one sample into each single support, the stance sole (landed a step
+    // ago, now carrying the robot) is re-anchored where it is
+    const walker::SupportState& sup = pg.support();
+    if (rig && opt.drive_robot && opt.foot_feedback && n % tps == 0 && sup.phase == walker::SupportPhase::Single &&
+        sup.start == n / tps - 1) {
+      const Eigen::Vector4d so = rig->sole(static_cast<int>(sup.foot));
+      pg.setMeasuredFoot(sup.foot, {so[0], so[1], so[3]});
+    }
     const bool sample = n % tps == 0;
     const auto t0 = Clock::now();
     const walker::WalkingReference& r = pg.tick();

@@ -20,6 +20,7 @@ struct RunOptions {
   bool physics = true;
   bool drive_robot = true;   // walker -> IK -> servo targets; false: hold half-sitting
   bool stabilizer = true;    // the DCM stabiliser (when the robot description enables it)
+  bool foot_feedback = true; // the walker plans from the measured soles on the ground
   std::string robot_path;    // empty: the default humanoid
 };
 

@@ -1,5 +1,6 @@
 // The walksim command line as a user runs it: outputs, their contracts, determinism, errors.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -210,19 +211,67 @@ TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
   }
 }
 
-TEST_F(Cli, EveryShippedSessionWalksInPhysicsWithoutFalling) {
-  // The whole of each session, walker -> IK -> Bullet with the DCM stabiliser; the Fig. 3 run
-  // ends standing still in double support with the feet side by side.
+// The walking acceptance, measured on one run: landings against their plan, and the measured
+// CoP against the stance sole over the ticks the plan has in single support.
+struct Acceptance {
+  double worst_landing = 0, worst_landing_yaw = 0;  // [m], [rad]
+  double cop_inside = 1.0;                          // fraction of single-support ticks
+  int single_ticks = 0;
+};
+Acceptance measure(const fs::path& out) {
+  const auto j = nlohmann::json::parse(slurp(out / "run.json"));
+  const double half_l = j["params"]["foot_length"].get<double>() / 2, half_w = j["params"]["foot_width"].get<double>() / 2;
+  Acceptance a;
+  const auto steps = readCsv(out / "footsteps.csv");
+  for (size_t k = 3; k < steps.size(); ++k) {  // rows 1 and 2: the initial stances
+    const double dx = std::stod(steps[k][7]) - std::stod(steps[k][4]), dy = std::stod(steps[k][8]) - std::stod(steps[k][5]);
+    a.worst_landing = std::max(a.worst_landing, std::hypot(dx, dy));
+    a.worst_landing_yaw =
+        std::max(a.worst_landing_yaw, std::abs(std::remainder(std::stod(steps[k][9]) - std::stod(steps[k][6]), 2 * M_PI)));
+  }
+  const Trace tr(out / "trace.csv");
+  int inside = 0;
+  for (size_t r = 1; r < tr.rows.size(); ++r) {
+    const std::string& phase = tr.rows[r][tr.col("phase")];
+    if (phase != "left" && phase != "right") continue;
+    const std::string f = phase == "left" ? "meas_lfoot_" : "meas_rfoot_";
+    const Eigen::Vector2d p = Eigen::Rotation2Dd(-tr.at(r, f + "yaw")) *
+                              Eigen::Vector2d(tr.at(r, "meas_cop_x") - tr.at(r, f + "x"), tr.at(r, "meas_cop_y") - tr.at(r, f + "y"));
+    // inside the sole, up to Bullet's 1 mm collision margin
+    inside += std::abs(p.x()) <= half_l + 1e-3 && std::abs(p.y()) <= half_w + 1e-3;
+    ++a.single_ticks;
+  }
+  if (a.single_ticks > 0) a.cop_inside = static_cast<double>(inside) / a.single_ticks;
+  return a;
+}
+
+TEST_F(Cli, EveryShippedSessionWalksInPhysicsOnItsPlan) {
+  // The whole of each session at 1 kHz, walker -> IK -> Bullet with the DCM stabiliser and the
+  // foot feedback: no fall; every landed foot within 2 cm and 3 degrees of its planned landing;
+  // the measured CoP inside the stance sole on at least 95% of the single-support ticks; the
+  // Fig. 3 run at its reference speed and ending standing still in double support, the feet
+  // side by side.
   for (const auto& e : std::filesystem::directory_iterator(kSrc + "/assets/sessions")) {
     const std::string name = e.path().stem().string();
-    if (name.rfind("push-", 0) == 0) continue;  // the push test above
     const auto out = dir / name;
-    EXPECT_EQ(run("run " + e.path().string() + " --no-plots --trace-rate 100 --out " + out.string()), 0) << name;
+    EXPECT_EQ(run("run " + e.path().string() + " --no-plots --trace-rate 1000 --out " + out.string()), 0) << name;
     const auto j = nlohmann::json::parse(slurp(out / "run.json"));
     EXPECT_EQ(j["summary"]["fallen"], false) << name;
     EXPECT_NEAR(j["summary"]["sim_time_s"].get<double>(), j["session"]["duration"].get<double>(), 1e-9) << name;
+    const Acceptance a = measure(out);
+    EXPECT_LT(a.worst_landing, 0.02) << name;
+    EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
+    EXPECT_GE(a.cop_inside, 0.95) << name << " (" << a.single_ticks << " single-support ticks)";
     if (name != "paper-fig3") continue;
     const Trace tr(out / "trace.csv");
+    // steady forward walking at 0.25 m/s between 2 and 5 s: the mean measured speed
+    size_t r2 = 0, r5 = 0;
+    for (size_t r = 1; r < tr.rows.size(); ++r) {
+      if (!r2 && tr.at(r, "t") >= 2.0 - 1e-9) r2 = r;
+      if (!r5 && tr.at(r, "t") >= 5.0 - 1e-9) r5 = r;
+    }
+    const double v = (tr.at(r5, "meas_com_x") - tr.at(r2, "meas_com_x")) / (tr.at(r5, "t") - tr.at(r2, "t"));
+    EXPECT_NEAR(v, 0.25, 0.05 * 0.25);
     const size_t last = tr.rows.size() - 1;
     EXPECT_EQ(tr.rows[last][tr.col("phase")], "double");
     EXPECT_EQ(tr.rows[last][tr.col("fallen")], "0");
@@ -234,6 +283,15 @@ TEST_F(Cli, EveryShippedSessionWalksInPhysicsWithoutFalling) {
     EXPECT_NEAR(d.y(), 0.2, 0.02);                                  // at the stance width
     EXPECT_LT(std::hypot(tr.at(last, "meas_com_vx"), tr.at(last, "meas_com_vy")), 0.02);  // still
   }
+}
+
+TEST_F(Cli, TheStabiliserAndTheFootFeedbackAreWhatKeepTheRobotOnItsPlan) {
+  // Each switched off in turn, on Fig. 4 medium (0.35 m/s): without the stabiliser the robot
+  // falls; without the foot feedback the landings drift off their plan step after step.
+  const std::string s = kSrc + "/assets/sessions/paper-fig4-medium.yaml --no-plots --trace-rate 1000 --out ";
+  EXPECT_EQ(run("run " + s + (dir / "no_stab").string() + " --no-stabilizer"), 3);
+  ASSERT_EQ(run("run " + s + (dir / "no_feet").string() + " --no-foot-feedback"), 0);
+  EXPECT_GT(measure(dir / "no_feet").worst_landing, 0.02);
 }
 
 TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {

@@ -85,6 +85,20 @@ const WalkingReference& PatternGenerator::tick() {
       s.yaw = footyaw_[f][0];
       footsteps_.push_back(s);
     }
+    for (int f = 0; f < 2; ++f)
+      if (have_measured_[f]) {
+        have_measured_[f] = false;
+        if (!(swinging_ && f == static_cast<int>(swing_))) {
+          // the measured yaw, unwrapped next to the planned one (which may have turned past pi)
+          const double yaw = footyaw_[f][0] + std::remainder(measured_[f].yaw - footyaw_[f][0], 2.0 * M_PI);
+          // the plan moves at once; the sole reference glides over one sample period (a jump
+          // in the IK's target would kick the robot)
+          anchored_from_[f] = {ground_[f].x, ground_[f].y, footyaw_[f][0]};
+          anchored_tick_[f] = n;
+          ground_[f] = {measured_[f].x, measured_[f].y, yaw};
+          footyaw_[f] = {yaw, 0.0, 0.0};  // a foot on the ground does not turn
+        }
+      }
     runMpc(n / tps_);
   }
   interpolate(n);
@@ -226,6 +240,14 @@ void PatternGenerator::interpolate(int64_t n) {
       fr.y = ground_[f].y;
       fr.z = 0.0;
       fr.contact = true;
+      const int64_t k = n - anchored_tick_[f];
+      if (k >= 0 && k < tps_) {  // gliding to a measured pose (setMeasuredFoot)
+        const double s = static_cast<double>(k) / tps_, w = s * s * (3.0 - 2.0 * s);
+        const FootPose& a = anchored_from_[f];
+        fr.x = a.x + w * (fr.x - a.x);
+        fr.y = a.y + w * (fr.y - a.y);
+        fr.yaw = a.yaw + w * (fr.yaw - a.yaw);
+      }
     }
   }
 }

@@ -86,6 +86,13 @@ class PatternGenerator {
   PatternGenerator& operator=(const PatternGenerator&) = delete;
 
   void setCommand(const VelocityCommand& c) { cmd_ = c; }
+  // Closes the loop on the feet (a simulated or real robot): at the next MPC sample the sole
+  // of `f`, if it is on the ground, is where this measured pose says, so that the steps after
+  // it are planned from where it landed. Ignored while f is in the air.
+  void setMeasuredFoot(Foot f, const FootPose& measured) {
+    measured_[static_cast<int>(f)] = measured;
+    have_measured_[static_cast<int>(f)] = true;
+  }
   const VelocityCommand& command() const { return cmd_; }
 
   // Advance one control tick and return the reference for the new tick's time; the first
@@ -145,6 +152,10 @@ class PatternGenerator {
 
   // feet on the ground, and the swing foot
   FootPose ground_[2];
+  FootPose measured_[2];         // setMeasuredFoot, taken at the next sample
+  bool have_measured_[2] = {false, false};
+  FootPose anchored_from_[2];    // the sole reference before the last re-anchoring
+  int64_t anchored_tick_[2] = {-1 << 30, -1 << 30};
   bool swinging_ = false;
   Foot swing_ = Foot::Right;
   int64_t lift_tick_ = 0, touch_tick_ = 0;

@@ -18,7 +18,7 @@ postures:
     l_elbow: -0.3
     r_elbow: -0.3
 servo:            # torque PD gains of the joint servo [Nm/rad, Nms/rad], and implicit damping
-  kp_leg: 8000
+  kp_leg: 15000
   kd_leg: 60
   kp_other: 300
   kd_other: 6

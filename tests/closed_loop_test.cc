@@ -1,0 +1,125 @@
+// What closes the loop between the walker and a robot: the DCM stabiliser and the foot
+// feedback (PatternGenerator::setMeasuredFoot).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "walker/dcm_stabilizer.h"
+#include "walker/pattern_generator.h"
+
+namespace walker {
+namespace {
+
+TEST(DcmStabilizer, OnThePlanItDoesNothingAheadOfItItPullsBackClamped) {
+  DcmStabilizerParams p;  // gain 0.6, clamp 5 cm
+  DcmStabilizer on(p, 0.81), ahead(p, 0.81), far(p, 0.81);
+  const double dt = 0.001, omega = std::sqrt(9.81 / 0.81);
+  const Eigen::Vector2d c(0.1, 0.02), v(0.2, -0.05);
+  Eigen::Vector2d d_on, d_ahead, d_far;
+  for (int k = 0; k < 200; ++k) {  // long enough for the velocity filter (10 ms) to settle
+    d_on = on.offset(c, v, c, v, dt);
+    d_ahead = ahead.offset(c + Eigen::Vector2d(0.01, 0), v + Eigen::Vector2d(0, 0.02), c, v, dt);
+    d_far = far.offset(c + Eigen::Vector2d(0.5, 0.5), v, c, v, dt);
+  }
+  EXPECT_LT(d_on.norm(), 1e-8);  // what is left of the filter's start from rest
+  // the DCM error is (0.01, 0.02 / omega): the offset is -gain times it
+  EXPECT_NEAR(d_ahead.x(), -0.6 * 0.01, 1e-9);
+  EXPECT_NEAR(d_ahead.y(), -0.6 * 0.02 / omega, 1e-9);
+  EXPECT_NEAR(d_far.norm(), p.max_offset, 1e-12);
+  EXPECT_GT(0.0, d_far.x());
+}
+
+TEST(DcmStabilizer, OneTickOfContactChatterInTheVelocityIsFiltered) {
+  DcmStabilizerParams p;
+  DcmStabilizer s(p, 0.81);
+  const Eigen::Vector2d z(0, 0);
+  const Eigen::Vector2d d = s.offset(z, Eigen::Vector2d(1.0, 0), z, z, 0.001);  // a 1 m/s spike
+  // through the low-pass: dt / (tau + dt) of it, about 9%
+  EXPECT_NEAR(d.x(), -0.6 * (0.001 / 0.011) * 1.0 / std::sqrt(9.81 / 0.81), 1e-12);
+}
+
+struct Walk {
+  std::vector<WalkingReference> refs;
+  std::vector<Footstep> steps;
+};
+
+// Walks forward 3 s; at `at` (a sample tick) tells the walker `foot` is at its planned pose
+// moved by `shift`.
+Walk walk(int64_t at, Foot foot, const FootPose& shift) {
+  const WalkerParams p;
+  PatternGenerator pg(p);
+  pg.setCommand({0.2, 0.0, 0.0});
+  Walk r;
+  for (int64_t n = 0; n <= 3000; ++n) {
+    if (n == at) {
+      const FootReference& f = pg.reference().foot[static_cast<int>(foot)];
+      pg.setMeasuredFoot(foot, {f.x + shift.x, f.y + shift.y, f.yaw + shift.yaw});
+    }
+    r.refs.push_back(pg.tick());
+    EXPECT_EQ(pg.lastSample().status, QpStatus::Optimal) << "tick " << n;
+  }
+  r.steps = pg.footsteps();
+  return r;
+}
+
+TEST(FootFeedback, AStanceSoleGlidesToItsMeasuredPoseAndTheNextStepsArePlannedFromThere) {
+  const WalkerParams p;
+  const int tps = p.ticksPerSample();
+  const Walk plain = walk(-1, Foot::Left, {});
+  // find a sample inside a single support, and its stance foot
+  int64_t at = -1;
+  for (int64_t n = tps; n < 3000 && at < 0; n += tps)
+    if (std::string(plain.refs[n - 1].phase) != "double" && std::string(plain.refs[n].phase) != "double" &&
+        n > 1000)
+      at = n;
+  ASSERT_GT(at, 0);
+  const Foot stance = std::string(plain.refs[at].phase) == "left" ? Foot::Left : Foot::Right;
+  const int f = static_cast<int>(stance);
+  const FootPose shift{0.01, -0.006, 0.02};
+  const Walk moved = walk(at, stance, shift);
+  // nothing changes before the sample that takes the measurement
+  for (int64_t n = 0; n < at; ++n) EXPECT_EQ(moved.refs[n].com, plain.refs[n].com) << n;
+  // the sole glides there over one sample period, without a jump, and stays
+  double worst_step = 0;
+  for (int64_t n = at; n < at + tps; ++n) {
+    const auto& a = moved.refs[n].foot[f];
+    const auto& b = moved.refs[n + 1].foot[f];
+    worst_step = std::max(worst_step, std::hypot(b.x - a.x, b.y - a.y));
+  }
+  const double dist = std::hypot(shift.x, shift.y);
+  EXPECT_LT(worst_step, 2.0 * dist / tps);  // a smoothstep peaks at 1.5 times the mean rate
+  const auto& settled = moved.refs[at + tps].foot[f];
+  const auto& before = plain.refs[at + tps].foot[f];
+  EXPECT_NEAR(settled.x, before.x + shift.x, 1e-9);
+  EXPECT_NEAR(settled.y, before.y + shift.y, 1e-9);
+  EXPECT_NEAR(settled.yaw, before.yaw + shift.yaw, 1e-9);
+  EXPECT_TRUE(settled.contact);
+  // the steps after it are planned from the moved stance: the planned CoP stays in the moved
+  // sole until the next touch-down, and the next landing is not the one planned before
+  size_t next = 0;
+  while (next < plain.steps.size() && plain.steps[next].t_touchdown * 1000 <= at) ++next;
+  ASSERT_LT(next, moved.steps.size());
+  const CopPolygons cop(p);
+  for (int64_t n = at + tps; n < std::llround(moved.steps[next].t_touchdown * 1000); ++n)
+    EXPECT_LT(moved.refs[n].copOutside(cop), 1e-6) << n;
+  EXPECT_GT(std::hypot(moved.steps[next].x - plain.steps[next].x, moved.steps[next].y - plain.steps[next].y), 1e-5);
+}
+
+TEST(FootFeedback, AMeasurementOfTheFootInTheAirIsIgnored) {
+  const WalkerParams p;
+  const int tps = p.ticksPerSample();
+  const Walk plain = walk(-1, Foot::Left, {});
+  int64_t at = -1;
+  for (int64_t n = 1000; n < 3000 && at < 0; n += tps)
+    if (std::string(plain.refs[n].phase) != "double" && std::string(plain.refs[n + tps].phase) != "double") at = n;
+  ASSERT_GT(at, 0);
+  const Foot swing = std::string(plain.refs[at].phase) == "left" ? Foot::Right : Foot::Left;
+  const Walk moved = walk(at, swing, {0.05, 0.05, 0.1});
+  for (size_t n = 0; n < plain.refs.size(); ++n) {
+    EXPECT_EQ(moved.refs[n].com, plain.refs[n].com) << n;
+    EXPECT_EQ(moved.refs[n].foot[static_cast<int>(swing)].x, plain.refs[n].foot[static_cast<int>(swing)].x) << n;
+  }
+}
+
+}  // namespace
+}  // namespace walker
