@@ -3,6 +3,7 @@
 // translation QP (§III, §V); every control tick the exact interpolation of the
 // piecewise-constant jerk and the swing-foot trajectories. Open loop: each sample starts
 // from the state the previous one predicted (a closed-loop scheme may reset it).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -155,7 +156,8 @@ class PatternGenerator {
   FootPose measured_[2];         // setMeasuredFoot, taken at the next sample
   bool have_measured_[2] = {false, false};
   FootPose anchored_from_[2];    // the sole reference before the last re-anchoring
-  int64_t anchored_tick_[2] = {-1 << 30, -1 << 30};
+  static constexpr int64_t kNever = std::numeric_limits<int64_t>::min() / 2;
+  int64_t anchored_tick_[2] = {kNever, kNever};  // the tick of the last re-anchoring
   bool swinging_ = false;
   Foot swing_ = Foot::Right;
   int64_t lift_tick_ = 0, touch_tick_ = 0;
