@@ -21,12 +21,14 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   run->add_flag("--no-physics", no_physics, "Run the walker alone, open loop (no simulated robot)");
-  bool hold = false, drive = false, no_stabilizer = false, no_foot_feedback = false;
+  bool hold = false, drive = false, no_stabilizer = false, no_foot_feedback = false, no_feedforward = false;
   run->add_flag("--hold", hold, "Physics: the servo holds the half-sitting posture while the walker plans");
   run->add_flag("--drive-robot", drive, "Physics: the walker drives the robot through whole-body IK (the default)");
   run->add_flag("--no-stabilizer", no_stabilizer, "Physics: drive the robot open loop, without the DCM stabiliser");
   run->add_flag("--no-foot-feedback", no_foot_feedback,
                 "Physics: the walker plans from its own feet, not from the measured soles on the ground");
+  run->add_flag("--no-feedforward", no_feedforward,
+                "Physics: the joint servo without the static torques of the planned ground reaction (PD alone)");
   run->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
       ->check(CLI::ExistingFile);
   run->add_option("--out", opt.out_dir, "Output folder (default: out/<session name>/)");
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
     opt.drive_robot = !hold;
     opt.stabilizer = !no_stabilizer;
     opt.foot_feedback = !no_foot_feedback;
+    opt.feedforward = !no_feedforward;
     return walksim::runSession(opt);
   } catch (const walksim::SessionError& e) {
     std::fprintf(stderr, "walksim: session error: %s\n", e.what());

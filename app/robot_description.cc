@@ -63,9 +63,9 @@ RobotDescription loadRobot(const std::string& given) {
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (k != "urdf" && k != "trunk" && k != "camera" && k != "feet" && k != "postures" && k != "servo" &&
-        k != "stabilizer")
+        k != "contact" && k != "stabilizer")
       throw walker::RobotModelError(at(p, kv.first) + "unknown key '" + k +
-                                    "' (expected urdf, trunk, camera, feet, postures, servo, stabilizer)");
+                                    "' (expected urdf, trunk, camera, feet, postures, servo, contact, stabilizer)");
   }
   for (const char* k : {"urdf", "trunk", "feet"})
     if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
@@ -120,16 +120,25 @@ RobotDescription loadRobot(const std::string& given) {
           const double kp = num(p, jv.second[0], "kp"), kd = num(p, jv.second[1], "kd");
           if (!(kp >= 0 && kd >= 0))
             throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected gains >= 0");
-          r.servo.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
+          r.physics.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
         }
         continue;
       }
-      auto& sv = r.servo;
+      auto& sv = r.physics;
       readNumber(p, "servo", kv.first, kv.second,
                  {{"kp_leg", &sv.kp_leg}, {"kd_leg", &sv.kd_leg}, {"kp_other", &sv.kp_other},
                   {"kd_other", &sv.kd_other}, {"motor_damping", &sv.motor_damping}},
                  "joints");
     }
+  }
+  if (const YAML::Node s = root["contact"]) {
+    if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "contact: expected a map of numbers");
+    auto& c = r.physics;
+    for (const auto& kv : s)
+      readNumber(p, "contact", kv.first, kv.second,
+                 {{"friction", &c.friction}, {"stiffness", &c.contact_stiffness}, {"damping", &c.contact_damping},
+                  {"spinning_friction", &c.spinning_friction}},
+                 "nothing else");
   }
   if (const YAML::Node s = root["stabilizer"]) {
     if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "stabilizer: expected a map of gains");

@@ -16,6 +16,7 @@
 #include "physics/humanoid.h"
 #include "walker/dcm_stabilizer.h"
 #include "walker/ik.h"
+#include "walker/static_torques.h"
 #include "telemetry/csv_writer.h"
 #include "telemetry/plots.h"
 #include "telemetry/qp_dump.h"
@@ -102,11 +103,13 @@ struct Rig {
   walker::IkTargets targets;
   walker::IkResult ik_result;
   std::unique_ptr<walker::DcmStabilizer> stabilizer;  // null: switched off
+  walker::StaticTorques statics;
+  bool feedforward = true;  // the static torques fed forward to the servo
 
-  explicit Rig(const std::string& path) : robot(loadRobot(path)), data(robot.model) {
+  explicit Rig(const std::string& path) : robot(loadRobot(path)), data(robot.model), statics(robot.model, physics::kGravity) {
     const auto feet = robot.footLinks();
     const auto soles = robot.soleCenters();
-    h = std::make_unique<physics::Humanoid>(robot.model, feet.data(), robot.servo, robot.half_sitting_base,
+    h = std::make_unique<physics::Humanoid>(robot.model, feet.data(), robot.physics, robot.half_sitting_base,
                                             robot.half_sitting);
     ik = std::make_unique<walker::WholeBodyIk>(robot.model, robot.trunk_index, feet.data(), soles.data());
     walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, data);
@@ -151,7 +154,27 @@ struct Rig {
     ik_result = ik->solve(targets, ik_base, ik_q);
     dq_ref = (ik_q - q_prev) / dt;
     q_prev = ik_q;
-    h->setTargets(ik_q, dq_ref);
+    if (!feedforward) {
+      h->setTargets(ik_q, dq_ref);
+      return;
+    }
+    // the planned ground reaction (the LIPM's, (7)-(8)) on the planned soles, held by the
+    // static torques of the target configuration
+    walker::forwardKinematics(robot.model, ik_base, ik_q, data);
+    walker::SoleOnGround soles[2];
+    bool contact[2];
+    for (int f = 0; f < 2; ++f) {
+      const SoleDescription& ft = robot.feet[f];
+      soles[f].link = ft.link_index;
+      soles[f].pose = data.pose[ft.link_index];
+      soles[f].pose.translation() = soles[f].pose * ft.center;
+      soles[f].half_length = ft.length / 2;
+      soles[f].half_width = ft.width / 2;
+      contact[f] = r.foot[f].contact;
+    }
+    walker::ContactForce cf[2];
+    const int nc = walker::groundReaction(robot.model.mass(), physics::kGravity, r.com_acc, r.cop, soles, contact, cf);
+    h->setTargets(ik_q, dq_ref, statics.compute(data, cf, nc));
   }
   // Until the walker drives the robot, the servo holds the half-sitting posture.
   void hold() {
@@ -188,6 +211,7 @@ int runSession(const RunOptions& opt) {
     rig->adapt(params, keys);
     if (opt.stabilizer && rig->robot.stabilizer.enabled)
       rig->stabilizer = std::make_unique<walker::DcmStabilizer>(rig->robot.stabilizer, params.com_height, params.g);
+    rig->feedforward = opt.feedforward;
   }
   walker::validate(params);
   if (!(opt.trace_rate > 0) || !std::isfinite(opt.trace_rate))
@@ -425,6 +449,10 @@ int runSession(const RunOptions& opt) {
   }
   j["session"] = {{"name", session.name}, {"path", session.path}, {"duration", session.duration}, {"events", ev}};
   j["mode"] = rig ? (opt.drive_robot ? "physics_ik" : "physics") : "open_loop";
+  if (rig && opt.drive_robot)  // which of the switchable loops ran
+    j["control"] = {{"stabilizer", rig->stabilizer != nullptr},
+                    {"foot_feedback", opt.foot_feedback},
+                    {"feedforward", rig->feedforward}};
   if (rig) {
     nlohmann::json joints = nlohmann::json::array();
     for (int k = 0; k < rig->robot.model.nq(); ++k) {

@@ -2,7 +2,8 @@
 // `walksim run SESSION`: the walker plans and, unless --no-physics, the humanoid is simulated
 // in Bullet; writes trace.csv, footsteps.csv, run.json and the plots into the output folder.
 // By default the walker drives the simulated robot through whole-body IK, with the DCM
-// stabiliser; with hold the servo holds the half-sitting posture while the walker plans.
+// stabiliser, the foot feedback and the servo's feed-forward torques; with hold the servo
+// holds the half-sitting posture while the walker plans.
 #include <string>
 
 #include "app/session.h"
@@ -21,6 +22,7 @@ struct RunOptions {
   bool drive_robot = true;   // walker -> IK -> servo targets; false: hold half-sitting
   bool stabilizer = true;    // the DCM stabiliser (when the robot description enables it)
   bool foot_feedback = true; // the walker plans from the measured soles on the ground
+  bool feedforward = true;   // the servo adds the static torques of the planned ground reaction
   std::string robot_path;    // empty: the default humanoid
 };
 

@@ -104,7 +104,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
       W.limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(mb_, j.child - 1, j.lower, j.upper));
       W.world.addMultiBodyConstraint(W.limits.back().get());
     }
-  W.world.setGravity(btVector3(0, 0, -9.81));
+  W.world.setGravity(btVector3(0, 0, -kGravity));
   W.world.getSolverInfo().m_numIterations = p.solver_iterations;
   // Coulomb friction in both tangent directions (Bullet's default has one, along the
   // sliding velocity, which lets a sole slip sideways and spin)
@@ -131,6 +131,8 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     col->setCollisionShape(compound.get());
     col->setFriction(p.friction);
     col->setRollingFriction(0.0);
+    col->setSpinningFriction(p.spinning_friction);
+    if (p.contact_stiffness > 0) col->setContactStiffnessAndDamping(p.contact_stiffness, p.contact_damping);
     W.shapes.push_back(std::move(compound));
     W.world.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
                                btBroadphaseProxy::StaticFilter);  // robot against the ground only
@@ -142,6 +144,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   btRigidBody::btRigidBodyConstructionInfo gi(0.0, nullptr, &W.plane);
   W.ground = std::make_unique<btRigidBody>(gi);
   W.ground->setFriction(p.friction);
+  W.ground->setSpinningFriction(p.spinning_friction > 0 ? 1.0 : 0.0);  // combined: the product
   W.world.addRigidBody(W.ground.get(), btBroadphaseProxy::StaticFilter, btBroadphaseProxy::AllFilter);
 
   // initial state
@@ -154,6 +157,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   qref_ = q0;
   dqref_ = Eigen::VectorXd::Zero(nq);
   tau_ = Eigen::VectorXd::Zero(nq);
+  tauff_ = Eigen::VectorXd::Zero(nq);
   kp_.resize(nq);
   kd_.resize(nq);
   for (int k = 0; k < nq; ++k) {
@@ -197,6 +201,13 @@ Humanoid::~Humanoid() {
 void Humanoid::setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
   qref_ = q;
   dqref_ = dq;
+  tauff_.setZero();
+}
+
+void Humanoid::setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau) {
+  qref_ = q;
+  dqref_ = dq;
+  tauff_ = tau;
 }
 
 void Humanoid::push(int link, const Eigen::Vector3d& force, double duration) {
@@ -209,7 +220,7 @@ void Humanoid::step() {
   const bool motor = !w_impl_->motors.empty();
   for (int k = 0; k < m_.nq(); ++k) {
     const walker::RobotJoint& j = m_.qJoint(k);
-    double t = kp_[k] * (qref_[k] - q_[k]) + (motor ? 0.0 : kd_[k] * (dqref_[k] - dq_[k]));
+    double t = tauff_[k] + kp_[k] * (qref_[k] - q_[k]) + (motor ? 0.0 : kd_[k] * (dqref_[k] - dq_[k]));
     if (motor) w_impl_->motors[k]->setVelocityTarget(dqref_[k], p_.motor_damping);
     if (j.effort > 0) t = std::clamp(t, -j.effort, j.effort);
     tau_[k] = t;

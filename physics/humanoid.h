@@ -19,6 +19,9 @@ namespace physics {
 
 // The servo is an explicit torque PD: its gains must suit the robot (a light robot's light
 // links go unstable under a heavy robot's damping), so the robot description may set them.
+// Bullet's gravity, along -z [m/s^2]
+inline constexpr double kGravity = 9.81;
+
 struct PhysicsParams {
   double dt = 0.001;            // physics step [s]
   double friction = 1.0;        // ground and sole friction coefficient
@@ -30,6 +33,13 @@ struct PhysicsParams {
   // implicit damping: a velocity motor per joint, solved with the contacts, removes this
   // fraction of the velocity error each step (0: off; the explicit kd then applies alone)
   double motor_damping = 0.0;
+  // compliant contact (a rubber sole): stiffness [N/m] and damping [Ns/m] of each contact
+  // point; 0: Bullet's rigid contact
+  double contact_stiffness = 0.0;
+  double contact_damping = 0.0;
+  // torsional friction of a contact point [m]: the largest torque about the normal is this
+  // times the normal force (a sole's contact patch resists spinning even on one corner)
+  double spinning_friction = 0.0;
   // per-joint overrides
   struct JointGain {
     int q;  // index in q
@@ -60,8 +70,11 @@ class Humanoid {
   Humanoid(const Humanoid&) = delete;
   Humanoid& operator=(const Humanoid&) = delete;
 
-  // Servo targets (positions and feed-forward velocities), held until changed.
+  // Servo targets (positions and feed-forward velocities), held until changed; the
+  // feed-forward torques are reset to zero.
   void setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
+  // The same with feed-forward torques added to the PD's (e.g. walker::StaticTorques).
+  void setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau);
   // A force at the CoM of `link`, world frame, for `duration` seconds from now.
   void push(int link, const Eigen::Vector3d& force, double duration);
   // One physics step: servo torques, pushes, Bullet, then the sensors.
@@ -99,7 +112,7 @@ class Humanoid {
   struct Impl;
   std::unique_ptr<Impl> w_impl_;
   btMultiBody* mb_ = nullptr;
-  Eigen::VectorXd q_, dq_, qref_, dqref_, tau_, kp_, kd_;
+  Eigen::VectorXd q_, dq_, qref_, dqref_, tauff_, tau_, kp_, kd_;
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
   FootSensor feet_[2];

@@ -216,6 +216,7 @@ TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
 struct Acceptance {
   double worst_landing = 0, worst_landing_yaw = 0;  // [m], [rad]
   double cop_inside = 1.0;                          // fraction of single-support ticks
+  double cop_outside = 0;                           // farthest the CoP went out of the stance sole [m]
   int single_ticks = 0;
 };
 Acceptance measure(const fs::path& out) {
@@ -239,6 +240,8 @@ Acceptance measure(const fs::path& out) {
                               Eigen::Vector2d(tr.at(r, "meas_cop_x") - tr.at(r, f + "x"), tr.at(r, "meas_cop_y") - tr.at(r, f + "y"));
     // inside the sole, up to Bullet's 1 mm collision margin
     inside += std::abs(p.x()) <= half_l + 1e-3 && std::abs(p.y()) <= half_w + 1e-3;
+    a.cop_outside = std::max(a.cop_outside, std::hypot(std::max(std::abs(p.x()) - half_l, 0.0),
+                                                       std::max(std::abs(p.y()) - half_w, 0.0)));
     ++a.single_ticks;
   }
   if (a.single_ticks > 0) a.cop_inside = static_cast<double>(inside) / a.single_ticks;
@@ -248,7 +251,8 @@ Acceptance measure(const fs::path& out) {
 TEST_F(Cli, EveryShippedSessionWalksInPhysicsOnItsPlan) {
   // The whole of each session at 1 kHz, walker -> IK -> Bullet with the DCM stabiliser and the
   // foot feedback: no fall; every landed foot within 2 cm and 3 degrees of its planned landing;
-  // the measured CoP inside the stance sole on at least 95% of the single-support ticks; the
+  // the measured CoP inside the stance sole on at least 95% of the single-support ticks and
+  // never more than 1 cm outside it; the
   // Fig. 3 run at its reference speed and ending standing still in double support, the feet
   // side by side.
   for (const auto& e : std::filesystem::directory_iterator(kSrc + "/assets/sessions")) {
@@ -262,6 +266,7 @@ TEST_F(Cli, EveryShippedSessionWalksInPhysicsOnItsPlan) {
     EXPECT_LT(a.worst_landing, 0.02) << name;
     EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
     EXPECT_GE(a.cop_inside, 0.95) << name << " (" << a.single_ticks << " single-support ticks)";
+    EXPECT_LE(a.cop_outside, 0.01) << name;
     if (name != "paper-fig3") continue;
     const Trace tr(out / "trace.csv");
     // steady forward walking at 0.25 m/s between 2 and 5 s: the mean measured speed
@@ -285,13 +290,22 @@ TEST_F(Cli, EveryShippedSessionWalksInPhysicsOnItsPlan) {
   }
 }
 
-TEST_F(Cli, TheStabiliserAndTheFootFeedbackAreWhatKeepTheRobotOnItsPlan) {
+TEST_F(Cli, TheStabiliserTheFootFeedbackAndTheFeedForwardEachDoTheirPart) {
   // Each switched off in turn, on Fig. 4 medium (0.35 m/s): without the stabiliser the robot
-  // falls; without the foot feedback the landings drift off their plan step after step.
+  // falls; without the foot feedback the landings drift off their plan; without the servo's
+  // feed-forward torques the swing sole touches down early and the CoP leaves the stance sole.
   const std::string s = kSrc + "/assets/sessions/paper-fig4-medium.yaml --no-plots --trace-rate 1000 --out ";
+  ASSERT_EQ(run("run " + s + (dir / "all").string()), 0);
+  const Acceptance all = measure(dir / "all");
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "all" / "run.json"))["control"],
+            nlohmann::json({{"stabilizer", true}, {"foot_feedback", true}, {"feedforward", true}}));
   EXPECT_EQ(run("run " + s + (dir / "no_stab").string() + " --no-stabilizer"), 3);
   ASSERT_EQ(run("run " + s + (dir / "no_feet").string() + " --no-foot-feedback"), 0);
-  EXPECT_GT(measure(dir / "no_feet").worst_landing, 0.02);
+  EXPECT_GT(measure(dir / "no_feet").worst_landing, 3 * all.worst_landing);
+  ASSERT_EQ(run("run " + s + (dir / "no_ff").string() + " --no-feedforward"), 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "no_ff" / "run.json"))["control"]["feedforward"], false);
+  EXPECT_LE(all.cop_outside, 0.01);
+  EXPECT_GT(measure(dir / "no_ff").cop_outside, 0.05);
 }
 
 TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {

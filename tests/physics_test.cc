@@ -18,7 +18,7 @@ struct Robot {
   const int* feet;
   PhysicsParams params;
   explicit Robot(const std::string& path)
-      : r(walksim::loadRobot(path)), links(r.footLinks()), feet(links.data()), params(r.servo) {}
+      : r(walksim::loadRobot(path)), links(r.footLinks()), feet(links.data()), params(r.physics) {}
   Robot(const Robot&) = delete;  // `feet` points into `links`
 };
 

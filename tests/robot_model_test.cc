@@ -210,11 +210,11 @@ TEST(RobotDescription, PerJointServoGains) {
       "  right: {link: right_sole_link, sole_length: 0.16, sole_width: 0.09}\n";
   std::ofstream(dir + "/m.yaml") << head << "servo: {kp_leg: 500, joints: {left_knee_joint: [900, 7]}}\n";
   const walksim::RobotDescription r = walksim::loadRobot(dir + "/m.yaml");
-  EXPECT_EQ(r.servo.kp_leg, 500);
-  ASSERT_EQ(r.servo.joint_gains.size(), 1u);
-  EXPECT_EQ(r.servo.joint_gains[0].q, r.model.joints()[r.model.jointIndex("left_knee_joint")].q);
-  EXPECT_EQ(r.servo.joint_gains[0].kp, 900);
-  EXPECT_EQ(r.servo.joint_gains[0].kd, 7);
+  EXPECT_EQ(r.physics.kp_leg, 500);
+  ASSERT_EQ(r.physics.joint_gains.size(), 1u);
+  EXPECT_EQ(r.physics.joint_gains[0].q, r.model.joints()[r.model.jointIndex("left_knee_joint")].q);
+  EXPECT_EQ(r.physics.joint_gains[0].kp, 900);
+  EXPECT_EQ(r.physics.joint_gains[0].kd, 7);
   std::ofstream(dir + "/m.yaml") << head << "servo: {joints: {elbow: [1, 1]}}\n";
   try {
     walksim::loadRobot(dir + "/m.yaml");

@@ -205,5 +205,37 @@ TEST(WalkerBehaviour, Deterministic) {
   }
 }
 
+TEST(WalkerBehaviour, ASaturatedPlanGivesWayAFractionOfAMillimetreForASubMillimetreFootShift) {
+  // At 0.6 m/s the plan sits on the edge of what is feasible: the stance foot measured
+  // 0.19 mm behind where the plan had it leaves no feasible QP. The constraints give way by
+  // 0.5 mm, not the capturability rows altogether, and the plan stays next to the unshifted
+  // one (dropping the rows let the CoM run ahead until the robot fell).
+  const auto run = [](bool shift, std::vector<WalkerEvent>& events) {
+    PatternGenerator pg{WalkerParams{}};
+    VelocityCommand c;
+    c.vx = 0.6;
+    pg.setCommand(c);
+    std::vector<Eigen::Vector2d> com;
+    for (int n = 0; n <= 3000; ++n) {
+      if (shift && n == 500) pg.setMeasuredFoot(Foot::Left, {-1.9e-4, 0.1, 0.0});
+      com.push_back(pg.tick().com.head<2>());
+      EXPECT_FALSE(pg.lastSample().fallback) << n;
+    }
+    events = pg.events();
+    return com;
+  };
+  std::vector<WalkerEvent> ev0, ev1;
+  const auto a = run(false, ev0), b = run(true, ev1);
+  EXPECT_TRUE(ev0.empty());
+  ASSERT_FALSE(ev1.empty());
+  for (const auto& e : ev1) {
+    EXPECT_NE(e.what.find("loosened by 0.5 mm"), std::string::npos) << e.t << ": " << e.what;
+    EXPECT_EQ(e.what.find("without"), std::string::npos) << e.t << ": " << e.what;
+  }
+  double worst = 0;
+  for (size_t n = 0; n < a.size(); ++n) worst = std::max(worst, (a[n] - b[n]).norm());
+  EXPECT_LT(worst, 0.005);
+}
+
 }  // namespace
 }  // namespace walker

@@ -17,6 +17,7 @@ add_library(walker STATIC
   swing_trajectory.cc
   pattern_generator.cc
   params.cc
+  static_torques.cc
 )
 target_include_directories(walker PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(walker PUBLIC Eigen3::Eigen urdfdom::urdfdom_model console_bridge::console_bridge)

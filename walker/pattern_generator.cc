@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace walker {
 
@@ -178,8 +179,17 @@ void PatternGenerator::runMpc(int64_t i) {
     events_.push_back({now * p_.control_dt, std::string("translation QP ") + toString(sol_.status) +
                                                  ": following the previous plan"});
   }
-  if (sol_.relaxed && !stats_.fallback)
-    events_.push_back({now * p_.control_dt, "translation QP solved without the terminal capturability rows"});
+  if (sol_.relaxed && !stats_.fallback) {
+    const auto mm = [](double m) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.1f", m * 1000);
+      return std::string(b);
+    };
+    std::string what = "translation QP relaxed: every constraint loosened by " + mm(sol_.loosened) + " mm";
+    if (std::isinf(sol_.terminal_margin)) what += ", without the terminal capturability rows";
+    else if (sol_.terminal_margin > 0) what += ", the terminal capturability polygon grown by " + mm(sol_.terminal_margin) + " mm";
+    events_.push_back({now * p_.control_dt, what});
+  }
   if (yaw_.relaxed > 0)
     events_.push_back({now * p_.control_dt, "orientation QP relaxed to level " + std::to_string(yaw_.relaxed)});
 

@@ -1,6 +1,7 @@
 #include "walker/translation_qp.h"
 
 #include <cmath>
+#include <limits>
 
 namespace walker {
 
@@ -42,7 +43,8 @@ void TranslationQp::supportRows(int row0, const ConvexPolygon& poly, double yaw,
 }
 
 void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
-                          bool terminal) {
+                          double loosen, double terminal_margin) {
+  const bool terminal = terminal_margin >= 0;
   const int N = m_.N, m = pv.steps();
   const int n = 2 * (N + m);
   const int ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;  // blocks of u, eq. (18)
@@ -159,7 +161,9 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     const double xy0 = m_.Sp.row(N - 1).dot(in.cy) + iw * m_.Sv.row(N - 1).dot(in.cy);
     supportRows(ncop + nplace, cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][N], xiRow_, xx0, xy0,
                 pv.column[N], in, m);
+    for (int e = 0; e < nterm; ++e) qp_.uA[ncop + nplace + e] += terminal_margin;
   }
+  if (loosen > 0) qp_.uA.array() += loosen;  // every row is one-sided (lA = -inf)
 
   // swing-foot reach (36), and the frozen landing point just before touch-down
   if (in.swing_lands_as_step1 && m >= 1) {
@@ -178,7 +182,8 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
 
 void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
                           TranslationSolution& out) {
-  build(pv, yaw, in, p_.terminal_dcm);
+  const double terminal = p_.terminal_dcm ? 0.0 : -1.0;
+  build(pv, yaw, in, 0.0, terminal);
   const int N = m_.N, m = pv.steps();
   // hot start: the last active set, CoP rows moved one sample earlier, placement rows one
   // footstep earlier when a step was taken in between
@@ -209,12 +214,27 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   solver_.solve(qp_, shifted_, res_);
   out.iterations = res_.iterations;
   out.relaxed = false;
-  if (res_.status != QpStatus::Optimal && p_.terminal_dcm) {
-    // the capturability rows are ours, not the paper's: give them up before anything else
-    build(pv, yaw, in, false);
+  out.loosened = out.terminal_margin = 0.0;
+  // Infeasible: the plan sat on the edge of what is feasible and the measured feet moved it
+  // past (a fraction of a millimetre can do it when a speed saturates). The constraints give
+  // way by the least that restores feasibility, so the new plan stays next to the last one:
+  // every row a little, up to 8 mm; then the capturability rows (ours, not the paper's)
+  // more, up to 16 cm; then without them.
+  const auto retry = [&](double loosen, double margin) {
+    build(pv, yaw, in, loosen, margin);
     solver_.solve(qp_, shifted_, res_);
     out.iterations += res_.iterations;
     out.relaxed = true;
+    out.loosened = loosen;
+    out.terminal_margin = margin < 0 ? std::numeric_limits<double>::infinity() : margin;
+    return res_.status == QpStatus::Optimal;
+  };
+  if (res_.status != QpStatus::Optimal) {
+    bool ok = false;
+    for (double d = 0.0005; d <= 0.008 && !ok; d *= 2) ok = retry(d, terminal);
+    if (p_.terminal_dcm)
+      for (double mg = 0.016; mg <= 0.16 && !ok; mg *= 2) ok = retry(0.008, mg);
+    if (!ok && p_.terminal_dcm) retry(0.008, -1.0);
   }
   out.status = res_.status;
   out.active = static_cast<int>(res_.active.size());

@@ -32,7 +32,11 @@ struct TranslationSolution {
   QpStatus status = QpStatus::Optimal;
   int iterations = 0;
   int active = 0;
-  bool relaxed = false;  // solved without the terminal capturability rows
+  // The constraints gave way, the least that made the QP feasible: every row loosened by
+  // `loosened` (m), then the terminal capturability polygon grown by `terminal_margin` (m),
+  // or, when no margin helped, the terminal rows dropped (terminal_margin infinite).
+  bool relaxed = false;
+  double loosened = 0.0, terminal_margin = 0.0;
 };
 
 class TranslationQp {
@@ -48,7 +52,9 @@ class TranslationQp {
   int nJerk() const { return m_.N; }
 
  private:
-  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, bool terminal);
+  // every row's bound loosened by `loosen`; terminal_margin < 0: without the terminal rows
+  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, double loosen,
+             double terminal_margin);
   void supportRows(int row0, const ConvexPolygon& poly, double yaw, const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
                    double px0, double py0, int col, const TranslationInput& in, int m);
 

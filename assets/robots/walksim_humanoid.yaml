@@ -23,6 +23,11 @@ servo:            # torque PD gains of the joint servo [Nm/rad, Nms/rad], and im
   kp_other: 300
   kd_other: 6
   motor_damping: 0.2  # implicit damping (a velocity motor per joint solved with the contacts): no contact chatter
+contact:          # the robot's contacts with the ground: a stiff rubber sole that resists spinning
+  friction: 1.0
+  stiffness: 2.0e6  # per contact point [N/m]: the standing robot sinks about 0.1 mm (0: rigid)
+  damping: 2.0e4    # [Ns/m]
+  spinning_friction: 0.01  # [m]: torque about the normal up to this times the normal force, even on one corner
 stabilizer:       # DCM stabiliser (walker/dcm_stabilizer.h); --no-stabilizer switches it off
   dcm_gain: 0.6
   velocity_filter: 0.01
