@@ -238,8 +238,8 @@ Acceptance measure(const fs::path& out) {
     const std::string f = phase == "left" ? "meas_lfoot_" : "meas_rfoot_";
     const Eigen::Vector2d p = Eigen::Rotation2Dd(-tr.at(r, f + "yaw")) *
                               Eigen::Vector2d(tr.at(r, "meas_cop_x") - tr.at(r, f + "x"), tr.at(r, "meas_cop_y") - tr.at(r, f + "y"));
-    // inside the sole, up to Bullet's 1 mm collision margin
-    inside += std::abs(p.x()) <= half_l + 1e-3 && std::abs(p.y()) <= half_w + 1e-3;
+    // inside the sole; a CoP on its edge (the robot on one edge of its sole) up to 0.1 mm of rounding
+    inside += std::abs(p.x()) <= half_l + 1e-4 && std::abs(p.y()) <= half_w + 1e-4;
     a.cop_outside = std::max(a.cop_outside, std::hypot(std::max(std::abs(p.x()) - half_l, 0.0),
                                                        std::max(std::abs(p.y()) - half_w, 0.0)));
     ++a.single_ticks;
