@@ -23,7 +23,7 @@ double num(const std::string& path, const YAML::Node& n, const std::string& what
 }
 
 // One entry of a section of named numbers: `section.key` sets *dst, which must be finite and
-// >= 0; `others` names the section's other keys, for the error on an unknown one.
+// >= 0; `others` names the section's other keys (may be empty), for the error on an unknown one.
 using NamedNumbers = std::vector<std::pair<const char*, double*>>;
 void readNumber(const std::string& path, const std::string& section, const YAML::Node& key, const YAML::Node& value,
                 const NamedNumbers& fields, const char* others) {
@@ -38,8 +38,8 @@ void readNumber(const std::string& path, const std::string& section, const YAML:
     }
     expected += (expected.empty() ? "" : ", ") + std::string(name);
   }
-  throw walker::RobotModelError(at(path, key) + section + ": unknown key '" + k + "' (expected " + expected + ", " +
-                                others + ")");
+  if (*others) expected += std::string(", ") + others;
+  throw walker::RobotModelError(at(path, key) + section + ": unknown key '" + k + "' (expected " + expected + ")");
 }
 
 }  // namespace
@@ -138,7 +138,7 @@ RobotDescription loadRobot(const std::string& given) {
       readNumber(p, "contact", kv.first, kv.second,
                  {{"friction", &c.friction}, {"stiffness", &c.contact_stiffness}, {"damping", &c.contact_damping},
                   {"spinning_friction", &c.spinning_friction}},
-                 "nothing else");
+                 "");
   }
   if (const YAML::Node s = root["stabilizer"]) {
     if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "stabilizer: expected a map of gains");

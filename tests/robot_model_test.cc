@@ -224,5 +224,34 @@ TEST(RobotDescription, PerJointServoGains) {
   }
 }
 
+TEST(RobotDescription, ContactParametersAndTheirErrors) {
+  const std::string dir = testing::TempDir() + "walksim_robot_contact";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(kSrc + "/tests/assets/mini_biped.urdf", dir + "/m.urdf",
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string head =
+      "urdf: m.urdf\ntrunk: hips\nfeet:\n  left: {link: left_sole_link, sole_length: 0.16, sole_width: 0.09}\n"
+      "  right: {link: right_sole_link, sole_length: 0.16, sole_width: 0.09}\n";
+  std::ofstream(dir + "/m.yaml") << head << "contact: {friction: 0.8, stiffness: 1.0e6, damping: 1.0e4, spinning_friction: 0.02}\n";
+  const walksim::RobotDescription r = walksim::loadRobot(dir + "/m.yaml");
+  EXPECT_EQ(r.physics.friction, 0.8);
+  EXPECT_EQ(r.physics.contact_stiffness, 1.0e6);
+  EXPECT_EQ(r.physics.contact_damping, 1.0e4);
+  EXPECT_EQ(r.physics.spinning_friction, 0.02);
+  const auto error = [&](const std::string& body) {
+    std::ofstream(dir + "/m.yaml") << head << body;
+    try {
+      walksim::loadRobot(dir + "/m.yaml");
+    } catch (const RobotModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error("contact: {stiffnes: 1}\n"),
+            dir + "/m.yaml:6: contact: unknown key 'stiffnes' (expected friction, stiffness, damping, spinning_friction)");
+  EXPECT_EQ(error("contact: {damping: -1}\n"), dir + "/m.yaml:6: contact.damping: expected a finite number >= 0");
+  EXPECT_EQ(error("contact: [1, 2]\n"), dir + "/m.yaml:6: contact: expected a map of numbers");
+}
+
 }  // namespace
 }  // namespace walker
