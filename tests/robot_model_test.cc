@@ -200,14 +200,22 @@ TEST(RobotDescription, MissingFootLinkIsAnError) {
   }
 }
 
+// A folder holding the mini biped's URDF as m.urdf; `head` is the start of a description of it
+// (up to its feet), to which a test appends the section it is about.
+struct MiniBiped {
+  std::string dir, head;
+  explicit MiniBiped(const std::string& name) : dir(testing::TempDir() + name) {
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(kSrc + "/tests/assets/mini_biped.urdf", dir + "/m.urdf",
+                               std::filesystem::copy_options::overwrite_existing);
+    head = "urdf: m.urdf\ntrunk: hips\nfeet:\n  left: {link: left_sole_link, sole_length: 0.16, sole_width: 0.09}\n"
+           "  right: {link: right_sole_link, sole_length: 0.16, sole_width: 0.09}\n";
+  }
+};
+
 TEST(RobotDescription, PerJointServoGains) {
-  const std::string dir = testing::TempDir() + "walksim_robot_gains";
-  std::filesystem::create_directories(dir);
-  std::filesystem::copy_file(kSrc + "/tests/assets/mini_biped.urdf", dir + "/m.urdf",
-                             std::filesystem::copy_options::overwrite_existing);
-  const std::string head =
-      "urdf: m.urdf\ntrunk: hips\nfeet:\n  left: {link: left_sole_link, sole_length: 0.16, sole_width: 0.09}\n"
-      "  right: {link: right_sole_link, sole_length: 0.16, sole_width: 0.09}\n";
+  const MiniBiped mb("walksim_robot_gains");
+  const std::string &dir = mb.dir, &head = mb.head;
   std::ofstream(dir + "/m.yaml") << head << "servo: {kp_leg: 500, joints: {left_knee_joint: [900, 7]}}\n";
   const walksim::RobotDescription r = walksim::loadRobot(dir + "/m.yaml");
   EXPECT_EQ(r.physics.kp_leg, 500);
@@ -225,13 +233,8 @@ TEST(RobotDescription, PerJointServoGains) {
 }
 
 TEST(RobotDescription, ContactParametersAndTheirErrors) {
-  const std::string dir = testing::TempDir() + "walksim_robot_contact";
-  std::filesystem::create_directories(dir);
-  std::filesystem::copy_file(kSrc + "/tests/assets/mini_biped.urdf", dir + "/m.urdf",
-                             std::filesystem::copy_options::overwrite_existing);
-  const std::string head =
-      "urdf: m.urdf\ntrunk: hips\nfeet:\n  left: {link: left_sole_link, sole_length: 0.16, sole_width: 0.09}\n"
-      "  right: {link: right_sole_link, sole_length: 0.16, sole_width: 0.09}\n";
+  const MiniBiped mb("walksim_robot_contact");
+  const std::string &dir = mb.dir, &head = mb.head;
   std::ofstream(dir + "/m.yaml") << head << "contact: {friction: 0.8, stiffness: 1.0e6, damping: 1.0e4, spinning_friction: 0.02}\n";
   const walksim::RobotDescription r = walksim::loadRobot(dir + "/m.yaml");
   EXPECT_EQ(r.physics.friction, 0.8);
