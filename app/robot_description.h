@@ -9,6 +9,7 @@
 #include "physics/humanoid.h"
 #include "walker/dcm_stabilizer.h"
 #include "walker/robot_model.h"
+#include "walker/static_torques.h"
 
 namespace walksim {
 
@@ -34,6 +35,16 @@ struct RobotDescription {
 
   std::array<int, 2> footLinks() const { return {feet[0].link_index, feet[1].link_index}; }
   std::array<Eigen::Vector3d, 2> soleCenters() const { return {feet[0].center, feet[1].center}; }
+  // Sole f (0 left, 1 right) where the kinematics in d put it.
+  walker::SoleOnGround sole(int f, const walker::RobotData& d) const {
+    walker::SoleOnGround s;
+    s.link = feet[f].link_index;
+    s.pose = d.pose[s.link];
+    s.pose.translation() = d.pose[s.link] * feet[f].center;
+    s.half_length = feet[f].length / 2;
+    s.half_width = feet[f].width / 2;
+    return s;
+  }
 };
 
 // `path`: the YAML description, or a URDF with its description beside it (same stem, .yaml).

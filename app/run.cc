@@ -164,12 +164,7 @@ struct Rig {
     walker::SoleOnGround soles[2];
     bool contact[2];
     for (int f = 0; f < 2; ++f) {
-      const SoleDescription& ft = robot.feet[f];
-      soles[f].link = ft.link_index;
-      soles[f].pose = data.pose[ft.link_index];
-      soles[f].pose.translation() = soles[f].pose * ft.center;
-      soles[f].half_length = ft.length / 2;
-      soles[f].half_width = ft.width / 2;
+      soles[f] = robot.sole(f, data);
       contact[f] = r.foot[f].contact;
     }
     walker::ContactForce cf[2];

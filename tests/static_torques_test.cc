@@ -26,14 +26,7 @@ struct Fixture {
   }
   // Both soles where the configuration puts them.
   void soles(SoleOnGround s[2]) {
-    for (int f = 0; f < 2; ++f) {
-      const auto& ft = r.feet[f];
-      s[f].link = ft.link_index;
-      s[f].pose = d.pose[ft.link_index];
-      s[f].pose.translation() = d.pose[ft.link_index] * ft.center;
-      s[f].half_length = ft.length / 2;
-      s[f].half_width = ft.width / 2;
-    }
+    for (int f = 0; f < 2; ++f) s[f] = r.sole(f, d);
   }
   // The generalized force of gravity and the contacts, -(sum_b J_b^T m_b g + sum_c J_c^T f_c),
   // from the model's Jacobians: its base rows are what the floating base lacks to stand still,
