@@ -138,6 +138,36 @@ struct Rig {
       p.feet_distance = std::hypot(s.feet[0].x - s.feet[1].x, s.feet[0].y - s.feet[1].y);
     if (!set_by_config.count("foot_length")) p.foot_length = std::min(robot.feet[0].length, robot.feet[1].length);
     if (!set_by_config.count("foot_width")) p.foot_width = std::min(robot.feet[0].width, robot.feet[1].width);
+    // (31): a foot turns from the trunk no further than its hip's yaw joint allows, less a margin
+    // for the IK (beyond it the sole's yaw target is out of reach and the swing leg jerks)
+    double in = p.foot_trunk_angle_in, out = p.foot_trunk_angle_out;
+    for (int f = 0; f < 2; ++f) {
+      double lo, hi;  // the yaw the hip allows the foot, about the world's z
+      if (!hipYawRange(f, lo, hi)) continue;
+      const double inward = f == 0 ? -lo : hi, outward = f == 0 ? hi : -lo;  // left turns in to -yaw
+      in = std::min(in, inward - kHipYawMargin);
+      out = std::min(out, outward - kHipYawMargin);
+    }
+    if (!set_by_config.count("foot_trunk_angle_in")) p.foot_trunk_angle_in = in;
+    if (!set_by_config.count("foot_trunk_angle_out")) p.foot_trunk_angle_out = out;
+  }
+  static constexpr double kHipYawMargin = 0.03;  // [rad]
+  // The limits of the vertical-axis joint nearest the trunk on foot f's chain (the hip yaw), as a
+  // yaw of the foot about the world's z, from the kinematics in `data`; false if there is none.
+  bool hipYawRange(int f, double& lo, double& hi) const {
+    bool found = false;
+    for (int l = robot.feet[f].link_index; robot.model.links()[l].parent_joint >= 0;) {
+      const int ji = robot.model.links()[l].parent_joint;
+      const walker::RobotJoint& j = robot.model.joints()[ji];
+      const double az = data.axis[ji].z();
+      if (j.q >= 0 && j.type == walker::RobotJoint::Type::Revolute && std::abs(az) > 0.9) {
+        lo = az > 0 ? j.lower : -j.upper;
+        hi = az > 0 ? j.upper : -j.lower;
+        found = true;
+      }
+      l = j.parent;
+    }
+    return found;
   }
   // The walker's reference becomes joint targets (IK), with feed-forward velocities; the
   // stabiliser moves the CoM target against the measured DCM error.

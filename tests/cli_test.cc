@@ -217,6 +217,7 @@ struct Acceptance {
   double worst_landing = 0, worst_landing_yaw = 0;  // [m], [rad]
   double cop_inside = 1.0;                          // fraction of single-support ticks
   double cop_outside = 0;                           // farthest the CoP went out of the stance sole [m]
+  double worst_ik_residual = 0;
   int single_ticks = 0;
 };
 Acceptance measure(const fs::path& out) {
@@ -233,6 +234,7 @@ Acceptance measure(const fs::path& out) {
   const Trace tr(out / "trace.csv");
   int inside = 0;
   for (size_t r = 1; r < tr.rows.size(); ++r) {
+    a.worst_ik_residual = std::max(a.worst_ik_residual, tr.at(r, "ik_residual"));
     const std::string& phase = tr.rows[r][tr.col("phase")];
     if (phase != "left" && phase != "right") continue;
     const std::string f = phase == "left" ? "meas_lfoot_" : "meas_rfoot_";
@@ -267,6 +269,10 @@ TEST_F(Cli, EveryShippedSessionWalksInPhysicsOnItsPlan) {
     EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
     EXPECT_GE(a.cop_inside, 0.95) << name << " (" << a.single_ticks << " single-support ticks)";
     EXPECT_LE(a.cop_outside, 0.01) << name;
+    // the walker asks only what the robot can do: the IK meets every target, all the way
+    // (the feet turn from the trunk no further than the hips' yaw joints allow)
+    EXPECT_LT(a.worst_ik_residual, 1e-5) << name;
+    EXPECT_LE(j["params"]["foot_trunk_angle_in"].get<double>(), 0.52) << name;  // the hip yaw's limit
     if (name != "paper-fig3") continue;
     const Trace tr(out / "trace.csv");
     // steady forward walking at 0.25 m/s between 2 and 5 s: the mean measured speed
