@@ -219,7 +219,7 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   // past (a fraction of a millimetre can do it when a speed saturates). The constraints give
   // way by the least that restores feasibility, so the new plan stays next to the last one:
   // every row a little, up to 8 mm; then the capturability rows (ours, not the paper's)
-  // more, up to 16 cm; then without them.
+  // more, from 2 to 16 cm; then without them.
   const auto retry = [&](double loosen, double margin) {
     build(pv, yaw, in, loosen, margin);
     solver_.solve(qp_, shifted_, res_);
@@ -231,10 +231,11 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   };
   if (res_.status != QpStatus::Optimal) {
     bool ok = false;
-    for (double d = 0.0005; d <= 0.008 && !ok; d *= 2) ok = retry(d, terminal);
-    if (p_.terminal_dcm)
-      for (double mg = 0.016; mg <= 0.16 && !ok; mg *= 2) ok = retry(0.008, mg);
-    if (!ok && p_.terminal_dcm) retry(0.008, -1.0);
+    for (int k = 0; k < 5 && !ok; ++k) ok = retry(0.0005 * (1 << k), terminal);  // 0.5 to 8 mm
+    if (p_.terminal_dcm) {
+      for (int k = 0; k < 4 && !ok; ++k) ok = retry(0.008, 0.02 * (1 << k));  // 2 to 16 cm
+      if (!ok) retry(0.008, -1.0);
+    }
   }
   out.status = res_.status;
   out.active = static_cast<int>(res_.active.size());
