@@ -1,11 +1,16 @@
-// No allocation per tick in the control loop, once the walker has warmed up.
+// No allocation per tick in the control loop, once it has warmed up: the walker, and the
+// robot's side of the tick (IK, feed-forward torques, Bullet step and sensors).
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
 #include <gtest/gtest.h>
 
+#include "app/robot_description.h"
+#include "physics/humanoid.h"
+#include "walker/ik.h"
 #include "walker/pattern_generator.h"
+#include "walker/static_torques.h"
 
 // Every heap allocation goes through malloc (operator new and Eigen's aligned_malloc alike);
 // count them with glibc's own entry points underneath.
@@ -54,6 +59,44 @@ TEST(Allocation, MpcSamplesInSteadyWalking) {
   RecordProperty("allocations_per_mpc_sample", static_cast<int>(per_sample));
   std::printf("allocations per MPC sample: %ld\n", per_sample);
   EXPECT_EQ(per_sample, 0);
+}
+
+TEST(Allocation, TheRobotsSideOfATickNeverAllocates) {
+  // The tick of walksim run after the walker's: IK on a moving CoM target, the static torques
+  // of the ground reaction, the servo targets, one Bullet step with its sensors. Bullet grows
+  // its contact pools during the first second (twice, here); after that, nothing.
+  const walksim::RobotDescription r = walksim::loadRobot(walksim::defaultRobotPath());
+  const auto feet = r.footLinks();
+  const auto soles = r.soleCenters();
+  WholeBodyIk ik(r.model, r.trunk_index, feet.data(), soles.data());
+  StaticTorques statics(r.model, physics::kGravity);
+  RobotData d(r.model);
+  physics::Humanoid h(r.model, feet.data(), r.physics, r.half_sitting_base, r.half_sitting);
+  forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
+  IkTargets t;
+  t.com = centerOfMass(r.model, d);
+  t.trunk = d.pose[r.trunk_index].linear();
+  for (int f = 0; f < 2; ++f) t.sole[f] = r.sole(f, d).pose;
+  const Eigen::Vector3d com0 = t.com;
+  Eigen::Isometry3d base = r.half_sitting_base;
+  Eigen::VectorXd q = r.half_sitting, q_prev = q, dq(r.model.nq());
+  const bool both[2] = {true, true};
+  long during = 0;
+  for (int n = 0; n < 4000; ++n) {
+    const long before = g_allocations;
+    t.com = com0 + Eigen::Vector3d(0.0, 0.03 * std::sin(n * 0.004), 0.0);  // swaying over the feet
+    ik.solve(t, base, q);
+    dq = (q - q_prev) / 0.001;
+    q_prev = q;
+    forwardKinematics(r.model, base, q, d);
+    SoleOnGround s[2] = {r.sole(0, d), r.sole(1, d)};
+    ContactForce c[2];
+    const int nc = groundReaction(r.model.mass(), physics::kGravity, Eigen::Vector3d::Zero(), t.com.head<2>(), s, both, c);
+    h.setTargets(q, dq, statics.compute(d, c, nc));
+    h.step();
+    if (n >= 1000) during += g_allocations - before;
+  }
+  EXPECT_EQ(during, 0);
 }
 
 }  // namespace
