@@ -3,9 +3,9 @@
 // on the soles: the static part of the equations of motion,
 //   tau = -[ sum_b J_b^T m_b g  +  sum_c J_c^T f_c ]_q   (the joint rows),
 // gathered subtree by subtree in one sweep from the leaves to the root (no Jacobians). Fed
-// forward to the joint servo they
-// supply up front the load the plan calls for (the robot's weight on the stance leg, the
-// swing leg's and the arms' own), which a PD supplies only once an error has built up.
+// forward to the joint servo they supply up front the load the plan calls for (the robot's
+// weight on the stance leg, the swing leg's and the arms' own), which a PD supplies only once
+// an error has built up.
 #include <vector>
 #include <Eigen/Core>
 #include "walker/robot_model.h"
