@@ -295,10 +295,10 @@ int runSession(const RunOptions& opt) {
   double max_violation = 0.0;
   SessionPlayer player(session);
   std::vector<double> plot_t, plot_vx, plot_vy, plot_rvx, plot_rvy, plot_cx, plot_cy, plot_zx, plot_zy, plot_yaw,
-      plot_lyaw, plot_ryaw, plot_mx, plot_my;
+      plot_lyaw, plot_ryaw, plot_mx, plot_my, plot_mvx, plot_mvy, plot_myaw;  // plot_m*: measured
   if (opt.plots)
     for (auto* v : {&plot_t, &plot_vx, &plot_vy, &plot_rvx, &plot_rvy, &plot_cx, &plot_cy, &plot_zx, &plot_zy,
-                    &plot_yaw, &plot_lyaw, &plot_ryaw, &plot_mx, &plot_my})
+                    &plot_yaw, &plot_lyaw, &plot_ryaw, &plot_mx, &plot_my, &plot_mvx, &plot_mvy, &plot_myaw})
       v->reserve(ticks / every + 2);
 
   // One trace row (and the plots' samples) of this tick.
@@ -345,6 +345,9 @@ int runSession(const RunOptions& opt) {
       if (rig) {
         plot_mx.push_back(meas_com.x());
         plot_my.push_back(meas_com.y());
+        plot_mvx.push_back(rig->h->comVelocity().x());
+        plot_mvy.push_back(rig->h->comVelocity().y());
+        plot_myaw.push_back(yawOf(rig->h->linkPose(rig->robot.trunk_index).linear()));
       }
       plot_zx.push_back(r.cop[0]);
       plot_zy.push_back(r.cop[1]);
@@ -440,17 +443,22 @@ int runSession(const RunOptions& opt) {
     telemetry::plotTopView((out / "topview.png").string(),
                            session.name + ": CoM (red" + (rig ? ", measured orange" : "") + "), CoP (black), footsteps",
                            top, feet, params.foot_length, params.foot_width);
+    std::vector<telemetry::Series> vel = {{plot_t, plot_rvx, 220, 120, 30, "ref vx", 1},
+                                          {plot_t, plot_rvy, 140, 200, 90, "ref vy", 1},
+                                          {plot_t, plot_vx, 30, 30, 220, "com vx", 2},
+                                          {plot_t, plot_vy, 30, 140, 240, "com vy", 2}};
+    std::vector<telemetry::Series> yaw = {{plot_t, plot_yaw, 30, 30, 220, "trunk", 2},
+                                          {plot_t, plot_lyaw, 200, 140, 60, "left foot", 2},
+                                          {plot_t, plot_ryaw, 60, 160, 60, "right foot", 2}};
+    if (rig) {
+      vel.push_back({plot_t, plot_mvx, 140, 140, 255, "measured vx", 1});
+      vel.push_back({plot_t, plot_mvy, 140, 210, 255, "measured vy", 1});
+      yaw.push_back({plot_t, plot_myaw, 0, 0, 0, "measured trunk", 1});
+    }
     telemetry::plotLines((out / "velocity.png").string(), session.name + ": CoM velocity and reference (world frame)",
-                         "t [s]", "m/s",
-                         {{plot_t, plot_rvx, 220, 120, 30, "ref vx", 1},
-                          {plot_t, plot_rvy, 140, 200, 90, "ref vy", 1},
-                          {plot_t, plot_vx, 30, 30, 220, "com vx", 2},
-                          {plot_t, plot_vy, 30, 140, 240, "com vy", 2}});
+                         "t [s]", "m/s", vel);
     telemetry::plotLines((out / "orientation.png").string(), session.name + ": yaw of trunk and feet", "t [s]",
-                         "rad",
-                         {{plot_t, plot_yaw, 30, 30, 220, "trunk", 2},
-                          {plot_t, plot_lyaw, 200, 140, 60, "left foot", 2},
-                          {plot_t, plot_ryaw, 60, 160, 60, "right foot", 2}});
+                         "rad", yaw);
   }
 
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
