@@ -51,7 +51,7 @@ struct Humanoid::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // by q index, when motor_damping > 0
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // by q index; null where the damping is explicit
   std::vector<int> collider_link;  // model link of each collider
 };
 
@@ -160,6 +160,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   tauff_ = Eigen::VectorXd::Zero(nq);
   kp_.resize(nq);
   kd_.resize(nq);
+  leg_.assign(nq, false);
   for (int k = 0; k < nq; ++k) {
     const walker::RobotJoint& j = m.qJoint(k);
     mb_->setJointPos(j.child - 1, q0[k]);
@@ -170,17 +171,23 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
         if (l == j.child) leg = true;
     kp_[k] = leg ? p.kp_leg : p.kp_other;
     kd_[k] = leg ? p.kd_leg : p.kd_other;
+    leg_[k] = leg;
   }
   for (const auto& g : p.joint_gains) {
     kp_[g.q] = g.kp;
     kd_[g.q] = g.kd;
   }
+  // implicit damping on the leg joints, where the explicit damping of the light links below
+  // them is unstable at 1 ms; the arms' explicit PD is stable, and each motor is a constraint
+  // row more in every solver iteration
+  W.motors.resize(nq);
   if (p.motor_damping > 0)
     for (int k = 0; k < nq; ++k) {
       const walker::RobotJoint& j = m.qJoint(k);
-      W.motors.push_back(std::make_unique<btMultiBodyJointMotor>(mb_, j.child - 1, 0.0, j.effort * p.dt));
-      W.motors.back()->setVelocityTarget(0.0, p.motor_damping);
-      W.world.addMultiBodyConstraint(W.motors.back().get());
+      if (!leg_[k]) continue;
+      W.motors[k] = std::make_unique<btMultiBodyJointMotor>(mb_, j.child - 1, 0.0, j.effort * p.dt);
+      W.motors[k]->setVelocityTarget(0.0, p.motor_damping);
+      W.world.addMultiBodyConstraint(W.motors[k].get());
     }
   btAlignedObjectArray<btQuaternion> wq;
   btAlignedObjectArray<btVector3> wv;
@@ -192,7 +199,8 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
 Humanoid::~Humanoid() {
   auto& W = *w_impl_;
   for (auto& l : W.limits) W.world.removeMultiBodyConstraint(l.get());
-  for (auto& mo : W.motors) W.world.removeMultiBodyConstraint(mo.get());
+  for (auto& mo : W.motors)
+    if (mo) W.world.removeMultiBodyConstraint(mo.get());
   for (auto& c : W.colliders) W.world.removeCollisionObject(c.get());
   W.world.removeRigidBody(W.ground.get());
   W.world.removeMultiBody(mb_);
@@ -217,11 +225,11 @@ void Humanoid::push(int link, const Eigen::Vector3d& force, double duration) {
 void Humanoid::step() {
   // torque PD, within the effort limits, re-applied every step; with the damping motors the
   // damping is theirs, solved with the contacts
-  const bool motor = !w_impl_->motors.empty();
   for (int k = 0; k < m_.nq(); ++k) {
     const walker::RobotJoint& j = m_.qJoint(k);
+    btMultiBodyJointMotor* motor = w_impl_->motors[k].get();
     double t = tauff_[k] + kp_[k] * (qref_[k] - q_[k]) + (motor ? 0.0 : kd_[k] * (dqref_[k] - dq_[k]));
-    if (motor) w_impl_->motors[k]->setVelocityTarget(dqref_[k], p_.motor_damping);
+    if (motor) motor->setVelocityTarget(dqref_[k], p_.motor_damping);
     if (j.effort > 0) t = std::clamp(t, -j.effort, j.effort);
     tau_[k] = t;
     mb_->addJointTorque(j.child - 1, t);

@@ -30,8 +30,9 @@ struct PhysicsParams {
   double kp_other = 300.0;      // arms, head, ... [Nm/rad]
   double kd_other = 6.0;
   int solver_iterations = 30;   // contact solver iterations per step
-  // implicit damping: a velocity motor per joint, solved with the contacts, removes this
-  // fraction of the velocity error each step (0: off; the explicit kd then applies alone)
+  // implicit damping: a velocity motor per leg joint, solved with the contacts, removes this
+  // fraction of the velocity error each step (0: off; the explicit kd then applies alone;
+  // the other joints always have the explicit kd)
   double motor_damping = 0.0;
   // compliant contact (a rubber sole): stiffness [N/m] and damping [Ns/m] of each contact
   // point; 0: Bullet's rigid contact
@@ -113,6 +114,7 @@ class Humanoid {
   std::unique_ptr<Impl> w_impl_;
   btMultiBody* mb_ = nullptr;
   Eigen::VectorXd q_, dq_, qref_, dqref_, tauff_, tau_, kp_, kd_;
+  std::vector<bool> leg_;  // by q index: on the chain from the base to a foot
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
   FootSensor feet_[2];

@@ -22,7 +22,7 @@ servo:            # torque PD gains of the joint servo [Nm/rad, Nms/rad], and im
   kd_leg: 60
   kp_other: 300
   kd_other: 6
-  motor_damping: 0.2  # implicit damping (a velocity motor per joint solved with the contacts): no contact chatter
+  motor_damping: 0.2  # implicit damping (a velocity motor per leg joint solved with the contacts): no contact chatter
 contact:          # the robot's contacts with the ground: a stiff rubber sole that resists spinning
   friction: 1.0
   stiffness: 2.0e6  # per contact point [N/m]: the standing robot sinks about 0.1 mm (0: rigid)
