@@ -1,5 +1,6 @@
 #include "app/robot_description.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <utility>
@@ -60,12 +61,14 @@ RobotDescription loadRobot(const std::string& given) {
     throw walker::RobotModelError(p + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw walker::RobotModelError(p + ":1: expected a mapping with urdf, trunk, feet, postures");
+  static const std::vector<std::string> kSections = {"urdf",    "trunk", "camera",  "feet",
+                                                     "postures", "servo", "contact", "stabilizer"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
-    if (k != "urdf" && k != "trunk" && k != "camera" && k != "feet" && k != "postures" && k != "servo" &&
-        k != "contact" && k != "stabilizer")
-      throw walker::RobotModelError(at(p, kv.first) + "unknown key '" + k +
-                                    "' (expected urdf, trunk, camera, feet, postures, servo, contact, stabilizer)");
+    if (std::find(kSections.begin(), kSections.end(), k) != kSections.end()) continue;
+    std::string expected;
+    for (const auto& s : kSections) expected += (expected.empty() ? "" : ", ") + s;
+    throw walker::RobotModelError(at(p, kv.first) + "unknown key '" + k + "' (expected " + expected + ")");
   }
   for (const char* k : {"urdf", "trunk", "feet"})
     if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
@@ -177,9 +180,7 @@ RobotDescription loadRobot(const std::string& given) {
   // the base pose that puts both soles on the ground, centred on the origin
   walker::RobotData d(m);
   walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), r.half_sitting, d);
-  const Eigen::Vector3d s0 = d.pose[r.feet[0].link_index] * r.feet[0].center;
-  const Eigen::Vector3d s1 = d.pose[r.feet[1].link_index] * r.feet[1].center;
-  r.half_sitting_base.translation() = -0.5 * (s0 + s1);
+  r.half_sitting_base.translation() = -0.5 * (r.sole(0, d).pose.translation() + r.sole(1, d).pose.translation());
   return r;
 }
 

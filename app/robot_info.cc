@@ -27,7 +27,7 @@ int robotInfo(const std::string& path) {
   std::printf("trunk %s%s%s\n", r.trunk.c_str(), r.camera.empty() ? "" : ", camera ", r.camera.c_str());
   for (int f = 0; f < 2; ++f) {
     const auto& s = r.feet[f];
-    const Eigen::Vector3d c = d.pose[s.link_index] * s.center;
+    const Eigen::Vector3d c = r.sole(f, d).pose.translation();
     std::printf("%s foot %s: sole %.3f x %.3f m, sole centre (%.3f, %.3f, %.3f) in the foot frame, at (%.3f, %.3f)\n",
                 f == 0 ? "left" : "right", s.link.c_str(), s.length, s.width, s.center.x(), s.center.y(),
                 s.center.z(), c.x(), c.y());

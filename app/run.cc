@@ -124,9 +124,8 @@ struct Rig {
     walker::StartPose s;
     s.com = walker::centerOfMass(robot.model, data).head<2>();
     for (int f = 0; f < 2; ++f) {
-      const Eigen::Isometry3d& T = data.pose[robot.feet[f].link_index];
-      const Eigen::Vector3d c = T * robot.feet[f].center;
-      s.feet[f] = {c.x(), c.y(), yawOf(T.linear())};
+      const Eigen::Isometry3d T = robot.sole(f, data).pose;
+      s.feet[f] = {T.translation().x(), T.translation().y(), yawOf(T.linear())};
     }
     return s;
   }
@@ -189,17 +188,17 @@ struct Rig {
       return;
     }
     // the planned ground reaction (the LIPM's, (7)-(8)) on the planned soles, held by the
-    // static torques of the target configuration
-    walker::forwardKinematics(robot.model, ik_base, ik_q, data);
+    // static torques of the target configuration (whose kinematics the IK has computed)
+    const walker::RobotData& target = ik->data();
     walker::SoleOnGround soles[2];
     bool contact[2];
     for (int f = 0; f < 2; ++f) {
-      soles[f] = robot.sole(f, data);
+      soles[f] = robot.sole(f, target);
       contact[f] = r.foot[f].contact;
     }
     walker::ContactForce cf[2];
     const int nc = walker::groundReaction(robot.model.mass(), physics::kGravity, r.com_acc, r.cop, soles, contact, cf);
-    h->setTargets(ik_q, dq_ref, statics.compute(data, cf, nc));
+    h->setTargets(ik_q, dq_ref, statics.compute(target, cf, nc));
   }
   // Until the walker drives the robot, the servo holds the half-sitting posture.
   void hold() {
@@ -305,6 +304,8 @@ int runSession(const RunOptions& opt) {
   auto writeRow = [&](double t, const walker::VelocityCommand& cmd, const walker::WalkingReference& r,
                       const Eigen::Vector3d& meas_com, const Eigen::Vector2d& meas_cop) {
     const auto& s = pg.lastSample();
+    // the measured trunk orientation, for the trace and the plots
+    const Eigen::Matrix3d Rt = rig ? Eigen::Matrix3d(rig->h->linkPose(rig->robot.trunk_index).linear()) : Eigen::Matrix3d::Identity();
     trace.num(t).text(r.phase).num(cmd.vx).num(cmd.vy).num(cmd.wz);
     trace.num(r.com[0]).num(r.com[1]).num(r.com[2]).num(r.com_vel[0]).num(r.com_vel[1]);
     trace.num(r.com_acc[0]).num(r.com_acc[1]).num(r.trunk_yaw).num(r.trunk_rate).num(r.cop[0]).num(r.cop[1]);
@@ -321,7 +322,6 @@ int runSession(const RunOptions& opt) {
       trace.num(bp.x()).num(bp.y()).num(bp.z()).num(bq.w()).num(bq.x()).num(bq.y()).num(bq.z());
       const Eigen::Vector3d& cv = rig->h->comVelocity();
       trace.num(cv.x()).num(cv.y());
-      const Eigen::Matrix3d Rt = h.linkPose(rig->robot.trunk_index).linear();
       // roll-pitch-yaw (Z-Y-X): yaw first, then pitch, then roll
       trace.num(std::atan2(Rt(2, 1), Rt(2, 2))).num(std::asin(std::clamp(-Rt(2, 0), -1.0, 1.0)));
       trace.num(yawOf(Rt));
@@ -347,7 +347,7 @@ int runSession(const RunOptions& opt) {
         plot_my.push_back(meas_com.y());
         plot_mvx.push_back(rig->h->comVelocity().x());
         plot_mvy.push_back(rig->h->comVelocity().y());
-        plot_myaw.push_back(yawOf(rig->h->linkPose(rig->robot.trunk_index).linear()));
+        plot_myaw.push_back(yawOf(Rt));
       }
       plot_zx.push_back(r.cop[0]);
       plot_zy.push_back(r.cop[1]);

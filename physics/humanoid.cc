@@ -52,7 +52,6 @@ struct Humanoid::Impl {
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // by q index; null where the damping is explicit
-  std::vector<int> collider_link;  // model link of each collider
 };
 
 Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const PhysicsParams& p,
@@ -138,7 +137,6 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
                                btBroadphaseProxy::StaticFilter);  // robot against the ground only
     if (k == 0) mb_->setBaseCollider(col.get());
     else mb_->getLink(k - 1).m_collider = col.get();
-    W.collider_link.push_back(k);
     W.colliders.push_back(std::move(col));
   }
   btRigidBody::btRigidBodyConstructionInfo gi(0.0, nullptr, &W.plane);
@@ -160,18 +158,15 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   tauff_ = Eigen::VectorXd::Zero(nq);
   kp_.resize(nq);
   kd_.resize(nq);
-  leg_.assign(nq, false);
+  std::vector<bool> leg(nq, false);  // on the chain from the base to a foot
   for (int k = 0; k < nq; ++k) {
     const walker::RobotJoint& j = m.qJoint(k);
     mb_->setJointPos(j.child - 1, q0[k]);
-    // a leg joint lies on the chain from the base to a foot
-    bool leg = false;
     for (int f = 0; f < 2; ++f)
       for (int l = feet[f]; l > 0; l = m.joints()[m.links()[l].parent_joint].parent)
-        if (l == j.child) leg = true;
-    kp_[k] = leg ? p.kp_leg : p.kp_other;
-    kd_[k] = leg ? p.kd_leg : p.kd_other;
-    leg_[k] = leg;
+        if (l == j.child) leg[k] = true;
+    kp_[k] = leg[k] ? p.kp_leg : p.kp_other;
+    kd_[k] = leg[k] ? p.kd_leg : p.kd_other;
   }
   for (const auto& g : p.joint_gains) {
     kp_[g.q] = g.kp;
@@ -184,7 +179,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   if (p.motor_damping > 0)
     for (int k = 0; k < nq; ++k) {
       const walker::RobotJoint& j = m.qJoint(k);
-      if (!leg_[k]) continue;
+      if (!leg[k]) continue;
       W.motors[k] = std::make_unique<btMultiBodyJointMotor>(mb_, j.child - 1, 0.0, j.effort * p.dt);
       W.motors[k]->setVelocityTarget(0.0, p.motor_damping);
       W.world.addMultiBodyConstraint(W.motors[k].get());

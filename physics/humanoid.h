@@ -114,7 +114,6 @@ class Humanoid {
   std::unique_ptr<Impl> w_impl_;
   btMultiBody* mb_ = nullptr;
   Eigen::VectorXd q_, dq_, qref_, dqref_, tauff_, tau_, kp_, kd_;
-  std::vector<bool> leg_;  // by q index: on the chain from the base to a foot
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
   FootSensor feet_[2];

@@ -22,10 +22,7 @@ struct Fixture {
     IkTargets t;
     t.com = centerOfMass(r.model, d);
     t.trunk = d.pose[r.trunk_index].linear();
-    for (int f = 0; f < 2; ++f) {
-      t.sole[f] = d.pose[feet[f]];
-      t.sole[f].translation() = d.pose[feet[f]] * soles[f];
-    }
+    for (int f = 0; f < 2; ++f) t.sole[f] = r.sole(f, d).pose;
     return t;
   }
 };

@@ -200,60 +200,57 @@ TEST(RobotDescription, MissingFootLinkIsAnError) {
   }
 }
 
-// A folder holding the mini biped's URDF as m.urdf; `head` is the start of a description of it
-// (up to its feet), to which a test appends the section it is about.
+// A folder holding the mini biped's URDF as m.urdf, and a description of it (its feet, then
+// the section a test is about) written beside it as m.yaml.
 struct MiniBiped {
-  std::string dir, head;
+  std::string dir;
   explicit MiniBiped(const std::string& name) : dir(testing::TempDir() + name) {
     std::filesystem::create_directories(dir);
     std::filesystem::copy_file(kSrc + "/tests/assets/mini_biped.urdf", dir + "/m.urdf",
                                std::filesystem::copy_options::overwrite_existing);
-    head = "urdf: m.urdf\ntrunk: hips\nfeet:\n  left: {link: left_sole_link, sole_length: 0.16, sole_width: 0.09}\n"
-           "  right: {link: right_sole_link, sole_length: 0.16, sole_width: 0.09}\n";
+  }
+  std::string yaml() const { return dir + "/m.yaml"; }
+  walksim::RobotDescription load(const std::string& section) const {
+    std::ofstream(yaml()) << "urdf: m.urdf\ntrunk: hips\nfeet:\n"
+                          << "  left: {link: left_sole_link, sole_length: 0.16, sole_width: 0.09}\n"
+                          << "  right: {link: right_sole_link, sole_length: 0.16, sole_width: 0.09}\n"
+                          << section;
+    return walksim::loadRobot(yaml());
+  }
+  // The error loading that section gives ("no error" if none).
+  std::string error(const std::string& section) const {
+    try {
+      load(section);
+    } catch (const RobotModelError& e) {
+      return e.what();
+    }
+    return "no error";
   }
 };
 
 TEST(RobotDescription, PerJointServoGains) {
   const MiniBiped mb("walksim_robot_gains");
-  const std::string &dir = mb.dir, &head = mb.head;
-  std::ofstream(dir + "/m.yaml") << head << "servo: {kp_leg: 500, joints: {left_knee_joint: [900, 7]}}\n";
-  const walksim::RobotDescription r = walksim::loadRobot(dir + "/m.yaml");
+  const walksim::RobotDescription r = mb.load("servo: {kp_leg: 500, joints: {left_knee_joint: [900, 7]}}\n");
   EXPECT_EQ(r.physics.kp_leg, 500);
   ASSERT_EQ(r.physics.joint_gains.size(), 1u);
   EXPECT_EQ(r.physics.joint_gains[0].q, r.model.joints()[r.model.jointIndex("left_knee_joint")].q);
   EXPECT_EQ(r.physics.joint_gains[0].kp, 900);
   EXPECT_EQ(r.physics.joint_gains[0].kd, 7);
-  std::ofstream(dir + "/m.yaml") << head << "servo: {joints: {elbow: [1, 1]}}\n";
-  try {
-    walksim::loadRobot(dir + "/m.yaml");
-    FAIL();
-  } catch (const RobotModelError& e) {
-    EXPECT_EQ(std::string(e.what()), dir + "/m.yaml:6: servo.joints: no actuated joint 'elbow'");
-  }
+  EXPECT_EQ(mb.error("servo: {joints: {elbow: [1, 1]}}\n"), mb.yaml() + ":6: servo.joints: no actuated joint 'elbow'");
 }
 
 TEST(RobotDescription, ContactParametersAndTheirErrors) {
   const MiniBiped mb("walksim_robot_contact");
-  const std::string &dir = mb.dir, &head = mb.head;
-  std::ofstream(dir + "/m.yaml") << head << "contact: {friction: 0.8, stiffness: 1.0e6, damping: 1.0e4, spinning_friction: 0.02}\n";
-  const walksim::RobotDescription r = walksim::loadRobot(dir + "/m.yaml");
+  const walksim::RobotDescription r =
+      mb.load("contact: {friction: 0.8, stiffness: 1.0e6, damping: 1.0e4, spinning_friction: 0.02}\n");
   EXPECT_EQ(r.physics.friction, 0.8);
   EXPECT_EQ(r.physics.contact_stiffness, 1.0e6);
   EXPECT_EQ(r.physics.contact_damping, 1.0e4);
   EXPECT_EQ(r.physics.spinning_friction, 0.02);
-  const auto error = [&](const std::string& body) {
-    std::ofstream(dir + "/m.yaml") << head << body;
-    try {
-      walksim::loadRobot(dir + "/m.yaml");
-    } catch (const RobotModelError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(error("contact: {stiffnes: 1}\n"),
-            dir + "/m.yaml:6: contact: unknown key 'stiffnes' (expected friction, stiffness, damping, spinning_friction)");
-  EXPECT_EQ(error("contact: {damping: -1}\n"), dir + "/m.yaml:6: contact.damping: expected a finite number >= 0");
-  EXPECT_EQ(error("contact: [1, 2]\n"), dir + "/m.yaml:6: contact: expected a map of numbers");
+  EXPECT_EQ(mb.error("contact: {stiffnes: 1}\n"),
+            mb.yaml() + ":6: contact: unknown key 'stiffnes' (expected friction, stiffness, damping, spinning_friction)");
+  EXPECT_EQ(mb.error("contact: {damping: -1}\n"), mb.yaml() + ":6: contact.damping: expected a finite number >= 0");
+  EXPECT_EQ(mb.error("contact: [1, 2]\n"), mb.yaml() + ":6: contact: expected a map of numbers");
 }
 
 }  // namespace

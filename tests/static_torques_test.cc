@@ -81,7 +81,7 @@ TEST(StaticTorques, TheGroundReactionUnderTheComHoldsTheFloatingBaseStill) {
   const Eigen::Vector3d com = fx.standing(s);
   const bool both[2] = {true, true};
   const Eigen::Vector3d weight(0, 0, -9.81 * fx.r.model.mass());
-  for (const Eigen::Vector2d off : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.01, 0.03), Eigen::Vector2d(-0.02, -0.06)}) {
+  for (const Eigen::Vector2d& off : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.01, 0.03), Eigen::Vector2d(-0.02, -0.06)}) {
     const Eigen::Vector2d cop = com.head<2>() + off;
     ContactForce c[2];
     ASSERT_EQ(groundReaction(fx.r.model.mass(), 9.81, Eigen::Vector3d::Zero(), cop, s, both, c), 2);
@@ -89,7 +89,9 @@ TEST(StaticTorques, TheGroundReactionUnderTheComHoldsTheFloatingBaseStill) {
     EXPECT_LT(g.head<3>().norm(), 1e-9);  // the forces balance
     const Eigen::Vector3d lever = com - Eigen::Vector3d(cop.x(), cop.y(), s[0].pose.translation().z());
     EXPECT_LT((g.segment<3>(3) + lever.cross(weight)).norm(), 1e-7) << off.transpose();
-    if (off.isZero()) EXPECT_LT(g.head<6>().norm(), 1e-7);
+    if (off.isZero()) {
+      EXPECT_LT(g.head<6>().norm(), 1e-7);
+    }
   }
 }
 
@@ -111,8 +113,12 @@ TEST(GroundReaction, SharesTheWeightByWhereTheCopIs) {
     const Eigen::Vector2d p = (c[0].force.z() * c[0].point.head<2>() + c[1].force.z() * c[1].point.head<2>()) / F.z();
     EXPECT_LT((p - cop).norm(), 1e-9) << a;
     // a CoP on one sole puts all the weight on it
-    if (s[0].distance(cop) == 0) EXPECT_NEAR(c[1].force.z(), 0.0, 1e-9) << a;
-    if (s[1].distance(cop) == 0) EXPECT_NEAR(c[0].force.z(), 0.0, 1e-9) << a;
+    if (s[0].distance(cop) == 0) {
+      EXPECT_NEAR(c[1].force.z(), 0.0, 1e-9) << a;
+    }
+    if (s[1].distance(cop) == 0) {
+      EXPECT_NEAR(c[0].force.z(), 0.0, 1e-9) << a;
+    }
     EXPECT_GE(c[0].force.z(), 0.0);
     EXPECT_GE(c[1].force.z(), 0.0);
   }

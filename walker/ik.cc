@@ -60,6 +60,8 @@ double WholeBodyIk::error(const IkTargets& t, const Eigen::Isometry3d& base, con
   return e_.norm();
 }
 
+// Every exit leaves d_ evaluated at the returned (base, q): a refused step re-evaluates the
+// kept point before the loop goes on or ends.
 IkResult WholeBodyIk::solve(const IkTargets& t, Eigen::Isometry3d& base, Eigen::VectorXd& q) {
   IkResult r;
   const int nf = static_cast<int>(free_.size());

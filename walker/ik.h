@@ -45,6 +45,8 @@ class WholeBodyIk {
   IkResult solve(const IkTargets& t, Eigen::Isometry3d& base, Eigen::VectorXd& q);
 
   const std::vector<int>& freeJoints() const { return free_; }  // q indices solved for
+  // The kinematics (link poses, joint axes, CoM) of the last solution solve() returned.
+  const RobotData& data() const { return d_; }
 
  private:
   double error(const IkTargets& t, const Eigen::Isometry3d& base, const Eigen::VectorXd& q);

@@ -43,8 +43,7 @@ void TranslationQp::supportRows(int row0, const ConvexPolygon& poly, double yaw,
 }
 
 void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
-                          double loosen, double terminal_margin) {
-  const bool terminal = terminal_margin >= 0;
+                          bool terminal) {
   const int N = m_.N, m = pv.steps();
   const int n = 2 * (N + m);
   const int ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;  // blocks of u, eq. (18)
@@ -161,9 +160,7 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     const double xy0 = m_.Sp.row(N - 1).dot(in.cy) + iw * m_.Sv.row(N - 1).dot(in.cy);
     supportRows(ncop + nplace, cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][N], xiRow_, xx0, xy0,
                 pv.column[N], in, m);
-    for (int e = 0; e < nterm; ++e) qp_.uA[ncop + nplace + e] += terminal_margin;
   }
-  if (loosen > 0) qp_.uA.array() += loosen;  // every row is one-sided (lA = -inf)
 
   // swing-foot reach (36), and the frozen landing point just before touch-down
   if (in.swing_lands_as_step1 && m >= 1) {
@@ -182,8 +179,7 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
 
 void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
                           TranslationSolution& out) {
-  const double terminal = p_.terminal_dcm ? 0.0 : -1.0;
-  build(pv, yaw, in, 0.0, terminal);
+  build(pv, yaw, in, p_.terminal_dcm);
   const int N = m_.N, m = pv.steps();
   // hot start: the last active set, CoP rows moved one sample earlier, placement rows one
   // footstep earlier when a step was taken in between
@@ -219,22 +215,30 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   // past (a fraction of a millimetre can do it when a speed saturates). The constraints give
   // way by the least that restores feasibility, so the new plan stays next to the last one:
   // every row a little, up to 8 mm; then the capturability rows (ours, not the paper's)
-  // more, from 2 to 16 cm; then without them.
-  const auto retry = [&](double loosen, double margin) {
-    build(pv, yaw, in, loosen, margin);
-    solver_.solve(qp_, shifted_, res_);
-    out.iterations += res_.iterations;
-    out.relaxed = true;
-    out.loosened = loosen;
-    out.terminal_margin = margin < 0 ? std::numeric_limits<double>::infinity() : margin;
-    return res_.status == QpStatus::Optimal;
-  };
+  // more, from 2 to 16 cm; then without them. Only the bounds change (every row is one-sided,
+  // lA = -inf), so the QP is not built again until the terminal rows go.
   if (res_.status != QpStatus::Optimal) {
+    uA0_ = qp_.uA;
+    const auto retry = [&](double loosen, double margin) {
+      qp_.uA = uA0_;
+      qp_.uA.tail(nterm).array() += margin;
+      qp_.uA.array() += loosen;
+      solver_.solve(qp_, shifted_, res_);
+      out.iterations += res_.iterations;
+      out.relaxed = true;
+      out.loosened = loosen;
+      out.terminal_margin = margin;
+      return res_.status == QpStatus::Optimal;
+    };
     bool ok = false;
-    for (int k = 0; k < 5 && !ok; ++k) ok = retry(0.0005 * (1 << k), terminal);  // 0.5 to 8 mm
-    if (p_.terminal_dcm) {
-      for (int k = 0; k < 4 && !ok; ++k) ok = retry(0.008, 0.02 * (1 << k));  // 2 to 16 cm
-      if (!ok) retry(0.008, -1.0);
+    for (int k = 0; k < 5 && !ok; ++k) ok = retry(0.0005 * (1 << k), 0.0);  // 0.5 to 8 mm
+    for (int k = 0; k < 4 && !ok && nterm > 0; ++k) ok = retry(0.008, 0.02 * (1 << k));  // 2 to 16 cm
+    if (!ok && nterm > 0) {
+      build(pv, yaw, in, false);
+      qp_.uA.array() += 0.008;
+      solver_.solve(qp_, shifted_, res_);
+      out.iterations += res_.iterations;
+      out.terminal_margin = std::numeric_limits<double>::infinity();
     }
   }
   out.status = res_.status;

@@ -52,9 +52,7 @@ class TranslationQp {
   int nJerk() const { return m_.N; }
 
  private:
-  // every row's bound loosened by `loosen`; terminal_margin < 0: without the terminal rows
-  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, double loosen,
-             double terminal_margin);
+  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, bool terminal);
   void supportRows(int row0, const ConvexPolygon& poly, double yaw, const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
                    double px0, double py0, int col, const TranslationInput& in, int m);
 
@@ -70,6 +68,7 @@ class TranslationQp {
   Eigen::MatrixXd UzG_;    // diag(gamma) Uz
   Eigen::VectorXd t1_, t2_, t3_;  // workspace
   Eigen::RowVectorXd xiRow_;
+  Eigen::VectorXd uA0_;  // the bounds as built, while the constraints give way
   Eigen::VectorXd refx_, refy_, fx_, fy_, gx_, gy_, zx_, zy_, rx_, ry_, mx_, my_;
   QpProblem qp_;
   QpSolver solver_;
