@@ -24,6 +24,7 @@ enable_testing()
 
 add_subdirectory(walker)
 add_subdirectory(physics)
+add_subdirectory(sim)
 add_subdirectory(telemetry)
 add_subdirectory(app)
 add_subdirectory(tests)

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   run->add_option("--dump-qp", opt.dump_qp, "Write every translation QP of the run to this file");
   bool no_plots = false;
   run->add_flag("--no-plots", no_plots, "Skip the PNG plots");
+  run->add_flag("--quiet", opt.quiet, "No progress line on stderr (it shows only on a terminal)");
 
   std::string robot_path = walksim::defaultRobotPath();
   CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");

@@ -24,6 +24,7 @@ struct RunOptions {
   bool foot_feedback = true; // the walker plans from the measured soles on the ground
   bool feedforward = true;   // the servo adds the static torques of the planned ground reaction
   std::string robot_path;    // empty: the default humanoid
+  bool quiet = false;        // no progress line on a terminal
 };
 
 // Exit codes

@@ -119,6 +119,32 @@ const walker::VelocityCommand& SessionPlayer::commandAt(double t) {
   return cmd_;
 }
 
+const SessionEvent* SessionPlayer::nextPush(double t) {
+  for (; next_push_ < s_.events.size() && s_.events[next_push_].t <= t + 1e-9; ++next_push_)
+    if (s_.events[next_push_].kind == SessionEvent::Kind::Push) return &s_.events[next_push_++];
+  return nullptr;
+}
+
+nlohmann::json toJson(const Session& s) {
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : s.events) {
+    nlohmann::json x = {{"t", e.t}};
+    if (e.kind == SessionEvent::Kind::Set) {
+      nlohmann::json set;
+      if (e.vx) set["vx"] = *e.vx;
+      if (e.vy) set["vy"] = *e.vy;
+      if (e.wz) set["wz"] = *e.wz;
+      x["set"] = set;
+    } else if (e.kind == SessionEvent::Kind::Stop) {
+      x["stop"] = nlohmann::json::object();
+    } else {
+      x["push"] = {{"force", e.force}, {"duration", e.push_duration}, {"link", e.link}};
+    }
+    ev.push_back(x);
+  }
+  return {{"name", s.name}, {"path", s.path}, {"duration", s.duration}, {"events", ev}};
+}
+
 Session loadSession(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SessionError(path + ": cannot open the session file");

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "walker/types.h"
 
 namespace walksim {
@@ -43,14 +45,18 @@ class SessionPlayer {
   explicit SessionPlayer(const Session& s) : s_(s) {}
   // The reference in force at time t (t must not decrease between calls).
   const walker::VelocityCommand& commandAt(double t);
+  // The next push due by time t, each once; null when none is (t must not decrease).
+  const SessionEvent* nextPush(double t);
 
  private:
   const Session& s_;
-  size_t next_ = 0;
+  size_t next_ = 0, next_push_ = 0;
   walker::VelocityCommand cmd_;
 };
 
 Session loadSession(const std::string& path);
+// The session as run.json has it: name, path, duration and its events.
+nlohmann::json toJson(const Session& s);
 Session parseSession(const std::string& text, const std::string& path);
 
 }  // namespace walksim

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <string>
 
+#include "sim/sink.h"
 #include "walker/qp_solver.h"
 
 namespace telemetry {
@@ -27,6 +28,21 @@ class QpDump {
 
  private:
   std::FILE* f_ = nullptr;
+};
+
+// The dump as a sink of the simulation: every translation QP, at its sample.
+class QpDumpSink : public walksim::Sink {
+ public:
+  explicit QpDumpSink(const std::string& path) { dump_.open(path); }
+  void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override {
+    if (!tick.sample) return;
+    const walker::TranslationQp& qp = sim.walker().translation();
+    dump_.write(solves_++, tick.t, qp.problem(), qp.result());
+  }
+
+ private:
+  QpDump dump_;
+  int solves_ = 0;
 };
 
 // Reads one block back (for tests and offline tools); false at end of file.

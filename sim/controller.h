@@ -1,0 +1,76 @@
+#pragma once
+// The robot's controller: what turns the walker's reference into servo targets, and what it
+// tells the walker back of the robot. Per control tick:
+//   walker reference --> DCM stabiliser (the CoM target moved against the measured DCM error)
+//   --> whole-body IK (CoM, trunk, both soles --> base pose and joint positions)
+//   --> servo targets: the IK's joint positions, their finite-difference velocities fed
+//       forward, and the static torques of the planned ground reaction (eq. (7)-(8)'s LIPM force
+//       at the planned CoP, shared by the soles on the ground).
+// Foot feedback: one sample into each single support the walker re-anchors the stance sole
+// where the robot's is. Plain Eigen in and out: no physics here, so it is tested on the model
+// alone and any front end (or a real robot) can use it.
+#include <cstdint>
+#include <memory>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "sim/robot_description.h"
+#include "walker/dcm_stabilizer.h"
+#include "walker/ik.h"
+#include "walker/pattern_generator.h"
+#include "walker/static_torques.h"
+
+namespace walksim {
+
+struct ControllerOptions {
+  bool stabilizer = true;     // the DCM stabiliser (when the robot description enables it)
+  bool foot_feedback = true;  // the walker plans from the measured soles on the ground
+  bool feedforward = true;    // the servo adds the static torques of the planned ground reaction
+};
+
+// What the servo is asked to do until the next tick.
+struct ServoTargets {
+  Eigen::VectorXd q;    // joint positions [rad or m]
+  Eigen::VectorXd dq;   // feed-forward joint velocities
+  Eigen::VectorXd tau;  // feed-forward joint torques (zero without feedforward) [Nm]
+};
+
+class WholeBodyController {
+ public:
+  // params: the walker's (com_height for the stabiliser's omega). The description must outlive it.
+  WholeBodyController(const RobotDescription& robot, const walker::WalkerParams& params, const ControllerOptions& o);
+
+  // Foot feedback, before the walker's tick n: at the first sample of a single support the
+  // stance sole (landed a sample ago, now carrying the robot) is where `sole` measures it.
+  void feedBack(walker::PatternGenerator& pg, int64_t n, const Eigen::Vector4d sole[2]) const;
+  // The reference of this tick becomes servo targets; com and com_vel: the measured CoM.
+  const ServoTargets& track(const walker::WalkingReference& r, const Eigen::Vector3d& com,
+                            const Eigen::Vector3d& com_vel, double dt);
+  // Until the walker drives the robot, the servo holds the half-sitting posture.
+  const ServoTargets& hold();
+
+  const ServoTargets& targets() const { return out_; }
+  const walker::IkResult& ikResult() const { return ik_result_; }
+  // The IK's last solution: base pose and joints, and their kinematics.
+  const Eigen::Isometry3d& ikBase() const { return ik_base_; }
+  const walker::RobotData& ikData() const { return ik_->data(); }
+  // Which loops run (the stabiliser also needs the robot description to enable it).
+  bool stabilizing() const { return stabilizer_ != nullptr; }
+  const ControllerOptions& options() const { return o_; }
+
+ private:
+  const RobotDescription& r_;
+  const ControllerOptions o_;
+  std::unique_ptr<walker::WholeBodyIk> ik_;
+  std::unique_ptr<walker::DcmStabilizer> stabilizer_;  // null: switched off
+  walker::StaticTorques statics_;
+  // the IK's solution (warm start of the next tick) and the previous joint target
+  Eigen::Isometry3d ik_base_ = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd ik_q_, q_prev_;
+  walker::IkTargets targets_;
+  walker::IkResult ik_result_;
+  ServoTargets out_;
+};
+
+}  // namespace walksim

@@ -1,0 +1,78 @@
+#include "sim/robot_description.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace walksim {
+namespace {
+
+constexpr double kHipYawMargin = 0.03;  // [rad] kept from the hip yaw limits, for the IK
+
+// The limits of the vertical-axis joint nearest the trunk on foot f's chain (the hip yaw), as a
+// yaw of the foot about the world's z, from the kinematics in `d`; false if there is none.
+bool hipYawRange(const RobotDescription& robot, const walker::RobotData& d, int f, double& lo, double& hi) {
+  bool found = false;
+  for (int l = robot.feet[f].link_index; robot.model.links()[l].parent_joint >= 0;) {
+    const int ji = robot.model.links()[l].parent_joint;
+    const walker::RobotJoint& j = robot.model.joints()[ji];
+    const double az = d.axis[ji].z();
+    if (j.q >= 0 && j.type == walker::RobotJoint::Type::Revolute && std::abs(az) > 0.9) {
+      lo = az > 0 ? j.lower : -j.upper;
+      hi = az > 0 ? j.upper : -j.lower;
+      found = true;
+    }
+    l = j.parent;
+  }
+  return found;
+}
+
+}  // namespace
+
+walker::StartPose startPose(const RobotDescription& robot) {
+  walker::RobotData d(robot.model);
+  walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, d);
+  walker::StartPose s;
+  s.com = walker::centerOfMass(robot.model, d).head<2>();
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Isometry3d T = robot.sole(f, d).pose;
+    s.feet[f] = {T.translation().x(), T.translation().y(), yawOf(T.linear())};
+  }
+  return s;
+}
+
+void adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p, const std::set<std::string>& set_by_config) {
+  walker::RobotData d(robot.model);
+  walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, d);
+  const walker::StartPose s = startPose(robot);
+  if (!set_by_config.count("com_height")) p.com_height = walker::centerOfMass(robot.model, d).z();
+  if (!set_by_config.count("feet_distance"))
+    p.feet_distance = std::hypot(s.feet[0].x - s.feet[1].x, s.feet[0].y - s.feet[1].y);
+  if (!set_by_config.count("foot_length")) p.foot_length = std::min(robot.feet[0].length, robot.feet[1].length);
+  if (!set_by_config.count("foot_width")) p.foot_width = std::min(robot.feet[0].width, robot.feet[1].width);
+  // (31): a foot turns from the trunk no further than its hip's yaw joint allows, less a margin
+  // for the IK (beyond it the sole's yaw target is out of reach and the swing leg jerks)
+  double in = p.foot_trunk_angle_in, out = p.foot_trunk_angle_out;
+  for (int f = 0; f < 2; ++f) {
+    double lo, hi;  // the yaw the hip allows the foot, about the world's z
+    if (!hipYawRange(robot, d, f, lo, hi)) continue;
+    const double inward = f == 0 ? -lo : hi, outward = f == 0 ? hi : -lo;  // left turns in to -yaw
+    in = std::min(in, inward - kHipYawMargin);
+    out = std::min(out, outward - kHipYawMargin);
+  }
+  if (!set_by_config.count("foot_trunk_angle_in")) p.foot_trunk_angle_in = in;
+  if (!set_by_config.count("foot_trunk_angle_out")) p.foot_trunk_angle_out = out;
+}
+
+nlohmann::json describe(const RobotDescription& robot, double com_height) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (int k = 0; k < robot.model.nq(); ++k) {
+    const auto& jt = robot.model.qJoint(k);
+    joints.push_back({{"name", jt.name}, {"lower", jt.lower}, {"upper", jt.upper}, {"effort", jt.effort},
+                      {"velocity", jt.velocity}, {"half_sitting", robot.half_sitting[k]}});
+  }
+  return {{"name", robot.model.name()}, {"description", robot.path}, {"urdf", robot.urdf_path},
+          {"mass", robot.model.mass()}, {"dof", robot.model.nq()}, {"com_height", com_height},
+          {"trunk", robot.trunk}, {"feet", {robot.feet[0].link, robot.feet[1].link}}, {"joints", joints}};
+}
+
+}  // namespace walksim

@@ -1,0 +1,76 @@
+#include "sim/simulation.h"
+
+#include <chrono>
+
+namespace walksim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
+
+}  // namespace
+
+Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams& params, const SimulationOptions& o)
+    : p_(params), o_(o) {
+  if (robot) {
+    robot_ = std::make_unique<SimulatedRobot>(*robot);
+    controller_ = std::make_unique<WholeBodyController>(*robot, p_, o_.control);
+    // the walker starts from the simulated robot's stance
+    pg_ = std::make_unique<walker::PatternGenerator>(p_, startPose(*robot));
+  } else {
+    pg_ = std::make_unique<walker::PatternGenerator>(p_);
+  }
+  pushes_.reserve(16);
+  landed_.reserve(1024);
+}
+
+void Simulation::push(int link, const Eigen::Vector3d& force, double duration) {
+  if (robot_) pushes_.push_back({link, force, duration});
+}
+
+const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
+  tick_ = {};
+  tick_.n = n_;
+  tick_.t = n_ * p_.control_dt;
+  tick_.sample = n_ % p_.ticksPerSample() == 0;
+  pg_->setCommand(cmd);
+  if (drivesRobot()) controller_->feedBack(*pg_, n_, robot_->measured().sole);
+
+  // the walker: interpolation, and the MPC at a sample
+  const auto t0 = Clock::now();
+  const walker::WalkingReference& r = pg_->tick();
+  tick_.times.walker = us(t0, Clock::now());
+  if (tick_.sample) tick_.times.qp = pg_->lastQpMicroseconds();
+  tick_.cop_outside = r.copOutside(pg_->copPolygons());
+
+  if (robot_) {
+    for (const Push& p : pushes_) robot_->push(p.link, p.force, p.duration);
+    pushes_.clear();
+    // the controller's servo targets, then the physics step (none at t = 0: the robot starts
+    // where it stands)
+    const auto k0 = Clock::now();
+    const Measurement& m = robot_->measured();
+    const ServoTargets& s = o_.drive_robot ? controller_->track(r, m.com, m.com_vel, p_.control_dt) : controller_->hold();
+    robot_->setTargets(s.q, s.dq, s.tau);
+    const auto p0 = Clock::now();
+    tick_.times.ik = us(k0, p0);
+    if (n_ > 0) robot_->step();
+    tick_.times.physics = us(p0, Clock::now());
+    // the measured sole of each footstep that landed
+    const auto& steps = pg_->footsteps();
+    while (landed_.size() < steps.size()) {
+      const Eigen::Vector4d& so = robot_->measured().sole[static_cast<int>(steps[landed_.size()].foot)];
+      landed_.emplace_back(so[0], so[1], so[3]);
+    }
+    if (fall_tick_ < 0 && robot_->measured().fallen) {
+      fall_tick_ = n_;
+      tick_.fell = true;
+    }
+  }
+  tick_.landed = pg_->footsteps().size() - footsteps_;
+  footsteps_ = pg_->footsteps().size();
+  ++n_;
+  return tick_;
+}
+
+}  // namespace walksim

@@ -1,0 +1,102 @@
+#pragma once
+// The simulation loop, one control tick at a time, for every front end (`walksim run`, and any
+// other driver): the walker plans; with a robot, the controller turns its reference into servo
+// targets and Bullet steps the humanoid; the robot's measurement goes back to the controller
+// and, through the foot feedback, to the walker. Without a robot the walker runs open loop.
+//
+//   command --> PatternGenerator::tick --> WalkingReference
+//                   ^                           |
+//                   | foot feedback             v
+//               Measurement <-- SimulatedRobot::step <-- WholeBodyController::track
+//
+// Each step() returns what happened on that tick; sinks (sim/sink.h) read the rest of the
+// state from the Simulation. Single-threaded and fixed-step: a run is a pure function of the
+// robot, the parameters and the commands, bit for bit.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/controller.h"
+#include "sim/robot.h"
+#include "walker/pattern_generator.h"
+
+namespace walksim {
+
+struct SimulationOptions {
+  bool drive_robot = true;  // walker -> IK -> servo targets; false: the servo holds half-sitting
+  ControllerOptions control;
+};
+
+// Wall time of one tick's parts [us] (diagnostics: never traced).
+struct TickTimes {
+  double walker = 0;   // interpolation, and the MPC at a sample
+  double ik = 0;       // the controller: stabiliser, IK, servo targets (physics only)
+  double physics = 0;  // the Bullet step with its sensors (physics only)
+  double qp = 0;       // the translation QP's solve, at a sample
+};
+
+// What one step() did.
+struct Tick {
+  int64_t n = 0;         // the tick's number: t = n * control_dt
+  double t = 0.0;
+  bool sample = false;   // an MPC sample (the QPs were solved on this tick)
+  bool fell = false;     // the robot fell on this tick (it stays fallen())
+  size_t landed = 0;     // footsteps that touched down on this tick (the last ones of footsteps())
+  double cop_outside = 0.0;  // how far the planned CoP lies outside the soles on the ground [m]
+  TickTimes times;
+};
+
+class Simulation {
+ public:
+  // robot: null for the walker alone, open loop; otherwise it must outlive the Simulation.
+  // params: validated, and adapted to the robot (adaptToRobot).
+  Simulation(const RobotDescription* robot, const walker::WalkerParams& params, const SimulationOptions& o = {});
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // A force at the CoM of `link` (world frame [N]) for `duration` seconds from the next tick;
+  // ignored open loop.
+  void push(int link, const Eigen::Vector3d& force, double duration);
+  // Advance one control tick under this velocity command (trunk frame); the first step is t = 0.
+  const Tick& step(const walker::VelocityCommand& cmd);
+
+  int64_t nextTick() const { return n_; }
+  double nextTime() const { return n_ * p_.control_dt; }
+  const Tick& last() const { return tick_; }
+  const walker::WalkerParams& params() const { return p_; }
+  const walker::PatternGenerator& walker() const { return *pg_; }
+  const walker::WalkingReference& reference() const { return pg_->reference(); }
+  const walker::VelocityCommand& command() const { return pg_->command(); }
+  bool physics() const { return robot_ != nullptr; }
+  bool drivesRobot() const { return robot_ && o_.drive_robot; }
+  // physics only (null open loop)
+  const SimulatedRobot* robot() const { return robot_.get(); }
+  const WholeBodyController* controller() const { return controller_.get(); }
+  const Measurement& measured() const { return robot_->measured(); }
+  // the measured sole (x, y, yaw) of each footstep when it touched down, by its index
+  const std::vector<Eigen::Vector3d>& landings() const { return landed_; }
+  bool fallen() const { return fall_tick_ >= 0; }
+  double fallTime() const { return fall_tick_ * p_.control_dt; }
+
+ private:
+  const walker::WalkerParams p_;
+  const SimulationOptions o_;
+  std::unique_ptr<SimulatedRobot> robot_;
+  std::unique_ptr<WholeBodyController> controller_;
+  std::unique_ptr<walker::PatternGenerator> pg_;
+  struct Push {
+    int link;
+    Eigen::Vector3d force;
+    double duration;
+  };
+  std::vector<Push> pushes_;  // to apply at the next tick
+  std::vector<Eigen::Vector3d> landed_;
+  size_t footsteps_ = 0;  // footsteps() seen by the last tick
+  int64_t n_ = 0;
+  int64_t fall_tick_ = -1;
+  Tick tick_;
+};
+
+}  // namespace walksim

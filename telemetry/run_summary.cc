@@ -1,0 +1,120 @@
+#include "telemetry/run_summary.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace telemetry {
+namespace {
+
+nlohmann::json vertices(const walker::ConvexPolygon& p) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& v : p.vertices) a.push_back({v.x(), v.y()});
+  return a;
+}
+
+nlohmann::json part(const std::vector<double>& v) {
+  nlohmann::json j = percentiles(v);
+  double sum = 0;
+  for (double x : v) sum += x;
+  j["mean"] = v.empty() ? 0.0 : sum / v.size();
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json percentiles(std::vector<double> v) {
+  if (v.empty()) return {{"median", 0.0}, {"p99", 0.0}, {"max", 0.0}};
+  std::sort(v.begin(), v.end());
+  auto q = [&](double f) { return v[std::min(v.size() - 1, static_cast<size_t>(f * (v.size() - 1) + 0.5))]; };
+  return {{"median", q(0.5)}, {"p99", q(0.99)}, {"max", v.back()}};
+}
+
+RunSummary::RunSummary(const std::string& path, nlohmann::json head, Clock::time_point started,
+                       int64_t expected_ticks)
+    : path_(path), j_(std::move(head)), started_(started) {
+  for (auto* v : {&walker_, &ik_, &physics_, &telemetry_}) v->reserve(expected_ticks + 1);
+  qp_.reserve(expected_ticks / 10 + 1);
+  mpc_.reserve(expected_ticks / 10 + 1);
+}
+
+void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tick) {
+  walker_.push_back(tick.times.walker);
+  if (sim.physics()) {
+    ik_.push_back(tick.times.ik);
+    physics_.push_back(tick.times.physics);
+  }
+  if (tick.sample) {
+    qp_.push_back(tick.times.qp);
+    mpc_.push_back(tick.times.walker);
+    const walker::MpcSample& s = sim.walker().lastSample();
+    failures_ += s.status != walker::QpStatus::Optimal;
+    iters_max_ = std::max(iters_max_, s.iterations);
+  }
+  max_violation_ = std::max(max_violation_, tick.cop_outside);
+}
+
+void RunSummary::onEnd(const walksim::Simulation& sim) {
+  const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
+  const double sim_time = sim.last().t;  // less than the session's after a fall
+  const walker::PatternGenerator& pg = sim.walker();
+  const bool physics = sim.physics();
+  j_["mode"] = physics ? (sim.drivesRobot() ? "physics_ik" : "physics") : "open_loop";
+  if (sim.drivesRobot()) {  // which of the switchable loops ran
+    const walksim::WholeBodyController& c = *sim.controller();
+    j_["control"] = {{"stabilizer", c.stabilizing()},
+                     {"foot_feedback", c.options().foot_feedback},
+                     {"feedforward", c.options().feedforward}};
+  }
+  if (physics) j_["robot"] = walksim::describe(sim.robot()->description(), sim.params().com_height);
+  j_["cop_polygon"] = {{"left", vertices(pg.copPolygons().single)},
+                       {"right", vertices(pg.copPolygons().single)},
+                       {"double_left_stance", vertices(pg.copPolygons().double_left)},
+                       {"double_right_stance", vertices(pg.copPolygons().double_right)}};
+  j_["placement_polygon"] = vertices(pg.placement().right_from_left);
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : pg.events()) events.push_back({{"t", e.t}, {"what", e.what}});
+  j_["walker_events"] = events;
+  nlohmann::json tick = {{"mpc", part(walker_)}, {"telemetry", part(telemetry_)}};
+  double total = tick["mpc"]["mean"].get<double>() + tick["telemetry"]["mean"].get<double>();
+  if (physics) {
+    tick["ik"] = part(ik_);
+    tick["physics"] = part(physics_);
+    total += tick["ik"]["mean"].get<double>() + tick["physics"]["mean"].get<double>();
+  }
+  tick["total_mean"] = total;
+  j_["summary"] = {{"sim_time_s", sim_time},
+                   {"wall_time_s", wall},
+                   {"steps", static_cast<int>(pg.footsteps().size()) - 2},
+                   {"qp", {{"solves", qp_.size()}, {"failures", failures_}, {"iters_max", iters_max_},
+                           {"solve_us", percentiles(qp_)}}},
+                   {"mpc_step_us", percentiles(mpc_)},
+                   {"tick_us", tick},
+                   {"max_cop_violation_m", std::max(0.0, max_violation_)}};
+  if (physics) {
+    j_["summary"]["fallen"] = sim.fallen();
+    j_["summary"]["fall_time_s"] = sim.fallen() ? nlohmann::json(sim.fallTime()) : nlohmann::json(nullptr);
+    j_["summary"]["realtime_factor"] = sim_time / wall;
+    j_["summary"]["physics_tick_us"] = percentiles(physics_);
+  }
+  std::ofstream f(path_);
+  f << j_.dump(2) << "\n";
+  if (!f) throw std::runtime_error(path_ + ": cannot write");
+}
+
+void RunSummary::print(const std::string& name, const std::string& out_dir) const {
+  const auto& s = j_["summary"];
+  const bool physics = s.contains("fallen");
+  std::printf("walksim: %s: %.1f s simulated in %.2f s wall (%s), %d steps, %d QP failures%s; outputs in %s\n",
+              name.c_str(), s["sim_time_s"].get<double>(), s["wall_time_s"].get<double>(),
+              physics ? "physics" : "open loop", s["steps"].get<int>(), s["qp"]["failures"].get<int>(),
+              physics && s["fallen"].get<bool>() ? ", FELL" : "", out_dir.c_str());
+  const auto& tu = s["tick_us"];
+  std::printf("walksim: mean per tick: walker %.1f us", tu["mpc"]["mean"].get<double>());
+  if (physics)
+    std::printf(", IK %.1f us, physics %.1f us", tu["ik"]["mean"].get<double>(), tu["physics"]["mean"].get<double>());
+  std::printf(", telemetry %.1f us\n", tu["telemetry"]["mean"].get<double>());
+}
+
+}  // namespace telemetry

@@ -1,0 +1,42 @@
+#pragma once
+// run.json, and the one place that keeps a run's statistics: QP solves and failures, the
+// planned CoP's worst violation, and where each tick's wall time goes (the walker with its
+// MPC, the controller's IK, the physics step, the other sinks). Written when the run ends.
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/sink.h"
+
+namespace telemetry {
+
+class RunSummary : public walksim::Sink {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // head: what the driver knows (the session, the parameters, ...), kept as run.json's top
+  // level; started: when the run began (its wall time counts from there).
+  RunSummary(const std::string& path, nlohmann::json head, Clock::time_point started, int64_t expected_ticks = 0);
+  void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
+  // The wall time the other sinks took on the last tick.
+  void addSinkTime(double us) { telemetry_.push_back(us); }
+  void onEnd(const walksim::Simulation& sim) override;
+
+  const nlohmann::json& json() const { return j_; }
+  // The two summary lines on stdout: what ran, and the mean time per tick of each part.
+  void print(const std::string& name, const std::string& out_dir) const;
+
+ private:
+  std::string path_;
+  nlohmann::json j_;
+  Clock::time_point started_;
+  std::vector<double> walker_, ik_, physics_, telemetry_, qp_, mpc_;  // [us] per tick; qp_, mpc_ per sample
+  int failures_ = 0, iters_max_ = 0;
+  double max_violation_ = 0.0;
+};
+
+// Median, 99th percentile and maximum of v.
+nlohmann::json percentiles(std::vector<double> v);
+
+}  // namespace telemetry
