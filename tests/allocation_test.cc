@@ -8,6 +8,7 @@
 
 #include "app/robot_description.h"
 #include "physics/humanoid.h"
+#include "sim/simulation.h"
 #include "walker/ik.h"
 #include "walker/pattern_generator.h"
 #include "walker/static_torques.h"
@@ -52,13 +53,14 @@ TEST(Allocation, InterpolationTicksNeverAllocate) {
 TEST(Allocation, MpcSamplesInSteadyWalking) {
   PatternGenerator pg{WalkerParams{}};
   pg.setCommand({0.25, 0.0, -0.1});
-  for (int n = 0; n < 3000; ++n) pg.tick();
+  // warm-up: the QP solver caches the factorisation of each Hessian it meets (the last new one
+  // of this walk comes at 3.5 s)
+  for (int n = 0; n < 4000; ++n) pg.tick();
   const long before = g_allocations;
-  for (int n = 3000; n < 6000; ++n) pg.tick();
-  const long per_sample = (g_allocations - before) / 30;
-  RecordProperty("allocations_per_mpc_sample", static_cast<int>(per_sample));
-  std::printf("allocations per MPC sample: %ld\n", per_sample);
-  EXPECT_EQ(per_sample, 0);
+  for (int n = 4000; n < 7000; ++n) pg.tick();
+  const long total = g_allocations - before;  // over 30 samples
+  RecordProperty("allocations_in_30_mpc_samples", static_cast<int>(total));
+  EXPECT_EQ(total, 0);
 }
 
 TEST(Allocation, TheRobotsSideOfATickNeverAllocates) {
@@ -96,6 +98,26 @@ TEST(Allocation, TheRobotsSideOfATickNeverAllocates) {
     h.step();
     if (n >= 1000) during += g_allocations - before;
   }
+  EXPECT_EQ(during, 0);
+}
+
+TEST(Allocation, TheWholeLoopNeverAllocates) {
+  // walksim run's tick as a front end steps it: the walker, the controller (stabiliser, IK,
+  // feed-forward torques, foot feedback) and the robot (Bullet step, measurement), walking.
+  // Warm-up: Bullet's contact pools grow in the first second, and the QP solver caches the
+  // factorisation of each Hessian it meets until, at 2 s, it has met them all.
+  const walksim::RobotDescription r = walksim::loadRobot(walksim::defaultRobotPath());
+  WalkerParams p;
+  walksim::adaptToRobot(r, p, {});
+  walksim::Simulation sim(&r, p);
+  long during = 0;
+  for (int n = 0; n < 5000; ++n) {
+    const VelocityCommand cmd{n < 300 ? 0.0 : 0.2, 0.0, n < 3000 ? 0.0 : 0.1};  // then turning
+    const long before = g_allocations;
+    sim.step(cmd);
+    if (n >= 2000) during += g_allocations - before;
+  }
+  ASSERT_FALSE(sim.fallen());
   EXPECT_EQ(during, 0);
 }
 

@@ -1,0 +1,138 @@
+// The simulation loop stepped from a test, as a front end steps it: open loop it is the walker
+// itself; in physics the robot walks on the plan, pushes act, a fall is flagged once, and two
+// runs are the same bit for bit.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "app/robot_description.h"
+#include "sim/simulation.h"
+
+namespace walksim {
+namespace {
+
+const RobotDescription& humanoid() {
+  static const RobotDescription r = loadRobot(defaultRobotPath());
+  return r;
+}
+
+walker::WalkerParams paramsFor(const RobotDescription* robot) {
+  walker::WalkerParams p;
+  if (robot) adaptToRobot(*robot, p, {});
+  walker::validate(p);
+  return p;
+}
+
+// Forward from 0.3 s, then sideways from 1.2 s.
+walker::VelocityCommand command(double t) {
+  if (t < 0.3 - 1e-9) return {};
+  if (t < 1.2 - 1e-9) return {0.2, 0.0, 0.0};
+  return {0.0, -0.1, 0.0};
+}
+
+TEST(Simulation, OpenLoopItIsTheWalkerTickForTick) {
+  const walker::WalkerParams p = paramsFor(nullptr);
+  Simulation sim(nullptr, p);
+  walker::PatternGenerator pg(p);
+  EXPECT_FALSE(sim.physics());
+  EXPECT_EQ(sim.robot(), nullptr);
+  size_t landed = 2;  // the initial stances land on tick 0
+  for (int64_t n = 0; n < 2000; ++n) {
+    const double t = sim.nextTime();
+    EXPECT_EQ(t, n * p.control_dt);
+    sim.push(0, Eigen::Vector3d(100, 0, 0), 0.1);  // ignored open loop
+    const Tick& tick = sim.step(command(t));
+    pg.setCommand(command(t));
+    const walker::WalkingReference& r = pg.tick();
+    ASSERT_EQ(tick.n, n);
+    EXPECT_EQ(tick.t, t);
+    EXPECT_EQ(tick.sample, n % p.ticksPerSample() == 0);
+    EXPECT_FALSE(tick.fell);
+    EXPECT_EQ(sim.reference().com, r.com) << n;
+    EXPECT_EQ(sim.reference().foot[1].x, r.foot[1].x) << n;
+    EXPECT_EQ(sim.command().vy, command(t).vy);
+    // the planned CoP in its sole up to the millimetre the walker gives way by on a sudden
+    // change of command (walker_events; the property tests of the walker hold it tighter)
+    EXPECT_LE(tick.cop_outside, 0.002);
+    if (n > 0) landed += tick.landed;
+    EXPECT_EQ(landed, sim.walker().footsteps().size());
+  }
+  // the command changed mid-run: the walker went forward, then to the right
+  EXPECT_GT(sim.reference().com.x(), 0.1);
+  EXPECT_LT(sim.reference().com.y(), -0.02);
+}
+
+TEST(Simulation, InPhysicsTheRobotWalksOnThePlanAndLandsWhereItIsMeasured) {
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  Simulation sim(&humanoid(), p);
+  ASSERT_TRUE(sim.physics());
+  ASSERT_TRUE(sim.drivesRobot());
+  double worst = 0;
+  int landings = 0;
+  for (int64_t n = 0; n <= 2500; ++n) {
+    const Tick& tick = sim.step(command(sim.nextTime()));
+    ASSERT_FALSE(sim.fallen()) << "tick " << n;
+    EXPECT_LE(tick.cop_outside, 0.002);
+    worst = std::max(worst, (sim.measured().com - sim.reference().com).head<2>().norm());
+    // the measurement is the robot's, this tick
+    for (int f = 0; f < 2; ++f) EXPECT_EQ(sim.measured().sole[f], sim.robot()->sole(f));
+    EXPECT_EQ(sim.measured().com, sim.robot()->humanoid().com());
+    EXPECT_LT(sim.controller()->ikResult().residual, 1e-5);
+    // each landing is measured on its tick, where the plan put it
+    for (size_t k = sim.walker().footsteps().size() - tick.landed; k < sim.walker().footsteps().size(); ++k) {
+      const walker::Footstep& planned = sim.walker().footsteps()[k];
+      const Eigen::Vector3d& m = sim.landings()[k];
+      EXPECT_LT(std::hypot(m.x() - planned.x, m.y() - planned.y), 0.02) << "step " << k;
+      ++landings;
+    }
+  }
+  EXPECT_EQ(sim.landings().size(), sim.walker().footsteps().size());
+  EXPECT_GE(landings, 4);  // the two stances and at least two steps
+  EXPECT_LT(worst, 0.03);  // the measured CoM follows the planned one
+  EXPECT_GT(sim.measured().com.x(), 0.1);
+  EXPECT_LT(sim.measured().com.y(), -0.02);
+}
+
+TEST(Simulation, APushActsFromItsTickAndAFallIsFlaggedOnce) {
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  SimulationOptions hold;
+  hold.drive_robot = false;
+  Simulation pushed(&humanoid(), p, hold), still(&humanoid(), p, hold);
+  EXPECT_FALSE(pushed.drivesRobot());
+  int fell = 0;
+  int64_t fall_tick = -1;
+  for (int64_t n = 0; n <= 3000; ++n) {
+    if (n == 200) pushed.push(humanoid().trunk_index, Eigen::Vector3d(600, 0, 0), 0.3);
+    const Tick& a = pushed.step({});
+    still.step({});
+    if (n < 200) {  // a push given before tick n acts from that tick's step on
+      EXPECT_EQ(pushed.measured().com, still.measured().com) << n;
+    } else if (n == 200) {
+      EXPECT_GT(pushed.measured().com.x(), still.measured().com.x());
+    }
+    if (a.fell) {
+      ++fell;
+      fall_tick = n;
+    }
+  }
+  EXPECT_FALSE(still.fallen());
+  ASSERT_EQ(fell, 1);  // flagged on one tick, and fallen() from then on
+  EXPECT_TRUE(pushed.fallen());
+  EXPECT_DOUBLE_EQ(pushed.fallTime(), fall_tick * p.control_dt);
+  EXPECT_GT(fall_tick, 200);
+}
+
+TEST(Simulation, TwoRunsAreTheSameBitForBit) {
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  Simulation a(&humanoid(), p), b(&humanoid(), p);
+  for (int64_t n = 0; n <= 1500; ++n) {
+    a.step(command(a.nextTime()));
+    b.step(command(b.nextTime()));
+  }
+  EXPECT_EQ(a.robot()->humanoid().q(), b.robot()->humanoid().q());
+  EXPECT_EQ(a.measured().com, b.measured().com);
+  EXPECT_EQ(a.reference().com, b.reference().com);
+}
+
+}  // namespace
+}  // namespace walksim
