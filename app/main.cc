@@ -1,6 +1,7 @@
 // walksim: a humanoid driven by velocity, walking "without thinking about it".
 #include <cstdio>
 #include <exception>
+#include <functional>
 
 #include <CLI/CLI.hpp>
 
@@ -10,24 +11,26 @@
 #include "app/robot_info.h"
 #include "app/session.h"
 
-int main(int argc, char** argv) {
-  CLI::App app{"walksim: the linear MPC walker of Herdt, Perrin and Wieber (2010), driven by velocity"};
-  app.require_subcommand(1);
+namespace {
 
-  walksim::RunOptions opt;
-  bool no_physics = false;
+// The flags of `walksim run` that are switched off, named for what they switch off.
+struct RunFlags {
+  bool no_physics = false, hold = false, drive = false, no_stabilizer = false, no_foot_feedback = false,
+       no_feedforward = false, no_plots = false;
+};
+
+CLI::App* addRun(CLI::App& app, walksim::RunOptions& opt, RunFlags& f) {
   CLI::App* run = app.add_subcommand("run", "Run a session: writes trace.csv, footsteps.csv, run.json and plots");
   run->add_option("session", opt.session_path, "Session YAML (duration and timed velocity events)")
       ->required()
       ->check(CLI::ExistingFile);
-  run->add_flag("--no-physics", no_physics, "Run the walker alone, open loop (no simulated robot)");
-  bool hold = false, drive = false, no_stabilizer = false, no_foot_feedback = false, no_feedforward = false;
-  run->add_flag("--hold", hold, "Physics: the servo holds the half-sitting posture while the walker plans");
-  run->add_flag("--drive-robot", drive, "Physics: the walker drives the robot through whole-body IK (the default)");
-  run->add_flag("--no-stabilizer", no_stabilizer, "Physics: drive the robot open loop, without the DCM stabiliser");
-  run->add_flag("--no-foot-feedback", no_foot_feedback,
+  run->add_flag("--no-physics", f.no_physics, "Run the walker alone, open loop (no simulated robot)");
+  run->add_flag("--hold", f.hold, "Physics: the servo holds the half-sitting posture while the walker plans");
+  run->add_flag("--drive-robot", f.drive, "Physics: the walker drives the robot through whole-body IK (the default)");
+  run->add_flag("--no-stabilizer", f.no_stabilizer, "Physics: drive the robot open loop, without the DCM stabiliser");
+  run->add_flag("--no-foot-feedback", f.no_foot_feedback,
                 "Physics: the walker plans from its own feet, not from the measured soles on the ground");
-  run->add_flag("--no-feedforward", no_feedforward,
+  run->add_flag("--no-feedforward", f.no_feedforward,
                 "Physics: the joint servo without the static torques of the planned ground reaction (PD alone)");
   run->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
       ->check(CLI::ExistingFile);
@@ -36,30 +39,15 @@ int main(int argc, char** argv) {
   run->add_option("--trace-rate", opt.trace_rate, "Trace rows per simulated second (a divisor of 1000)")
       ->capture_default_str();
   run->add_option("--dump-qp", opt.dump_qp, "Write every translation QP of the run to this file");
-  bool no_plots = false;
-  run->add_flag("--no-plots", no_plots, "Skip the PNG plots");
+  run->add_flag("--no-plots", f.no_plots, "Skip the PNG plots");
   run->add_flag("--quiet", opt.quiet, "No progress line on stderr (it shows only on a terminal)");
+  return run;
+}
 
-  std::string robot_path = walksim::defaultRobotPath();
-  CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
-  info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
-      ->check(CLI::ExistingFile)
-      ->capture_default_str();
-
-  CLI11_PARSE(app, argc, argv);
-  if (hold && drive) {
-    std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");
-    return 2;
-  }
-  opt.plots = !no_plots;
+// Runs the chosen command; bad input becomes exit code 2 with the message naming where.
+int dispatch(const std::function<int()>& command) {
   try {
-    if (info->parsed()) return walksim::robotInfo(robot_path);
-    opt.physics = !no_physics;
-    opt.drive_robot = !hold;
-    opt.stabilizer = !no_stabilizer;
-    opt.foot_feedback = !no_foot_feedback;
-    opt.feedforward = !no_feedforward;
-    return walksim::runSession(opt);
+    return command();
   } catch (const walksim::SessionError& e) {
     std::fprintf(stderr, "walksim: session error: %s\n", e.what());
     return 2;
@@ -73,4 +61,33 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "walksim: error: %s\n", e.what());
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"walksim: the linear MPC walker of Herdt, Perrin and Wieber (2010), driven by velocity"};
+  app.require_subcommand(1);
+  walksim::RunOptions opt;
+  RunFlags f;
+  addRun(app, opt, f);
+  std::string robot_path = walksim::defaultRobotPath();
+  CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
+  info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+
+  CLI11_PARSE(app, argc, argv);
+  if (f.hold && f.drive) {
+    std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");
+    return 2;
+  }
+  if (info->parsed()) return dispatch([&] { return walksim::robotInfo(robot_path); });
+  opt.plots = !f.no_plots;
+  opt.physics = !f.no_physics;
+  opt.drive_robot = !f.hold;
+  opt.stabilizer = !f.no_stabilizer;
+  opt.foot_feedback = !f.no_foot_feedback;
+  opt.feedforward = !f.no_feedforward;
+  return dispatch([&] { return walksim::runSession(opt); });
 }

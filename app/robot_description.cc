@@ -47,13 +47,9 @@ void readNumber(const std::string& path, const std::string& section, const YAML:
 
 std::string defaultRobotPath() { return std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_humanoid.yaml"; }
 
-RobotDescription loadRobot(const std::string& given) {
-  namespace fs = std::filesystem;
-  fs::path path = given;
-  if (path.extension() == ".urdf") path.replace_extension(".yaml");
-  if (!fs::exists(path))
-    throw walker::RobotModelError(path.string() + ": no robot description (expected a YAML file naming the feet and trunk)");
-  const std::string p = path.string();
+namespace {
+
+YAML::Node readRoot(const std::string& p) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(p);
@@ -72,20 +68,18 @@ RobotDescription loadRobot(const std::string& given) {
   }
   for (const char* k : {"urdf", "trunk", "feet"})
     if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
-  RobotDescription r;
-  r.path = p;
-  r.urdf_path = (path.parent_path() / root["urdf"].as<std::string>()).string();
-  r.model = walker::RobotModel::fromUrdfFile(r.urdf_path);
-  const auto& m = r.model;
-  r.trunk = root["trunk"].as<std::string>();
-  r.trunk_index = m.linkIndex(r.trunk);
-  if (r.trunk_index < 0) throw walker::RobotModelError(at(p, root["trunk"]) + "trunk: no link '" + r.trunk + "' in " + r.urdf_path);
-  if (root["camera"]) {
-    r.camera = root["camera"].as<std::string>();
-    if (m.linkIndex(r.camera) < 0)
-      throw walker::RobotModelError(at(p, root["camera"]) + "camera: no link '" + r.camera + "' in " + r.urdf_path);
-  }
-  const YAML::Node feet = root["feet"];
+  return root;
+}
+
+// A link the description names: its index in the model.
+int namedLink(const RobotDescription& r, const YAML::Node& n, const std::string& field, const std::string& name) {
+  const int i = r.model.linkIndex(name);
+  if (i < 0) throw walker::RobotModelError(at(r.path, n) + field + ": no link '" + name + "' in " + r.urdf_path);
+  return i;
+}
+
+void readFeet(const YAML::Node& feet, RobotDescription& r) {
+  const std::string& p = r.path;
   for (int f = 0; f < 2; ++f) {
     const char* side = f == 0 ? "left" : "right";
     const YAML::Node n = feet[side];
@@ -93,9 +87,7 @@ RobotDescription loadRobot(const std::string& given) {
     SoleDescription& s = r.feet[f];
     if (!n["link"]) throw walker::RobotModelError(at(p, n) + "feet." + side + ": missing 'link'");
     s.link = n["link"].as<std::string>();
-    s.link_index = m.linkIndex(s.link);
-    if (s.link_index < 0)
-      throw walker::RobotModelError(at(p, n["link"]) + "feet." + side + ".link: no link '" + s.link + "' in " + r.urdf_path);
+    s.link_index = namedLink(r, n["link"], std::string("feet.") + side + ".link", s.link);
     if (!n["sole_length"] || !n["sole_width"])
       throw walker::RobotModelError(at(p, n) + "feet." + side + ": expected sole_length and sole_width");
     s.length = num(p, n["sole_length"], "sole_length");
@@ -108,78 +100,113 @@ RobotDescription loadRobot(const std::string& given) {
       for (int k = 0; k < 3; ++k) s.center[k] = num(p, c[k], "sole_center");
     }
   }
-  if (const YAML::Node s = root["servo"]) {
-    if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "servo: expected a map of gains");
-    for (const auto& kv : s) {
-      const std::string k = kv.first.as<std::string>();
-      if (k == "joints") {  // per-joint gains: {name: [kp, kd]}
-        for (const auto& jv : kv.second) {
-          const std::string jn = jv.first.as<std::string>();
-          const int ji = r.model.jointIndex(jn);
-          if (ji < 0 || r.model.joints()[ji].q < 0)
-            throw walker::RobotModelError(at(p, jv.first) + "servo.joints: no actuated joint '" + jn + "'");
-          if (!jv.second.IsSequence() || jv.second.size() != 2)
-            throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected [kp, kd]");
-          const double kp = num(p, jv.second[0], "kp"), kd = num(p, jv.second[1], "kd");
-          if (!(kp >= 0 && kd >= 0))
-            throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected gains >= 0");
-          r.physics.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
-        }
-        continue;
+}
+
+void readServo(const YAML::Node& s, RobotDescription& r) {
+  const std::string& p = r.path;
+  if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "servo: expected a map of gains");
+  for (const auto& kv : s) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "joints") {  // per-joint gains: {name: [kp, kd]}
+      for (const auto& jv : kv.second) {
+        const std::string jn = jv.first.as<std::string>();
+        const int ji = r.model.jointIndex(jn);
+        if (ji < 0 || r.model.joints()[ji].q < 0)
+          throw walker::RobotModelError(at(p, jv.first) + "servo.joints: no actuated joint '" + jn + "'");
+        if (!jv.second.IsSequence() || jv.second.size() != 2)
+          throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected [kp, kd]");
+        const double kp = num(p, jv.second[0], "kp"), kd = num(p, jv.second[1], "kd");
+        if (!(kp >= 0 && kd >= 0))
+          throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected gains >= 0");
+        r.physics.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
       }
-      auto& sv = r.physics;
-      readNumber(p, "servo", kv.first, kv.second,
-                 {{"kp_leg", &sv.kp_leg}, {"kd_leg", &sv.kd_leg}, {"kp_other", &sv.kp_other},
-                  {"kd_other", &sv.kd_other}, {"motor_damping", &sv.motor_damping}},
-                 "joints");
+      continue;
     }
+    auto& sv = r.physics;
+    readNumber(p, "servo", kv.first, kv.second,
+               {{"kp_leg", &sv.kp_leg}, {"kd_leg", &sv.kd_leg}, {"kp_other", &sv.kp_other},
+                {"kd_other", &sv.kd_other}, {"motor_damping", &sv.motor_damping}},
+               "joints");
   }
-  if (const YAML::Node s = root["contact"]) {
-    if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "contact: expected a map of numbers");
-    auto& c = r.physics;
-    for (const auto& kv : s)
-      readNumber(p, "contact", kv.first, kv.second,
-                 {{"friction", &c.friction}, {"stiffness", &c.contact_stiffness}, {"damping", &c.contact_damping},
-                  {"spinning_friction", &c.spinning_friction}},
-                 "");
-  }
-  if (const YAML::Node s = root["stabilizer"]) {
-    if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "stabilizer: expected a map of gains");
-    for (const auto& kv : s) {
-      const std::string k = kv.first.as<std::string>();
-      if (k == "enabled") {
-        try {
-          r.stabilizer.enabled = kv.second.as<bool>();
-        } catch (const YAML::Exception&) {
-          throw walker::RobotModelError(at(p, kv.second) + "stabilizer.enabled: expected true or false");
-        }
-        continue;
+}
+
+void readContact(const YAML::Node& s, RobotDescription& r) {
+  if (!s.IsMap()) throw walker::RobotModelError(at(r.path, s) + "contact: expected a map of numbers");
+  auto& c = r.physics;
+  for (const auto& kv : s)
+    readNumber(r.path, "contact", kv.first, kv.second,
+               {{"friction", &c.friction}, {"stiffness", &c.contact_stiffness}, {"damping", &c.contact_damping},
+                {"spinning_friction", &c.spinning_friction}},
+               "");
+}
+
+void readStabilizer(const YAML::Node& s, RobotDescription& r) {
+  const std::string& p = r.path;
+  if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "stabilizer: expected a map of gains");
+  for (const auto& kv : s) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "enabled") {
+      try {
+        r.stabilizer.enabled = kv.second.as<bool>();
+      } catch (const YAML::Exception&) {
+        throw walker::RobotModelError(at(p, kv.second) + "stabilizer.enabled: expected true or false");
       }
-      auto& st = r.stabilizer;
-      readNumber(p, "stabilizer", kv.first, kv.second,
-                 {{"dcm_gain", &st.gain}, {"velocity_filter", &st.velocity_filter}, {"max_offset", &st.max_offset}},
-                 "enabled");
+      continue;
     }
+    auto& st = r.stabilizer;
+    readNumber(p, "stabilizer", kv.first, kv.second,
+               {{"dcm_gain", &st.gain}, {"velocity_filter", &st.velocity_filter}, {"max_offset", &st.max_offset}},
+               "enabled");
   }
+}
+
+void readHalfSitting(const YAML::Node& hs, RobotDescription& r) {
+  const auto& m = r.model;
   r.half_sitting = Eigen::VectorXd::Zero(m.nq());
-  if (const YAML::Node hs = root["postures"]["half_sitting"]) {
-    for (const auto& kv : hs) {
-      const std::string j = kv.first.as<std::string>();
-      const int ji = m.jointIndex(j);
-      if (ji < 0 || m.joints()[ji].q < 0)
-        throw walker::RobotModelError(at(p, kv.first) + "half_sitting: no actuated joint '" + j + "' in " + r.urdf_path);
-      const double v = num(p, kv.second, j);
-      const auto& jt = m.joints()[ji];
-      if (v < jt.lower || v > jt.upper)
-        throw walker::RobotModelError(at(p, kv.second) + "half_sitting: " + j + " = " + std::to_string(v) +
-                                      " is outside its limits [" + std::to_string(jt.lower) + ", " +
-                                      std::to_string(jt.upper) + "]");
-      r.half_sitting[jt.q] = v;
-    }
+  if (!hs) return;
+  for (const auto& kv : hs) {
+    const std::string j = kv.first.as<std::string>();
+    const int ji = m.jointIndex(j);
+    if (ji < 0 || m.joints()[ji].q < 0)
+      throw walker::RobotModelError(at(r.path, kv.first) + "half_sitting: no actuated joint '" + j + "' in " +
+                                    r.urdf_path);
+    const double v = num(r.path, kv.second, j);
+    const auto& jt = m.joints()[ji];
+    if (v < jt.lower || v > jt.upper)
+      throw walker::RobotModelError(at(r.path, kv.second) + "half_sitting: " + j + " = " + std::to_string(v) +
+                                    " is outside its limits [" + std::to_string(jt.lower) + ", " +
+                                    std::to_string(jt.upper) + "]");
+    r.half_sitting[jt.q] = v;
   }
+}
+
+}  // namespace
+
+RobotDescription loadRobot(const std::string& given) {
+  namespace fs = std::filesystem;
+  fs::path path = given;
+  if (path.extension() == ".urdf") path.replace_extension(".yaml");
+  if (!fs::exists(path))
+    throw walker::RobotModelError(path.string() + ": no robot description (expected a YAML file naming the feet and trunk)");
+  RobotDescription r;
+  r.path = path.string();
+  const YAML::Node root = readRoot(r.path);
+  r.urdf_path = (path.parent_path() / root["urdf"].as<std::string>()).string();
+  r.model = walker::RobotModel::fromUrdfFile(r.urdf_path);
+  r.trunk = root["trunk"].as<std::string>();
+  r.trunk_index = namedLink(r, root["trunk"], "trunk", r.trunk);
+  if (root["camera"]) {
+    r.camera = root["camera"].as<std::string>();
+    namedLink(r, root["camera"], "camera", r.camera);
+  }
+  readFeet(root["feet"], r);
+  if (const YAML::Node s = root["servo"]) readServo(s, r);
+  if (const YAML::Node s = root["contact"]) readContact(s, r);
+  if (const YAML::Node s = root["stabilizer"]) readStabilizer(s, r);
+  readHalfSitting(root["postures"]["half_sitting"], r);
   // the base pose that puts both soles on the ground, centred on the origin
-  walker::RobotData d(m);
-  walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), r.half_sitting, d);
+  walker::RobotData d(r.model);
+  walker::forwardKinematics(r.model, Eigen::Isometry3d::Identity(), r.half_sitting, d);
   r.half_sitting_base.translation() = -0.5 * (r.sole(0, d).pose.translation() + r.sole(1, d).pose.translation());
   return r;
 }

@@ -39,6 +39,45 @@ void onlyKeys(const std::string& path, const YAML::Node& map, std::initializer_l
   }
 }
 
+// One event of the list: {t, set | stop | push}.
+SessionEvent readEvent(const std::string& path, const YAML::Node& e, double duration) {
+  if (!e.IsMap()) fail(path, e, "event: expected a mapping like {t: 0.0, set: {vx: 0.2}}");
+  onlyKeys(path, e, {"t", "set", "stop", "push"}, "an event");
+  SessionEvent ev;
+  ev.line = e.Mark().line + 1;
+  if (!e["t"]) fail(path, e, "event: missing 't' (seconds from the start)");
+  ev.t = number(path, e["t"], "t");
+  if (ev.t < 0) fail(path, e["t"], "t: expected a time >= 0");
+  if (ev.t > duration) fail(path, e["t"], "t: this event comes after the session's duration");
+  const int kinds = (e["set"] ? 1 : 0) + (e["stop"] ? 1 : 0) + (e["push"] ? 1 : 0);
+  if (kinds != 1) fail(path, e, "event: expected exactly one of 'set', 'stop' or 'push'");
+  if (const YAML::Node set = e["set"]) {
+    ev.kind = SessionEvent::Kind::Set;
+    if (!set.IsMap()) fail(path, set, "set: expected a mapping like {vx: 0.25, vy: 0.0, wz: 0.0}");
+    onlyKeys(path, set, {"vx", "vy", "wz"}, "'set'");
+    if (set["vx"]) ev.vx = number(path, set["vx"], "vx");
+    if (set["vy"]) ev.vy = number(path, set["vy"], "vy");
+    if (set["wz"]) ev.wz = number(path, set["wz"], "wz");
+  } else if (const YAML::Node stop = e["stop"]) {
+    ev.kind = SessionEvent::Kind::Stop;
+    if (!(stop.IsNull() || (stop.IsMap() && stop.size() == 0)))
+      fail(path, stop, "stop: expected an empty mapping {}");
+  } else {
+    const YAML::Node push = e["push"];
+    ev.kind = SessionEvent::Kind::Push;
+    if (!push.IsMap()) fail(path, push, "push: expected {force: [fx, fy, fz], duration: s, link: name}");
+    onlyKeys(path, push, {"force", "duration", "link"}, "'push'");
+    const YAML::Node f = push["force"];
+    if (!f || !f.IsSequence() || f.size() != 3) fail(path, f ? f : push, "force: expected [fx, fy, fz] in newtons");
+    for (int k = 0; k < 3; ++k) ev.force[k] = number(path, f[k], "force");
+    if (!push["duration"]) fail(path, push, "push: missing 'duration' (seconds)");
+    ev.push_duration = number(path, push["duration"], "duration");
+    if (ev.push_duration <= 0) fail(path, push["duration"], "duration: expected a positive number of seconds");
+    if (push["link"]) ev.link = push["link"].as<std::string>();
+  }
+  return ev;
+}
+
 }  // namespace
 
 Session parseSession(const std::string& text, const std::string& path) {
@@ -62,43 +101,7 @@ Session parseSession(const std::string& text, const std::string& path) {
   const YAML::Node events = root["events"];
   if (events && !events.IsNull()) {
     if (!events.IsSequence()) fail(path, events, "events: expected a list");
-    for (const auto& e : events) {
-      if (!e.IsMap()) fail(path, e, "event: expected a mapping like {t: 0.0, set: {vx: 0.2}}");
-      onlyKeys(path, e, {"t", "set", "stop", "push"}, "an event");
-      SessionEvent ev;
-      ev.line = e.Mark().line + 1;
-      if (!e["t"]) fail(path, e, "event: missing 't' (seconds from the start)");
-      ev.t = number(path, e["t"], "t");
-      if (ev.t < 0) fail(path, e["t"], "t: expected a time >= 0");
-      if (ev.t > s.duration) fail(path, e["t"], "t: this event comes after the session's duration");
-      const int kinds = (e["set"] ? 1 : 0) + (e["stop"] ? 1 : 0) + (e["push"] ? 1 : 0);
-      if (kinds != 1) fail(path, e, "event: expected exactly one of 'set', 'stop' or 'push'");
-      if (const YAML::Node set = e["set"]) {
-        ev.kind = SessionEvent::Kind::Set;
-        if (!set.IsMap()) fail(path, set, "set: expected a mapping like {vx: 0.25, vy: 0.0, wz: 0.0}");
-        onlyKeys(path, set, {"vx", "vy", "wz"}, "'set'");
-        if (set["vx"]) ev.vx = number(path, set["vx"], "vx");
-        if (set["vy"]) ev.vy = number(path, set["vy"], "vy");
-        if (set["wz"]) ev.wz = number(path, set["wz"], "wz");
-      } else if (const YAML::Node stop = e["stop"]) {
-        ev.kind = SessionEvent::Kind::Stop;
-        if (!(stop.IsNull() || (stop.IsMap() && stop.size() == 0)))
-          fail(path, stop, "stop: expected an empty mapping {}");
-      } else {
-        const YAML::Node push = e["push"];
-        ev.kind = SessionEvent::Kind::Push;
-        if (!push.IsMap()) fail(path, push, "push: expected {force: [fx, fy, fz], duration: s, link: name}");
-        onlyKeys(path, push, {"force", "duration", "link"}, "'push'");
-        const YAML::Node f = push["force"];
-        if (!f || !f.IsSequence() || f.size() != 3) fail(path, f ? f : push, "force: expected [fx, fy, fz] in newtons");
-        for (int k = 0; k < 3; ++k) ev.force[k] = number(path, f[k], "force");
-        if (!push["duration"]) fail(path, push, "push: missing 'duration' (seconds)");
-        ev.push_duration = number(path, push["duration"], "duration");
-        if (ev.push_duration <= 0) fail(path, push["duration"], "duration: expected a positive number of seconds");
-        if (push["link"]) ev.link = push["link"].as<std::string>();
-      }
-      s.events.push_back(ev);
-    }
+    for (const auto& e : events) s.events.push_back(readEvent(path, e, s.duration));
   }
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const SessionEvent& a, const SessionEvent& b) { return a.t < b.t; });
