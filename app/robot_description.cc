@@ -163,7 +163,8 @@ void readStabilizer(const YAML::Node& s, RobotDescription& r) {
 void readHalfSitting(const YAML::Node& hs, RobotDescription& r) {
   const auto& m = r.model;
   r.half_sitting = Eigen::VectorXd::Zero(m.nq());
-  if (!hs) return;
+  if (!hs || hs.IsNull()) return;
+  if (!hs.IsMap()) throw walker::RobotModelError(at(r.path, hs) + "half_sitting: expected a map of joint: angle");
   for (const auto& kv : hs) {
     const std::string j = kv.first.as<std::string>();
     const int ji = m.jointIndex(j);
@@ -203,7 +204,10 @@ RobotDescription loadRobot(const std::string& given) {
   if (const YAML::Node s = root["servo"]) readServo(s, r);
   if (const YAML::Node s = root["contact"]) readContact(s, r);
   if (const YAML::Node s = root["stabilizer"]) readStabilizer(s, r);
-  readHalfSitting(root["postures"]["half_sitting"], r);
+  const YAML::Node postures = root["postures"];
+  if (postures && !postures.IsMap())
+    throw walker::RobotModelError(at(r.path, postures) + "postures: expected a map of named postures (half_sitting)");
+  readHalfSitting(postures ? postures["half_sitting"] : YAML::Node(YAML::NodeType::Undefined), r);
   // the base pose that puts both soles on the ground, centred on the origin
   walker::RobotData d(r.model);
   walker::forwardKinematics(r.model, Eigen::Isometry3d::Identity(), r.half_sitting, d);

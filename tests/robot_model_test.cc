@@ -253,5 +253,16 @@ TEST(RobotDescription, ContactParametersAndTheirErrors) {
   EXPECT_EQ(mb.error("contact: [1, 2]\n"), mb.yaml() + ":6: contact: expected a map of numbers");
 }
 
+TEST(RobotDescription, PosturesAndTheirErrors) {
+  const MiniBiped mb("walksim_robot_postures");
+  const walksim::RobotDescription r = mb.load("postures:\n  half_sitting: {left_knee_joint: 0.3}\n");
+  EXPECT_EQ(r.half_sitting[r.model.joints()[r.model.jointIndex("left_knee_joint")].q], 0.3);
+  EXPECT_EQ(mb.load("").half_sitting.norm(), 0.0);  // no postures: every joint at zero
+  EXPECT_EQ(mb.error("postures: 5\n"), mb.yaml() + ":6: postures: expected a map of named postures (half_sitting)");
+  EXPECT_EQ(mb.error("postures:\n  half_sitting: [1, 2]\n"), mb.yaml() + ":7: half_sitting: expected a map of joint: angle");
+  EXPECT_EQ(mb.error("postures:\n  half_sitting: {elbow: 0.1}\n"),
+            mb.yaml() + ":7: half_sitting: no actuated joint 'elbow' in " + mb.dir + "/m.urdf");
+}
+
 }  // namespace
 }  // namespace walker
