@@ -19,6 +19,10 @@ const std::vector<std::string> kMeasuredColumns = {
     "meas_trunk_roll", "meas_trunk_pitch", "meas_trunk_yaw", "meas_lfoot_x", "meas_lfoot_y", "meas_lfoot_z",
     "meas_lfoot_yaw", "meas_rfoot_x", "meas_rfoot_y", "meas_rfoot_z", "meas_rfoot_yaw", "ik_residual"};
 
+// the next two footsteps the MPC previews (empty when it previews fewer)
+const std::vector<std::string> kPreviewColumns = {"next1_foot", "next1_x", "next1_y", "next1_yaw",
+                                                  "next2_foot", "next2_x", "next2_y", "next2_yaw"};
+
 }  // namespace
 
 std::vector<std::string> TraceSink::columns(const walksim::Simulation& sim) {
@@ -28,6 +32,7 @@ std::vector<std::string> TraceSink::columns(const walksim::Simulation& sim) {
     const auto& model = robot->description().model;
     for (int k = 0; k < model.nq(); ++k) c.push_back("q_" + model.qJoint(k).name);
   }
+  c.insert(c.end(), kPreviewColumns.begin(), kPreviewColumns.end());
   return c;
 }
 
@@ -74,6 +79,12 @@ void TraceSink::row(const walksim::Simulation& sim, double t) {
     for (int f = 0; f < 2; ++f) w.num(m.sole[f][0]).num(m.sole[f][1]).num(m.sole[f][2]).num(m.sole[f][3]);
     w.num(sim.controller()->ikResult().residual);
     for (int k = 0; k < h.q().size(); ++k) w.num(h.q()[k]);
+  }
+  const auto& steps = sim.walker().previewedSteps();
+  const auto& feet = sim.walker().previewedFeet();
+  for (size_t k = 0; k < 2; ++k) {
+    if (k < steps.size() && k < feet.size()) w.text(walker::name(feet[k]).data()).num(steps[k].x).num(steps[k].y).num(steps[k].yaw);
+    else w.empty().empty().empty().empty();
   }
   w.endRow();
 }

@@ -105,6 +105,9 @@ class PatternGenerator {
   const std::vector<Footstep>& footsteps() const { return footsteps_; }
   const std::vector<WalkerEvent>& events() const { return events_; }
   const SupportState& support() const { return support_; }
+  // The footsteps the last MPC sample previewed (F-bar, eq. 13), in order, and their feet.
+  const std::vector<FootPose>& previewedSteps() const { return sol_.steps; }
+  const std::vector<Foot>& previewedFeet() const { return preview_.step_foot; }
   const Preview& preview() const { return preview_; }
   const OrientationPlan& orientation() const { return yaw_; }
   const TranslationQp& translation() const { return tqp_; }
