@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/config.h"
+#include "app/render.h"
 #include "app/run.h"
 #include "app/robot_description.h"
 #include "app/robot_info.h"
@@ -44,6 +45,17 @@ CLI::App* addRun(CLI::App& app, walksim::RunOptions& opt, RunFlags& f) {
   return run;
 }
 
+// The video options `run` and `render` share; the size is parsed after the command line.
+void addVideoOptions(CLI::App* cmd, telemetry::VideoOptions& v, std::string& size) {
+  cmd->add_option("--video", v.path, "Write an H.264 MP4 of the run (the 3-D view with its overlays, HUD, top view)");
+  cmd->add_option("--video-size", size, "Video and stills size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--fps", v.fps, "Video frames per second")->capture_default_str();
+  cmd->add_option("--camera", v.view.camera, "follow, side, top, or camera (the robot's head camera)")
+      ->capture_default_str();
+  cmd->add_option("--fov", v.view.fov_deg, "Vertical field of view [degrees]")->capture_default_str();
+  cmd->add_option("--snapshot", v.snapshots, "Write a PNG still of time T [s] (repeatable)")->take_all();
+}
+
 // Runs the chosen command; bad input becomes exit code 2 with the message naming where.
 int dispatch(const std::function<int()>& command) {
   try {
@@ -56,6 +68,9 @@ int dispatch(const std::function<int()>& command) {
     return 2;
   } catch (const walker::RobotModelError& e) {
     std::fprintf(stderr, "walksim: robot error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "walksim: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walksim: error: %s\n", e.what());
@@ -70,7 +85,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   walksim::RunOptions opt;
   RunFlags f;
-  addRun(app, opt, f);
+  std::string run_size = "1280x720", render_size = "1280x720";
+  addVideoOptions(addRun(app, opt, f), opt.video, run_size);
+  walksim::RenderOptions ropt;
+  CLI::App* render = app.add_subcommand("render", "Re-render a finished run's video and stills from its files");
+  render->add_option("dir", ropt.dir, "The run's output folder (trace.csv, footsteps.csv, run.json)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  addVideoOptions(render, ropt.video, render_size);
   std::string robot_path = walksim::defaultRobotPath();
   CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
   info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
@@ -83,11 +105,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (info->parsed()) return dispatch([&] { return walksim::robotInfo(robot_path); });
+  if (render->parsed())
+    return dispatch([&] {
+      telemetry::parseVideoSize(render_size, ropt.video.view.width, ropt.video.view.height);
+      ropt.video_given = !ropt.video.path.empty();
+      return walksim::renderRun(ropt);
+    });
   opt.plots = !f.no_plots;
   opt.physics = !f.no_physics;
   opt.drive_robot = !f.hold;
   opt.stabilizer = !f.no_stabilizer;
   opt.foot_feedback = !f.no_foot_feedback;
   opt.feedforward = !f.no_feedforward;
-  return dispatch([&] { return walksim::runSession(opt); });
+  return dispatch([&] {
+    telemetry::parseVideoSize(run_size, opt.video.view.width, opt.video.view.height);
+    return walksim::runSession(opt);
+  });
 }

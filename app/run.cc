@@ -61,6 +61,10 @@ RunInputs readInputs(const RunOptions& opt) {
   walker::validate(in.params);
   in.every = traceEvery(opt.trace_rate, in.params.control_dt);
   in.out = opt.out_dir.empty() ? std::filesystem::path("out") / in.session.name : std::filesystem::path(opt.out_dir);
+  for (double t : opt.video.snapshots)
+    if (!(t >= 0 && t <= in.session.duration))
+      throw std::invalid_argument("--snapshot " + std::to_string(t) + ": expected a time within the session (0 to " +
+                                  std::to_string(in.session.duration) + " s)");
   return in;
 }
 
@@ -79,6 +83,13 @@ int runSession(const RunOptions& opt) {
   std::filesystem::create_directories(in.out);
   Simulation sim(in.robot.get(), in.params, simulationOptions(opt));
   const int64_t ticks = std::llround(in.session.duration / in.params.control_dt);
+  // the video first: no EGL, no encoder or an unwritable file stop the run before it starts
+  std::optional<telemetry::VideoSink> video;
+  if (!opt.video.path.empty() || !opt.video.snapshots.empty()) {
+    telemetry::VideoOptions vo = opt.video;
+    vo.snapshot_dir = in.out.string();
+    video.emplace(vo, sim, in.every);
+  }
 
   // the outputs, each a sink of the loop
   telemetry::TraceSink trace((in.out / "trace.csv").string(), sim, in.every);
@@ -90,6 +101,9 @@ int runSession(const RunOptions& opt) {
   sinks.add(footsteps);
   std::optional<telemetry::PlotSink> plots;
   if (opt.plots) sinks.add(plots.emplace(in.out.string(), in.session.name, in.every, ticks));
+  telemetry::TimingsSink timings((in.out / "timings.csv").string(), started);
+  sinks.add(timings);
+  if (video) sinks.add(video->use(timings));
   std::optional<telemetry::QpDumpSink> dump;
   if (!opt.dump_qp.empty()) sinks.add(dump.emplace(opt.dump_qp));
   std::optional<telemetry::ProgressLine> progress;

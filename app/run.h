@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/session.h"
+#include "telemetry/video.h"
 #include "walker/params.h"
 
 namespace walksim {
@@ -25,6 +26,7 @@ struct RunOptions {
   bool feedforward = true;   // the servo adds the static torques of the planned ground reaction
   std::string robot_path;    // empty: the default humanoid
   bool quiet = false;        // no progress line on a terminal
+  telemetry::VideoOptions video;  // path empty and no snapshots: no rendering
 };
 
 // Exit codes

@@ -1,5 +1,11 @@
 # The sinks of the simulation loop (trace, footsteps, plots, run summary, QP dump, progress
-# line) and what they draw with.
+# line, timings, video) and what they draw with: OpenCV, and a headless OpenGL 3.3 renderer
+# through EGL (render/) with meshes read by assimp.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(assimp REQUIRED)
+find_package(Threads REQUIRED)
+
 add_library(telemetry STATIC
   csv_writer.cc
   qp_dump.cc
@@ -9,7 +15,17 @@ add_library(telemetry STATIC
   plot_sink.cc
   run_summary.cc
   progress_line.cc
+  trace_reader.cc
+  video.cc
+  render/camera.cc
+  render/gl_context.cc
+  render/scene.cc
+  render/robot_visuals.cc
+  render/overlay.cc
+  render/frame_renderer.cc
 )
 target_include_directories(telemetry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(telemetry PUBLIC walker sim nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
-target_include_directories(telemetry PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_include_directories(telemetry PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(telemetry PUBLIC walker sim nlohmann_json::nlohmann_json
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
+  OpenGL::OpenGL OpenGL::EGL assimp::assimp Threads::Threads)

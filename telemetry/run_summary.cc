@@ -55,7 +55,7 @@ void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tic
   max_violation_ = std::max(max_violation_, tick.cop_outside);
 }
 
-void RunSummary::onEnd(const walksim::Simulation& sim) {
+void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim::Sink*>& reporting) {
   const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
   const double sim_time = sim.last().t;  // less than the session's after a fall
   const walker::PatternGenerator& pg = sim.walker();
@@ -98,6 +98,7 @@ void RunSummary::onEnd(const walksim::Simulation& sim) {
     j_["summary"]["realtime_factor"] = sim_time / wall;
     j_["summary"]["physics_tick_us"] = percentiles(physics_);
   }
+  for (const walksim::Sink* s : reporting) s->report(j_["summary"]);
   std::ofstream f(path_);
   f << j_.dump(2) << "\n";
   if (!f) throw std::runtime_error(path_ + ": cannot write");
@@ -115,6 +116,17 @@ void RunSummary::print(const std::string& name, const std::string& out_dir) cons
   if (physics)
     std::printf(", IK %.1f us, physics %.1f us", tu["ik"]["mean"].get<double>(), tu["physics"]["mean"].get<double>());
   std::printf(", telemetry %.1f us\n", tu["telemetry"]["mean"].get<double>());
+  if (s.contains("video")) printVideo(s["video"]);
+}
+
+void printVideo(const nlohmann::json& v) {
+  const auto& f = v["frame_ms"];
+  std::printf("walksim: video %s: %d frames %dx%d at %g fps, %.1f frames/s (per frame: render %.1f ms, readback %.1f, "
+              "overlay %.1f, encode %.1f)\n",
+              v["path"].get<std::string>().empty() ? "(stills only)" : v["path"].get<std::string>().c_str(),
+              v["frames"].get<int>(), v["size"][0].get<int>(), v["size"][1].get<int>(), v["fps"].get<double>(),
+              v["frames_per_s"].get<double>(), f["render"].get<double>(), f["readback"].get<double>(),
+              f["overlay"].get<double>(), f["encode"].get<double>());
 }
 
 }  // namespace telemetry

@@ -21,7 +21,9 @@ class RunSummary : public walksim::Sink {
   void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
   // The wall time the other sinks took on the last tick.
   void addSinkTime(double us) { telemetry_.push_back(us); }
-  void onEnd(const walksim::Simulation& sim) override;
+  void onEnd(const walksim::Simulation& sim) override { onEnd(sim, {}); }
+  // With the reports of these sinks in the summary.
+  void onEnd(const walksim::Simulation& sim, const std::vector<walksim::Sink*>& reporting);
 
   const nlohmann::json& json() const { return j_; }
   // The two summary lines on stdout: what ran, and the mean time per tick of each part.
@@ -35,6 +37,9 @@ class RunSummary : public walksim::Sink {
   int failures_ = 0, iters_max_ = 0;
   double max_violation_ = 0.0;
 };
+
+// The video's line on stdout (its run.json section).
+void printVideo(const nlohmann::json& video);
 
 // Median, 99th percentile and maximum of v.
 nlohmann::json percentiles(std::vector<double> v);

@@ -20,7 +20,7 @@ class Sinks {
   }
   void onEnd(const walksim::Simulation& sim) {
     for (walksim::Sink* s : sinks_) s->onEnd(sim);
-    summary_.onEnd(sim);
+    summary_.onEnd(sim, sinks_);
   }
 
  private:

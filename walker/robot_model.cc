@@ -52,7 +52,9 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, 
     }
     case urdf::Geometry::MESH: {
       out.kind = Geometry::Kind::Mesh;
-      out.mesh = std::static_pointer_cast<urdf::Mesh>(g)->filename;
+      const auto m = std::static_pointer_cast<urdf::Mesh>(g);
+      out.mesh = m->filename;
+      out.scale = {m->scale.x, m->scale.y, m->scale.z};
       break;
     }
   }

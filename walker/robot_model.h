@@ -25,7 +25,8 @@ struct Geometry {
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
   Eigen::Vector3d size{0, 0, 0};  // box
   double radius = 0, length = 0;  // cylinder (along z), sphere
-  std::string mesh;
+  std::string mesh;                  // the URDF's file name (package:// or relative to the URDF)
+  Eigen::Vector3d scale{1, 1, 1};    // mesh
   Eigen::Vector4d rgba{0.8, 0.8, 0.8, 1};
 };
 

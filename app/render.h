@@ -1,0 +1,19 @@
+#pragma once
+// `walksim render DIR`: a finished run's video and stills, re-rendered from its files
+// (trace.csv, footsteps.csv, timings.csv, run.json) without simulating again; the frames are
+// those the live run (`walksim run --video`) drew.
+#include <string>
+
+#include "telemetry/video.h"
+
+namespace walksim {
+
+struct RenderOptions {
+  std::string dir;              // the run's output folder
+  telemetry::VideoOptions video;  // path empty: DIR/video.mp4 (unless only stills are asked for)
+  bool video_given = false;
+};
+
+int renderRun(RenderOptions opt);
+
+}  // namespace walksim

@@ -1,0 +1,67 @@
+#pragma once
+// What one video frame shows, whether it comes from the running simulation or from a finished
+// run's files (trace.csv, footsteps.csv, timings.csv): the same values either way, so that a
+// re-rendered run gives the live run's frames.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace telemetry {
+
+struct FrameFoot {
+  double x = 0, y = 0, z = 0, yaw = 0;
+  bool contact = true;
+};
+
+struct FrameStep {  // a footstep on the ground
+  bool left = true;
+  double t_touchdown = 0;
+  double x = 0, y = 0, yaw = 0;
+  bool measured = false;  // physics: where the sole really landed
+  double meas_x = 0, meas_y = 0, meas_yaw = 0;
+};
+
+struct FrameState {
+  double t = 0;
+  std::string phase = "double";                       // the feet on the ground: double, left, right
+  Eigen::Vector3d ref{0, 0, 0};                       // vx, vy (trunk frame), wz
+  Eigen::Vector3d com{0, 0, 0};                       // planned
+  Eigen::Vector2d com_vel{0, 0}, cop{0, 0};           // planned, world frame
+  double trunk_yaw = 0;
+  FrameFoot foot[2];                                  // planned soles
+  int qp_iters = 0;
+  std::string qp_status = "optimal";
+  // the MPC's next previewed footsteps (at most two)
+  int next_count = 0;
+  FrameStep next[2];
+  // the measured robot (physics)
+  bool measured = false;
+  Eigen::Vector3d meas_com{0, 0, 0};
+  Eigen::Vector2d meas_cop{0, 0}, meas_com_vel{0, 0};
+  double meas_trunk_yaw = 0;
+  bool fallen = false;
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd q;
+  // timings of the last MPC sample (timings.csv; NaN where unknown)
+  double qp_us = NAN, realtime_factor = NAN;
+};
+
+// The past of the run that a frame draws: one entry per trace row so far.
+struct FrameHistory {
+  std::vector<double> t;
+  std::vector<Eigen::Vector2d> com, meas_com, cop, meas_cop;
+  void add(const FrameState& f) {
+    t.push_back(f.t);
+    com.push_back(f.com.head<2>());
+    cop.push_back(f.cop);
+    if (f.measured) {
+      meas_com.push_back(f.meas_com.head<2>());
+      meas_cop.push_back(f.meas_cop);
+    }
+  }
+};
+
+}  // namespace telemetry
