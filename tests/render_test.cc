@@ -1,0 +1,198 @@
+// The renderer against its camera model, and the video as a user gets it: a known box lands on
+// the pixels the pinhole model projects it to, the CoM marker where the camera puts the CoM, a
+// video reads back with its frames, size and duration, and a run re-rendered from its files
+// gives the live run's frames.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "telemetry/render/camera.h"
+#include "telemetry/render/frame_renderer.h"
+#include "telemetry/render/gl_context.h"
+#include "telemetry/render/overlay.h"
+#include "telemetry/render/scene.h"
+
+namespace telemetry {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kBin = WALKSIM_BINARY;
+const std::string kSrc = WALKSIM_SOURCE_DIR;
+
+int run(const std::string& args) {
+  const int rc = std::system((kBin + " " + args + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("walksim-render-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(PinholeCamera, ItsOpenGlMatricesPutAPointWhereProjectDoes) {
+  PinholeCamera cam;
+  cam.width = 640;
+  cam.height = 480;
+  cam.pose = lookAt({2.0, -3.0, 1.5}, {0.2, 0.1, 0.6});
+  const Eigen::Matrix4f PV = cam.projectionMatrix() * cam.viewMatrix();
+  for (const Eigen::Vector3d p : {Eigen::Vector3d(0.2, 0.1, 0.6), Eigen::Vector3d(-0.5, 0.7, 0.0),
+                                  Eigen::Vector3d(1.0, 1.0, 2.0)}) {
+    const Eigen::Vector4f clip = PV * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+    const Eigen::Vector2d ndc(clip.x() / clip.w(), clip.y() / clip.w());
+    const auto px = cam.project(p);
+    ASSERT_TRUE(px);
+    // x_ndc = 2u/w - 1, y_ndc = 2v/h - 1 (the image's top row first in memory)
+    EXPECT_NEAR((ndc.x() + 1) / 2 * cam.width, px->x(), 1e-3);
+    EXPECT_NEAR((ndc.y() + 1) / 2 * cam.height, px->y(), 1e-3);
+    const double z = (cam.pose.inverse() * p).z();
+    EXPECT_NEAR(clip.z() / clip.w(), (cam.far + cam.near) / (cam.far - cam.near) - 2 * cam.far * cam.near / ((cam.far - cam.near) * z), 1e-5);
+  }
+  // the point looked at is the image's centre, a point behind the camera has no pixel
+  EXPECT_NEAR(cam.project({0.2, 0.1, 0.6})->x(), 320.0, 1e-9);
+  EXPECT_NEAR(cam.project({0.2, 0.1, 0.6})->y(), 240.0, 1e-9);
+  EXPECT_FALSE(cam.project({4.0, -6.0, 2.5}));
+  // up in the world is up in the image
+  EXPECT_LT(cam.project({0.2, 0.1, 1.0})->y(), 240.0);
+}
+
+// A red box whose pixels are where its corners project, and nothing red elsewhere.
+TEST(SceneRenderer, AKnownBoxLandsWhereThePinholeModelProjectsIt) {
+  GlContext gl(640, 480);
+  SceneRenderer scene;
+  PinholeCamera cam;
+  cam.width = 640;
+  cam.height = 480;
+  cam.fov_y = 45.0 * M_PI / 180.0;
+  cam.pose = lookAt({2.5, -2.0, 1.6}, {0.0, 0.0, 0.6});
+  SceneItem box;
+  box.pose.translation() = Eigen::Vector3d(0.1, -0.05, 0.6);
+  box.pose.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  box.scale = Eigen::Vector3d(0.4, 0.3, 0.5);
+  box.rgba = Eigen::Vector4f(0.9f, 0.05f, 0.05f, 1.0f);
+  gl.begin();
+  scene.draw(cam, {}, {box});
+  cv::Mat img;
+  gl.readBack(img);
+  ASSERT_EQ(img.cols, 640);
+  ASSERT_EQ(img.rows, 480);
+  // the box's silhouette: the hull of its projected corners
+  std::vector<cv::Point2f> corners;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d c((k & 1 ? 0.5 : -0.5) * 0.4, (k & 2 ? 0.5 : -0.5) * 0.3, (k & 4 ? 0.5 : -0.5) * 0.5);
+    corners.emplace_back(cam.project(box.pose * c)->x(), cam.project(box.pose * c)->y());
+  }
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(corners, hull);
+  int inside = 0, wrong_inside = 0, wrong_outside = 0;
+  for (int v = 0; v < img.rows; ++v)
+    for (int u = 0; u < img.cols; ++u) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(v, u);  // BGR
+      const bool red = p[2] > 2 * p[1] + 20 && p[2] > 2 * p[0] + 20;
+      const double d = cv::pointPolygonTest(hull, cv::Point2f(u + 0.5f, v + 0.5f), true);
+      if (d > 1.5) {  // well inside: the box
+        ++inside;
+        wrong_inside += !red;
+      } else if (d < -1.5) {  // well outside: sky, ground or shadow
+        wrong_outside += red;
+      }
+    }
+  EXPECT_GT(inside, 2000);
+  EXPECT_EQ(wrong_inside, 0);
+  EXPECT_EQ(wrong_outside, 0);
+  // the sky above the horizon, the ground below: neither is red, both fill the rest
+  const cv::Vec3b sky = img.at<cv::Vec3b>(5, 5), ground = img.at<cv::Vec3b>(470, 5);
+  EXPECT_GT(sky[0], sky[2]);      // blue
+  EXPECT_LT(std::abs(ground[0] - ground[2]), 30);  // grey
+}
+
+TEST(FrameRenderer, TheComMarkerIsWhereTheCameraProjectsTheCom) {
+  ViewOptions o;
+  o.width = 640;
+  o.height = 360;
+  FrameRenderer r(o, nullptr, 0.22, 0.14);
+  FrameState f;
+  f.com = Eigen::Vector3d(0.3, -0.1, 0.8);
+  f.foot[0] = {0.3, 0.0, 0.0, 0.0, true};
+  f.foot[1] = {0.3, -0.2, 0.0, 0.0, true};
+  f.cop = Eigen::Vector2d(0.3, -0.1);
+  FrameHistory h;
+  h.add(f);
+  cv::Mat img;
+  r.draw(f, h, {}, img);
+  const auto px = r.camera().project({0.3, -0.1, 0.0});
+  ASSERT_TRUE(px);
+  // the filled planned-CoM disc (radius 7 px) around that pixel, in its colour
+  const cv::Scalar c = colors::kPlannedCom;
+  for (int dv = -3; dv <= 3; ++dv)
+    for (int du = -3; du <= 3; ++du) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(static_cast<int>(px->y()) + dv, static_cast<int>(px->x()) + du);
+      EXPECT_EQ(p, cv::Vec3b(c[0], c[1], c[2])) << du << "," << dv;
+    }
+  // and 30 px away it is not
+  const cv::Vec3b away = img.at<cv::Vec3b>(static_cast<int>(px->y()) - 30, static_cast<int>(px->x()));
+  EXPECT_NE(away, cv::Vec3b(c[0], c[1], c[2]));
+}
+
+TEST(Video, ReadsBackWithItsFramesSizeAndDurationAndReRendersToTheLiveFrames) {
+  const fs::path dir = tempDir("video");
+  const fs::path session = dir / "walk.yaml";
+  std::ofstream(session) << "duration: 2.0\nevents:\n  - {t: 0.2, set: {vx: 0.2}}\n";
+  ASSERT_EQ(run("run " + session.string() + " --out " + (dir / "run").string() + " --video " +
+                (dir / "live.mp4").string() + " --video-size 320x240 --fps 25 --snapshot 1.5 --no-plots"),
+            0);
+  cv::VideoCapture cap((dir / "live.mp4").string());
+  ASSERT_TRUE(cap.isOpened());
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), 320);
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 240);
+  EXPECT_NEAR(cap.get(cv::CAP_PROP_FPS), 25.0, 1e-6);
+  int frames = 0;
+  std::vector<cv::Mat> live;
+  for (cv::Mat m; cap.read(m); ++frames) live.push_back(m.clone());
+  EXPECT_EQ(frames, 51);  // 0, 0.04, ..., 2.0 s
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "run" / "run.json"));
+  EXPECT_EQ(j["summary"]["video"]["frames"], 51);
+  // re-rendered from the run's files: the same still to the pixel, the same video frames
+  const cv::Mat live_still = cv::imread((dir / "run" / "snapshot-1.5.png").string());
+  ASSERT_FALSE(live_still.empty());
+  fs::rename(dir / "run" / "snapshot-1.5.png", dir / "live-still.png");
+  ASSERT_EQ(run("render " + (dir / "run").string() + " --video " + (dir / "again.mp4").string() +
+                " --video-size 320x240 --fps 25 --snapshot 1.5"),
+            0);
+  const cv::Mat again_still = cv::imread((dir / "run" / "snapshot-1.5.png").string());
+  ASSERT_EQ(again_still.size(), live_still.size());
+  EXPECT_EQ(cv::norm(again_still, live_still, cv::NORM_INF), 0.0);
+  cv::VideoCapture cap2((dir / "again.mp4").string());
+  int k = 0;
+  double worst = 0;
+  for (cv::Mat m; cap2.read(m); ++k)
+    if (k < static_cast<int>(live.size())) worst = std::max(worst, cv::norm(m, live[k], cv::NORM_INF));
+  EXPECT_EQ(k, 51);
+  EXPECT_EQ(worst, 0.0);  // the same frames, encoded the same way
+  fs::remove_all(dir);
+}
+
+TEST(Video, BadOptionsAndAnUnwritableFileFailBeforeTheRun) {
+  const fs::path dir = tempDir("bad");
+  const std::string s = kSrc + "/assets/sessions/stand.yaml --no-physics --out " + (dir / "out").string();
+  EXPECT_EQ(run("run " + s + " --video /nonexistent-folder/v.mp4"), 2);
+  EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));  // nothing was simulated
+  EXPECT_EQ(run("run " + s + " --video " + (dir / "v.mp4").string() + " --video-size 1280by720"), 2);
+  EXPECT_EQ(run("run " + s + " --video " + (dir / "v.mp4").string() + " --camera drone"), 2);
+  EXPECT_EQ(run("run " + s + " --video " + (dir / "v.mp4").string() + " --fps 0"), 2);
+  EXPECT_EQ(run("run " + s + " --snapshot 99"), 2);  // after the session's end
+  EXPECT_EQ(run("render " + dir.string()), 2);        // not a run's folder
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace telemetry
