@@ -93,6 +93,11 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingDirectory);
   addVideoOptions(render, ropt.video, render_size);
+  std::string plot_dir;
+  CLI::App* plot = app.add_subcommand("plot", "Redraw every figure of a finished run from its files");
+  plot->add_option("dir", plot_dir, "The run's output folder (trace.csv, footsteps.csv, run.json)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   std::string robot_path = walksim::defaultRobotPath();
   CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
   info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
@@ -105,6 +110,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (info->parsed()) return dispatch([&] { return walksim::robotInfo(robot_path); });
+  if (plot->parsed()) return dispatch([&] { return walksim::plotRun(plot_dir); });
   if (render->parsed())
     return dispatch([&] {
       telemetry::parseVideoSize(render_size, ropt.video.view.width, ropt.video.view.height);

@@ -16,4 +16,7 @@ struct RenderOptions {
 
 int renderRun(RenderOptions opt);
 
+// `walksim plot DIR`: every figure of telemetry/figures.h redrawn from the run's files.
+int plotRun(const std::string& dir);
+
 }  // namespace walksim

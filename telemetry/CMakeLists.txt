@@ -16,6 +16,9 @@ add_library(telemetry STATIC
   run_summary.cc
   progress_line.cc
   trace_reader.cc
+  frame_reader.cc
+  figures.cc
+  sim_frames.cc
   video.cc
   render/camera.cc
   render/gl_context.cc

@@ -1,12 +1,11 @@
 #pragma once
-// The run's PNG plots, drawn when it ends from samples taken at the trace ticks:
-// topview.png (paper Fig. 3: CoM, CoP, footsteps), velocity.png (the CoM velocity against its
-// reference, world frame), orientation.png (yaw of the trunk and the feet); in physics each
-// with the measured robot beside the plan.
+// The run's figures (telemetry/figures.h), drawn when it ends from the simulation's state at
+// the trace rows: the figures `walksim plot` draws from the run's files.
 #include <string>
 #include <vector>
 
 #include "sim/sink.h"
+#include "telemetry/figures.h"
 
 namespace telemetry {
 
@@ -18,12 +17,13 @@ class PlotSink : public walksim::Sink {
   void onEnd(const walksim::Simulation& sim) override;
 
  private:
-  void sample(const walksim::Simulation& sim, double t);
+  void sample(const walksim::Simulation& sim);
   std::string dir_, title_;
   int64_t every_;
   int64_t last_ = -1;  // the tick of the last sample
-  // the walker's plan, and (m*) the measured robot
-  std::vector<double> t_, vx_, vy_, rvx_, rvy_, cx_, cy_, zx_, zy_, yaw_, lyaw_, ryaw_, mx_, my_, mvx_, mvy_, myaw_;
+  FrameState f_;
+  RunSeries series_;
+  std::vector<FrameStep> steps_;
 };
 
 }  // namespace telemetry

@@ -61,13 +61,13 @@ void draw(cv::Mat& img, const Frame& f, const std::vector<Series>& series) {
     if (pts.size() > 1) cv::polylines(img, pts, false, c, s.thickness, cv::LINE_AA);
   }
   if (labels > 0)
-    cv::rectangle(img, {f.W - f.R - 200, f.T + 4}, {f.W - f.R - 8, f.T + 8 + 22 * labels},
+    cv::rectangle(img, {f.W - f.R - 240, f.T + 4}, {f.W - f.R - 8, f.T + 8 + 22 * labels},
                   cv::Scalar(255, 255, 255), cv::FILLED);
   for (const Series& s : series) {
     const cv::Scalar c(s.b, s.g, s.r);
     if (!s.label.empty()) {
-      cv::line(img, {f.W - f.R - 190, ly - 5}, {f.W - f.R - 160, ly - 5}, c, 3, cv::LINE_AA);
-      cv::putText(img, s.label, {f.W - f.R - 150, ly}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {40, 40, 40}, 1, cv::LINE_AA);
+      cv::line(img, {f.W - f.R - 230, ly - 5}, {f.W - f.R - 200, ly - 5}, c, 3, cv::LINE_AA);
+      cv::putText(img, s.label, {f.W - f.R - 190, ly}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {40, 40, 40}, 1, cv::LINE_AA);
       ly += 22;
     }
   }
@@ -127,7 +127,9 @@ void plotTopView(const std::string& path, const std::string& title, const std::v
   f.H = std::clamp(f.H, 300, 2400);
   cv::Mat img(f.H, f.W, CV_8UC3, cv::Scalar(255, 255, 255));
   axes(img, f, title, "x [m]", "y [m]");
+  for (int pass = 0; pass < 2; ++pass)  // the filled footprints under the outlines
   for (const FootRect& r : feet) {
+    if (r.filled != (pass == 0)) continue;
     const double c = std::cos(r.yaw), s = std::sin(r.yaw);
     std::vector<cv::Point> poly;
     for (auto [u, v] : {std::pair{1, 1}, {-1, 1}, {-1, -1}, {1, -1}}) {
@@ -135,7 +137,8 @@ void plotTopView(const std::string& path, const std::string& title, const std::v
       poly.push_back(f.px(r.x + c * dx - s * dy, r.y + s * dx + c * dy));
     }
     const cv::Scalar col = r.left ? cv::Scalar(200, 140, 60) : cv::Scalar(60, 160, 60);
-    cv::polylines(img, poly, true, col, 2, cv::LINE_AA);
+    if (r.filled) cv::fillConvexPoly(img, poly, r.left ? cv::Scalar(245, 215, 185) : cv::Scalar(195, 235, 195), cv::LINE_AA);
+    else cv::polylines(img, poly, true, col, 2, cv::LINE_AA);
   }
   draw(img, f, series);
   save(path, img);

@@ -15,6 +15,7 @@ struct Series {
 struct FootRect {
   double x, y, yaw;
   bool left;
+  bool filled = false;  // a measured footprint, filled pale under the planned outlines
 };
 
 // A line chart: series over a shared x axis.

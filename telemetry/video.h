@@ -18,6 +18,7 @@
 
 #include "sim/sink.h"
 #include "telemetry/render/frame_renderer.h"
+#include "telemetry/sim_frames.h"
 
 namespace telemetry {
 
@@ -118,9 +119,5 @@ class VideoSink : public walksim::Sink {
   std::vector<FrameStep> steps_;
   nlohmann::json stats_;
 };
-
-// What a frame shows of the simulation now: the same values trace.csv has for this tick.
-void frameOf(const walksim::Simulation& sim, FrameState& f);
-void stepsOf(const walksim::Simulation& sim, std::vector<FrameStep>& steps);
 
 }  // namespace telemetry

@@ -14,16 +14,14 @@
 #include "telemetry/qp_dump.h"
 #include "tests/kkt.h"
 
+#include "tests/cli_helpers.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kBin = WALKSIM_BINARY;
-const std::string kSrc = WALKSIM_SOURCE_DIR;
-
-int run(const std::string& args) {
-  const int rc = std::system((kBin + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+using walksim_test::kBin;
+using walksim_test::kSrc;
+using walksim_test::run;
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
@@ -113,10 +111,13 @@ void expectMatchesGolden(const fs::path& got, const fs::path& golden) {
   const auto a = readCsv(got), b = readCsv(golden);
   ASSERT_EQ(a.size(), b.size()) << got;
   ASSERT_FALSE(b.empty());
+  // every golden column, by name and in its order (later columns may extend a trace, never
+  // rename or move one)
   const auto& header = b[0];
-  ASSERT_EQ(a[0], header);
+  ASSERT_GE(a[0].size(), header.size());
+  ASSERT_EQ(std::vector<std::string>(a[0].begin(), a[0].begin() + header.size()), header);
   for (size_t r = 1; r < b.size(); ++r) {
-    ASSERT_EQ(a[r].size(), header.size()) << got << " row " << r;
+    ASSERT_EQ(a[r].size(), a[0].size()) << got << " row " << r;
     for (size_t c = 0; c < header.size(); ++c) {
       const std::string& h = header[c];
       if (h == "qp_iters" || h == "qp_active" || h == "yaw_qp_iters") continue;  // solver path, not behaviour

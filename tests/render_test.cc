@@ -20,17 +20,15 @@
 #include "telemetry/render/overlay.h"
 #include "telemetry/render/scene.h"
 
+#include "tests/cli_helpers.h"
+
 namespace telemetry {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kBin = WALKSIM_BINARY;
-const std::string kSrc = WALKSIM_SOURCE_DIR;
-
-int run(const std::string& args) {
-  const int rc = std::system((kBin + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+using walksim_test::kBin;
+using walksim_test::kSrc;
+using walksim_test::run;
 
 fs::path tempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("walksim-render-" + name + "-" + std::to_string(::getpid()));
@@ -45,7 +43,7 @@ TEST(PinholeCamera, ItsOpenGlMatricesPutAPointWhereProjectDoes) {
   cam.height = 480;
   cam.pose = lookAt({2.0, -3.0, 1.5}, {0.2, 0.1, 0.6});
   const Eigen::Matrix4f PV = cam.projectionMatrix() * cam.viewMatrix();
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(0.2, 0.1, 0.6), Eigen::Vector3d(-0.5, 0.7, 0.0),
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.2, 0.1, 0.6), Eigen::Vector3d(-0.5, 0.7, 0.0),
                                   Eigen::Vector3d(1.0, 1.0, 2.0)}) {
     const Eigen::Vector4f clip = PV * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
     const Eigen::Vector2d ndc(clip.x() / clip.w(), clip.y() / clip.w());
