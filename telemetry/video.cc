@@ -124,6 +124,8 @@ void VideoRecorder::offer(const FrameState& f, const std::vector<FrameStep>& ste
     const std::string path = (std::filesystem::path(o_.snapshot_dir) / name).string();
     if (!cv::imwrite(path, frame_)) throw RenderError(path + ": cannot write the still");
   }
+  // a fall ends the run: its frame is drawn, to stay on screen when the video closes
+  if (f.fallen) draw();
   last_fallen_ = f.fallen;
 }
 
