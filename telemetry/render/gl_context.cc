@@ -3,6 +3,8 @@
 #define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+
+#include <cstdlib>
 #include <GL/gl.h>
 #include <GL/glext.h>
 
@@ -17,19 +19,46 @@ std::string eglError(const char* what) {
   return buf;
 }
 
+// A headless display: Mesa's surfaceless platform, else the first EGL device (a GPU driver's
+// way, e.g. NVIDIA's); WALKSIM_EGL_PLATFORM=device asks for the device one first. Null if none.
+EGLDisplay headlessDisplay() {
+  const auto getDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (!getDisplay) return EGL_NO_DISPLAY;
+  auto initialised = [](EGLDisplay d) {
+    EGLint major = 0, minor = 0;
+    return d != EGL_NO_DISPLAY && eglInitialize(d, &major, &minor) ? d : EGL_NO_DISPLAY;
+  };
+  auto surfaceless = [&] { return initialised(getDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)); };
+  auto device = [&]() -> EGLDisplay {
+    const auto query = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    EGLDeviceEXT devices[8];
+    EGLint n = 0;
+    if (!query || !query(8, devices, &n)) return EGL_NO_DISPLAY;
+    for (EGLint k = 0; k < n; ++k)
+      if (EGLDisplay d = initialised(getDisplay(EGL_PLATFORM_DEVICE_EXT, devices[k], nullptr)); d != EGL_NO_DISPLAY)
+        return d;
+    return EGL_NO_DISPLAY;
+  };
+  const char* want = std::getenv("WALKSIM_EGL_PLATFORM");
+  if (want && std::string(want) == "device") {
+    const EGLDisplay d = device();
+    return d != EGL_NO_DISPLAY ? d : surfaceless();
+  }
+  const EGLDisplay d = surfaceless();
+  return d != EGL_NO_DISPLAY ? d : device();
+}
+
 }  // namespace
 
 GlContext::GlContext(int width, int height, int samples) : w_(width), h_(height) {
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
     throw RenderError("render: image size " + std::to_string(width) + "x" + std::to_string(height) +
                       ": expected 1 to 8192 pixels a side");
-  const auto getDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  const char* hint = " (headless rendering needs EGL's surfaceless platform: Debian's libegl-mesa0 and libgl1-mesa-dri)";
-  if (!getDisplay) throw RenderError("render: EGL has no eglGetPlatformDisplayEXT" + std::string(hint));
-  EGLDisplay d = getDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (d == EGL_NO_DISPLAY) throw RenderError("render: no EGL surfaceless display" + std::string(hint));
-  EGLint major = 0, minor = 0;
-  if (!eglInitialize(d, &major, &minor)) throw RenderError("render: " + eglError("eglInitialize") + hint);
+  const EGLDisplay d = headlessDisplay();
+  if (d == EGL_NO_DISPLAY)
+    throw RenderError("render: no EGL device for headless rendering: neither Mesa's surfaceless platform nor an EGL "
+                      "device answered (" + eglError("eglInitialize") + "; on a CPU Debian's libegl-mesa0 and "
+                      "libgl1-mesa-dri render it, on a GPU its driver's EGL)");
   display_ = d;
   if (!eglBindAPI(EGL_OPENGL_API)) throw RenderError("render: " + eglError("eglBindAPI(OpenGL)"));
   const EGLint attrs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
