@@ -110,7 +110,7 @@ int runSession(const RunOptions& opt) {
   if (!opt.quiet && telemetry::ProgressLine::isTerminal(stderr)) sinks.add(progress.emplace(in.session.duration));
 
   // the loop: the session's commands and pushes, one tick at a time, until its end or a fall
-  SessionPlayer player(in.session);
+  SessionPlayer player(in.session, in.params.control_dt);
   for (int64_t n = 0; n <= ticks && !sim.fallen(); ++n) {
     const double t = sim.nextTime();
     while (const SessionEvent* e = player.nextPush(t))  // pushes act on the physics only

@@ -39,18 +39,73 @@ void onlyKeys(const std::string& path, const YAML::Node& map, std::initializer_l
   }
 }
 
-// One event of the list: {t, set | stop | push}.
-SessionEvent readEvent(const std::string& path, const YAML::Node& e, double duration) {
+// The teleop section: the keyboard's layout and ramps.
+TeleopParams readTeleop(const std::string& path, const YAML::Node& n) {
+  TeleopParams p;
+  if (!n.IsMap()) fail(path, n, "teleop: expected a mapping like {keys: ros, step_vx: 0.05}");
+  onlyKeys(path, n,
+           {"keys", "step_vx", "step_vy", "step_wz", "max_vx", "max_vy", "max_wz", "accel_linear", "accel_angular",
+            "repeat"},
+           "'teleop'");
+  if (n["keys"]) {
+    p.keys = n["keys"].as<std::string>();
+    if (!knownLayout(p.keys)) fail(path, n["keys"], "keys: expected ros or wasd, got '" + p.keys + "'");
+  }
+  const std::pair<const char*, double*> fields[] = {
+      {"step_vx", &p.step_vx}, {"step_vy", &p.step_vy}, {"step_wz", &p.step_wz}, {"max_vx", &p.max_vx},
+      {"max_vy", &p.max_vy},   {"max_wz", &p.max_wz},   {"accel_linear", &p.accel_linear},
+      {"accel_angular", &p.accel_angular}, {"repeat", &p.repeat}};
+  for (const auto& [name, dst] : fields)
+    if (n[name]) {
+      *dst = number(path, n[name], name);
+      if (!(*dst > 0)) fail(path, n[name], std::string(name) + ": expected a positive number");
+    }
+  return p;
+}
+
+// A key event, {t, key: NAME} or {t, key: {name: NAME, hold: S}}: one press, or a press every
+// repeat interval while it is held.
+void readKey(const std::string& path, const YAML::Node& k, const SessionEvent& at, const KeyTeleop& keys,
+             double duration, std::vector<SessionEvent>& out) {
+  SessionEvent ev = at;
+  ev.kind = SessionEvent::Kind::Key;
+  double hold = 0.0;
+  if (k.IsMap()) {
+    onlyKeys(path, k, {"name", "hold"}, "'key'");
+    if (!k["name"]) fail(path, k, "key: missing 'name'");
+    ev.key = k["name"].as<std::string>();
+    if (k["hold"]) hold = number(path, k["hold"], "hold");
+    if (hold < 0) fail(path, k["hold"], "hold: expected seconds >= 0");
+  } else if (k.IsScalar()) {
+    ev.key = k.as<std::string>();
+  } else {
+    fail(path, k, "key: expected a key name, or {name: NAME, hold: SECONDS}");
+  }
+  if (!keys.knows(ev.key))
+    fail(path, k, "key: '" + ev.key + "' is not a key of the " + keys.params().keys +
+                      " layout (arrows up, down, left, right, space, or the layout's letters)");
+  const double repeat = keys.params().repeat;
+  for (int r = 0; r == 0 || r * repeat < hold - 1e-9; ++r) {
+    ev.t = at.t + r * repeat;
+    if (ev.t > duration + 1e-9) break;
+    out.push_back(ev);
+  }
+}
+
+// One event of the list: {t, set | stop | push | key}.
+void readEvent(const std::string& path, const YAML::Node& e, double duration, const KeyTeleop& keys,
+               std::vector<SessionEvent>& out) {
   if (!e.IsMap()) fail(path, e, "event: expected a mapping like {t: 0.0, set: {vx: 0.2}}");
-  onlyKeys(path, e, {"t", "set", "stop", "push"}, "an event");
+  onlyKeys(path, e, {"t", "set", "stop", "push", "key"}, "an event");
   SessionEvent ev;
   ev.line = e.Mark().line + 1;
   if (!e["t"]) fail(path, e, "event: missing 't' (seconds from the start)");
   ev.t = number(path, e["t"], "t");
   if (ev.t < 0) fail(path, e["t"], "t: expected a time >= 0");
   if (ev.t > duration) fail(path, e["t"], "t: this event comes after the session's duration");
-  const int kinds = (e["set"] ? 1 : 0) + (e["stop"] ? 1 : 0) + (e["push"] ? 1 : 0);
-  if (kinds != 1) fail(path, e, "event: expected exactly one of 'set', 'stop' or 'push'");
+  const int kinds = (e["set"] ? 1 : 0) + (e["stop"] ? 1 : 0) + (e["push"] ? 1 : 0) + (e["key"] ? 1 : 0);
+  if (kinds != 1) fail(path, e, "event: expected exactly one of 'set', 'stop', 'push' or 'key'");
+  if (const YAML::Node key = e["key"]) return readKey(path, key, ev, keys, duration, out);
   if (const YAML::Node set = e["set"]) {
     ev.kind = SessionEvent::Kind::Set;
     if (!set.IsMap()) fail(path, set, "set: expected a mapping like {vx: 0.25, vy: 0.0, wz: 0.0}");
@@ -75,7 +130,7 @@ SessionEvent readEvent(const std::string& path, const YAML::Node& e, double dura
     if (ev.push_duration <= 0) fail(path, push["duration"], "duration: expected a positive number of seconds");
     if (push["link"]) ev.link = push["link"].as<std::string>();
   }
-  return ev;
+  out.push_back(ev);
 }
 
 }  // namespace
@@ -94,14 +149,16 @@ Session parseSession(const std::string& text, const std::string& path) {
   const auto dot = base.find_last_of('.');
   s.name = dot == std::string::npos ? base : base.substr(0, dot);
   if (!root.IsMap()) throw SessionError(path + ":1: expected a mapping with 'duration' and 'events'");
-  onlyKeys(path, root, {"duration", "events"}, "the session");
+  onlyKeys(path, root, {"duration", "events", "teleop"}, "the session");
   if (!root["duration"]) throw SessionError(path + ":1: missing 'duration' (simulated seconds)");
   s.duration = number(path, root["duration"], "duration");
   if (s.duration <= 0) fail(path, root["duration"], "duration: expected a positive number of seconds");
+  if (root["teleop"]) s.teleop = readTeleop(path, root["teleop"]);
   const YAML::Node events = root["events"];
   if (events && !events.IsNull()) {
     if (!events.IsSequence()) fail(path, events, "events: expected a list");
-    for (const auto& e : events) s.events.push_back(readEvent(path, e, s.duration));
+    const KeyTeleop keys(s.teleop);
+    for (const auto& e : events) readEvent(path, e, s.duration, keys, s.events);
   }
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const SessionEvent& a, const SessionEvent& b) { return a.t < b.t; });
@@ -112,14 +169,18 @@ const walker::VelocityCommand& SessionPlayer::commandAt(double t) {
   while (next_ < s_.events.size() && s_.events[next_].t <= t + 1e-9) {
     const SessionEvent& e = s_.events[next_++];
     if (e.kind == SessionEvent::Kind::Set) {
-      if (e.vx) cmd_.vx = *e.vx;
-      if (e.vy) cmd_.vy = *e.vy;
-      if (e.wz) cmd_.wz = *e.wz;
+      walker::VelocityCommand v = keys_.command();
+      if (e.vx) v.vx = *e.vx;
+      if (e.vy) v.vy = *e.vy;
+      if (e.wz) v.wz = *e.wz;
+      keys_.set(v);
     } else if (e.kind == SessionEvent::Kind::Stop) {
-      cmd_ = {};
+      keys_.set({});
+    } else if (e.kind == SessionEvent::Kind::Key) {
+      keys_.press(e.key);
     }  // pushes act on the physics only
   }
-  return cmd_;
+  return keys_.step(dt_);
 }
 
 const SessionEvent* SessionPlayer::nextPush(double t) {
@@ -140,12 +201,19 @@ nlohmann::json toJson(const Session& s) {
       x["set"] = set;
     } else if (e.kind == SessionEvent::Kind::Stop) {
       x["stop"] = nlohmann::json::object();
+    } else if (e.kind == SessionEvent::Kind::Key) {
+      x["key"] = e.key;
     } else {
       x["push"] = {{"force", e.force}, {"duration", e.push_duration}, {"link", e.link}};
     }
     ev.push_back(x);
   }
-  return {{"name", s.name}, {"path", s.path}, {"duration", s.duration}, {"events", ev}};
+  const TeleopParams& k = s.teleop;
+  const nlohmann::json teleop = {{"keys", k.keys}, {"step_vx", k.step_vx}, {"step_vy", k.step_vy},
+                                 {"step_wz", k.step_wz}, {"max_vx", k.max_vx}, {"max_vy", k.max_vy},
+                                 {"max_wz", k.max_wz}, {"accel_linear", k.accel_linear},
+                                 {"accel_angular", k.accel_angular}, {"repeat", k.repeat}};
+  return {{"name", s.name}, {"path", s.path}, {"duration", s.duration}, {"events", ev}, {"teleop", teleop}};
 }
 
 Session loadSession(const std::string& path) {

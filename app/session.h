@@ -5,6 +5,9 @@
 //     - {t: 0.0, set: {vx: 0.25, vy: 0.0, wz: 0.0}}   # trunk-frame reference; omitted fields keep their value
 //     - {t: 6.0, push: {force: [0, 50, 0], duration: 0.1, link: trunk}}
 //     - {t: 17.0, stop: {}}                           # every reference back to zero
+//     - {t: 3.0, key: up}                             # a key press, as on the teleop keyboard
+//     - {t: 4.0, key: {name: j, hold: 0.5}}           # a key held: auto-repeated
+//   teleop: {keys: ros, step_vx: 0.05, ...}           # the keyboard's layout and ramps (sim/teleop.h)
 // Bad input throws SessionError with "file:line: what was expected".
 #include <array>
 #include <optional>
@@ -14,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/teleop.h"
 #include "walker/types.h"
 
 namespace walksim {
@@ -23,13 +27,14 @@ struct SessionError : std::runtime_error {
 };
 
 struct SessionEvent {
-  enum class Kind { Set, Stop, Push } kind = Kind::Set;
+  enum class Kind { Set, Stop, Push, Key } kind = Kind::Set;
   double t = 0.0;
   int line = 0;  // 1-based line in the session file
   std::optional<double> vx, vy, wz;  // Set
   std::array<double, 3> force{0, 0, 0};  // Push [N], world frame
   double push_duration = 0.0;            // Push [s]
   std::string link;                      // Push: empty = the trunk
+  std::string key;                       // Key: its name (a held key is one event per repeat)
 };
 
 struct Session {
@@ -37,21 +42,24 @@ struct Session {
   std::string path;
   double duration = 0.0;
   std::vector<SessionEvent> events;  // sorted by t (stable)
+  TeleopParams teleop;               // how key events move the command
 };
 
-// Plays a session's velocity events forward in time.
+// Plays a session's velocity events forward in time, one control tick (dt) per call: `set` and
+// `stop` take effect at once, key presses step a target the command ramps towards.
 class SessionPlayer {
  public:
-  explicit SessionPlayer(const Session& s) : s_(s) {}
-  // The reference in force at time t (t must not decrease between calls).
+  SessionPlayer(const Session& s, double dt) : s_(s), dt_(dt), keys_(s.teleop) {}
+  // The reference in force at time t (call once per tick, t increasing).
   const walker::VelocityCommand& commandAt(double t);
   // The next push due by time t, each once; null when none is (t must not decrease).
   const SessionEvent* nextPush(double t);
 
  private:
   const Session& s_;
+  double dt_;
   size_t next_ = 0, next_push_ = 0;
-  walker::VelocityCommand cmd_;
+  KeyTeleop keys_;
 };
 
 Session loadSession(const std::string& path);

@@ -5,6 +5,7 @@ add_library(sim STATIC
   robot.cc
   controller.cc
   simulation.cc
+  teleop.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC walker physics nlohmann_json::nlohmann_json)

@@ -24,7 +24,7 @@ TEST(Session, ParsesEventsInTimeOrderAndKeepsOmittedFields) {
   EXPECT_EQ(s.name, "walk");
   ASSERT_EQ(s.events.size(), 4u);
   EXPECT_EQ(s.events[0].t, 0.0);
-  SessionPlayer play(s);
+  SessionPlayer play(s, 0.001);
   EXPECT_EQ(play.commandAt(1.0).vx, 0.25);
   const walker::VelocityCommand c = play.commandAt(2.5);
   EXPECT_EQ(c.vx, 0.25);  // kept

@@ -32,7 +32,7 @@ struct Walk {
 
 Walk walk(const walksim::Session& s, const WalkerParams& p = {}) {
   PatternGenerator pg(p);
-  walksim::SessionPlayer player(s);
+  walksim::SessionPlayer player(s, p.control_dt);
   Walk w;
   const int64_t ticks = std::llround(s.duration / p.control_dt);
   const int tps = p.ticksPerSample();
