@@ -5,6 +5,9 @@ add_library(walksim_app STATIC
   robot_description.cc
   robot_info.cc
   render.cc
+  outputs.cc
+  terminal.cc
+  teleop.cc
 )
 target_compile_definitions(walksim_app PUBLIC WALKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(walksim_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include "app/config.h"
 #include "app/render.h"
 #include "app/run.h"
+#include "app/teleop.h"
 #include "app/robot_description.h"
 #include "app/robot_info.h"
 #include "app/session.h"
@@ -20,29 +21,60 @@ struct RunFlags {
        no_feedforward = false, no_plots = false;
 };
 
+// The robot, control and output flags `run` and `teleop` share.
+void addSimulationFlags(CLI::App* cmd, walksim::RunOptions& opt, RunFlags& f) {
+  cmd->add_flag("--no-physics", f.no_physics, "Run the walker alone, open loop (no simulated robot)");
+  cmd->add_flag("--hold", f.hold, "Physics: the servo holds the half-sitting posture while the walker plans");
+  cmd->add_flag("--drive-robot", f.drive, "Physics: the walker drives the robot through whole-body IK (the default)");
+  cmd->add_flag("--no-stabilizer", f.no_stabilizer, "Physics: drive the robot open loop, without the DCM stabiliser");
+  cmd->add_flag("--no-foot-feedback", f.no_foot_feedback,
+                "Physics: the walker plans from its own feet, not from the measured soles on the ground");
+  cmd->add_flag("--no-feedforward", f.no_feedforward,
+                "Physics: the joint servo without the static torques of the planned ground reaction (PD alone)");
+  cmd->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", opt.out_dir, "Output folder (default: out/<session name>/)");
+  cmd->add_option("--config", opt.config_path, "YAML file overriding walker parameters")->check(CLI::ExistingFile);
+  cmd->add_option("--trace-rate", opt.trace_rate, "Trace rows per simulated second (a divisor of 1000)")
+      ->capture_default_str();
+  cmd->add_option("--dump-qp", opt.dump_qp, "Write every translation QP of the run to this file");
+  cmd->add_flag("--no-plots", f.no_plots, "Skip the PNG plots");
+}
+
+void applyFlags(const RunFlags& f, walksim::RunOptions& opt) {
+  opt.plots = !f.no_plots;
+  opt.physics = !f.no_physics;
+  opt.drive_robot = !f.hold;
+  opt.stabilizer = !f.no_stabilizer;
+  opt.foot_feedback = !f.no_foot_feedback;
+  opt.feedforward = !f.no_feedforward;
+}
+
 CLI::App* addRun(CLI::App& app, walksim::RunOptions& opt, RunFlags& f) {
   CLI::App* run = app.add_subcommand("run", "Run a session: writes trace.csv, footsteps.csv, run.json and plots");
   run->add_option("session", opt.session_path, "Session YAML (duration and timed velocity events)")
       ->required()
       ->check(CLI::ExistingFile);
-  run->add_flag("--no-physics", f.no_physics, "Run the walker alone, open loop (no simulated robot)");
-  run->add_flag("--hold", f.hold, "Physics: the servo holds the half-sitting posture while the walker plans");
-  run->add_flag("--drive-robot", f.drive, "Physics: the walker drives the robot through whole-body IK (the default)");
-  run->add_flag("--no-stabilizer", f.no_stabilizer, "Physics: drive the robot open loop, without the DCM stabiliser");
-  run->add_flag("--no-foot-feedback", f.no_foot_feedback,
-                "Physics: the walker plans from its own feet, not from the measured soles on the ground");
-  run->add_flag("--no-feedforward", f.no_feedforward,
-                "Physics: the joint servo without the static torques of the planned ground reaction (PD alone)");
-  run->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
-      ->check(CLI::ExistingFile);
-  run->add_option("--out", opt.out_dir, "Output folder (default: out/<session name>/)");
-  run->add_option("--config", opt.config_path, "YAML file overriding walker parameters")->check(CLI::ExistingFile);
-  run->add_option("--trace-rate", opt.trace_rate, "Trace rows per simulated second (a divisor of 1000)")
-      ->capture_default_str();
-  run->add_option("--dump-qp", opt.dump_qp, "Write every translation QP of the run to this file");
-  run->add_flag("--no-plots", f.no_plots, "Skip the PNG plots");
+  addSimulationFlags(run, opt, f);
   run->add_flag("--quiet", opt.quiet, "No progress line on stderr (it shows only on a terminal)");
   return run;
+}
+
+CLI::App* addTeleop(CLI::App& app, walksim::TeleopOptions& opt, RunFlags& f) {
+  CLI::App* t = app.add_subcommand("teleop", "Drive the robot from the keyboard, paced to real time");
+  addSimulationFlags(t, opt.run, f);
+  t->add_option("--keys", opt.keys.keys, "Key layout besides the arrows: ros (teleop_twist_keyboard) or wasd")
+      ->check(CLI::IsMember({"ros", "wasd"}))
+      ->capture_default_str();
+  t->add_option("--max-vx", opt.keys.max_vx, "Forward speed bound [m/s]")->capture_default_str();
+  t->add_option("--max-vy", opt.keys.max_vy, "Sideways speed bound [m/s]")->capture_default_str();
+  t->add_option("--max-wz", opt.keys.max_wz, "Turning rate bound [rad/s]")->capture_default_str();
+  t->add_option("--accel", opt.keys.accel_linear, "The command's ramp [m/s^2]")->capture_default_str();
+  t->add_option("--record", opt.record, "Write the keystrokes as a session that walksim run replays");
+  t->add_flag("--live", opt.live, "A window with the 3-D view (needs a display)");
+  t->add_option("--max-duration", opt.max_duration, "End the session by itself after this long [s]")
+      ->capture_default_str();
+  return t;
 }
 
 // The video options `run` and `render` share; the size is parsed after the command line.
@@ -87,6 +119,11 @@ int main(int argc, char** argv) {
   RunFlags f;
   std::string run_size = "1280x720", render_size = "1280x720";
   addVideoOptions(addRun(app, opt, f), opt.video, run_size);
+  walksim::TeleopOptions topt;
+  RunFlags tf;
+  std::string teleop_size = "1280x720";
+  CLI::App* teleop = addTeleop(app, topt, tf);
+  addVideoOptions(teleop, topt.run.video, teleop_size);
   walksim::RenderOptions ropt;
   CLI::App* render = app.add_subcommand("render", "Re-render a finished run's video and stills from its files");
   render->add_option("dir", ropt.dir, "The run's output folder (trace.csv, footsteps.csv, run.json)")
@@ -105,7 +142,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
-  if (f.hold && f.drive) {
+  if ((f.hold && f.drive) || (tf.hold && tf.drive)) {
     std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");
     return 2;
   }
@@ -117,12 +154,13 @@ int main(int argc, char** argv) {
       ropt.video_given = !ropt.video.path.empty();
       return walksim::renderRun(ropt);
     });
-  opt.plots = !f.no_plots;
-  opt.physics = !f.no_physics;
-  opt.drive_robot = !f.hold;
-  opt.stabilizer = !f.no_stabilizer;
-  opt.foot_feedback = !f.no_foot_feedback;
-  opt.feedforward = !f.no_feedforward;
+  if (teleop->parsed())
+    return dispatch([&] {
+      applyFlags(tf, topt.run);
+      telemetry::parseVideoSize(teleop_size, topt.run.video.view.width, topt.run.video.view.height);
+      return walksim::runTeleop(topt);
+    });
+  applyFlags(f, opt);
   return dispatch([&] {
     telemetry::parseVideoSize(run_size, opt.video.view.width, opt.video.view.height);
     return walksim::runSession(opt);

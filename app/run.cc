@@ -9,13 +9,8 @@
 
 #include "app/config.h"
 #include "app/robot_description.h"
+#include "app/outputs.h"
 #include "sim/simulation.h"
-#include "telemetry/footsteps_sink.h"
-#include "telemetry/plot_sink.h"
-#include "telemetry/progress_line.h"
-#include "telemetry/qp_dump.h"
-#include "telemetry/sinks.h"
-#include "telemetry/trace_sink.h"
 
 namespace walksim {
 namespace {
@@ -29,6 +24,8 @@ struct RunInputs {
   std::filesystem::path out;
 };
 
+}  // namespace
+
 int64_t traceEvery(double rate, double control_dt) {
   if (!(rate > 0) || !std::isfinite(rate)) throw std::runtime_error("--trace-rate: expected a positive rate in Hz");
   const double every_d = 1.0 / (rate * control_dt);
@@ -39,6 +36,8 @@ int64_t traceEvery(double rate, double control_dt) {
   return every;
 }
 
+namespace {
+
 // The link a push acts on: the one it names, or the trunk.
 int pushLink(const SessionEvent& e, const RobotDescription& robot) {
   return e.link.empty() ? robot.trunk_index : robot.model.linkIndex(e.link);
@@ -47,18 +46,14 @@ int pushLink(const SessionEvent& e, const RobotDescription& robot) {
 RunInputs readInputs(const RunOptions& opt) {
   RunInputs in;
   in.session = loadSession(opt.session_path);
-  std::set<std::string> keys;
-  if (!opt.config_path.empty()) loadConfig(opt.config_path, in.params, &keys);
-  if (opt.physics) {
-    in.robot = std::make_unique<RobotDescription>(loadRobot(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path));
-    // the walker plans for the robot's CoM height, stance and soles unless the config says otherwise
-    adaptToRobot(*in.robot, in.params, keys);
+  WalkerSetup setup = readWalkerSetup(opt);
+  in.params = setup.params;
+  in.robot = std::move(setup.robot);
+  if (in.robot)
     for (const auto& e : in.session.events)
       if (e.kind == SessionEvent::Kind::Push && pushLink(e, *in.robot) < 0)
         throw SessionError(in.session.path + ":" + std::to_string(e.line) + ": push: no link '" + e.link +
                            "' in the robot " + in.robot->model.name());
-  }
-  walker::validate(in.params);
   in.every = traceEvery(opt.trace_rate, in.params.control_dt);
   in.out = opt.out_dir.empty() ? std::filesystem::path("out") / in.session.name : std::filesystem::path(opt.out_dir);
   for (double t : opt.video.snapshots)
@@ -68,6 +63,21 @@ RunInputs readInputs(const RunOptions& opt) {
   return in;
 }
 
+}  // namespace
+
+WalkerSetup readWalkerSetup(const RunOptions& opt) {
+  WalkerSetup w;
+  std::set<std::string> keys;
+  if (!opt.config_path.empty()) loadConfig(opt.config_path, w.params, &keys);
+  if (opt.physics) {
+    w.robot = std::make_unique<RobotDescription>(loadRobot(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path));
+    // the walker plans for the robot's CoM height, stance and soles unless the config says otherwise
+    adaptToRobot(*w.robot, w.params, keys);
+  }
+  walker::validate(w.params);
+  return w;
+}
+
 SimulationOptions simulationOptions(const RunOptions& opt) {
   SimulationOptions o;
   o.drive_robot = opt.drive_robot;
@@ -75,39 +85,15 @@ SimulationOptions simulationOptions(const RunOptions& opt) {
   return o;
 }
 
-}  // namespace
-
 int runSession(const RunOptions& opt) {
-  const auto started = telemetry::RunSummary::Clock::now();
+  const auto started = Outputs::Clock::now();
   const RunInputs in = readInputs(opt);
   std::filesystem::create_directories(in.out);
   Simulation sim(in.robot.get(), in.params, simulationOptions(opt));
   const int64_t ticks = std::llround(in.session.duration / in.params.control_dt);
-  // the video first: no EGL, no encoder or an unwritable file stop the run before it starts
-  std::optional<telemetry::VideoSink> video;
-  if (!opt.video.path.empty() || !opt.video.snapshots.empty()) {
-    telemetry::VideoOptions vo = opt.video;
-    vo.snapshot_dir = in.out.string();
-    video.emplace(vo, sim, in.every);
-  }
-
-  // the outputs, each a sink of the loop
-  telemetry::TraceSink trace((in.out / "trace.csv").string(), sim, in.every);
-  telemetry::FootstepsSink footsteps((in.out / "footsteps.csv").string(), sim);
-  telemetry::RunSummary summary((in.out / "run.json").string(),
-                                {{"session", toJson(in.session)}, {"params", toJson(in.params)}}, started, ticks);
-  telemetry::Sinks sinks(summary);
-  sinks.add(trace);
-  sinks.add(footsteps);
-  std::optional<telemetry::PlotSink> plots;
-  if (opt.plots) sinks.add(plots.emplace(in.out.string(), in.session.name, in.every, ticks));
-  telemetry::TimingsSink timings((in.out / "timings.csv").string(), started);
-  sinks.add(timings);
-  if (video) sinks.add(video->use(timings));
-  std::optional<telemetry::QpDumpSink> dump;
-  if (!opt.dump_qp.empty()) sinks.add(dump.emplace(opt.dump_qp));
-  std::optional<telemetry::ProgressLine> progress;
-  if (!opt.quiet && telemetry::ProgressLine::isTerminal(stderr)) sinks.add(progress.emplace(in.session.duration));
+  OutputOptions oo{in.out, in.session.name, in.every, ticks, opt.plots, opt.video, opt.dump_qp,
+                   !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
+  Outputs out(oo, sim, {{"session", toJson(in.session)}, {"params", toJson(in.params)}}, started);
 
   // the loop: the session's commands and pushes, one tick at a time, until its end or a fall
   SessionPlayer player(in.session, in.params.control_dt);
@@ -115,10 +101,9 @@ int runSession(const RunOptions& opt) {
     const double t = sim.nextTime();
     while (const SessionEvent* e = player.nextPush(t))  // pushes act on the physics only
       if (in.robot) sim.push(pushLink(*e, *in.robot), Eigen::Vector3d(e->force[0], e->force[1], e->force[2]), e->push_duration);
-    sinks.onTick(sim, sim.step(player.commandAt(t)));
+    out.sinks().onTick(sim, sim.step(player.commandAt(t)));
   }
-  sinks.onEnd(sim);
-  summary.print(in.session.name, in.out.string());
+  out.end(sim);
   return sim.fallen() ? kExitFell : kExitOk;
 }
 

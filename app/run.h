@@ -6,7 +6,11 @@
 // holds the half-sitting posture while the walker plans.
 #include <string>
 
+#include <memory>
+
+#include "app/robot_description.h"
 #include "app/session.h"
+#include "sim/simulation.h"
 #include "telemetry/video.h"
 #include "walker/params.h"
 
@@ -34,6 +38,16 @@ constexpr int kExitOk = 0;
 constexpr int kExitError = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitFell = 3;  // the robot fell: the run ended there
+
+// The walker's parameters (the config's, adapted to the robot) and the robot (null: open loop).
+struct WalkerSetup {
+  walker::WalkerParams params;
+  std::unique_ptr<RobotDescription> robot;
+};
+WalkerSetup readWalkerSetup(const RunOptions& opt);
+// Control ticks per trace row at `rate` rows per second; std::runtime_error unless a divisor.
+int64_t traceEvery(double rate, double control_dt);
+SimulationOptions simulationOptions(const RunOptions& opt);
 
 // Returns the process exit code; throws SessionError / ConfigError / std::runtime_error
 // for bad input.

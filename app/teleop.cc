@@ -1,0 +1,119 @@
+#include "app/teleop.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <thread>
+#include <vector>
+
+#include "app/config.h"
+#include "app/outputs.h"
+#include "app/terminal.h"
+
+namespace walksim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Press {
+  double t;
+  std::string key;
+};
+
+// The recorded keystrokes as a session: replayed by `walksim run`, the same ticks see the
+// same presses (times printed so that they read back to the same doubles).
+void writeRecord(const std::string& path, const TeleopParams& k, double duration, const std::vector<Press>& presses) {
+  std::ofstream f(path);
+  char buf[512];
+  f << "# recorded by walksim teleop: replay with walksim run " << path << "\n";
+  std::snprintf(buf, sizeof buf, "duration: %.17g\n", duration);
+  f << buf;
+  std::snprintf(buf, sizeof buf,
+                "teleop: {keys: %s, step_vx: %.17g, step_vy: %.17g, step_wz: %.17g, max_vx: %.17g, max_vy: %.17g, ",
+                k.keys.c_str(), k.step_vx, k.step_vy, k.step_wz, k.max_vx, k.max_vy);
+  f << buf;
+  std::snprintf(buf, sizeof buf, "max_wz: %.17g, accel_linear: %.17g, accel_angular: %.17g, repeat: %.17g}\n", k.max_wz,
+                k.accel_linear, k.accel_angular, k.repeat);
+  f << buf << "events:\n";
+  for (const Press& p : presses) {
+    std::snprintf(buf, sizeof buf, "  - {t: %.17g, key: \"%s\"}\n", p.t, p.key == "\"" ? "\\\"" : p.key.c_str());
+    f << buf;
+  }
+  if (!f) throw std::runtime_error(path + ": cannot write the recorded session");
+}
+
+std::string statusLine(const Simulation& sim, bool behind) {
+  const walker::VelocityCommand& c = sim.command();
+  char buf[256];
+  int n = std::snprintf(buf, sizeof buf, "t %6.1f s  ref vx %+.2f vy %+.2f wz %+.2f", sim.last().t, c.vx, c.vy, c.wz);
+  if (sim.physics()) {
+    const Measurement& m = sim.measured();
+    const double yaw = yawOf(m.trunk.linear());
+    const double vx = std::cos(yaw) * m.com_vel.x() + std::sin(yaw) * m.com_vel.y();
+    const double vy = -std::sin(yaw) * m.com_vel.x() + std::cos(yaw) * m.com_vel.y();
+    n += std::snprintf(buf + n, sizeof buf - n, "  meas vx %+.2f vy %+.2f", vx, vy);
+  }
+  std::snprintf(buf + n, sizeof buf - n, "  %s  %d steps%s%s", sim.reference().phase,
+                static_cast<int>(sim.walker().footsteps().size()) - 2, behind ? "  (behind real time)" : "",
+                sim.fallen() ? "  FALLEN" : "");
+  return buf;
+}
+
+}  // namespace
+
+int runTeleop(TeleopOptions opt) {
+  const auto started = Clock::now();
+  if (opt.live && !std::getenv("DISPLAY"))
+    throw std::invalid_argument("--live: no display to open a window on (DISPLAY is not set); "
+                                "--video FILE.mp4 records the same view headlessly");
+  if (opt.live) throw std::invalid_argument("--live: the live window is not in this build; --video FILE.mp4 records the view");
+  WalkerSetup setup = readWalkerSetup(opt.run);
+  const int64_t every = traceEvery(opt.run.trace_rate, setup.params.control_dt);
+  const std::filesystem::path dir = opt.run.out_dir.empty() ? std::filesystem::path("out/teleop") : std::filesystem::path(opt.run.out_dir);
+  RawTerminal term;  // before any output: no terminal, nothing written
+  std::filesystem::create_directories(dir);
+  Simulation sim(setup.robot.get(), setup.params, simulationOptions(opt.run));
+  OutputOptions oo{dir, "teleop", every, 0, opt.run.plots, opt.run.video, opt.run.dump_qp, false, 0.0};
+  Session none;
+  none.name = "teleop";
+  none.teleop = opt.keys;
+  Outputs out(oo, sim, {{"session", toJson(none)}, {"params", toJson(setup.params)}}, started);
+
+  KeyTeleop keys(opt.keys);
+  std::vector<Press> presses;
+  const double dt = setup.params.control_dt;
+  term.print("walksim teleop: " + keys.help());
+  auto next_status = Clock::now();
+  bool behind = false;
+  for (int64_t n = 0;; ++n) {
+    const double t = n * dt;
+    bool quit = RawTerminal::quitRequested() || t > opt.max_duration;
+    for (const std::string& k : term.keys()) {
+      if (k == "escape" || k == "ctrl-c") quit = true;
+      else if (k == "h") term.print("\r\033[K" + keys.help());
+      else if (keys.knows(k)) {
+        keys.press(k);
+        presses.push_back({t, k});
+      }
+    }
+    if (quit && n > 0) break;
+    out.sinks().onTick(sim, sim.step(keys.step(dt)));
+    if (sim.fallen()) break;
+    // paced to real time: wait for the tick's wall time, or say it cannot keep up
+    const auto due = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((n + 1) * dt));
+    const auto now = Clock::now();
+    behind = now > due + std::chrono::milliseconds(100);
+    if (now >= next_status) {
+      term.print("\r" + statusLine(sim, behind) + "\033[K");
+      next_status = now + std::chrono::milliseconds(100);
+    }
+    if (now < due) std::this_thread::sleep_until(due);
+  }
+  term.print("\r" + statusLine(sim, false) + "\033[K\r\n");
+  out.end(sim);
+  if (!opt.record.empty()) writeRecord(opt.record, opt.keys, sim.last().t, presses);
+  return sim.fallen() ? kExitFell : kExitOk;
+}
+
+}  // namespace walksim
