@@ -141,7 +141,11 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile)
       ->capture_default_str();
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {  // --help is 0; any bad option is bad input
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   if ((f.hold && f.drive) || (tf.hold && tf.drive)) {
     std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");
     return 2;

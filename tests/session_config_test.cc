@@ -46,11 +46,11 @@ TEST(Session, ErrorsNameFileLineAndWhatWasExpected) {
   EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vx: fast}}\n"),
             "s.yaml:3: vx: expected a number, got 'fast'");
   EXPECT_EQ(sessionError("duration: 5\nspeed: 3\n"),
-            "s.yaml:2: unknown key 'speed' in the session (expected one of: duration, events)");
+            "s.yaml:2: unknown key 'speed' in the session (expected one of: duration, events, teleop)");
   EXPECT_EQ(sessionError("duration: -2\n"), "s.yaml:1: duration: expected a positive number of seconds");
   EXPECT_EQ(sessionError("events: []\n"), "s.yaml:1: missing 'duration' (simulated seconds)");
   EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vx: 1}, stop: {}}\n"),
-            "s.yaml:3: event: expected exactly one of 'set', 'stop' or 'push'");
+            "s.yaml:3: event: expected exactly one of 'set', 'stop', 'push' or 'key'");
   EXPECT_NE(sessionError("duration: [1\n").find("s.yaml:"), std::string::npos);
   EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, push: {force: [1, 2], duration: 0.1}}\n"),
             "s.yaml:3: force: expected [fx, fy, fz] in newtons");
@@ -82,6 +82,15 @@ TEST(Config, OverridesFieldsByName) {
   EXPECT_EQ(p.alpha, 2.5);
   EXPECT_EQ(p.first_swing, walker::Foot::Left);
   EXPECT_FALSE(p.terminal_dcm);
+}
+
+TEST(Session, KeyEventAndTeleopErrors) {
+  EXPECT_EQ(sessionError("duration: 3\nevents:\n  - {t: 1, key: f}\n"),
+            "s.yaml:3: key: 'f' is not a key of the ros layout (arrows up, down, left, right, space, or the layout's letters)");
+  EXPECT_EQ(sessionError("duration: 3\nteleop: {keys: azerty}\n"), "s.yaml:2: keys: expected ros or wasd, got 'azerty'");
+  EXPECT_EQ(sessionError("duration: 3\nevents:\n  - {t: 1, key: {name: up, hold: -1}}\n"),
+            "s.yaml:3: hold: expected seconds >= 0");
+  EXPECT_EQ(sessionError("duration: 3\nteleop: {accel_linear: 0}\n"), "s.yaml:2: accel_linear: expected a positive number");
 }
 
 TEST(Config, ErrorsNameFileLineAndField) {
