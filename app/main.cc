@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/config.h"
+#include "app/diff.h"
 #include "app/render.h"
 #include "app/run.h"
 #include "app/teleop.h"
@@ -135,6 +136,15 @@ int main(int argc, char** argv) {
   plot->add_option("dir", plot_dir, "The run's output folder (trace.csv, footsteps.csv, run.json)")
       ->required()
       ->check(CLI::ExistingDirectory);
+  walksim::DiffCommand dc;
+  CLI::App* diff = app.add_subcommand("diff", "Compare two runs (folders or trace files): exit 0 within tolerance, 1 not");
+  diff->add_option("a", dc.a, "A run's folder or its trace.csv")->required();
+  diff->add_option("b", dc.b, "Another")->required();
+  diff->add_option("--tol", dc.tol, "COLUMN=VALUE: that column's absolute tolerance (COLUMN may end in *; * is every "
+                                    "column; default 1e-9)")
+      ->take_all();
+  diff->add_option("--columns", dc.columns, "Compare only these columns (comma-separated)")->delimiter(',');
+  diff->add_flag("--json", dc.json, "Print the comparison as JSON");
   std::string robot_path = walksim::defaultRobotPath();
   CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
   info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
@@ -151,6 +161,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (info->parsed()) return dispatch([&] { return walksim::robotInfo(robot_path); });
+  if (diff->parsed()) return dispatch([&] { return walksim::diffRuns(dc); });
   if (plot->parsed()) return dispatch([&] { return walksim::plotRun(plot_dir); });
   if (render->parsed())
     return dispatch([&] {

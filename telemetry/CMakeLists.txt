@@ -16,6 +16,7 @@ add_library(telemetry STATIC
   run_summary.cc
   progress_line.cc
   trace_reader.cc
+  trace_diff.cc
   frame_reader.cc
   figures.cc
   sim_frames.cc
