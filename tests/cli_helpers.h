@@ -1,9 +1,11 @@
 #pragma once
 // Running the walksim binary from a test, as a user runs it.
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace walksim_test {
 
@@ -14,6 +16,14 @@ inline const std::string kSrc = WALKSIM_SOURCE_DIR;
 inline int run(const std::string& args) {
   const int rc = std::system((kBin + " " + args + " > /dev/null 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// A fresh, empty folder of this test process: /tmp/walksim-NAME-PID.
+inline std::filesystem::path tempDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("walksim-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
 }
 
 }  // namespace walksim_test

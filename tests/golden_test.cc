@@ -18,13 +18,7 @@ namespace fs = std::filesystem;
 using walksim_test::kBin;
 using walksim_test::kSrc;
 using walksim_test::run;
-
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("walksim-golden-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using walksim_test::tempDir;
 
 std::string output(const std::string& args) {
   const fs::path f = fs::temp_directory_path() / ("walksim-diff-out-" + std::to_string(::getpid()));

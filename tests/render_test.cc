@@ -29,13 +29,7 @@ namespace fs = std::filesystem;
 using walksim_test::kBin;
 using walksim_test::kSrc;
 using walksim_test::run;
-
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("walksim-render-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using walksim_test::tempDir;
 
 TEST(PinholeCamera, ItsOpenGlMatricesPutAPointWhereProjectDoes) {
   PinholeCamera cam;
