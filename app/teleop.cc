@@ -10,6 +10,7 @@
 #include "app/config.h"
 #include "app/outputs.h"
 #include "app/terminal.h"
+#include "telemetry/live_window.h"
 
 namespace walksim {
 namespace {
@@ -64,10 +65,10 @@ std::string statusLine(const Simulation& sim, bool behind) {
 
 int runTeleop(TeleopOptions opt) {
   const auto started = Clock::now();
-  if (opt.live && !std::getenv("DISPLAY"))
-    throw std::invalid_argument("--live: no display to open a window on (DISPLAY is not set); "
-                                "--video FILE.mp4 records the same view headlessly");
-  if (opt.live) throw std::invalid_argument("--live: the live window is not in this build; --video FILE.mp4 records the view");
+  if (opt.live && !telemetry::LiveWindowSink::hasDisplay())
+    throw std::invalid_argument(std::string("--live: no display to open a window on (") +
+                                (std::getenv("DISPLAY") ? "DISPLAY names no X server that answers" : "DISPLAY is not set") +
+                                "); --video FILE.mp4 records the same view headlessly");
   WalkerSetup setup = readWalkerSetup(opt.run);
   const int64_t every = traceEvery(opt.run.trace_rate, setup.params.control_dt);
   const std::filesystem::path dir = opt.run.out_dir.empty() ? std::filesystem::path("out/teleop") : std::filesystem::path(opt.run.out_dir);
@@ -79,6 +80,8 @@ int runTeleop(TeleopOptions opt) {
   none.name = "teleop";
   none.teleop = opt.keys;
   Outputs out(oo, sim, {{"session", toJson(none)}, {"params", toJson(setup.params)}}, started);
+  std::unique_ptr<telemetry::LiveWindowSink> live;
+  if (opt.live) out.sinks().add(*(live = std::make_unique<telemetry::LiveWindowSink>(opt.run.video.view, opt.run.video.fps, sim, every)));
 
   KeyTeleop keys(opt.keys);
   std::vector<Press> presses;

@@ -125,8 +125,9 @@ class TmuxTeleop : public ::testing::Test {
   }
   // Starts walksim ARGS in a pane; after it ends the pane records its exit code and the
   // terminal's mode (stty) into files.
-  void start(const std::string& args) {
-    const std::string inner = walksim_test::kBin + " " + args + "; echo $? > " + (dir / "rc").string() +
+  // (env: a prefix such as "env DISPLAY=:70 ")
+  void start(const std::string& args, const std::string& env = "") {
+    const std::string inner = env + walksim_test::kBin + " " + args + "; echo $? > " + (dir / "rc").string() +
                               "; stty -a > " + (dir / "stty").string() + "; sleep 30";
     ASSERT_EQ(std::system(("tmux new-session -d -s " + session + " -x 200 -y 24 '" + inner + "'").c_str()), 0);
   }
@@ -208,6 +209,25 @@ TEST_F(TmuxTeleop, SigintAndSigtermEndItCleanlyWithTheTerminalRestored) {
     EXPECT_TRUE(fs::exists(dir / sig / "run.json")) << sig;  // the outputs written
     std::system(("tmux kill-session -t " + session + " > /dev/null 2>&1").c_str());
   }
+}
+
+TEST_F(TmuxTeleop, LiveOpensAWindowWhereThereIsADisplayAndSaysSoWhereThereIsNone) {
+  EXPECT_EQ(walksim_test::run("teleop --live --no-physics < /dev/null"), 2);  // checked before the terminal
+  if (std::system("which Xvfb xwininfo > /dev/null 2>&1") != 0) GTEST_SKIP() << "no Xvfb or xwininfo";
+  const std::string display = ":" + std::to_string(70 + ::getpid() % 100);
+  std::system(("Xvfb " + display + " -screen 0 1600x900x24 > /dev/null 2>&1 & echo $! > " + (dir / "xvfb.pid").string()).c_str());
+  sleep(1.5);
+  start("teleop --live --no-physics --no-plots --video-size 640x360 --out " + (dir / "live").string(),
+        "env DISPLAY=" + display + " ");
+  sleep(3.0);
+  keys("Up");
+  sleep(1.0);
+  const int window = std::system(("DISPLAY=" + display + " xwininfo -root -tree | grep -q '\"walksim\"'").c_str());
+  keys("Escape");
+  EXPECT_EQ(waitEnd(), 0);
+  std::system(("kill $(cat " + (dir / "xvfb.pid").string() + ")").c_str());
+  EXPECT_EQ(window, 0) << "no walksim window on the display";
+  EXPECT_TRUE(terminalRestored());
 }
 
 // The last row of a run's trace, by column.

@@ -1,0 +1,55 @@
+#include "telemetry/live_window.h"
+
+#include <cstdlib>
+
+#include <dlfcn.h>
+#include <opencv2/highgui.hpp>
+
+#include "telemetry/sim_frames.h"
+
+namespace telemetry {
+namespace {
+const char* kWindow = "walksim";
+}
+
+bool LiveWindowSink::hasDisplay() {
+  const char* d = std::getenv("DISPLAY");
+  if (!d || !*d) return false;
+  // ask the X server itself (libX11, loaded only for this): a DISPLAY may name no server
+  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
+  if (!x11) return false;
+  using Open = void* (*)(const char*);
+  using Close = int (*)(void*);
+  const auto open = reinterpret_cast<Open>(dlsym(x11, "XOpenDisplay"));
+  const auto close = reinterpret_cast<Close>(dlsym(x11, "XCloseDisplay"));
+  void* display = open ? open(d) : nullptr;
+  if (display && close) close(display);
+  dlclose(x11);
+  return display != nullptr;
+}
+
+LiveWindowSink::LiveWindowSink(const ViewOptions& view, double fps, const walksim::Simulation& sim, int64_t every)
+    : renderer_(view, sim.robot() ? &sim.robot()->description() : nullptr, sim.params().foot_length,
+                sim.params().foot_width),
+      fps_(fps),
+      every_(every) {
+  cv::namedWindow(kWindow, cv::WINDOW_AUTOSIZE);
+}
+
+LiveWindowSink::~LiveWindowSink() { cv::destroyWindow(kWindow); }
+
+void LiveWindowSink::onTick(const walksim::Simulation& sim, const walksim::Tick& tick) {
+  if (tick.n % every_ != 0) return;
+  frameOf(sim, f_);
+  history_.add(f_);
+  if (f_.t < frames_ / fps_ - 1e-9) return;
+  stepsOf(sim, steps_);
+  renderer_.draw(f_, history_, steps_, image_);
+  cv::imshow(kWindow, image_);
+  cv::waitKey(1);  // lets the window draw
+  ++frames_;
+}
+
+void LiveWindowSink::onEnd(const walksim::Simulation&) {}
+
+}  // namespace telemetry

@@ -1,0 +1,35 @@
+#pragma once
+// The live view: the video's frames (the 3-D view, overlays, HUD, top view) shown in a window
+// as the simulation runs, at `fps` frames per simulated second. Needs a display: build it only
+// once that is checked (hasDisplay), since OpenCV aborts without one.
+#include <string>
+#include <vector>
+
+#include "sim/sink.h"
+#include "telemetry/render/frame_renderer.h"
+
+namespace telemetry {
+
+class LiveWindowSink : public walksim::Sink {
+ public:
+  LiveWindowSink(const ViewOptions& view, double fps, const walksim::Simulation& sim, int64_t every);
+  ~LiveWindowSink() override;
+  void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
+  void onEnd(const walksim::Simulation& sim) override;
+  int frames() const { return frames_; }
+
+  // Whether a window can be opened: an X display named by DISPLAY that answers.
+  static bool hasDisplay();
+
+ private:
+  FrameRenderer renderer_;
+  double fps_;
+  int64_t every_;
+  int frames_ = 0;
+  FrameState f_;
+  FrameHistory history_;
+  std::vector<FrameStep> steps_;
+  cv::Mat image_;
+};
+
+}  // namespace telemetry
