@@ -44,7 +44,7 @@ void writeRecord(const std::string& path, const TeleopParams& k, double duration
   if (!f) throw std::runtime_error(path + ": cannot write the recorded session");
 }
 
-std::string statusLine(const Simulation& sim, bool behind) {
+std::string statusLine(const Simulation& sim, bool behind, double wall) {
   const walker::VelocityCommand& c = sim.command();
   char buf[256];
   int n = std::snprintf(buf, sizeof buf, "t %6.1f s  ref vx %+.2f vy %+.2f wz %+.2f", sim.last().t, c.vx, c.vy, c.wz);
@@ -55,9 +55,9 @@ std::string statusLine(const Simulation& sim, bool behind) {
     const double vy = -std::sin(yaw) * m.com_vel.x() + std::cos(yaw) * m.com_vel.y();
     n += std::snprintf(buf + n, sizeof buf - n, "  meas vx %+.2f vy %+.2f", vx, vy);
   }
-  std::snprintf(buf + n, sizeof buf - n, "  %s  %d steps%s%s", sim.reference().phase,
-                static_cast<int>(sim.walker().footsteps().size()) - 2, behind ? "  (behind real time)" : "",
-                sim.fallen() ? "  FALLEN" : "");
+  std::snprintf(buf + n, sizeof buf - n, "  %s  %d steps  %.2fx real time%s%s", sim.reference().phase,
+                static_cast<int>(sim.walker().footsteps().size()) - 2, wall > 0 ? sim.last().t / wall : 0.0,
+                behind ? " (cannot keep up)" : "", sim.fallen() ? "  FALLEN" : "");
   return buf;
 }
 
@@ -108,12 +108,13 @@ int runTeleop(TeleopOptions opt) {
     const auto now = Clock::now();
     behind = now > due + std::chrono::milliseconds(100);
     if (now >= next_status) {
-      term.print("\r" + statusLine(sim, behind) + "\033[K");
+      term.print("\r" + statusLine(sim, behind, std::chrono::duration<double>(now - started).count()) + "\033[K");
       next_status = now + std::chrono::milliseconds(100);
     }
     if (now < due) std::this_thread::sleep_until(due);
   }
-  term.print("\r" + statusLine(sim, false) + "\033[K\r\n");
+  term.print("\r" + statusLine(sim, false, std::chrono::duration<double>(Clock::now() - started).count()) +
+             "\033[K\r\n");
   out.end(sim);
   if (!opt.record.empty()) writeRecord(opt.record, opt.keys, sim.last().t, presses);
   return sim.fallen() ? kExitFell : kExitOk;

@@ -107,6 +107,71 @@ TEST(SceneRenderer, AKnownBoxLandsWhereThePinholeModelProjectsIt) {
   EXPECT_LT(std::abs(ground[0] - ground[2]), 30);  // grey
 }
 
+// A unit cube as an OBJ file, and as an ASCII STL scaled to millimetres' worth of metres.
+void writeCube(const fs::path& obj) {
+  std::ofstream f(obj);
+  for (int k = 0; k < 8; ++k) f << "v " << (k & 1 ? 0.5 : -0.5) << " " << (k & 2 ? 0.5 : -0.5) << " " << (k & 4 ? 0.5 : -0.5) << "\n";
+  const int faces[6][4] = {{1, 3, 4, 2}, {5, 6, 8, 7}, {1, 2, 6, 5}, {3, 7, 8, 4}, {1, 5, 7, 3}, {2, 4, 8, 6}};
+  for (const auto& q : faces) f << "f " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
+}
+
+TEST(Meshes, AnObjLoadsAsTrianglesAndPackageUrisResolve) {
+  const fs::path dir = tempDir("meshes");
+  fs::create_directories(dir / "my_robot" / "meshes");
+  fs::create_directories(dir / "my_robot" / "urdf");
+  std::ofstream(dir / "my_robot" / "package.xml") << "<package><name>my_robot</name></package>";
+  writeCube(dir / "my_robot" / "meshes" / "cube.obj");
+  const std::string urdf = (dir / "my_robot" / "urdf" / "r.urdf").string();
+  // a folder named like the package above the URDF; relative names against the URDF's folder
+  EXPECT_EQ(resolveMeshPath("package://my_robot/meshes/cube.obj", urdf), (dir / "my_robot" / "meshes" / "cube.obj").string());
+  EXPECT_EQ(resolveMeshPath("../meshes/cube.obj", urdf), (dir / "my_robot" / "urdf" / "../meshes/cube.obj").string());
+  EXPECT_EQ(resolveMeshPath("file:///abs/cube.stl", urdf), "/abs/cube.stl");
+  try {
+    resolveMeshPath("package://elsewhere/m.stl", urdf);
+    FAIL();
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("no package 'elsewhere'"), std::string::npos);
+  }
+  const MeshData m = loadMesh(resolveMeshPath("package://my_robot/meshes/cube.obj", urdf));
+  ASSERT_EQ(m.vertices.size(), 12u * 3 * 6);  // 6 quads as 12 triangles, 3 vertices of 6 floats
+  float lo = 1e9, hi = -1e9;
+  for (size_t k = 0; k < m.vertices.size(); k += 6)
+    for (int a = 0; a < 3; ++a) lo = std::min(lo, m.vertices[k + a]), hi = std::max(hi, m.vertices[k + a]);
+  EXPECT_FLOAT_EQ(lo, -0.5f);
+  EXPECT_FLOAT_EQ(hi, 0.5f);
+  for (size_t k = 0; k < m.vertices.size(); k += 6)  // unit normals
+    EXPECT_NEAR(std::hypot(m.vertices[k + 3], m.vertices[k + 4], m.vertices[k + 5]), 1.0, 1e-5);
+  try {
+    loadMesh((dir / "missing.stl").string());
+    FAIL();
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.stl: cannot read the mesh"), std::string::npos);
+  }
+  // drawn like a box of the same size
+  GlContext gl(320, 240);
+  SceneRenderer scene;
+  PinholeCamera cam;
+  cam.width = 320;
+  cam.height = 240;
+  cam.pose = lookAt({2.0, -1.5, 1.4}, {0.0, 0.0, 0.5});
+  SceneItem box, mesh;
+  box.pose.translation() = mesh.pose.translation() = Eigen::Vector3d(0, 0, 0.5);
+  box.scale = Eigen::Vector3d::Constant(0.6);
+  mesh.scale = box.scale;
+  mesh.shape = scene.addMesh(m);
+  cv::Mat a, b;
+  gl.begin();
+  scene.draw(cam, {}, {box});
+  gl.readBack(a);
+  gl.begin();
+  scene.draw(cam, {}, {mesh});
+  gl.readBack(b);
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  EXPECT_LT(cv::countNonZero(diff.reshape(1) > 40), 60);  // the same silhouette, to an edge pixel or so
+  fs::remove_all(dir);
+}
+
 TEST(FrameRenderer, TheComMarkerIsWhereTheCameraProjectsTheCom) {
   ViewOptions o;
   o.width = 640;

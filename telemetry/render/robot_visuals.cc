@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -72,6 +73,8 @@ std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path
 
 MeshData loadMesh(const std::string& path) {
   Assimp::Importer importer;
+  // normals smoothed across edges under 30 degrees only: a machined part keeps its edges
+  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 30.0f);
   // COLLADA files carry their unit and up axis: assimp applies them to the root transform
   const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                                                  aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
