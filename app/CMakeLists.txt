@@ -9,6 +9,7 @@ add_library(walksim_app STATIC
   terminal.cc
   teleop.cc
   diff.cc
+  signals.cc
 )
 target_compile_definitions(walksim_app PUBLIC WALKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(walksim_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -40,6 +40,7 @@ class Outputs {
   Outputs(const OutputOptions& o, const Simulation& sim, nlohmann::json head, Clock::time_point started);
   telemetry::Sinks& sinks() { return sinks_; }
   const telemetry::TimingsSink& timings() const { return timings_; }
+  telemetry::RunSummary& summary() { return summary_; }
   // Ends the run: every sink's last words, then the summary's lines on stdout.
   void end(const Simulation& sim);
 

@@ -10,6 +10,7 @@
 #include "app/config.h"
 #include "app/robot_description.h"
 #include "app/outputs.h"
+#include "app/signals.h"
 #include "sim/simulation.h"
 
 namespace walksim {
@@ -95,16 +96,26 @@ int runSession(const RunOptions& opt) {
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
   Outputs out(oo, sim, {{"session", toJson(in.session)}, {"params", toJson(in.params)}}, started);
 
-  // the loop: the session's commands and pushes, one tick at a time, until its end or a fall
+  // the loop: the session's commands and pushes, one tick at a time, until its end, a fall, a
+  // non-finite state or a stop signal
+  const StopSignals signals;
   SessionPlayer player(in.session, in.params.control_dt);
-  for (int64_t n = 0; n <= ticks && !sim.fallen(); ++n) {
+  for (int64_t n = 0; n <= ticks && !sim.fallen() && !sim.diverged() && !(n > 0 && StopSignals::received()); ++n) {
     const double t = sim.nextTime();
     while (const SessionEvent* e = player.nextPush(t))  // pushes act on the physics only
       if (in.robot) sim.push(pushLink(*e, *in.robot), Eigen::Vector3d(e->force[0], e->force[1], e->force[2]), e->push_duration);
     out.sinks().onTick(sim, sim.step(player.commandAt(t)));
   }
+  const int signal = StopSignals::received();
+  if (signal) out.summary().interrupted(signal == SIGINT ? "SIGINT" : "SIGTERM");
   out.end(sim);
-  return sim.fallen() ? kExitFell : kExitOk;
+  return exitCode(sim, signal);
+}
+
+int exitCode(const Simulation& sim, int signal) {
+  if (sim.diverged()) return kExitDiverged;
+  if (sim.fallen()) return kExitFell;
+  return signal ? kExitInterrupted + signal : kExitOk;
 }
 
 }  // namespace walksim

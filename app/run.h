@@ -38,6 +38,9 @@ constexpr int kExitOk = 0;
 constexpr int kExitError = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitFell = 3;  // the robot fell: the run ended there
+constexpr int kExitDiverged = 4;  // a non-finite state in the walker or the robot: the run ended there
+// SIGINT / SIGTERM: the run ended at a tick boundary, its files whole: 128 + the signal
+constexpr int kExitInterrupted = 128;
 
 // The walker's parameters (the config's, adapted to the robot) and the robot (null: open loop).
 struct WalkerSetup {
@@ -52,5 +55,8 @@ SimulationOptions simulationOptions(const RunOptions& opt);
 // Returns the process exit code; throws SessionError / ConfigError / std::runtime_error
 // for bad input.
 int runSession(const RunOptions& opt);
+
+// The exit code of a run that ended this way (signal: StopSignals::received()).
+int exitCode(const Simulation& sim, int signal);
 
 }  // namespace walksim

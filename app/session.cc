@@ -110,9 +110,17 @@ void readEvent(const std::string& path, const YAML::Node& e, double duration, co
     ev.kind = SessionEvent::Kind::Set;
     if (!set.IsMap()) fail(path, set, "set: expected a mapping like {vx: 0.25, vy: 0.0, wz: 0.0}");
     onlyKeys(path, set, {"vx", "vy", "wz"}, "'set'");
-    if (set["vx"]) ev.vx = number(path, set["vx"], "vx");
-    if (set["vy"]) ev.vy = number(path, set["vy"], "vy");
-    if (set["wz"]) ev.wz = number(path, set["wz"], "wz");
+    // far beyond what any walker reaches (it saturates well below): a typo, or a unit error
+    auto speed = [&](const char* k, double bound, const char* unit) {
+      const double v = number(path, set[k], k);
+      if (!(std::abs(v) <= bound))
+        fail(path, set[k], std::string(k) + ": expected a reference within +-" + std::to_string(static_cast<int>(bound)) +
+                               " " + unit + ", got " + set[k].Scalar());
+      return v;
+    };
+    if (set["vx"]) ev.vx = speed("vx", 5, "m/s");
+    if (set["vy"]) ev.vy = speed("vy", 5, "m/s");
+    if (set["wz"]) ev.wz = speed("wz", 10, "rad/s");
   } else if (const YAML::Node stop = e["stop"]) {
     ev.kind = SessionEvent::Kind::Stop;
     if (!(stop.IsNull() || (stop.IsMap() && stop.size() == 0)))

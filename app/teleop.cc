@@ -102,7 +102,7 @@ int runTeleop(TeleopOptions opt) {
     }
     if (quit && n > 0) break;
     out.sinks().onTick(sim, sim.step(keys.step(dt)));
-    if (sim.fallen()) break;
+    if (sim.fallen() || sim.diverged()) break;
     // paced to real time: wait for the tick's wall time, or say it cannot keep up
     const auto due = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((n + 1) * dt));
     const auto now = Clock::now();
@@ -117,7 +117,7 @@ int runTeleop(TeleopOptions opt) {
              "\033[K\r\n");
   out.end(sim);
   if (!opt.record.empty()) writeRecord(opt.record, opt.keys, sim.last().t, presses);
-  return sim.fallen() ? kExitFell : kExitOk;
+  return exitCode(sim, 0);  // a signal is one way of quitting a teleop session
 }
 
 }  // namespace walksim

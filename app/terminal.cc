@@ -1,5 +1,7 @@
 #include "app/terminal.h"
 
+#include "app/signals.h"
+
 #include <csignal>
 #include <cstdio>
 #include <stdexcept>
@@ -8,12 +10,6 @@
 #include <unistd.h>
 
 namespace walksim {
-namespace {
-
-volatile std::sig_atomic_t g_quit = 0;
-extern "C" void onSignal(int) { g_quit = 1; }
-
-}  // namespace
 
 RawTerminal::RawTerminal() {
   if (!isatty(STDIN_FILENO) || tcgetattr(STDIN_FILENO, &saved_) != 0)
@@ -25,20 +21,11 @@ RawTerminal::RawTerminal() {
   raw.c_cc[VMIN] = 0;
   raw.c_cc[VTIME] = 0;
   tcsetattr(STDIN_FILENO, TCSANOW, &raw);
-  struct sigaction sa {};
-  sa.sa_handler = onSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
 }
 
-RawTerminal::~RawTerminal() {
-  tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
+RawTerminal::~RawTerminal() { tcsetattr(STDIN_FILENO, TCSANOW, &saved_); }
 
-bool RawTerminal::quitRequested() { return g_quit != 0; }
+bool RawTerminal::quitRequested() { return StopSignals::received() != 0; }
 
 void RawTerminal::print(const std::string& s) {
   std::fputs(s.c_str(), stdout);

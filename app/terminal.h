@@ -8,6 +8,8 @@
 
 #include <termios.h>
 
+#include "app/signals.h"
+
 namespace walksim {
 
 class RawTerminal {
@@ -27,6 +29,7 @@ class RawTerminal {
   static bool quitRequested();
 
  private:
+  StopSignals signals_;  // SIGINT, SIGTERM: a request to quit
   termios saved_{};
   std::string pending_;  // bytes of an escape sequence split across reads
 };

@@ -28,7 +28,8 @@ Eigen::Vector4d SimulatedRobot::sole(int f) const {
 bool SimulatedRobot::fallen() const {
   const Eigen::Isometry3d T = h_->linkPose(r_.trunk_index);
   const double tilt = std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
-  return T.translation().z() < 0.8 * nominal_height_ || tilt > 30.0 * M_PI / 180.0;
+  // (negated: a NaN pose counts as a fall)
+  return !(T.translation().z() >= 0.8 * nominal_height_) || !(tilt <= 30.0 * M_PI / 180.0);
 }
 
 void SimulatedRobot::measure() {

@@ -1,6 +1,7 @@
 #include "sim/simulation.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace walksim {
 namespace {
@@ -9,6 +10,17 @@ using Clock = std::chrono::steady_clock;
 double us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
 
 }  // namespace
+
+bool Simulation::finite(const walker::WalkingReference& r) const {
+  bool ok = r.com.allFinite() && r.com_vel.allFinite() && r.com_acc.allFinite() && r.cop.allFinite() &&
+            std::isfinite(r.trunk_yaw);
+  for (const auto& f : r.foot) ok = ok && std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z) && std::isfinite(f.yaw);
+  if (robot_) {
+    const Measurement& m = robot_->measured();
+    ok = ok && m.com.allFinite() && m.com_vel.allFinite() && m.trunk.matrix().allFinite();
+  }
+  return ok;
+}
 
 Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams& params, const SimulationOptions& o)
     : p_(params), o_(o) {
@@ -66,6 +78,10 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
       fall_tick_ = n_;
       tick_.fell = true;
     }
+  }
+  if (diverge_tick_ < 0 && !finite(r)) {
+    diverge_tick_ = n_;
+    tick_.diverged = true;
   }
   tick_.landed = pg_->footsteps().size() - footsteps_;
   footsteps_ = pg_->footsteps().size();

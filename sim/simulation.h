@@ -43,6 +43,7 @@ struct Tick {
   double t = 0.0;
   bool sample = false;   // an MPC sample (the QPs were solved on this tick)
   bool fell = false;     // the robot fell on this tick (it stays fallen())
+  bool diverged = false; // a non-finite state appeared on this tick (it stays diverged())
   size_t landed = 0;     // footsteps that touched down on this tick (the last ones of footsteps())
   double cop_outside = 0.0;  // how far the planned CoP lies outside the soles on the ground [m]
   TickTimes times;
@@ -79,8 +80,12 @@ class Simulation {
   const std::vector<Eigen::Vector3d>& landings() const { return landed_; }
   bool fallen() const { return fall_tick_ >= 0; }
   double fallTime() const { return fall_tick_ * p_.control_dt; }
+  // A non-finite number in the walker's reference or the robot's measurement: the run must end.
+  bool diverged() const { return diverge_tick_ >= 0; }
+  double divergeTime() const { return diverge_tick_ * p_.control_dt; }
 
  private:
+  bool finite(const walker::WalkingReference& r) const;
   const walker::WalkerParams p_;
   const SimulationOptions o_;
   std::unique_ptr<SimulatedRobot> robot_;
@@ -96,6 +101,7 @@ class Simulation {
   size_t footsteps_ = 0;  // footsteps() seen by the last tick
   int64_t n_ = 0;
   int64_t fall_tick_ = -1;
+  int64_t diverge_tick_ = -1;
   Tick tick_;
 };
 

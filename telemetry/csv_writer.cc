@@ -1,5 +1,7 @@
 #include "telemetry/csv_writer.h"
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 namespace telemetry {
@@ -16,8 +18,12 @@ void CsvWriter::open(const std::string& path, const std::vector<std::string>& co
 }
 
 void CsvWriter::close() {
-  if (f_) std::fclose(f_);
+  if (!f_) return;
+  // a full disk or a lost file shows here at the latest: the whole file is written or it is an error
+  const bool failed = std::ferror(f_) != 0;
+  const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
+  if (failed || !closed) throw std::runtime_error(path_ + ": cannot write (" + std::strerror(errno) + ")");
 }
 
 void CsvWriter::sep() {

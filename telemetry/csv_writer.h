@@ -12,10 +12,13 @@ class CsvWriter {
   CsvWriter() = default;
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
-  ~CsvWriter() { close(); }
+  ~CsvWriter() {
+    if (f_) std::fclose(f_);  // (an unwinding run: its error is already on its way)
+  }
 
   // Throws std::runtime_error naming the file when it cannot be opened.
   void open(const std::string& path, const std::vector<std::string>& columns);
+  // Throws std::runtime_error naming the file when any of it could not be written.
   void close();
 
   CsvWriter& num(double v);

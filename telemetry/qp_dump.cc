@@ -1,5 +1,8 @@
 #include "telemetry/qp_dump.h"
 
+#include <cerrno>
+#include <cstring>
+
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -42,7 +45,16 @@ QpDump::~QpDump() {
   if (f_) std::fclose(f_);
 }
 
+void QpDump::close() {
+  if (!f_) return;
+  const bool failed = std::ferror(f_) != 0;
+  const bool closed = std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (failed || !closed) throw std::runtime_error(path_ + ": cannot write (" + std::strerror(errno) + ")");
+}
+
 void QpDump::open(const std::string& path) {
+  path_ = path;
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw std::runtime_error(path + ": cannot open for writing");
   std::fprintf(f_, "# walksim translation QPs: see telemetry/qp_dump.h for the format\n");

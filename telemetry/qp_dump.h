@@ -24,10 +24,12 @@ class QpDump {
  public:
   ~QpDump();
   void open(const std::string& path);  // throws std::runtime_error
+  void close();                        // throws std::runtime_error naming the file if a write failed
   void write(int index, double t, const walker::QpProblem& qp, const walker::QpResult& r);
 
  private:
   std::FILE* f_ = nullptr;
+  std::string path_;
 };
 
 // The dump as a sink of the simulation: every translation QP, at its sample.
@@ -39,6 +41,7 @@ class QpDumpSink : public walksim::Sink {
     const walker::TranslationQp& qp = sim.walker().translation();
     dump_.write(solves_++, tick.t, qp.problem(), qp.result());
   }
+  void onEnd(const walksim::Simulation&) override { dump_.close(); }
 
  private:
   QpDump dump_;

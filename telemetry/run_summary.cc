@@ -92,6 +92,9 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
                    {"mpc_step_us", percentiles(mpc_)},
                    {"tick_us", tick},
                    {"max_cop_violation_m", std::max(0.0, max_violation_)}};
+  j_["summary"]["interrupted"] = interrupted_.empty() ? nlohmann::json(nullptr) : nlohmann::json(interrupted_);
+  j_["summary"]["diverged"] = sim.diverged();
+  j_["summary"]["diverged_at_s"] = sim.diverged() ? nlohmann::json(sim.divergeTime()) : nlohmann::json(nullptr);
   if (physics) {
     j_["summary"]["fallen"] = sim.fallen();
     j_["summary"]["fall_time_s"] = sim.fallen() ? nlohmann::json(sim.fallTime()) : nlohmann::json(nullptr);
@@ -107,10 +110,14 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
 void RunSummary::print(const std::string& name, const std::string& out_dir) const {
   const auto& s = j_["summary"];
   const bool physics = s.contains("fallen");
+  const char* ended = physics && s["fallen"].get<bool>() ? ", FELL"
+                      : s["diverged"].get<bool>()      ? ", DIVERGED (a non-finite state)"
+                      : !s["interrupted"].is_null()    ? ", INTERRUPTED"
+                                                       : "";
   std::printf("walksim: %s: %.1f s simulated in %.2f s wall (%s), %d steps, %d QP failures%s; outputs in %s\n",
               name.c_str(), s["sim_time_s"].get<double>(), s["wall_time_s"].get<double>(),
-              physics ? "physics" : "open loop", s["steps"].get<int>(), s["qp"]["failures"].get<int>(),
-              physics && s["fallen"].get<bool>() ? ", FELL" : "", out_dir.c_str());
+              physics ? "physics" : "open loop", s["steps"].get<int>(), s["qp"]["failures"].get<int>(), ended,
+              out_dir.c_str());
   const auto& tu = s["tick_us"];
   std::printf("walksim: mean per tick: walker %.1f us", tu["mpc"]["mean"].get<double>());
   if (physics)

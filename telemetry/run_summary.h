@@ -25,6 +25,8 @@ class RunSummary : public walksim::Sink {
   // With the reports of these sinks in the summary.
   void onEnd(const walksim::Simulation& sim, const std::vector<walksim::Sink*>& reporting);
 
+  // The run was stopped by this signal (SIGINT, SIGTERM) at a tick boundary.
+  void interrupted(const std::string& signal) { interrupted_ = signal; }
   const nlohmann::json& json() const { return j_; }
   // The two summary lines on stdout: what ran, and the mean time per tick of each part.
   void print(const std::string& name, const std::string& out_dir) const;
@@ -36,6 +38,7 @@ class RunSummary : public walksim::Sink {
   std::vector<double> walker_, ik_, physics_, telemetry_, qp_, mpc_;  // [us] per tick; qp_, mpc_ per sample
   int failures_ = 0, iters_max_ = 0;
   double max_violation_ = 0.0;
+  std::string interrupted_;
 };
 
 // The video's line on stdout (its run.json section).

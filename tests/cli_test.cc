@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <chrono>
+#include <thread>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -392,6 +394,58 @@ TEST_F(Cli, TraceRateAndBadInput) {
   EXPECT_EQ(run("run " + session + " --no-physics --config " + (dir / "cfg.yaml").string()), 2);
   EXPECT_EQ(run("--help"), 0);
   EXPECT_EQ(run("run --help"), 0);
+}
+
+TEST_F(Cli, AbsurdReferencesAreRefusedAtParseTime) {
+  fs::create_directories(dir);
+  const fs::path session = dir / "huge.yaml";
+  std::ofstream(session) << "duration: 2\nevents:\n  - {t: 0, set: {vx: 1e308}}\n";
+  EXPECT_EQ(run("run " + session.string() + " --no-physics --out " + (dir / "out").string()), 2);
+  EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));
+  const int rc = std::system((kBin + " run " + session.string() + " --no-physics --out " + (dir / "out").string() +
+                              " 2> " + (dir / "err").string() + " > /dev/null").c_str());
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(slurp(dir / "err").find(session.string() + ":3: vx: expected a reference within +-5 m/s, got 1e308"),
+            std::string::npos)
+      << slurp(dir / "err");
+}
+
+TEST_F(Cli, ASignalEndsTheRunAtATickBoundaryWithWholeFiles) {
+  fs::create_directories(dir);
+  for (const char* sig : {"INT", "TERM"}) {
+    const fs::path out = dir / sig;
+    // a long run in the background, stopped after a second
+    std::system((kBin + " run " + kSrc + "/assets/sessions/stand.yaml --no-plots --out " + out.string() +
+                 " > /dev/null 2>&1 & echo $! > " + (dir / "pid").string()).c_str());
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    const std::string pid = slurp(dir / "pid");
+    std::system(("kill -" + std::string(sig) + " " + pid).c_str());
+    for (int k = 0; k < 100 && std::system(("kill -0 " + pid + " 2> /dev/null").c_str()) == 0; ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(fs::exists(out / "run.json")) << sig;
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(out / "run.json"));
+    EXPECT_EQ(j["summary"]["interrupted"], std::string("SIG") + sig);
+    EXPECT_LT(j["summary"]["sim_time_s"].get<double>(), 30.0);
+    // every row whole
+    const auto rows = readCsv(out / "trace.csv");
+    ASSERT_GT(rows.size(), 10u);
+    for (const auto& r : rows) ASSERT_EQ(r.size(), rows[0].size());
+    EXPECT_NEAR(std::stod(rows.back()[0]), j["summary"]["sim_time_s"].get<double>(), 1e-9);
+    EXPECT_TRUE(fs::exists(out / "footsteps.csv"));
+  }
+}
+
+TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  fs::create_directories(dir / "out");
+  fs::create_symlink("/dev/full", dir / "out" / "trace.csv");  // a full disk
+  const std::string s = kSrc + "/assets/sessions/paper-fig4-slow.yaml --no-physics --no-plots --out " + (dir / "out").string();
+  const int rc = std::system((kBin + " run " + s + " 2> " + (dir / "err").string() + " > /dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  EXPECT_NE(slurp(dir / "err").find("trace.csv: cannot write"), std::string::npos) << slurp(dir / "err");
+  EXPECT_NE(run("run " + kSrc + "/assets/sessions/paper-fig4-slow.yaml --no-physics --no-plots --out " +
+                (dir / "out2").string() + " --dump-qp /dev/full"),
+            0);
 }
 
 }  // namespace

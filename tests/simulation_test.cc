@@ -136,3 +136,27 @@ TEST(Simulation, TwoRunsAreTheSameBitForBit) {
 
 }  // namespace
 }  // namespace walksim
+
+namespace walksim {
+namespace {
+
+TEST(Simulation, ANonFiniteStateIsFlaggedOnceAndTheFallTestTakesNaNForAFall) {
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  SimulationOptions hold;
+  hold.drive_robot = false;
+  Simulation sim(&humanoid(), p, hold);
+  int flagged = 0;
+  for (int n = 0; n < 50; ++n) {
+    if (n == 10) sim.push(humanoid().trunk_index, Eigen::Vector3d(std::nan(""), 0, 0), 0.1);
+    const Tick& t = sim.step({});
+    flagged += t.diverged;
+    if (n < 10) EXPECT_FALSE(sim.diverged()) << n;
+  }
+  EXPECT_EQ(flagged, 1);
+  EXPECT_TRUE(sim.diverged());
+  EXPECT_NEAR(sim.divergeTime(), 0.010, 1e-12);
+  EXPECT_TRUE(sim.robot()->fallen());  // a NaN pose is no standing robot
+}
+
+}  // namespace
+}  // namespace walksim
