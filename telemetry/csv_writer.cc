@@ -17,14 +17,15 @@ void CsvWriter::open(const std::string& path, const std::vector<std::string>& co
   field_ = 0;
 }
 
-void CsvWriter::close() {
-  if (!f_) return;
-  // a full disk or a lost file shows here at the latest: the whole file is written or it is an error
-  const bool failed = std::ferror(f_) != 0;
-  const bool closed = std::fclose(f_) == 0;
-  f_ = nullptr;
-  if (failed || !closed) throw std::runtime_error(path_ + ": cannot write (" + std::strerror(errno) + ")");
+void closeChecked(std::FILE*& f, const std::string& path) {
+  if (!f) return;
+  const bool failed = std::ferror(f) != 0;
+  const bool closed = std::fclose(f) == 0;
+  f = nullptr;
+  if (failed || !closed) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
 }
+
+void CsvWriter::close() { closeChecked(f_, path_); }
 
 void CsvWriter::sep() {
   if (field_++) std::fputc(',', f_);

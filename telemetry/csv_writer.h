@@ -7,6 +7,10 @@
 
 namespace telemetry {
 
+// Closes f (and sets it null); throws std::runtime_error naming `path` if any write to it failed
+// (a full disk shows here at the latest).
+void closeChecked(std::FILE*& f, const std::string& path);
+
 class CsvWriter {
  public:
   CsvWriter() = default;

@@ -1,5 +1,7 @@
 #include "telemetry/qp_dump.h"
 
+#include "telemetry/csv_writer.h"
+
 #include <cerrno>
 #include <cstring>
 
@@ -45,13 +47,7 @@ QpDump::~QpDump() {
   if (f_) std::fclose(f_);
 }
 
-void QpDump::close() {
-  if (!f_) return;
-  const bool failed = std::ferror(f_) != 0;
-  const bool closed = std::fclose(f_) == 0;
-  f_ = nullptr;
-  if (failed || !closed) throw std::runtime_error(path_ + ": cannot write (" + std::strerror(errno) + ")");
-}
+void QpDump::close() { closeChecked(f_, path_); }
 
 void QpDump::open(const std::string& path) {
   path_ = path;

@@ -8,6 +8,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "telemetry/csv_writer.h"
+
 namespace telemetry {
 namespace {
 
@@ -170,12 +172,7 @@ void TimingsSink::onTick(const walksim::Simulation&, const walksim::Tick& tick) 
   std::fprintf(f_, "%.17g,%.17g,%.17g\n", tick.t, qp_us_, rtf_);
 }
 
-void TimingsSink::onEnd(const walksim::Simulation&) {
-  const bool ok = std::fflush(f_) == 0 && !std::ferror(f_);
-  std::fclose(f_);
-  f_ = nullptr;
-  if (!ok) throw std::runtime_error(path_ + ": cannot write");
-}
+void TimingsSink::onEnd(const walksim::Simulation&) { closeChecked(f_, path_); }
 
 VideoSink::VideoSink(const VideoOptions& o, const walksim::Simulation& sim, int64_t every)
     : rec_(o, sim.robot() ? &sim.robot()->description() : nullptr, sim.params().foot_length, sim.params().foot_width),
