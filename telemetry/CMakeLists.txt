@@ -14,6 +14,7 @@ add_library(telemetry STATIC
   footsteps_sink.cc
   plot_sink.cc
   run_summary.cc
+  timing_stats.cc
   progress_line.cc
   trace_reader.cc
   trace_diff.cc

@@ -134,7 +134,26 @@ void copMeasured(const std::string& dir, const std::string& title, const RunSeri
 
 }  // namespace
 
+void RunSeries::halve() {
+  auto keepEven = [](auto& v) {
+    size_t w = 0;
+    for (size_t k = 0; k < v.size(); k += 2) v[w++] = v[k];
+    v.resize(w);
+  };
+  for (auto* v : {&t, &ref_vx, &ref_vy, &ref_wz, &trunk_yaw, &com_x, &com_y, &com_vx, &com_vy, &cop_x, &cop_y,
+                  &foot_x[0], &foot_x[1], &foot_y[0], &foot_y[1], &foot_yaw[0], &foot_yaw[1], &meas_com_x, &meas_com_y,
+                  &meas_vx, &meas_vy, &meas_yaw, &meas_cop_x, &meas_cop_y})
+    keepEven(*v);
+  keepEven(phase);
+  stride_ *= 2;
+}
+
 void RunSeries::add(const FrameState& f) {
+  if (seen_++ % stride_ != 0) return;
+  if (t.size() >= kMaxRows) {
+    halve();
+    if ((seen_ - 1) % stride_ != 0) return;
+  }
   t.push_back(f.t);
   ref_vx.push_back(f.ref.x());
   ref_vy.push_back(f.ref.y());

@@ -19,13 +19,21 @@
 
 namespace telemetry {
 
+// The rows of a run for its figures, in bounded memory: past kMaxRows every other row is
+// dropped and then only every second, fourth, ... one is taken (a figure 1200 pixels wide shows
+// no difference), the same way whether the rows come live or from a file.
 struct RunSeries {
+  static constexpr size_t kMaxRows = 20000;
   bool measured = false;
   std::vector<double> t, ref_vx, ref_vy, ref_wz, trunk_yaw, com_x, com_y, com_vx, com_vy, cop_x, cop_y;
   std::vector<double> foot_x[2], foot_y[2], foot_yaw[2];
   std::vector<int> phase;  // 0 double, 1 left, 2 right
   std::vector<double> meas_com_x, meas_com_y, meas_vx, meas_vy, meas_yaw, meas_cop_x, meas_cop_y;
   void add(const FrameState& f);  // one trace row
+
+ private:
+  void halve();
+  size_t stride_ = 1, seen_ = 0;
 };
 
 struct FigureParams {

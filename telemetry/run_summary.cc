@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <sys/resource.h>
+
 namespace telemetry {
 namespace {
 
@@ -14,40 +16,25 @@ nlohmann::json vertices(const walker::ConvexPolygon& p) {
   return a;
 }
 
-nlohmann::json part(const std::vector<double>& v) {
-  nlohmann::json j = percentiles(v);
-  double sum = 0;
-  for (double x : v) sum += x;
-  j["mean"] = v.empty() ? 0.0 : sum / v.size();
-  return j;
-}
 
 }  // namespace
 
-nlohmann::json percentiles(std::vector<double> v) {
-  if (v.empty()) return {{"median", 0.0}, {"p99", 0.0}, {"max", 0.0}};
-  std::sort(v.begin(), v.end());
-  auto q = [&](double f) { return v[std::min(v.size() - 1, static_cast<size_t>(f * (v.size() - 1) + 0.5))]; };
-  return {{"median", q(0.5)}, {"p99", q(0.99)}, {"max", v.back()}};
-}
 
 RunSummary::RunSummary(const std::string& path, nlohmann::json head, Clock::time_point started,
                        int64_t expected_ticks)
     : path_(path), j_(std::move(head)), started_(started) {
-  for (auto* v : {&walker_, &ik_, &physics_, &telemetry_}) v->reserve(expected_ticks + 1);
-  qp_.reserve(expected_ticks / 10 + 1);
-  mpc_.reserve(expected_ticks / 10 + 1);
+  (void)expected_ticks;
 }
 
 void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tick) {
-  walker_.push_back(tick.times.walker);
+  walker_.add(tick.times.walker);
   if (sim.physics()) {
-    ik_.push_back(tick.times.ik);
-    physics_.push_back(tick.times.physics);
+    ik_.add(tick.times.ik);
+    physics_.add(tick.times.physics);
   }
   if (tick.sample) {
-    qp_.push_back(tick.times.qp);
-    mpc_.push_back(tick.times.walker);
+    qp_.add(tick.times.qp);
+    mpc_.add(tick.times.walker);
     const walker::MpcSample& s = sim.walker().lastSample();
     failures_ += s.status != walker::QpStatus::Optimal;
     iters_max_ = std::max(iters_max_, s.iterations);
@@ -76,22 +63,25 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : pg.events()) events.push_back({{"t", e.t}, {"what", e.what}});
   j_["walker_events"] = events;
-  nlohmann::json tick = {{"mpc", part(walker_)}, {"telemetry", part(telemetry_)}};
+  nlohmann::json tick = {{"mpc", walker_.json(true)}, {"telemetry", telemetry_.json(true)}};
   double total = tick["mpc"]["mean"].get<double>() + tick["telemetry"]["mean"].get<double>();
   if (physics) {
-    tick["ik"] = part(ik_);
-    tick["physics"] = part(physics_);
+    tick["ik"] = ik_.json(true);
+    tick["physics"] = physics_.json(true);
     total += tick["ik"]["mean"].get<double>() + tick["physics"]["mean"].get<double>();
   }
   tick["total_mean"] = total;
   j_["summary"] = {{"sim_time_s", sim_time},
                    {"wall_time_s", wall},
                    {"steps", static_cast<int>(pg.footsteps().size()) - 2},
-                   {"qp", {{"solves", qp_.size()}, {"failures", failures_}, {"iters_max", iters_max_},
-                           {"solve_us", percentiles(qp_)}}},
-                   {"mpc_step_us", percentiles(mpc_)},
+                   {"qp", {{"solves", qp_.count()}, {"failures", failures_}, {"iters_max", iters_max_},
+                           {"solve_us", qp_.json()}}},
+                   {"mpc_step_us", mpc_.json()},
                    {"tick_us", tick},
                    {"max_cop_violation_m", std::max(0.0, max_violation_)}};
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  j_["summary"]["peak_rss_mb"] = ru.ru_maxrss / 1024.0;  // the process's high-water mark
   j_["summary"]["interrupted"] = interrupted_.empty() ? nlohmann::json(nullptr) : nlohmann::json(interrupted_);
   j_["summary"]["diverged"] = sim.diverged();
   j_["summary"]["diverged_at_s"] = sim.diverged() ? nlohmann::json(sim.divergeTime()) : nlohmann::json(nullptr);
@@ -99,7 +89,7 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
     j_["summary"]["fallen"] = sim.fallen();
     j_["summary"]["fall_time_s"] = sim.fallen() ? nlohmann::json(sim.fallTime()) : nlohmann::json(nullptr);
     j_["summary"]["realtime_factor"] = sim_time / wall;
-    j_["summary"]["physics_tick_us"] = percentiles(physics_);
+    j_["summary"]["physics_tick_us"] = physics_.json();
   }
   for (const walksim::Sink* s : reporting) s->report(j_["summary"]);
   std::ofstream f(path_);

@@ -1,7 +1,8 @@
 #pragma once
 // run.json, and the one place that keeps a run's statistics: QP solves and failures, the
 // planned CoP's worst violation, and where each tick's wall time goes (the walker with its
-// MPC, the controller's IK, the physics step, the other sinks). Written when the run ends.
+// MPC, the controller's IK, the physics step, the other sinks), in memory that does not grow
+// with the run's length. Written when the run ends.
 #include <chrono>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/sink.h"
+#include "telemetry/timing_stats.h"
 
 namespace telemetry {
 
@@ -20,7 +22,7 @@ class RunSummary : public walksim::Sink {
   RunSummary(const std::string& path, nlohmann::json head, Clock::time_point started, int64_t expected_ticks = 0);
   void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
   // The wall time the other sinks took on the last tick.
-  void addSinkTime(double us) { telemetry_.push_back(us); }
+  void addSinkTime(double us) { telemetry_.add(us); }
   void onEnd(const walksim::Simulation& sim) override { onEnd(sim, {}); }
   // With the reports of these sinks in the summary.
   void onEnd(const walksim::Simulation& sim, const std::vector<walksim::Sink*>& reporting);
@@ -35,7 +37,7 @@ class RunSummary : public walksim::Sink {
   std::string path_;
   nlohmann::json j_;
   Clock::time_point started_;
-  std::vector<double> walker_, ik_, physics_, telemetry_, qp_, mpc_;  // [us] per tick; qp_, mpc_ per sample
+  TimingStats walker_, ik_, physics_, telemetry_, qp_, mpc_;  // [us] per tick; qp_, mpc_ per sample
   int failures_ = 0, iters_max_ = 0;
   double max_violation_ = 0.0;
   std::string interrupted_;
@@ -44,7 +46,5 @@ class RunSummary : public walksim::Sink {
 // The video's line on stdout (its run.json section).
 void printVideo(const nlohmann::json& video);
 
-// Median, 99th percentile and maximum of v.
-nlohmann::json percentiles(std::vector<double> v);
 
 }  // namespace telemetry

@@ -448,4 +448,21 @@ TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
             0);
 }
 
+TEST_F(Cli, MemoryDoesNotGrowWithTheRunsDuration) {
+  // a minute and an hour of walking, open loop, with the trace, figures and summary
+  fs::create_directories(dir);
+  double rss[2];
+  const char* durations[2] = {"60", "3600"};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path session = dir / (std::string("walk") + durations[k] + ".yaml");
+    std::ofstream(session) << "duration: " << durations[k]
+                           << "\nevents:\n  - {t: 1, set: {vx: 0.2}}\n  - {t: 30, set: {vx: 0.1, wz: 0.1}}\n";
+    ASSERT_EQ(run("run " + session.string() + " --no-physics --trace-rate 10 --out " + (dir / durations[k]).string()), 0);
+    rss[k] = nlohmann::json::parse(std::ifstream(dir / durations[k] / "run.json"))["summary"]["peak_rss_mb"].get<double>();
+  }
+  RecordProperty("peak_rss_minute_mb", std::to_string(rss[0]));
+  RecordProperty("peak_rss_hour_mb", std::to_string(rss[1]));
+  EXPECT_LT(rss[1] - rss[0], 16.0) << rss[0] << " MB for a minute, " << rss[1] << " MB for an hour";
+}
+
 }  // namespace
