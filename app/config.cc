@@ -1,5 +1,7 @@
 #include "app/config.h"
 
+#include <map>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -28,8 +30,11 @@ void applyConfig(const std::string& text, const std::string& path, walker::Walke
   }
   if (root.IsNull()) return;
   if (!root.IsMap()) throw ConfigError(path + ":1: expected a mapping of parameter names to values");
+  std::map<std::string, int> seen;  // a parameter given twice is a mistake, not a choice
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
+    if (const auto [it, fresh] = seen.emplace(key, kv.first.Mark().line + 1); !fresh)
+      throw ConfigError(at(path, kv.first) + "'" + key + "' given twice (first at line " + std::to_string(it->second) + ")");
     if (keys) keys->insert(key);
     const YAML::Node& v = kv.second;
     bool found = false;

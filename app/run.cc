@@ -28,11 +28,11 @@ struct RunInputs {
 }  // namespace
 
 int64_t traceEvery(double rate, double control_dt) {
-  if (!(rate > 0) || !std::isfinite(rate)) throw std::runtime_error("--trace-rate: expected a positive rate in Hz");
+  if (!(rate > 0) || !std::isfinite(rate)) throw std::invalid_argument("--trace-rate: expected a positive rate in Hz");
   const double every_d = 1.0 / (rate * control_dt);
   const int64_t every = std::llround(every_d);
   if (every < 1 || std::abs(every_d - every) > 1e-9)
-    throw std::runtime_error("--trace-rate: expected a divisor of the control rate (" +
+    throw std::invalid_argument("--trace-rate: expected a divisor of the control rate (" +
                              std::to_string(1.0 / control_dt) + " Hz), got " + std::to_string(rate));
   return every;
 }
@@ -67,6 +67,15 @@ RunInputs readInputs(const RunOptions& opt) {
 }  // namespace
 
 WalkerSetup readWalkerSetup(const RunOptions& opt) {
+  if (!opt.physics) {  // a flag that would change nothing is a mistake worth hearing about
+    const std::pair<bool, const char*> physics_only[] = {{!opt.drive_robot, "--hold"},
+                                                         {!opt.stabilizer, "--no-stabilizer"},
+                                                         {!opt.foot_feedback, "--no-foot-feedback"},
+                                                         {!opt.feedforward, "--no-feedforward"},
+                                                         {!opt.robot_path.empty(), "--robot"}};
+    for (const auto& [given, flag] : physics_only)
+      if (given) throw std::invalid_argument(std::string(flag) + ": only with physics, not with --no-physics");
+  }
   WalkerSetup w;
   std::set<std::string> keys;
   if (!opt.config_path.empty()) loadConfig(opt.config_path, w.params, &keys);
@@ -74,6 +83,9 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
     w.robot = std::make_unique<RobotDescription>(loadRobot(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path));
     // the walker plans for the robot's CoM height, stance and soles unless the config says otherwise
     adaptToRobot(*w.robot, w.params, keys);
+    if (std::abs(w.params.control_dt - w.robot->physics.dt) > 1e-12)
+      throw ConfigError(opt.config_path + ": control_dt: expected " + std::to_string(w.robot->physics.dt) +
+                        " s in physics (the control tick is the physics step), got " + std::to_string(w.params.control_dt));
   }
   walker::validate(w.params);
   return w;
@@ -89,7 +101,7 @@ SimulationOptions simulationOptions(const RunOptions& opt) {
 int runSession(const RunOptions& opt) {
   const auto started = Outputs::Clock::now();
   const RunInputs in = readInputs(opt);
-  std::filesystem::create_directories(in.out);
+  makeOutputFolder(in.out);
   Simulation sim(in.robot.get(), in.params, simulationOptions(opt));
   const int64_t ticks = std::llround(in.session.duration / in.params.control_dt);
   OutputOptions oo{in.out, in.session.name, in.every, ticks, opt.plots, opt.video, opt.dump_qp,
@@ -110,6 +122,14 @@ int runSession(const RunOptions& opt) {
   if (signal) out.summary().interrupted(signal == SIGINT ? "SIGINT" : "SIGTERM");
   out.end(sim);
   return exitCode(sim, signal);
+}
+
+void makeOutputFolder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw std::invalid_argument("--out " + dir.string() + ": cannot make that folder (" +
+                                (ec ? ec.message() : std::string("a file is in the way")) + ")");
 }
 
 int exitCode(const Simulation& sim, int signal) {

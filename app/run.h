@@ -6,6 +6,7 @@
 // holds the half-sitting posture while the walker plans.
 #include <string>
 
+#include <filesystem>
 #include <memory>
 
 #include "app/robot_description.h"
@@ -48,13 +49,16 @@ struct WalkerSetup {
   std::unique_ptr<RobotDescription> robot;
 };
 WalkerSetup readWalkerSetup(const RunOptions& opt);
-// Control ticks per trace row at `rate` rows per second; std::runtime_error unless a divisor.
+// Control ticks per trace row at `rate` rows per second; std::invalid_argument unless a divisor.
 int64_t traceEvery(double rate, double control_dt);
 SimulationOptions simulationOptions(const RunOptions& opt);
 
 // Returns the process exit code; throws SessionError / ConfigError / std::runtime_error
 // for bad input.
 int runSession(const RunOptions& opt);
+
+// The output folder, made if need be; std::invalid_argument naming it when it cannot be.
+void makeOutputFolder(const std::filesystem::path& dir);
 
 // The exit code of a run that ended this way (signal: StopSignals::received()).
 int exitCode(const Simulation& sim, int signal);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -29,8 +30,11 @@ double number(const std::string& path, const YAML::Node& n, const std::string& w
 
 void onlyKeys(const std::string& path, const YAML::Node& map, std::initializer_list<const char*> keys,
               const std::string& where) {
+  std::map<std::string, int> seen;  // key -> its line: a key given twice is a mistake, not a choice
   for (const auto& kv : map) {
     const std::string k = kv.first.as<std::string>();
+    if (const auto [it, fresh] = seen.emplace(k, kv.first.Mark().line + 1); !fresh)
+      fail(path, kv.first, "'" + k + "' given twice in " + where + " (first at line " + std::to_string(it->second) + ")");
     if (std::find_if(keys.begin(), keys.end(), [&](const char* a) { return k == a; }) == keys.end()) {
       std::string allowed;
       for (const char* a : keys) allowed += std::string(allowed.empty() ? "" : ", ") + a;
@@ -160,7 +164,8 @@ Session parseSession(const std::string& text, const std::string& path) {
   onlyKeys(path, root, {"duration", "events", "teleop"}, "the session");
   if (!root["duration"]) throw SessionError(path + ":1: missing 'duration' (simulated seconds)");
   s.duration = number(path, root["duration"], "duration");
-  if (s.duration <= 0) fail(path, root["duration"], "duration: expected a positive number of seconds");
+  if (s.duration <= 0 || s.duration > 1e6)
+    fail(path, root["duration"], "duration: expected a positive number of seconds, at most 1e6 (11 days)");
   if (root["teleop"]) s.teleop = readTeleop(path, root["teleop"]);
   const YAML::Node events = root["events"];
   if (events && !events.IsNull()) {
@@ -225,8 +230,10 @@ nlohmann::json toJson(const Session& s) {
 }
 
 Session loadSession(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::ate);
   if (!in) throw SessionError(path + ": cannot open the session file");
+  if (in.tellg() > (16 << 20)) throw SessionError(path + ": a session file of at most 16 MiB was expected");
+  in.seekg(0);
   std::stringstream ss;
   ss << in.rdbuf();
   return parseSession(ss.str(), path);

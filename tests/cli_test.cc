@@ -8,6 +8,7 @@
 #include <sstream>
 #include <chrono>
 #include <thread>
+#include <tuple>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -385,8 +386,8 @@ TEST_F(Cli, TraceRateAndBadInput) {
   ASSERT_EQ(run("run " + session + " --no-physics --no-plots --trace-rate 10 --out " + dir.string()), 0);
   const std::string trace = slurp(dir / "trace.csv");
   EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 1 + 101);
-  EXPECT_NE(run("run " + session + " --no-physics --trace-rate 300 --out " + dir.string()), 0);
-  EXPECT_NE(run("run /nonexistent.yaml --no-physics"), 0);
+  EXPECT_EQ(run("run " + session + " --no-physics --trace-rate 300 --out " + dir.string()), 2);
+  EXPECT_EQ(run("run /nonexistent.yaml --no-physics"), 2);
   fs::create_directories(dir);
   std::ofstream(dir / "bad.yaml") << "duration: 5\nevents:\n  - {t: 1, set: {vq: 1}}\n";
   EXPECT_EQ(run("run " + (dir / "bad.yaml").string() + " --no-physics"), 2);
@@ -463,6 +464,43 @@ TEST_F(Cli, MemoryDoesNotGrowWithTheRunsDuration) {
   RecordProperty("peak_rss_minute_mb", std::to_string(rss[0]));
   RecordProperty("peak_rss_hour_mb", std::to_string(rss[1]));
   EXPECT_LT(rss[1] - rss[0], 16.0) << rss[0] << " MB for a minute, " << rss[1] << " MB for an hour";
+}
+
+TEST_F(Cli, EveryBadInputIsExitTwoNamingTheCulprit) {
+  fs::create_directories(dir);
+  const std::string session = kSrc + "/assets/sessions/paper-fig4-slow.yaml";
+  auto error = [&](const std::string& args) {  // exit code and stderr
+    const int rc = std::system((kBin + " " + args + " 2> " + (dir / "err").string() + " > /dev/null").c_str());
+    return std::make_pair(WEXITSTATUS(rc), slurp(dir / "err"));
+  };
+  std::ofstream(dir / "twice.yaml") << "duration: 5\nduration: 6\n";
+  auto [rc, msg] = error("run " + (dir / "twice.yaml").string() + " --no-physics");
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(msg.find("twice.yaml:2: 'duration' given twice in the session (first at line 1)"), std::string::npos) << msg;
+  std::ofstream(dir / "twice-cfg.yaml") << "alpha: 1\nalpha: 2\n";
+  std::tie(rc, msg) = error("run " + session + " --no-physics --config " + (dir / "twice-cfg.yaml").string());
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(msg.find("twice-cfg.yaml:2: 'alpha' given twice (first at line 1)"), std::string::npos) << msg;
+  std::ofstream(dir / "long.yaml") << "duration: 1e9\n";
+  EXPECT_EQ(run("run " + (dir / "long.yaml").string() + " --no-physics"), 2);
+  // physics-only flags with --no-physics
+  for (const char* flag : {"--hold", "--no-stabilizer", "--no-foot-feedback", "--no-feedforward"}) {
+    std::tie(rc, msg) = error("run " + session + " --no-physics " + flag);
+    EXPECT_EQ(rc, 2) << flag;
+    EXPECT_NE(msg.find(std::string(flag) + ": only with physics"), std::string::npos) << msg;
+  }
+  // a control tick the physics does not step
+  std::ofstream(dir / "dt.yaml") << "control_dt: 0.002\n";
+  std::tie(rc, msg) = error("run " + session + " --config " + (dir / "dt.yaml").string());
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(msg.find("control_dt: expected 0.001000 s in physics"), std::string::npos) << msg;
+  // an output folder that cannot be made, an unknown option
+  std::ofstream(dir / "file") << "x";
+  std::tie(rc, msg) = error("run " + session + " --no-physics --out " + (dir / "file" / "sub").string());
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(msg.find("--out"), std::string::npos) << msg;
+  EXPECT_EQ(run("run " + session + " --bogus"), 2);
+  EXPECT_EQ(run("run"), 2);
 }
 
 }  // namespace
