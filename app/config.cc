@@ -20,7 +20,7 @@ std::string at(const std::string& path, const YAML::Node& n) {
 
 }  // namespace
 
-void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p,
+static void applyConfigYaml(const std::string& text, const std::string& path, walker::WalkerParams& p,
                  std::set<std::string>* keys) {
   YAML::Node root;
   try {
@@ -99,6 +99,15 @@ nlohmann::json toJson(const walker::WalkerParams& p) {
   j["placement_x"] = std::vector<double>(p.placement_x.data(), p.placement_x.data() + 5);
   j["placement_y"] = std::vector<double>(p.placement_y.data(), p.placement_y.data() + 5);
   return j;
+}
+
+void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p,
+                 std::set<std::string>* keys) {
+  try {
+    applyConfigYaml(text, path, p, keys);
+  } catch (const YAML::Exception& e) {  // yaml-cpp's own, with the file and line
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 }  // namespace walksim

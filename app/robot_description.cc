@@ -183,7 +183,7 @@ void readHalfSitting(const YAML::Node& hs, RobotDescription& r) {
 
 }  // namespace
 
-RobotDescription loadRobot(const std::string& given) {
+static RobotDescription loadRobotYaml(const std::string& given) {
   namespace fs = std::filesystem;
   fs::path path = given;
   if (path.extension() == ".urdf") path.replace_extension(".yaml");
@@ -213,6 +213,14 @@ RobotDescription loadRobot(const std::string& given) {
   walker::forwardKinematics(r.model, Eigen::Isometry3d::Identity(), r.half_sitting, d);
   r.half_sitting_base.translation() = -0.5 * (r.sole(0, d).pose.translation() + r.sole(1, d).pose.translation());
   return r;
+}
+
+RobotDescription loadRobot(const std::string& given) {
+  try {
+    return loadRobotYaml(given);
+  } catch (const YAML::Exception& e) {  // yaml-cpp's own, with the file and line
+    throw walker::RobotModelError(given + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 }  // namespace walksim

@@ -147,7 +147,7 @@ void readEvent(const std::string& path, const YAML::Node& e, double duration, co
 
 }  // namespace
 
-Session parseSession(const std::string& text, const std::string& path) {
+static Session parseSessionYaml(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -227,6 +227,15 @@ nlohmann::json toJson(const Session& s) {
                                  {"max_wz", k.max_wz}, {"accel_linear", k.accel_linear},
                                  {"accel_angular", k.accel_angular}, {"repeat", k.repeat}};
   return {{"name", s.name}, {"path", s.path}, {"duration", s.duration}, {"events", ev}, {"teleop", teleop}};
+}
+
+// yaml-cpp's own errors (a wrong type where a name was expected) with the file and line
+Session parseSession(const std::string& text, const std::string& path) {
+  try {
+    return parseSessionYaml(text, path);
+  } catch (const YAML::Exception& e) {
+    throw SessionError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 Session loadSession(const std::string& path) {

@@ -84,6 +84,11 @@ TEST(Config, OverridesFieldsByName) {
   EXPECT_FALSE(p.terminal_dcm);
 }
 
+TEST(Session, YamlTypeErrorsNameTheFileAndLine) {
+  EXPECT_EQ(sessionError("duration: 3\nevents:\n  - {t: 1, push: {force: [1, 0, 0], duration: 0.1, link: [a, b]}}\n"),
+            "s.yaml:3: bad conversion");
+}
+
 TEST(Session, KeyEventAndTeleopErrors) {
   EXPECT_EQ(sessionError("duration: 3\nevents:\n  - {t: 1, key: f}\n"),
             "s.yaml:3: key: 'f' is not a key of the ros layout (arrows up, down, left, right, space, or the layout's letters)");
