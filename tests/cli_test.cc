@@ -450,6 +450,9 @@ TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
 }
 
 TEST_F(Cli, MemoryDoesNotGrowWithTheRunsDuration) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer keeps freed memory in quarantine: the peak is its, not ours";
+#endif
   // a minute and an hour of walking, open loop, with the trace, figures and summary
   fs::create_directories(dir);
   double rss[2];
