@@ -111,32 +111,14 @@ int dispatch(const std::function<int()>& command) {
   }
 }
 
-}  // namespace
+// A run's folder, as the argument of render and plot.
+void addRunFolder(CLI::App* cmd, std::string& dir) {
+  cmd->add_option("dir", dir, "The run's output folder (trace.csv, footsteps.csv, run.json)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+}
 
-int main(int argc, char** argv) {
-  CLI::App app{"walksim: the linear MPC walker of Herdt, Perrin and Wieber (2010), driven by velocity"};
-  app.require_subcommand(1);
-  walksim::RunOptions opt;
-  RunFlags f;
-  std::string run_size = "1280x720", render_size = "1280x720";
-  addVideoOptions(addRun(app, opt, f), opt.video, run_size);
-  walksim::TeleopOptions topt;
-  RunFlags tf;
-  std::string teleop_size = "1280x720";
-  CLI::App* teleop = addTeleop(app, topt, tf);
-  addVideoOptions(teleop, topt.run.video, teleop_size);
-  walksim::RenderOptions ropt;
-  CLI::App* render = app.add_subcommand("render", "Re-render a finished run's video and stills from its files");
-  render->add_option("dir", ropt.dir, "The run's output folder (trace.csv, footsteps.csv, run.json)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  addVideoOptions(render, ropt.video, render_size);
-  std::string plot_dir;
-  CLI::App* plot = app.add_subcommand("plot", "Redraw every figure of a finished run from its files");
-  plot->add_option("dir", plot_dir, "The run's output folder (trace.csv, footsteps.csv, run.json)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  walksim::DiffCommand dc;
+CLI::App* addDiff(CLI::App& app, walksim::DiffCommand& dc) {
   CLI::App* diff = app.add_subcommand("diff", "Compare two runs (folders or trace files): exit 0 within tolerance, 1 not");
   diff->add_option("a", dc.a, "A run's folder or its trace.csv")->required();
   diff->add_option("b", dc.b, "Another")->required();
@@ -145,6 +127,29 @@ int main(int argc, char** argv) {
       ->take_all();
   diff->add_option("--columns", dc.columns, "Compare only these columns (comma-separated)")->delimiter(',');
   diff->add_flag("--json", dc.json, "Print the comparison as JSON");
+  return diff;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"walksim: the linear MPC walker of Herdt, Perrin and Wieber (2010), driven by velocity"};
+  app.require_subcommand(1);
+  walksim::RunOptions opt;
+  walksim::TeleopOptions topt;
+  walksim::RenderOptions ropt;
+  walksim::DiffCommand dc;
+  RunFlags f, tf;
+  std::string run_size = "1280x720", render_size = "1280x720", teleop_size = "1280x720", plot_dir;
+  addVideoOptions(addRun(app, opt, f), opt.video, run_size);
+  CLI::App* teleop = addTeleop(app, topt, tf);
+  addVideoOptions(teleop, topt.run.video, teleop_size);
+  CLI::App* render = app.add_subcommand("render", "Re-render a finished run's video and stills from its files");
+  addRunFolder(render, ropt.dir);
+  addVideoOptions(render, ropt.video, render_size);
+  CLI::App* plot = app.add_subcommand("plot", "Redraw every figure of a finished run from its files");
+  addRunFolder(plot, plot_dir);
+  CLI::App* diff = addDiff(app, dc);
   std::string robot_path = walksim::defaultRobotPath();
   CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
   info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
