@@ -11,14 +11,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-telemetry::CsvTable load(const fs::path& p) {
-  try {
-    return telemetry::CsvTable::load(p.string());
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
-}
-
 // A run's trace: the folder's trace.csv, or the file itself.
 fs::path tracePath(const std::string& x) {
   const fs::path p = x;
@@ -48,10 +40,11 @@ telemetry::DiffOptions options(const DiffCommand& c) {
 int diffRuns(const DiffCommand& c) {
   const telemetry::DiffOptions o = options(c);
   const fs::path ta = tracePath(c.a), tb = tracePath(c.b);
-  telemetry::DiffResult r = telemetry::diffTraces(load(ta), load(tb), o);
+  using telemetry::CsvTable;
+  telemetry::DiffResult r = telemetry::diffTraces(CsvTable::load(ta.string()), CsvTable::load(tb.string()), o);
   const fs::path fa = ta.parent_path() / "footsteps.csv", fb = tb.parent_path() / "footsteps.csv";
   if (fs::is_directory(c.a) && fs::is_directory(c.b) && fs::exists(fa) && fs::exists(fb))
-    telemetry::diffFootsteps(load(fa), load(fb), o, r);
+    telemetry::diffFootsteps(CsvTable::load(fa.string()), CsvTable::load(fb.string()), o, r);
   if (c.json) std::printf("%s\n", r.json().dump(2).c_str());
   else std::fputs(r.text(c.a, c.b).c_str(), stdout);
   return r.ok() ? 0 : 1;

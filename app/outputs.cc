@@ -17,12 +17,12 @@ Outputs::Outputs(const OutputOptions& o, const Simulation& sim, nlohmann::json h
       video_(makeVideo(o, sim)),
       trace_((o.dir / "trace.csv").string(), sim, o.every),
       footsteps_((o.dir / "footsteps.csv").string(), sim),
-      summary_((o.dir / "run.json").string(), std::move(head), started, o.expected_ticks),
+      summary_((o.dir / "run.json").string(), std::move(head), started),
       sinks_(summary_),
       timings_((o.dir / "timings.csv").string(), started) {
   sinks_.add(trace_);
   sinks_.add(footsteps_);
-  if (o.plots) sinks_.add(plots_.emplace(o.dir.string(), o.title, o.every, o.expected_ticks));
+  if (o.plots) sinks_.add(plots_.emplace(o.dir.string(), o.title, o.every));
   sinks_.add(timings_);
   if (video_) sinks_.add(video_->use(timings_));
   if (!o.dump_qp.empty()) sinks_.add(dump_.emplace(o.dump_qp));

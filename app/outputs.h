@@ -25,7 +25,6 @@ struct OutputOptions {
   std::filesystem::path dir;
   std::string title;           // the run's name, for the figures
   int64_t every = 1;           // control ticks per trace row
-  int64_t expected_ticks = 0;  // for reserving
   bool plots = true;
   telemetry::VideoOptions video;  // no path and no snapshots: none
   std::string dump_qp;

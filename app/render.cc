@@ -29,22 +29,32 @@ nlohmann::json readRunJson(const fs::path& dir) {
   }
 }
 
+// What render and plot read of a finished run.
+struct RunFiles {
+  nlohmann::json run;
+  CsvTable trace, footsteps;
+  explicit RunFiles(const fs::path& dir)
+      : run(readRunJson(dir)),
+        trace(CsvTable::load((dir / "trace.csv").string())),
+        footsteps(CsvTable::load((dir / "footsteps.csv").string())) {}
+  double param(const char* name) const { return run["params"][name].get<double>(); }
+};
+
 }  // namespace
 
 int renderRun(RenderOptions opt) {
   const fs::path dir = opt.dir;
-  const nlohmann::json run = readRunJson(dir);
+  const RunFiles files(dir);
+  const CsvTable& trace = files.trace;
   std::unique_ptr<RobotDescription> robot;
-  if (run.contains("robot")) robot = std::make_unique<RobotDescription>(loadRobot(run["robot"]["description"].get<std::string>()));
-  const CsvTable trace = CsvTable::load((dir / "trace.csv").string());
-  const CsvTable footsteps = CsvTable::load((dir / "footsteps.csv").string());
+  if (files.run.contains("robot"))
+    robot = std::make_unique<RobotDescription>(loadRobot(files.run["robot"]["description"].get<std::string>()));
   const bool have_timings = fs::exists(dir / "timings.csv");
   const CsvTable timings = have_timings ? CsvTable::load((dir / "timings.csv").string()) : CsvTable();
   if (!opt.video_given && opt.video.snapshots.empty()) opt.video.path = (dir / "video.mp4").string();
   opt.video.snapshot_dir = dir.string();
-  telemetry::VideoRecorder rec(opt.video, robot.get(), run["params"]["foot_length"].get<double>(),
-                               run["params"]["foot_width"].get<double>());
-  const std::vector<telemetry::FrameStep> steps = telemetry::readSteps(footsteps);
+  telemetry::VideoRecorder rec(opt.video, robot.get(), files.param("foot_length"), files.param("foot_width"));
+  const std::vector<telemetry::FrameStep> steps = telemetry::readSteps(files.footsteps);
   const telemetry::TraceFrames frames(trace, robot ? &robot->model : nullptr);
   telemetry::FrameState f;
   size_t timing = 0;  // the last timings row at or before the frame
@@ -63,21 +73,18 @@ int renderRun(RenderOptions opt) {
 
 int plotRun(const std::string& d) {
   const fs::path dir = d;
-  const nlohmann::json run = readRunJson(dir);
-  const CsvTable trace = CsvTable::load((dir / "trace.csv").string());
-  const CsvTable footsteps = CsvTable::load((dir / "footsteps.csv").string());
-  const telemetry::TraceFrames frames(trace, nullptr);
+  const RunFiles files(dir);
+  const telemetry::TraceFrames frames(files.trace, nullptr);
   telemetry::FrameState f;
   telemetry::RunSeries series;
-  for (size_t r = 0; r < trace.rows(); ++r) {
+  for (size_t r = 0; r < files.trace.rows(); ++r) {
     frames.read(r, f);
     series.add(f);
   }
-  const auto& p = run["params"];
-  telemetry::drawFigures(dir.string(), run["session"]["name"].get<std::string>(), series, telemetry::readSteps(footsteps),
-                         {p["foot_length"].get<double>(), p["foot_width"].get<double>(),
-                          p["N"].get<int>() * p["T"].get<double>()});
-  std::printf("walksim: figures of %s redrawn in %s\n", run["session"]["name"].get<std::string>().c_str(), dir.c_str());
+  const std::string name = files.run["session"]["name"].get<std::string>();
+  telemetry::drawFigures(dir.string(), name, series, telemetry::readSteps(files.footsteps),
+                         {files.param("foot_length"), files.param("foot_width"), files.param("N") * files.param("T")});
+  std::printf("walksim: figures of %s redrawn in %s\n", name.c_str(), dir.c_str());
   return 0;
 }
 

@@ -104,7 +104,7 @@ int runSession(const RunOptions& opt) {
   makeOutputFolder(in.out);
   Simulation sim(in.robot.get(), in.params, simulationOptions(opt));
   const int64_t ticks = std::llround(in.session.duration / in.params.control_dt);
-  OutputOptions oo{in.out, in.session.name, in.every, ticks, opt.plots, opt.video, opt.dump_qp,
+  OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
   Outputs out(oo, sim, {{"session", toJson(in.session)}, {"params", toJson(in.params)}}, started);
 

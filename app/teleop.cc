@@ -50,10 +50,9 @@ std::string statusLine(const Simulation& sim, bool behind, double wall) {
   int n = std::snprintf(buf, sizeof buf, "t %6.1f s  ref vx %+.2f vy %+.2f wz %+.2f", sim.last().t, c.vx, c.vy, c.wz);
   if (sim.physics()) {
     const Measurement& m = sim.measured();
-    const double yaw = yawOf(m.trunk.linear());
-    const double vx = std::cos(yaw) * m.com_vel.x() + std::sin(yaw) * m.com_vel.y();
-    const double vy = -std::sin(yaw) * m.com_vel.x() + std::cos(yaw) * m.com_vel.y();
-    n += std::snprintf(buf + n, sizeof buf - n, "  meas vx %+.2f vy %+.2f", vx, vy);
+    // in the measured trunk's heading frame, like the reference
+    const Eigen::Vector2d v = walker::rot2(yawOf(m.trunk.linear())).transpose() * m.com_vel.head<2>();
+    n += std::snprintf(buf + n, sizeof buf - n, "  meas vx %+.2f vy %+.2f", v.x(), v.y());
   }
   std::snprintf(buf + n, sizeof buf - n, "  %s  %d steps  %.2fx real time%s%s", sim.reference().phase,
                 static_cast<int>(sim.walker().footsteps().size()) - 2, wall > 0 ? sim.last().t / wall : 0.0,
@@ -75,7 +74,7 @@ int runTeleop(TeleopOptions opt) {
   RawTerminal term;  // before any output: no terminal, nothing written
   makeOutputFolder(dir);
   Simulation sim(setup.robot.get(), setup.params, simulationOptions(opt.run));
-  OutputOptions oo{dir, "teleop", every, 0, opt.run.plots, opt.run.video, opt.run.dump_qp, false, 0.0};
+  OutputOptions oo{dir, "teleop", every, opt.run.plots, opt.run.video, opt.run.dump_qp, false, 0.0};
   Session none;
   none.name = "teleop";
   none.teleop = opt.keys;

@@ -25,8 +25,7 @@ Eigen::Vector4d SimulatedRobot::sole(int f) const {
   return {c.x(), c.y(), c.z(), yawOf(T.linear())};
 }
 
-bool SimulatedRobot::fallen() const {
-  const Eigen::Isometry3d T = h_->linkPose(r_.trunk_index);
+bool SimulatedRobot::fallen(const Eigen::Isometry3d& T) const {
   const double tilt = std::acos(std::clamp(T.linear()(2, 2), -1.0, 1.0));
   // (negated: a NaN pose counts as a fall)
   return !(T.translation().z() >= 0.8 * nominal_height_) || !(tilt <= 30.0 * M_PI / 180.0);
@@ -38,7 +37,7 @@ void SimulatedRobot::measure() {
   if (!h_->cop(m_.cop)) m_.cop = m_.com.head<2>();
   for (int f = 0; f < 2; ++f) m_.sole[f] = sole(f);
   m_.trunk = h_->linkPose(r_.trunk_index);
-  m_.fallen = fallen();
+  m_.fallen = fallen(m_.trunk);
 }
 
 }  // namespace walksim

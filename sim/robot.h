@@ -42,10 +42,11 @@ class SimulatedRobot {
   // Sole f's measured pose: the sole centre's position and the link's yaw.
   Eigen::Vector4d sole(int f) const;
   // A fall: the trunk below 80% of its half-sitting height or tilted more than 30 degrees.
-  bool fallen() const;
+  bool fallen() const { return m_.fallen; }
 
  private:
   void measure();
+  bool fallen(const Eigen::Isometry3d& trunk) const;
 
   const RobotDescription& r_;
   std::unique_ptr<physics::Humanoid> h_;

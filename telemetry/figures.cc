@@ -4,15 +4,13 @@
 #include <cmath>
 
 #include "telemetry/plots.h"
+#include "walker/types.h"
 
 namespace telemetry {
 namespace {
 
-// (x, y) of a world-frame vector in the frame turned by yaw.
-void inFrame(double yaw, double x, double y, double& fx, double& fy) {
-  fx = std::cos(yaw) * x + std::sin(yaw) * y;
-  fy = -std::sin(yaw) * x + std::cos(yaw) * y;
-}
+// A world-frame vector (x, y) in the frame turned by yaw.
+Eigen::Vector2d inFrame(double yaw, double x, double y) { return walker::rot2(yaw).transpose() * Eigen::Vector2d(x, y); }
 
 Series line(const std::vector<double>& x, const std::vector<double>& y, unsigned char b, unsigned char g,
             unsigned char r, const std::string& label, int thickness) {
@@ -38,8 +36,9 @@ void velocityAndYaw(const std::string& dir, const std::string& title, const RunS
   const size_t n = s.t.size();
   std::vector<double> rvx(n), rvy(n);
   for (size_t k = 0; k < n; ++k) {  // the trunk-frame reference in the world frame
-    rvx[k] = std::cos(s.trunk_yaw[k]) * s.ref_vx[k] - std::sin(s.trunk_yaw[k]) * s.ref_vy[k];
-    rvy[k] = std::sin(s.trunk_yaw[k]) * s.ref_vx[k] + std::cos(s.trunk_yaw[k]) * s.ref_vy[k];
+    const Eigen::Vector2d v = walker::rot2(s.trunk_yaw[k]) * Eigen::Vector2d(s.ref_vx[k], s.ref_vy[k]);
+    rvx[k] = v.x();
+    rvy[k] = v.y();
   }
   std::vector<Series> vel = {line(s.t, rvx, 220, 120, 30, "ref vx", 1), line(s.t, rvy, 140, 200, 90, "ref vy", 1),
                              line(s.t, s.com_vx, 30, 30, 220, "com vx", 2), line(s.t, s.com_vy, 30, 140, 240, "com vy", 2)};
@@ -59,11 +58,19 @@ void velocityAndYaw(const std::string& dir, const std::string& title, const RunS
 void trunkFrameSpeeds(const std::string& dir, const std::string& title, const RunSeries& s, const FigureParams& p) {
   const size_t n = s.t.size();
   std::vector<double> fwd(n), lat(n), mfwd, mlat;
-  for (size_t k = 0; k < n; ++k) inFrame(s.trunk_yaw[k], s.com_vx[k], s.com_vy[k], fwd[k], lat[k]);
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d v = inFrame(s.trunk_yaw[k], s.com_vx[k], s.com_vy[k]);
+    fwd[k] = v.x();
+    lat[k] = v.y();
+  }
   if (s.measured) {
     mfwd.resize(n);
     mlat.resize(n);
-    for (size_t k = 0; k < n; ++k) inFrame(s.meas_yaw[k], s.meas_vx[k], s.meas_vy[k], mfwd[k], mlat[k]);
+    for (size_t k = 0; k < n; ++k) {
+      const Eigen::Vector2d v = inFrame(s.meas_yaw[k], s.meas_vx[k], s.meas_vy[k]);
+      mfwd[k] = v.x();
+      mlat[k] = v.y();
+    }
   }
   std::vector<Series> f4 = {line(s.t, s.ref_vx, 200, 80, 30, "reference", 2), line(s.t, fwd, 30, 30, 220, "CoM", 2)};
   if (s.measured) f4.push_back(line(s.t, mfwd, 0, 150, 255, "measured CoM", 1));
@@ -102,14 +109,12 @@ void copInSole(const std::string& dir, const std::string& title, const RunSeries
       Series plan = line({}, {}, 0, 0, 0, first ? "planned CoP" : "", 1);
       Series meas = line({}, {}, 200, 40, 200, first && s.measured ? "measured CoP" : "", 1);
       for (size_t k = a; k < b; ++k) {
-        double x, y;
-        inFrame(s.foot_yaw[f][k], s.cop_x[k] - s.foot_x[f][k], s.cop_y[k] - s.foot_y[f][k], x, y);
         plan.x.push_back((s.t[k] - t0) / (t1 - t0));
-        plan.y.push_back(x);
+        plan.y.push_back(inFrame(s.foot_yaw[f][k], s.cop_x[k] - s.foot_x[f][k], s.cop_y[k] - s.foot_y[f][k]).x());
         if (s.measured) {
-          inFrame(s.foot_yaw[f][k], s.meas_cop_x[k] - s.foot_x[f][k], s.meas_cop_y[k] - s.foot_y[f][k], x, y);
           meas.x.push_back(plan.x.back());
-          meas.y.push_back(x);
+          meas.y.push_back(
+              inFrame(s.foot_yaw[f][k], s.meas_cop_x[k] - s.foot_x[f][k], s.meas_cop_y[k] - s.foot_y[f][k]).x());
         }
       }
       if (s.measured) curves.push_back(meas);

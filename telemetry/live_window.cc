@@ -29,17 +29,16 @@ bool LiveWindowSink::hasDisplay() {
 }
 
 LiveWindowSink::LiveWindowSink(const ViewOptions& view, double fps, const walksim::Simulation& sim, int64_t every)
-    : renderer_(view, sim.robot() ? &sim.robot()->description() : nullptr, sim.params().foot_length,
+    : RowSink(every),
+      renderer_(view, sim.robot() ? &sim.robot()->description() : nullptr, sim.params().foot_length,
                 sim.params().foot_width),
-      fps_(fps),
-      every_(every) {
+      fps_(fps) {
   cv::namedWindow(kWindow, cv::WINDOW_AUTOSIZE);
 }
 
 LiveWindowSink::~LiveWindowSink() { cv::destroyWindow(kWindow); }
 
-void LiveWindowSink::onTick(const walksim::Simulation& sim, const walksim::Tick& tick) {
-  if (tick.n % every_ != 0) return;
+void LiveWindowSink::onRow(const walksim::Simulation& sim) {
   frameOf(sim, f_);
   history_.add(f_);
   if (f_.t < frames_ / fps_ - 1e-9) return;
@@ -49,7 +48,5 @@ void LiveWindowSink::onTick(const walksim::Simulation& sim, const walksim::Tick&
   cv::waitKey(1);  // lets the window draw
   ++frames_;
 }
-
-void LiveWindowSink::onEnd(const walksim::Simulation&) {}
 
 }  // namespace telemetry

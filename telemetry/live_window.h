@@ -5,26 +5,24 @@
 #include <string>
 #include <vector>
 
-#include "sim/sink.h"
 #include "telemetry/render/frame_renderer.h"
+#include "telemetry/row_sink.h"
 
 namespace telemetry {
 
-class LiveWindowSink : public walksim::Sink {
+class LiveWindowSink : public RowSink {
  public:
   LiveWindowSink(const ViewOptions& view, double fps, const walksim::Simulation& sim, int64_t every);
   ~LiveWindowSink() override;
-  void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
-  void onEnd(const walksim::Simulation& sim) override;
   int frames() const { return frames_; }
 
   // Whether a window can be opened: an X display named by DISPLAY that answers.
   static bool hasDisplay();
 
  private:
+  void onRow(const walksim::Simulation& sim) override;
   FrameRenderer renderer_;
   double fps_;
-  int64_t every_;
   int frames_ = 0;
   FrameState f_;
   FrameHistory history_;

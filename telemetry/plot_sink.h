@@ -4,23 +4,21 @@
 #include <string>
 #include <vector>
 
-#include "sim/sink.h"
 #include "telemetry/figures.h"
+#include "telemetry/row_sink.h"
 
 namespace telemetry {
 
-class PlotSink : public walksim::Sink {
+class PlotSink : public RowSink {
  public:
   // dir: the output folder; title: the run's name; `every`: the trace's row interval in ticks.
-  PlotSink(const std::string& dir, const std::string& title, int64_t every, int64_t expected_ticks = 0);
-  void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
-  void onEnd(const walksim::Simulation& sim) override;
+  PlotSink(const std::string& dir, const std::string& title, int64_t every)
+      : RowSink(every), dir_(dir), title_(title) {}
 
  private:
-  void sample(const walksim::Simulation& sim);
+  void onRow(const walksim::Simulation& sim) override;
+  void onFinish(const walksim::Simulation& sim) override;
   std::string dir_, title_;
-  int64_t every_;
-  int64_t last_ = -1;  // the tick of the last sample
   FrameState f_;
   RunSeries series_;
   std::vector<FrameStep> steps_;

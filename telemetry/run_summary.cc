@@ -20,11 +20,8 @@ nlohmann::json vertices(const walker::ConvexPolygon& p) {
 }  // namespace
 
 
-RunSummary::RunSummary(const std::string& path, nlohmann::json head, Clock::time_point started,
-                       int64_t expected_ticks)
-    : path_(path), j_(std::move(head)), started_(started) {
-  (void)expected_ticks;
-}
+RunSummary::RunSummary(const std::string& path, nlohmann::json head, Clock::time_point started)
+    : path_(path), j_(std::move(head)), started_(started) {}
 
 void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tick) {
   walker_.add(tick.times.walker);

@@ -19,7 +19,7 @@ class RunSummary : public walksim::Sink {
   using Clock = std::chrono::steady_clock;
   // head: what the driver knows (the session, the parameters, ...), kept as run.json's top
   // level; started: when the run began (its wall time counts from there).
-  RunSummary(const std::string& path, nlohmann::json head, Clock::time_point started, int64_t expected_ticks = 0);
+  RunSummary(const std::string& path, nlohmann::json head, Clock::time_point started);
   void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
   // The wall time the other sinks took on the last tick.
   void addSinkTime(double us) { telemetry_.add(us); }

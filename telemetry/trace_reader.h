@@ -9,7 +9,8 @@ namespace telemetry {
 
 class CsvTable {
  public:
-  // Throws std::runtime_error naming the file (and the line) when it cannot be read.
+  // Throws std::invalid_argument (bad input) naming the file, and the line, when it cannot be
+  // read, or (column, number) asked for what it does not have.
   static CsvTable load(const std::string& path);
 
   bool has(const std::string& column) const { return index_.count(column) > 0; }

@@ -36,22 +36,12 @@ std::vector<std::string> TraceSink::columns(const walksim::Simulation& sim) {
   return c;
 }
 
-TraceSink::TraceSink(const std::string& path, const walksim::Simulation& sim, int64_t every) : every_(every) {
+TraceSink::TraceSink(const std::string& path, const walksim::Simulation& sim, int64_t every) : RowSink(every) {
   csv_.open(path, columns(sim));
 }
 
-void TraceSink::onTick(const walksim::Simulation& sim, const walksim::Tick& tick) {
-  if (!tracedTick(tick.n, every_)) return;
-  row(sim, tick.t);
-  last_row_ = tick.n;
-}
-
-void TraceSink::onEnd(const walksim::Simulation& sim) {
-  if (sim.nextTick() > 0 && last_row_ != sim.last().n) row(sim, sim.last().t);  // the last tick always has its row
-  csv_.close();
-}
-
-void TraceSink::row(const walksim::Simulation& sim, double t) {
+void TraceSink::onRow(const walksim::Simulation& sim) {
+  const double t = sim.last().t;
   const walker::WalkingReference& r = sim.reference();
   const walker::VelocityCommand& cmd = sim.command();
   const walker::MpcSample& s = sim.walker().lastSample();

@@ -6,29 +6,23 @@
 #include <string>
 #include <vector>
 
-#include "sim/sink.h"
 #include "telemetry/csv_writer.h"
+#include "telemetry/row_sink.h"
 
 namespace telemetry {
 
-// Whether tick n is traced at one row every `every` ticks.
-inline bool tracedTick(int64_t n, int64_t every) { return n % every == 0; }
-
-class TraceSink : public walksim::Sink {
+class TraceSink : public RowSink {
  public:
   // Opens `path` (throws std::runtime_error naming it) with the columns of `sim`'s mode.
   TraceSink(const std::string& path, const walksim::Simulation& sim, int64_t every);
-  void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
-  void onEnd(const walksim::Simulation& sim) override;
 
   // The header of a trace of this simulation.
   static std::vector<std::string> columns(const walksim::Simulation& sim);
 
  private:
-  void row(const walksim::Simulation& sim, double t);
+  void onRow(const walksim::Simulation& sim) override;
+  void onFinish(const walksim::Simulation&) override { csv_.close(); }
   CsvWriter csv_;
-  int64_t every_;
-  int64_t last_row_ = -1;  // the tick of the last row written
 };
 
 }  // namespace telemetry

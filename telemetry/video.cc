@@ -175,10 +175,10 @@ void TimingsSink::onTick(const walksim::Simulation&, const walksim::Tick& tick) 
 void TimingsSink::onEnd(const walksim::Simulation&) { closeChecked(f_, path_); }
 
 VideoSink::VideoSink(const VideoOptions& o, const walksim::Simulation& sim, int64_t every)
-    : rec_(o, sim.robot() ? &sim.robot()->description() : nullptr, sim.params().foot_length, sim.params().foot_width),
-      every_(every) {}
+    : RowSink(every),
+      rec_(o, sim.robot() ? &sim.robot()->description() : nullptr, sim.params().foot_length, sim.params().foot_width) {}
 
-void VideoSink::offer(const walksim::Simulation& sim) {
+void VideoSink::onRow(const walksim::Simulation& sim) {
   frameOf(sim, f_);
   if (timings_) {
     f_.qp_us = timings_->qpMicroseconds();
@@ -186,16 +186,6 @@ void VideoSink::offer(const walksim::Simulation& sim) {
   }
   stepsOf(sim, steps_);
   rec_.offer(f_, steps_);
-  last_row_ = sim.last().n;
-}
-
-void VideoSink::onTick(const walksim::Simulation& sim, const walksim::Tick& tick) {
-  if (tick.n % every_ == 0) offer(sim);
-}
-
-void VideoSink::onEnd(const walksim::Simulation& sim) {
-  if (sim.nextTick() > 0 && last_row_ != sim.last().n) offer(sim);
-  stats_ = rec_.finish();
 }
 
 }  // namespace telemetry

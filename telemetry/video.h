@@ -18,6 +18,7 @@
 
 #include "sim/sink.h"
 #include "telemetry/render/frame_renderer.h"
+#include "telemetry/row_sink.h"
 #include "telemetry/sim_frames.h"
 
 namespace telemetry {
@@ -97,7 +98,7 @@ class TimingsSink : public walksim::Sink {
 };
 
 // The live video: a frame state from the simulation at each trace row.
-class VideoSink : public walksim::Sink {
+class VideoSink : public RowSink {
  public:
   VideoSink(const VideoOptions& o, const walksim::Simulation& sim, int64_t every);
   // The HUD shows the QP time and real-time factor these timings keep (a sink before this one).
@@ -105,15 +106,12 @@ class VideoSink : public walksim::Sink {
     timings_ = &timings;
     return *this;
   }
-  void onTick(const walksim::Simulation& sim, const walksim::Tick& tick) override;
-  void onEnd(const walksim::Simulation& sim) override;
   void report(nlohmann::json& summary) const override { summary["video"] = stats_; }
 
  private:
-  void offer(const walksim::Simulation& sim);
+  void onRow(const walksim::Simulation& sim) override;
+  void onFinish(const walksim::Simulation&) override { stats_ = rec_.finish(); }
   VideoRecorder rec_;
-  int64_t every_;
-  int64_t last_row_ = -1;
   const TimingsSink* timings_ = nullptr;
   FrameState f_;
   std::vector<FrameStep> steps_;

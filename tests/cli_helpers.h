@@ -2,7 +2,10 @@
 // Running the walksim binary from a test, as a user runs it.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +19,17 @@ inline const std::string kSrc = WALKSIM_SOURCE_DIR;
 inline int run(const std::string& args) {
   const int rc = std::system((kBin + " " + args + " > /dev/null 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// walksim ARGS: its exit code and what it wrote on stderr (stdout too with `and_stdout`).
+inline std::pair<int, std::string> runCapturing(const std::string& args, bool and_stdout = false) {
+  const auto f = std::filesystem::temp_directory_path() / ("walksim-captured-" + std::to_string(::getpid()));
+  const int rc = std::system((kBin + " " + args + (and_stdout ? " > " + f.string() + " 2>&1" : " 2> " + f.string() + " > /dev/null")).c_str());
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::filesystem::remove(f);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
 }
 
 // A fresh, empty folder of this test process: /tmp/walksim-NAME-PID.

@@ -403,12 +403,10 @@ TEST_F(Cli, AbsurdReferencesAreRefusedAtParseTime) {
   std::ofstream(session) << "duration: 2\nevents:\n  - {t: 0, set: {vx: 1e308}}\n";
   EXPECT_EQ(run("run " + session.string() + " --no-physics --out " + (dir / "out").string()), 2);
   EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));
-  const int rc = std::system((kBin + " run " + session.string() + " --no-physics --out " + (dir / "out").string() +
-                              " 2> " + (dir / "err").string() + " > /dev/null").c_str());
+  const auto [rc, err] = walksim_test::runCapturing("run " + session.string() + " --no-physics --out " + (dir / "out").string());
   EXPECT_NE(rc, 0);
-  EXPECT_NE(slurp(dir / "err").find(session.string() + ":3: vx: expected a reference within +-5 m/s, got 1e308"),
-            std::string::npos)
-      << slurp(dir / "err");
+  EXPECT_NE(err.find(session.string() + ":3: vx: expected a reference within +-5 m/s, got 1e308"), std::string::npos)
+      << err;
 }
 
 TEST_F(Cli, ASignalEndsTheRunAtATickBoundaryWithWholeFiles) {
@@ -441,9 +439,9 @@ TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
   fs::create_directories(dir / "out");
   fs::create_symlink("/dev/full", dir / "out" / "trace.csv");  // a full disk
   const std::string s = kSrc + "/assets/sessions/paper-fig4-slow.yaml --no-physics --no-plots --out " + (dir / "out").string();
-  const int rc = std::system((kBin + " run " + s + " 2> " + (dir / "err").string() + " > /dev/null").c_str());
-  EXPECT_EQ(WEXITSTATUS(rc), 1);
-  EXPECT_NE(slurp(dir / "err").find("trace.csv: cannot write"), std::string::npos) << slurp(dir / "err");
+  const auto [rc, err] = walksim_test::runCapturing("run " + s);
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(err.find("trace.csv: cannot write"), std::string::npos) << err;
   EXPECT_NE(run("run " + kSrc + "/assets/sessions/paper-fig4-slow.yaml --no-physics --no-plots --out " +
                 (dir / "out2").string() + " --dump-qp /dev/full"),
             0);
@@ -472,10 +470,7 @@ TEST_F(Cli, MemoryDoesNotGrowWithTheRunsDuration) {
 TEST_F(Cli, EveryBadInputIsExitTwoNamingTheCulprit) {
   fs::create_directories(dir);
   const std::string session = kSrc + "/assets/sessions/paper-fig4-slow.yaml";
-  auto error = [&](const std::string& args) {  // exit code and stderr
-    const int rc = std::system((kBin + " " + args + " 2> " + (dir / "err").string() + " > /dev/null").c_str());
-    return std::make_pair(WEXITSTATUS(rc), slurp(dir / "err"));
-  };
+  const auto error = [](const std::string& args) { return walksim_test::runCapturing(args); };
   std::ofstream(dir / "twice.yaml") << "duration: 5\nduration: 6\n";
   auto [rc, msg] = error("run " + (dir / "twice.yaml").string() + " --no-physics");
   EXPECT_EQ(rc, 2);

@@ -18,7 +18,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-using walksim_test::kBin;
 using walksim_test::kSrc;
 using walksim_test::run;
 

@@ -15,20 +15,11 @@
 namespace {
 
 namespace fs = std::filesystem;
-using walksim_test::kBin;
 using walksim_test::kSrc;
 using walksim_test::run;
 using walksim_test::tempDir;
 
-std::string output(const std::string& args) {
-  const fs::path f = fs::temp_directory_path() / ("walksim-diff-out-" + std::to_string(::getpid()));
-  std::system((kBin + " " + args + " > " + f.string() + " 2>&1").c_str());
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(f);
-  return ss.str();
-}
+std::string output(const std::string& args) { return walksim_test::runCapturing(args, true).second; }
 
 class Golden : public ::testing::TestWithParam<std::string> {};
 
@@ -113,27 +104,23 @@ TEST(Diff, CatchesAOneTickOneColumnChangeAndSaysWhere) {
   fs::remove_all(dir);
 }
 
+void copyButLastLine(const fs::path& from, const fs::path& to) {
+  std::ifstream in(from);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::ofstream out(to);
+  for (size_t k = 0; k + 1 < lines.size(); ++k) out << lines[k] << "\n";
+}
+
 TEST(Diff, ARunThatEndsEarlierOrStepsDifferentlyIsDifferent) {
   const fs::path dir = tempDir("diff-end");
   const fs::path golden = kSrc + "/tests/golden/sessions/paper-fig4-slow-open-loop";
   fs::create_directories(dir / "a");
   fs::copy(golden, dir / "a");
-  {  // the last row gone: it ends apart
-    std::ifstream in(golden / "trace.csv");
-    std::vector<std::string> lines;
-    for (std::string l; std::getline(in, l);) lines.push_back(l);
-    std::ofstream out(dir / "a" / "trace.csv");
-    for (size_t k = 0; k + 1 < lines.size(); ++k) out << lines[k] << "\n";
-  }
+  copyButLastLine(golden / "trace.csv", dir / "a" / "trace.csv");  // the last row gone: it ends apart
   EXPECT_EQ(run("diff " + (dir / "a").string() + " " + golden.string()), 1);
   fs::copy_file(golden / "trace.csv", dir / "a" / "trace.csv", fs::copy_options::overwrite_existing);
-  {  // one footstep fewer
-    std::ifstream in(golden / "footsteps.csv");
-    std::vector<std::string> lines;
-    for (std::string l; std::getline(in, l);) lines.push_back(l);
-    std::ofstream out(dir / "a" / "footsteps.csv");
-    for (size_t k = 0; k + 1 < lines.size(); ++k) out << lines[k] << "\n";
-  }
+  copyButLastLine(golden / "footsteps.csv", dir / "a" / "footsteps.csv");  // one footstep fewer
   EXPECT_EQ(run("diff " + (dir / "a").string() + " " + golden.string()), 1);
   fs::remove_all(dir);
 }

@@ -26,7 +26,6 @@ namespace telemetry {
 namespace {
 
 namespace fs = std::filesystem;
-using walksim_test::kBin;
 using walksim_test::kSrc;
 using walksim_test::run;
 using walksim_test::tempDir;

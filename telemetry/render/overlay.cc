@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "walker/types.h"
+
 namespace telemetry {
 namespace {
 
@@ -24,7 +26,7 @@ Eigen::Vector3d onGround(const Eigen::Vector2d& p) { return {p.x(), p.y(), 0.0};
 
 // The corners of a sole rectangle on the ground.
 std::vector<Eigen::Vector2d> soleCorners(double x, double y, double yaw, double l, double w) {
-  const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+  const Eigen::Matrix2d R = walker::rot2(yaw);
   std::vector<Eigen::Vector2d> c;
   for (const auto& d : {Eigen::Vector2d(l, w), Eigen::Vector2d(-l, w), Eigen::Vector2d(-l, -w), Eigen::Vector2d(l, -w)})
     c.push_back(Eigen::Vector2d(x, y) + R * (0.5 * d));
@@ -92,7 +94,7 @@ void drawGroundOverlay(cv::Mat& img, const PinholeCamera& cam, const FrameState&
   const Eigen::Vector2d com = f.com.head<2>();
   cv::Point c;
   if (!toPixel(cam, onGround(com), c)) return;
-  const Eigen::Matrix2d R = Eigen::Rotation2Dd(f.trunk_yaw).toRotationMatrix();
+  const Eigen::Matrix2d R = walker::rot2(f.trunk_yaw);
   const Eigen::Vector2d v = R * f.ref.head<2>();
   cv::Point q;
   if (v.norm() > 1e-3 && toPixel(cam, onGround(com + 1.5 * v), q))
@@ -109,10 +111,10 @@ void drawHud(cv::Mat& img, const FrameState& f) {
   std::snprintf(line[0], sizeof line[0], "t %6.2f s   %s", f.t, support);
   std::snprintf(line[1], sizeof line[1], "ref   vx %+.2f  vy %+.2f m/s  wz %+.2f rad/s", f.ref.x(), f.ref.y(), f.ref.z());
   if (f.measured) {  // in the measured trunk's heading frame, like the reference
-    const Eigen::Vector2d v = Eigen::Rotation2Dd(-f.meas_trunk_yaw) * f.meas_com_vel;
+    const Eigen::Vector2d v = walker::rot2(f.meas_trunk_yaw).transpose() * f.meas_com_vel;
     std::snprintf(line[2], sizeof line[2], "meas  vx %+.2f  vy %+.2f m/s", v.x(), v.y());
   } else {
-    const Eigen::Vector2d v = Eigen::Rotation2Dd(-f.trunk_yaw) * f.com_vel;
+    const Eigen::Vector2d v = walker::rot2(f.trunk_yaw).transpose() * f.com_vel;
     std::snprintf(line[2], sizeof line[2], "plan  vx %+.2f  vy %+.2f m/s", v.x(), v.y());
   }
   if (std::isnan(f.qp_us))
@@ -160,7 +162,7 @@ void drawTopView(cv::Mat& img, const FrameState& f, const FrameHistory& h, const
     std::vector<cv::Point> q;
     q.reserve(pts.size());
     for (const auto& p : pts) q.push_back(px(p));
-    if (q.size() >= 2) cv::polylines(img(cv::Rect(0, 0, img.cols, img.rows)), q, false, color, thickness, cv::LINE_AA, kShift);
+    if (q.size() >= 2) cv::polylines(img, q, false, color, thickness, cv::LINE_AA, kShift);
   };
   for (const FrameStep& st : steps) {
     if (st.t_touchdown > f.t + 1e-9) continue;

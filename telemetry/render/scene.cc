@@ -163,15 +163,30 @@ MeshData unitSphere(int rings = 12, int segments = 24) {
   return m;
 }
 
-void uniform(unsigned prog, const char* name, const Eigen::Matrix4f& M) {
-  glUniformMatrix4fv(glGetUniformLocation(prog, name), 1, GL_FALSE, M.data());
+// Towards the sun, and the planar shadow it casts: every point pushed along the rays onto
+// z = 1 mm (above the ground, so that it does not fight it for depth).
+const Eigen::Vector3f kSun = Eigen::Vector3f(-0.35f, 0.45f, 1.0f).normalized();
+
+Eigen::Matrix4d shadowProjection() {
+  Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
+  const Eigen::Vector3d L = -kSun.cast<double>();  // the rays' direction
+  S.block<3, 1>(0, 2) -= L / L.z();
+  S(2, 2) = 0.0;
+  S(2, 3) = 0.001;
+  return S;
 }
 
 }  // namespace
 
-SceneRenderer::SceneRenderer() {
+SceneRenderer::SceneRenderer() : shadow_(shadowProjection()) {
   lit_ = program(kLitVs, kLitFs);
   background_ = program(kBackgroundVs, kBackgroundFs);
+  // the uniforms' locations, once
+  for (auto [loc, name] : {std::pair{&u_.mvp, "mvp"}, {&u_.model, "model"}, {&u_.normal_matrix, "normal_matrix"},
+                           {&u_.color, "color"}, {&u_.lit, "lit"}, {&u_.sun, "sun"}, {&u_.eye, "eye"}})
+    *loc = glGetUniformLocation(lit_, name);
+  for (auto [loc, name] : {std::pair{&u_.bg_eye, "eye"}, {&u_.bg_rot, "rot"}, {&u_.bg_intrinsics, "intrinsics"}})
+    *loc = glGetUniformLocation(background_, name);
   glGenVertexArrays(1, &empty_vao_);
   shapes_.push_back(upload(unitBox()));
   shapes_.push_back(upload(unitCylinder()));
@@ -214,13 +229,14 @@ void SceneRenderer::drawItem(const SceneItem& it, const Eigen::Matrix4f& viewpro
   model.block<3, 3>(0, 0) = model.block<3, 3>(0, 0) * it.scale.asDiagonal();
   model = extra * model;
   const Eigen::Matrix4f mf = model.cast<float>();
-  uniform(lit_, "mvp", viewproj * mf);
-  uniform(lit_, "model", mf);
-  glUniform1i(glGetUniformLocation(lit_, "lit"), lit ? 1 : 0);
+  const Eigen::Matrix4f mvp = viewproj * mf;
+  glUniformMatrix4fv(u_.mvp, 1, GL_FALSE, mvp.data());
+  glUniformMatrix4fv(u_.model, 1, GL_FALSE, mf.data());
+  glUniform1i(u_.lit, lit ? 1 : 0);
   if (lit) {  // (an unlit shadow's projection is singular: no normals)
     const Eigen::Matrix3f nm = model.block<3, 3>(0, 0).inverse().transpose().cast<float>();
-    glUniformMatrix3fv(glGetUniformLocation(lit_, "normal_matrix"), 1, GL_FALSE, nm.data());
-    glUniform4fv(glGetUniformLocation(lit_, "color"), 1, it.rgba.data());
+    glUniformMatrix3fv(u_.normal_matrix, 1, GL_FALSE, nm.data());
+    glUniform4fv(u_.color, 1, it.rgba.data());
   }
   const Gpu& g = shapes_[it.shape];
   glBindVertexArray(g.vao);
@@ -238,38 +254,31 @@ void SceneRenderer::draw(const PinholeCamera& cam, const std::vector<SceneItem>&
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glUseProgram(background_);
-  glUniform3fv(glGetUniformLocation(background_, "eye"), 1, eye.data());
+  glUniform3fv(u_.bg_eye, 1, eye.data());
   const Eigen::Matrix3f rot = cam.pose.linear().cast<float>();
-  glUniformMatrix3fv(glGetUniformLocation(background_, "rot"), 1, GL_FALSE, rot.data());
-  glUniform3f(glGetUniformLocation(background_, "intrinsics"), cam.focal(), 0.5f * cam.width, 0.5f * cam.height);
+  glUniformMatrix3fv(u_.bg_rot, 1, GL_FALSE, rot.data());
+  glUniform3f(u_.bg_intrinsics, cam.focal(), 0.5f * cam.width, 0.5f * cam.height);
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
 
   glUseProgram(lit_);
-  const Eigen::Vector3f sun = Eigen::Vector3f(-0.35f, 0.45f, 1.0f).normalized();
-  glUniform3fv(glGetUniformLocation(lit_, "sun"), 1, sun.data());
-  glUniform3fv(glGetUniformLocation(lit_, "eye"), 1, eye.data());
+  glUniform3fv(u_.sun, 1, kSun.data());
+  glUniform3fv(u_.eye, 1, eye.data());
   // footprints and shadows lie on the ground, blended, without writing depth
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
   for (const SceneItem& it : flat) drawItem(it, viewproj, Eigen::Matrix4d::Identity(), true);
-  // the planar shadow: every point pushed along the sun's rays onto z = 1 mm, each pixel
-  // darkened once (stencil)
-  Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
-  const Eigen::Vector3d L = -sun.cast<double>();  // the rays' direction
-  S.block<3, 1>(0, 2) -= L / L.z();
-  S(2, 2) = 0.0;
-  S(2, 3) = 0.001;
+  // the planar shadow, each pixel darkened once (stencil)
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_EQUAL, 0, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
   const Eigen::Vector4f shade(0.0f, 0.0f, 0.05f, 0.30f);
-  glUniform4fv(glGetUniformLocation(lit_, "color"), 1, shade.data());
+  glUniform4fv(u_.color, 1, shade.data());
   for (const SceneItem& it : solid)
-    if (it.shadow) drawItem(it, viewproj, S, false);
+    if (it.shadow) drawItem(it, viewproj, shadow_, false);
   glDisable(GL_STENCIL_TEST);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);

@@ -53,6 +53,11 @@ class SceneRenderer {
   Gpu upload(const MeshData& m);
   void drawItem(const SceneItem& it, const Eigen::Matrix4f& viewproj, const Eigen::Matrix4d& extra, bool lit);
   unsigned lit_ = 0, background_ = 0;  // programs
+  struct Uniforms {  // their locations
+    int mvp, model, normal_matrix, color, lit, sun, eye;  // lit_
+    int bg_eye, bg_rot, bg_intrinsics;                    // background_
+  } u_{};
+  Eigen::Matrix4d shadow_;  // the sun's planar projection onto the ground
   unsigned empty_vao_ = 0;
   std::vector<Gpu> shapes_;
 };
