@@ -34,6 +34,7 @@ void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tic
     mpc_.add(tick.times.walker);
     const walker::MpcSample& s = sim.walker().lastSample();
     failures_ += s.status != walker::QpStatus::Optimal;
+    saturated_ += s.saturated;
     iters_max_ = std::max(iters_max_, s.iterations);
   }
   max_violation_ = std::max(max_violation_, tick.cop_outside);
@@ -57,9 +58,12 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
                        {"double_left_stance", vertices(pg.copPolygons().double_left)},
                        {"double_right_stance", vertices(pg.copPolygons().double_right)}};
   j_["placement_polygon"] = vertices(pg.placement().right_from_left);
+  const walker::ReferenceLimits& lim = pg.referenceLimits();
+  j_["reference_limits"] = {{"vx_forward", lim.vx_forward}, {"vx_backward", lim.vx_backward}, {"vy", lim.vy}, {"wz", lim.wz}};
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : pg.events()) events.push_back({{"t", e.t}, {"what", e.what}});
   j_["walker_events"] = events;
+  j_["walker_events_dropped"] = pg.eventsDropped();
   nlohmann::json tick = {{"mpc", walker_.json(true)}, {"telemetry", telemetry_.json(true)}};
   double total = tick["mpc"]["mean"].get<double>() + tick["telemetry"]["mean"].get<double>();
   if (physics) {
@@ -73,6 +77,7 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
                    {"steps", static_cast<int>(pg.footsteps().size()) - 2},
                    {"qp", {{"solves", qp_.count()}, {"failures", failures_}, {"iters_max", iters_max_},
                            {"solve_us", qp_.json()}}},
+                   {"saturated_samples", saturated_},
                    {"mpc_step_us", mpc_.json()},
                    {"tick_us", tick},
                    {"max_cop_violation_m", std::max(0.0, max_violation_)}};
@@ -91,6 +96,7 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
   for (const walksim::Sink* s : reporting) s->report(j_["summary"]);
   std::ofstream f(path_);
   f << j_.dump(2) << "\n";
+  f.close();
   if (!f) throw std::runtime_error(path_ + ": cannot write");
 }
 

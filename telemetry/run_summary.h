@@ -38,7 +38,7 @@ class RunSummary : public walksim::Sink {
   nlohmann::json j_;
   Clock::time_point started_;
   TimingStats walker_, ik_, physics_, telemetry_, qp_, mpc_;  // [us] per tick; qp_, mpc_ per sample
-  int failures_ = 0, iters_max_ = 0;
+  int failures_ = 0, iters_max_ = 0, saturated_ = 0;
   double max_violation_ = 0.0;
   std::string interrupted_;
 };

@@ -22,6 +22,8 @@ const std::vector<std::string> kMeasuredColumns = {
 // the next two footsteps the MPC previews (empty when it previews fewer)
 const std::vector<std::string> kPreviewColumns = {"next1_foot", "next1_x", "next1_y", "next1_yaw",
                                                   "next2_foot", "next2_x", "next2_y", "next2_yaw"};
+// the reference the MPC planned for: ref_* saturated to what the walker can do
+const std::vector<std::string> kWalkingColumns = {"walk_vx", "walk_vy", "walk_wz"};
 
 }  // namespace
 
@@ -33,6 +35,7 @@ std::vector<std::string> TraceSink::columns(const walksim::Simulation& sim) {
     for (int k = 0; k < model.nq(); ++k) c.push_back("q_" + model.qJoint(k).name);
   }
   c.insert(c.end(), kPreviewColumns.begin(), kPreviewColumns.end());
+  c.insert(c.end(), kWalkingColumns.begin(), kWalkingColumns.end());
   return c;
 }
 
@@ -76,6 +79,8 @@ void TraceSink::onRow(const walksim::Simulation& sim) {
     if (k < steps.size() && k < feet.size()) w.text(walker::name(feet[k]).data()).num(steps[k].x).num(steps[k].y).num(steps[k].yaw);
     else w.empty().empty().empty().empty();
   }
+  const walker::VelocityCommand& walk = sim.walker().walkingCommand();
+  w.num(walk.vx).num(walk.vy).num(walk.wz);
   w.endRow();
 }
 

@@ -12,7 +12,14 @@ struct KktResiduals {
   double primal = 0;          // largest violation of any constraint
   double dual = 0;            // most negative inequality multiplier (as a positive number)
   double complementarity = 0; // largest |lambda_i * slack_i|
+  double largest_multiplier = 0;
   double worst() const { return std::max({stationarity, primal, dual, complementarity}); }
+  // the same with stationarity and complementarity relative to the multipliers' size: a
+  // command far out of reach puts the plan on a vertex of the feasible set where they are
+  // in the thousands, and rounding with them
+  double worstRelative() const {
+    return std::max({primal, dual, stationarity / (1 + largest_multiplier), complementarity / (1 + largest_multiplier)});
+  }
 };
 
 inline KktResiduals kkt(const QpProblem& qp, const QpResult& r) {
@@ -41,6 +48,7 @@ inline KktResiduals kkt(const QpProblem& qp, const QpResult& r) {
       k.dual = std::max(k.dual, -lam);
     }
     g -= lam * a;
+    k.largest_multiplier = std::max(k.largest_multiplier, std::abs(lam));
     k.complementarity = std::max(k.complementarity, std::abs(lam * s));
   }
   k.stationarity = g.lpNorm<Eigen::Infinity>();

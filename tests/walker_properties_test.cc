@@ -205,16 +205,19 @@ TEST(WalkerBehaviour, Deterministic) {
   }
 }
 
-TEST(WalkerBehaviour, ASaturatedPlanGivesWayAFractionOfAMillimetreForASubMillimetreFootShift) {
-  // At 0.6 m/s the plan sits on the edge of what is feasible: the stance foot measured
-  // 0.19 mm behind where the plan had it leaves no feasible QP. The constraints give way by
-  // 0.5 mm, not the capturability rows altogether, and the plan stays next to the unshifted
-  // one (dropping the rows let the CoM run ahead until the robot fell).
+TEST(WalkerBehaviour, ASubMillimetreFootShiftAtTheFastestSpeedMovesThePlanByAboutAMillimetre) {
+  // At the fastest forward reference the walker can take (0.6 m/s asked, saturated to
+  // 0.35) the plan sits near the edge of what is feasible: the stance foot measured 0.19 mm
+  // behind where the plan had it must not leave it without a QP solution, and if the
+  // constraints give way it is by 0.5 mm, never the capturability rows (dropping them once
+  // let the CoM run ahead until the robot fell). The plan stays next to the unshifted one.
   const auto run = [](bool shift, std::vector<WalkerEvent>& events) {
     PatternGenerator pg{WalkerParams{}};
     VelocityCommand c;
     c.vx = 0.6;
     pg.setCommand(c);
+    EXPECT_TRUE(pg.saturated());
+    EXPECT_NEAR(pg.walkingCommand().vx, 0.35, 1e-12);
     std::vector<Eigen::Vector2d> com;
     for (int n = 0; n <= 3000; ++n) {
       if (shift && n == 500) pg.setMeasuredFoot(Foot::Left, {-1.9e-4, 0.1, 0.0});
@@ -227,14 +230,13 @@ TEST(WalkerBehaviour, ASaturatedPlanGivesWayAFractionOfAMillimetreForASubMillime
   std::vector<WalkerEvent> ev0, ev1;
   const auto a = run(false, ev0), b = run(true, ev1);
   EXPECT_TRUE(ev0.empty());
-  ASSERT_FALSE(ev1.empty());
   for (const auto& e : ev1) {
     EXPECT_NE(e.what.find("loosened by 0.5 mm"), std::string::npos) << e.t << ": " << e.what;
-    EXPECT_EQ(e.what.find("without"), std::string::npos) << e.t << ": " << e.what;
+    EXPECT_EQ(e.what.find("terminal"), std::string::npos) << e.t << ": " << e.what;
   }
   double worst = 0;
   for (size_t n = 0; n < a.size(); ++n) worst = std::max(worst, (a[n] - b[n]).norm());
-  EXPECT_LT(worst, 0.005);
+  EXPECT_LT(worst, 0.002);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace walker {
 
@@ -30,6 +31,7 @@ PatternGenerator::PatternGenerator(const WalkerParams& p, const StartPose& start
       fsm_(p),
       cop_(p),
       place_(p),
+      limits_(ReferenceLimits::of(p_)),
       oqp_(p_, m_),
       tqp_(p_, m_, cop_, place_),
       tps_(p.ticksPerSample()) {
@@ -52,6 +54,18 @@ PatternGenerator::PatternGenerator(const WalkerParams& p, const StartPose& start
     footsteps_.push_back(s);
   }
   prev_u_ = Eigen::VectorXd::Zero(2 * p.N);
+}
+
+void PatternGenerator::event(double t, std::string what) {
+  if (events_.size() < kMaxEvents) events_.push_back({t, std::move(what)});
+  else ++events_dropped_;
+}
+
+void PatternGenerator::setCommand(const VelocityCommand& c) {
+  if (!std::isfinite(c.vx) || !std::isfinite(c.vy) || !std::isfinite(c.wz))
+    throw std::invalid_argument("velocity command: expected finite vx, vy and wz");
+  cmd_ = c;
+  walk_ = limits_.saturate(c);
 }
 
 FootPose PatternGenerator::stanceBeside(Foot stance) const {
@@ -108,7 +122,7 @@ const WalkingReference& PatternGenerator::tick() {
 }
 
 void PatternGenerator::runMpc(int64_t i) {
-  const bool reference = !cmd_.isZero();
+  const bool reference = !walk_.isZero();
   const int64_t now = i * tps_;
   fsm_.advance(support_, i, reference);
   if (support_.phase == SupportPhase::Single && support_.start == i) {
@@ -126,7 +140,7 @@ void PatternGenerator::runMpc(int64_t i) {
   preview_.build(fsm_, support_, i, p_.N, reference);
 
   // §IV first: the yaws of trunk and feet over the preview
-  oqp_.solve(fsm_, preview_, trunk_, footyaw_, cmd_.wz, yaw_);
+  oqp_.solve(fsm_, preview_, trunk_, footyaw_, walk_.wz, yaw_);
   trunk_jerk_ = yaw_.jerk_trunk;
   foot_jerk_[0] = yaw_.jerk_foot[0];
   foot_jerk_[1] = yaw_.jerk_foot[1];
@@ -136,7 +150,7 @@ void PatternGenerator::runMpc(int64_t i) {
   in.cx = c_[0];
   in.cy = c_[1];
   in.support = ground_[static_cast<int>(support_.foot)];
-  in.vref = {cmd_.vx, cmd_.vy};
+  in.vref = {walk_.vx, walk_.vy};
   const bool single = support_.phase == SupportPhase::Single;
   in.swing_lands_as_step1 = single && preview_.steps() >= 1 && i + preview_.step_begin[0] == support_.end;
   Eigen::Vector3d sx(target_.x(), 0, 0), sy(target_.y(), 0, 0);  // swing state now
@@ -161,6 +175,7 @@ void PatternGenerator::runMpc(int64_t i) {
   stats_.yaw_iterations = yaw_.iterations;
   stats_.yaw_relaxed = yaw_.relaxed;
   stats_.fallback = sol_.status != QpStatus::Optimal;
+  stats_.saturated = saturated();
   const int N = p_.N;
   if (!stats_.fallback) {
     const Eigen::VectorXd& u = tqp_.result().x;
@@ -176,8 +191,7 @@ void PatternGenerator::runMpc(int64_t i) {
     const bool have = fallback_age_ < N;
     jerk_[0] = have ? prev_u_[fallback_age_] : 0.0;
     jerk_[1] = have ? prev_u_[N + fallback_age_] : 0.0;
-    events_.push_back({now * p_.control_dt, std::string("translation QP ") + toString(sol_.status) +
-                                                 ": following the previous plan"});
+    event(now * p_.control_dt, std::string("translation QP ") + toString(sol_.status) + ": following the previous plan");
   }
   if (sol_.relaxed && !stats_.fallback) {
     const auto mm = [](double m) {
@@ -186,12 +200,13 @@ void PatternGenerator::runMpc(int64_t i) {
       return std::string(b);
     };
     std::string what = "translation QP relaxed: every constraint loosened by " + mm(sol_.loosened) + " mm";
-    if (std::isinf(sol_.terminal_margin)) what += ", without the terminal capturability rows";
-    else if (sol_.terminal_margin > 0) what += ", the terminal capturability polygon grown by " + mm(sol_.terminal_margin) + " mm";
-    events_.push_back({now * p_.control_dt, what});
+    if (sol_.soft_terminal)
+      what = "translation QP relaxed: the terminal capturability rows soft (the DCM " + mm(sol_.terminal_excess) +
+             " mm outside), every other constraint loosened by " + mm(sol_.loosened) + " mm";
+    event(now * p_.control_dt, what);
   }
   if (yaw_.relaxed > 0)
-    events_.push_back({now * p_.control_dt, "orientation QP relaxed to level " + std::to_string(yaw_.relaxed)});
+    event(now * p_.control_dt, "orientation QP relaxed to level " + std::to_string(yaw_.relaxed));
 
   // re-aim the swing foot at its landing point
   if (swinging_) {

@@ -13,6 +13,7 @@
 #include "walker/orientation_preview.h"
 #include "walker/params.h"
 #include "walker/preview.h"
+#include "walker/reference_limits.h"
 #include "walker/support_fsm.h"
 #include "walker/swing_trajectory.h"
 #include "walker/translation_qp.h"
@@ -61,6 +62,7 @@ struct MpcSample {
   QpStatus yaw_status = QpStatus::Optimal;
   int yaw_iterations = 0, yaw_relaxed = 0;
   bool fallback = false;  // the translation QP failed and the previous plan was kept
+  bool saturated = false; // the command was beyond referenceLimits() and planned for saturated
 };
 
 // Something out of the ordinary (a QP failure and its fallback).
@@ -86,7 +88,10 @@ class PatternGenerator {
   PatternGenerator(const PatternGenerator&) = delete;
   PatternGenerator& operator=(const PatternGenerator&) = delete;
 
-  void setCommand(const VelocityCommand& c) { cmd_ = c; }
+  // The velocity reference from the next tick on, in the trunk frame. The MPC plans for it
+  // saturated to referenceLimits() (walkingCommand()); a non-finite one is refused
+  // (std::invalid_argument).
+  void setCommand(const VelocityCommand& c);
   // Closes the loop on the feet (a simulated or real robot): at the next MPC sample the sole
   // of `f`, if it is on the ground, is where this measured pose says, so that the steps after
   // it are planned from where it landed. Ignored while f is in the air.
@@ -94,7 +99,10 @@ class PatternGenerator {
     measured_[static_cast<int>(f)] = measured;
     have_measured_[static_cast<int>(f)] = true;
   }
-  const VelocityCommand& command() const { return cmd_; }
+  const VelocityCommand& command() const { return cmd_; }  // as asked
+  const VelocityCommand& walkingCommand() const { return walk_; }  // as planned for
+  bool saturated() const { return walk_.vx != cmd_.vx || walk_.vy != cmd_.vy || walk_.wz != cmd_.wz; }
+  const ReferenceLimits& referenceLimits() const { return limits_; }
 
   // Advance one control tick and return the reference for the new tick's time; the first
   // call returns t = 0.
@@ -103,7 +111,10 @@ class PatternGenerator {
   const WalkingReference& reference() const { return ref_; }
   const MpcSample& lastSample() const { return stats_; }
   const std::vector<Footstep>& footsteps() const { return footsteps_; }
+  // The first kMaxEvents events; those past it are only counted.
   const std::vector<WalkerEvent>& events() const { return events_; }
+  int64_t eventsDropped() const { return events_dropped_; }
+  static constexpr size_t kMaxEvents = 1000;
   const SupportState& support() const { return support_; }
   // The footsteps the last MPC sample previewed (F-bar, eq. 13), in order, and their feet.
   const std::vector<FootPose>& previewedSteps() const { return sol_.steps; }
@@ -125,16 +136,18 @@ class PatternGenerator {
   void runMpc(int64_t i);
   void interpolate(int64_t n);
   FootPose stanceBeside(Foot stance) const;
+  void event(double t, std::string what);
 
   const WalkerParams p_;
   const JerkIntegration m_;
   const SupportFsm fsm_;
   const CopPolygons cop_;
   const FootPlacement place_;
+  const ReferenceLimits limits_;
   OrientationPreview oqp_;
   TranslationQp tqp_;
 
-  VelocityCommand cmd_;
+  VelocityCommand cmd_, walk_;  // as asked, and saturated
   int64_t n_ = 0;  // next tick to produce
   int tps_;        // ticks per sample
   SupportState support_;
@@ -171,6 +184,7 @@ class PatternGenerator {
   WalkingReference ref_;
   std::vector<Footstep> footsteps_;
   std::vector<WalkerEvent> events_;
+  int64_t events_dropped_ = 0;
 };
 
 }  // namespace walker

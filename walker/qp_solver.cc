@@ -79,6 +79,23 @@ double QpSolver::slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) co
   return (id - meq - 2 * mA) % 2 == 0 ? x[k] - qp.lb[k] : qp.ub[k] - x[k];
 }
 
+// How far (scaled by the row's norm) a dependent constraint may be violated and still be
+// taken as satisfied: rounding only.
+double QpSolver::acceptable(const QpProblem& qp, int id) const {
+  const int meq = qp.meq(), mA = qp.mA();
+  double b;
+  if (id < meq) {
+    b = qp.beq[id];
+  } else if (id < meq + 2 * mA) {
+    const int r = (id - meq) / 2;
+    b = (id - meq) % 2 == 0 ? qp.lA[r] : qp.uA[r];
+  } else {
+    const int k = (id - meq - 2 * mA) / 2;
+    b = (id - meq - 2 * mA) % 2 == 0 ? qp.lb[k] : qp.ub[k];
+  }
+  return 1e3 * opt_.feas_tol * (1.0 + std::abs(b));
+}
+
 // Range-space factorisation of the active set: W = L^-1 A_W' (n x k, one column per active
 // constraint) and S = A_W Q^-1 A_W' = W'W = Rs'Rs (Rs upper triangular, k x k).
 
@@ -300,18 +317,21 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     int p = -1;
     double worst = -opt_.feas_tol;
     Ax_.noalias() = qp.A * x;
+    // a constraint once accepted within rounding (isActive_ 2) is looked at again: the
+    // steps since may have moved x off it by more than rounding
+    const auto candidate = [&](int id, double s) {
+      if (isActive_[id] == 1) return;
+      if (isActive_[id] == 2 && -s <= acceptable(qp, id)) return;
+      if (s < worst) { worst = s; p = id; }
+    };
     for (int r = 0; r < mA; ++r) {
       const int lo = meq + 2 * r;
-      const double sl = (Ax_[r] - qp.lA[r]) / rownorm_[lo], su = (qp.uA[r] - Ax_[r]) / rownorm_[lo];
-      if (!isActive_[lo] && sl < worst) { worst = sl; p = lo; }
-      if (!isActive_[lo + 1] && su < worst) { worst = su; p = lo + 1; }
+      candidate(lo, (Ax_[r] - qp.lA[r]) / rownorm_[lo]);
+      candidate(lo + 1, (qp.uA[r] - Ax_[r]) / rownorm_[lo]);
     }
-    for (int id = meq + 2 * mA; id < total; ++id) {
-      if (isActive_[id]) continue;
-      const double s = slack(qp, id, x);
-      if (s < worst) { worst = s; p = id; }
-    }
+    for (int id = meq + 2 * mA; id < total; ++id) candidate(id, slack(qp, id, x));
     if (p < 0) break;  // optimal
+    isActive_[p] = 0;
     normalOf(qp, p, a, b);
     double lam_p = 0.0;
     for (;;) {
@@ -329,11 +349,12 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
         if (tj < t1) { t1 = tj; l = j; }
       }
       // primal step: the t that makes constraint p active
-      const bool independent = rho2 > opt_.dependence_tol * dir_.head(n).squaredNorm();
+      // (n active rows span everything: a new one depends on them whatever rounding says)
+      const bool independent = k_ < n && rho2 > opt_.dependence_tol * dir_.head(n).squaredNorm();
       const double zn = z_.head(n).dot(a);
       const double t2 = independent && zn > 0.0 ? -slack(qp, p, x) / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
-        if (-slack(qp, p, x) <= 1e3 * opt_.feas_tol * rownorm_[p] * (1.0 + std::abs(b))) {
+        if (-slack(qp, p, x) <= acceptable(qp, p) * rownorm_[p]) {
           isActive_[p] = 2;  // dependent and violated by rounding only: accept as is
           break;
         }
@@ -359,6 +380,20 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     }
   }
   exportActiveSet(out);
+  // x is updated step by step: at an ill-conditioned vertex (as many active rows as unknowns)
+  // it can drift off the active rows. Such an "optimum" is refused rather than returned.
+  Ax_.noalias() = qp.A * x;
+  for (int id = 0; id < total; ++id) {
+    double s;
+    if (id < meq) s = -std::abs(qp.Aeq.row(id).dot(x) - qp.beq[id]);
+    else if (id < meq + 2 * mA) {
+      const int r = (id - meq) / 2;
+      s = (id - meq) % 2 == 0 ? Ax_[r] - qp.lA[r] : qp.uA[r] - Ax_[r];
+    } else {
+      s = slack(qp, id, x);
+    }
+    if (s < -opt_.accept_tol) return QpStatus::Infeasible;
+  }
   return QpStatus::Optimal;
 }
 

@@ -65,6 +65,8 @@ class QpSolver {
   struct Options {
     int max_iter = 200;              // add/drop steps before MaxIterations
     double feas_tol = 1e-10;         // accepted violation, scaled by the row's norm
+    double accept_tol = 1e-6;        // the most any row or bound of the returned x may be violated
+                                     // (in the row's own units): past it the solve failed
     double dependence_tol = 1e-12;   // a new row this close to the active span is dependent
     double psd_mu = 1e-2;            // proximal weight (relative to max diag Q) when Q is singular
     int psd_max_outer = 200;         // proximal iterations
@@ -85,6 +87,7 @@ class QpSolver {
                          const std::vector<int>& warm, QpResult& out);
   void normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd> a, double& b) const;
   double slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) const;
+  double acceptable(const QpProblem& qp, int id) const;
   double direction(const Eigen::Ref<const Eigen::VectorXd>& a);
   bool addToFactor(double rho2);
   void dropFromFactor(int pos);

@@ -1,7 +1,6 @@
 #include "walker/translation_qp.h"
 
 #include <cmath>
-#include <limits>
 
 namespace walker {
 
@@ -43,11 +42,12 @@ void TranslationQp::supportRows(int row0, const ConvexPolygon& poly, double yaw,
 }
 
 void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
-                          bool terminal) {
+                          Terminal terminal) {
   const int N = m_.N, m = pv.steps();
-  const int n = 2 * (N + m);
+  const bool soft = terminal == Terminal::Soft;
+  const int n = 2 * (N + m) + (soft ? 1 : 0);  // u of eq. (18), then the slack of the soft rows
   const int ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;  // blocks of u, eq. (18)
-  const int ncop = 4 * N, nplace = 5 * m, nterm = terminal ? 4 : 0;
+  const int ncop = 4 * N, nplace = 5 * m, nterm = terminal != Terminal::None ? 4 : 0;
   qp_.resize(n, 0, ncop + nplace + nterm, true);
 
   // per-sample references: velocity rotated by the previewed trunk yaw, and the known part
@@ -89,7 +89,7 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     Qx(fxo + col - 1, fxo + col - 1) += gamma_[j - 1];
   }
   Qx.block(fxo, ox, m, N) = Qx.block(ox, fxo, N, m).transpose();
-  qp_.Q.bottomRightCorner(N + m, N + m) = Qx;
+  qp_.Q.block(N + m, N + m, N + m, N + m) = Qx;
 
   // linear term (21)
   for (int b = 0; b < 2; ++b) {
@@ -127,7 +127,9 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   }
 
   // foot placement (34)-(35): footstep k inside the polygon of the previous support
+  const bool frozen = in.swing_lands_as_step1 && m >= 1 && landingFrozen(p_, in.time_to_touchdown);
   for (int k = 1; k <= m; ++k) {
+    if (k == 1 && frozen) continue;  // its landing point is fixed (below), chosen inside the polygon
     const Foot landing = pv.step_foot[k - 1];
     const int jb = pv.step_begin[k - 1];
     const ConvexPolygon& poly = place_.of(landing);
@@ -160,11 +162,21 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     const double xy0 = m_.Sp.row(N - 1).dot(in.cy) + iw * m_.Sv.row(N - 1).dot(in.cy);
     supportRows(ncop + nplace, cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][N], xiRow_, xx0, xy0,
                 pv.column[N], in, m);
+    if (soft) {
+      // a' u - sigma <= b, sigma >= 0, at the price kSoftLinear sigma + kSoftQuadratic sigma^2 / 2:
+      // an exact penalty, so the DCM leaves the polygon only when nothing else is feasible,
+      // and by the least it can
+      const int sg = n - 1;
+      qp_.A.block(ncop + nplace, sg, nterm, 1).setConstant(-1.0);
+      qp_.lb[sg] = 0.0;
+      qp_.Q(sg, sg) = kSoftQuadratic;
+      qp_.p[sg] = kSoftLinear;
+    }
   }
 
   // swing-foot reach (36), and the frozen landing point just before touch-down
   if (in.swing_lands_as_step1 && m >= 1) {
-    if (landingFrozen(p_, in.time_to_touchdown)) {
+    if (frozen) {
       qp_.lb[fxo] = qp_.ub[fxo] = in.swing_target.x();
       qp_.lb[fyo] = qp_.ub[fyo] = in.swing_target.y();
     } else {
@@ -179,7 +191,7 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
 
 void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
                           TranslationSolution& out) {
-  build(pv, yaw, in, p_.terminal_dcm);
+  build(pv, yaw, in, p_.terminal_dcm ? Terminal::Hard : Terminal::None);
   const int N = m_.N, m = pv.steps();
   // hot start: the last active set, CoP rows moved one sample earlier, placement rows one
   // footstep earlier when a step was taken in between
@@ -209,36 +221,37 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   }
   solver_.solve(qp_, shifted_, res_);
   out.iterations = res_.iterations;
-  out.relaxed = false;
-  out.loosened = out.terminal_margin = 0.0;
+  out.relaxed = out.soft_terminal = false;
+  out.loosened = out.terminal_excess = 0.0;
   // Infeasible: the plan sat on the edge of what is feasible and the measured feet moved it
   // past (a fraction of a millimetre can do it when a speed saturates). The constraints give
   // way by the least that restores feasibility, so the new plan stays next to the last one:
-  // every row a little, up to 8 mm; then the capturability rows (ours, not the paper's)
-  // more, from 2 to 16 cm; then without them. Only the bounds change (every row is one-sided,
-  // lA = -inf), so the QP is not built again until the terminal rows go.
+  // every row a little, up to 8 mm (only the bounds change: every row is one-sided, lA =
+  // -inf). When that is not enough the state has left what the capturability rows (ours,
+  // not the paper's) can hold -- a command changed faster than the feet can follow: they
+  // become soft, at an exact penalty, so the DCM ends outside the last polygon by the least
+  // amount any plan can achieve while the CoP rows hold. Without the penalty the CoM would
+  // run ahead of the feet just beyond the horizon and never come back.
   if (res_.status != QpStatus::Optimal) {
-    uA0_ = qp_.uA;
-    const auto retry = [&](double loosen, double margin) {
+    const auto retry = [&](double loosen) {
       qp_.uA = uA0_;
-      qp_.uA.tail(nterm).array() += margin;
       qp_.uA.array() += loosen;
       solver_.solve(qp_, shifted_, res_);
       out.iterations += res_.iterations;
       out.relaxed = true;
       out.loosened = loosen;
-      out.terminal_margin = margin;
       return res_.status == QpStatus::Optimal;
     };
+    uA0_ = qp_.uA;
     bool ok = false;
-    for (int k = 0; k < 5 && !ok; ++k) ok = retry(0.0005 * (1 << k), 0.0);  // 0.5 to 8 mm
-    for (int k = 0; k < 4 && !ok && nterm > 0; ++k) ok = retry(0.008, 0.02 * (1 << k));  // 2 to 16 cm
+    for (int k = 0; k < 5 && !ok; ++k) ok = retry(0.0005 * (1 << k));  // 0.5 to 8 mm
     if (!ok && nterm > 0) {
-      build(pv, yaw, in, false);
-      qp_.uA.array() += 0.008;
-      solver_.solve(qp_, shifted_, res_);
-      out.iterations += res_.iterations;
-      out.terminal_margin = std::numeric_limits<double>::infinity();
+      build(pv, yaw, in, Terminal::Soft);
+      out.soft_terminal = true;
+      uA0_ = qp_.uA;
+      ok = retry(0.0);
+      if (!ok) ok = retry(0.008);
+      if (ok) out.terminal_excess = res_.x[qp_.n() - 1];
     }
   }
   out.status = res_.status;

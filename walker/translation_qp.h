@@ -33,10 +33,10 @@ struct TranslationSolution {
   int iterations = 0;
   int active = 0;
   // The constraints gave way, the least that made the QP feasible: every row loosened by
-  // `loosened` (m), then the terminal capturability polygon grown by `terminal_margin` (m),
-  // or, when no margin helped, the terminal rows dropped (terminal_margin infinite).
-  bool relaxed = false;
-  double loosened = 0.0, terminal_margin = 0.0;
+  // `loosened` (m), and when that was not enough the terminal capturability rows made soft:
+  // the DCM at the horizon's end lies `terminal_excess` (m) outside its polygon.
+  bool relaxed = false, soft_terminal = false;
+  double loosened = 0.0, terminal_excess = 0.0;
 };
 
 class TranslationQp {
@@ -52,7 +52,10 @@ class TranslationQp {
   int nJerk() const { return m_.N; }
 
  private:
-  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, bool terminal);
+  // The capturability rows at the horizon's end: as constraints, at an exact penalty, or none.
+  enum class Terminal { Hard, Soft, None };
+  static constexpr double kSoftLinear = 1e4, kSoftQuadratic = 1e6;  // per metre outside
+  void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, Terminal terminal);
   void supportRows(int row0, const ConvexPolygon& poly, double yaw, const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
                    double px0, double py0, int col, const TranslationInput& in, int m);
 

@@ -1,0 +1,97 @@
+// Safety prevails for any command: random teleoperation far beyond what the walker can do,
+// changing every 50 ms to every 3 s, never makes the plan diverge, a QP fail or the planned
+// CoP leave the sole by more than the relaxation's 8 mm; the MPC plans for the command
+// saturated to what the walker can do; a non-finite command is refused.
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "tests/random_teleop.h"
+
+namespace walker {
+namespace {
+
+TEST(ReferenceLimits, AreWhatTheStepTimingThePlacementPolygonAndTheFeetAngleAllow) {
+  const ReferenceLimits l = ReferenceLimits::of(WalkerParams{});
+  EXPECT_NEAR(l.vx_forward, 0.28 / 0.8, 1e-12);   // the longest step, once per step period
+  EXPECT_NEAR(l.vx_backward, 0.28 / 0.8, 1e-12);
+  EXPECT_NEAR(l.vy, (0.4 - 0.2) / 1.6, 1e-12);    // a wide step out, a narrow one in
+  EXPECT_NEAR(l.wz, 0.35 / 0.8, 1e-12);           // feet_angle_max per step
+  const VelocityCommand s = l.saturate({1e308, -0.05, -7.0});
+  EXPECT_EQ(s.vx, l.vx_forward);
+  EXPECT_EQ(s.vy, -0.05);
+  EXPECT_EQ(s.wz, -l.wz);
+}
+
+TEST(AnyCommand, ANonFiniteCommandIsRefused) {
+  PatternGenerator pg{WalkerParams{}};
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(pg.setCommand({nan, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(pg.setCommand({0, inf, 0}), std::invalid_argument);
+  EXPECT_THROW(pg.setCommand({0, 0, -inf}), std::invalid_argument);
+  EXPECT_TRUE(pg.command().isZero());  // the refused command did not replace the last one
+}
+
+TEST(AnyCommand, AnAbsurdSpeedIsSaturatedAndThePlanStaysFinite) {
+  WalkerParams p;
+  PatternGenerator pg(p);
+  pg.setCommand({1e308, -1e8, 1e300});
+  EXPECT_TRUE(pg.saturated());
+  for (int n = 0; n <= 5000; ++n) {
+    const WalkingReference& r = pg.tick();
+    ASSERT_TRUE(test::finite(r)) << n;
+    ASSERT_LT(r.com_vel.head<2>().norm(), 1.0) << n;
+    if (n % p.ticksPerSample() == 0) {
+      ASSERT_FALSE(pg.lastSample().fallback) << n;
+      ASSERT_TRUE(pg.lastSample().saturated) << n;
+    }
+  }
+}
+
+TEST(AnyCommand, ThreeOrdinaryCommandsThatOnceMadeThePlanDivergeAreWalked) {
+  // -0.30/0.08/-0.34, then 0.01/-0.45/0.11, then 0.08/0.76/-0.50: the last one, sideways six
+  // times faster than any step allows while turning, sent the CoM to 8.5e6 m/s
+  WalkerParams p;
+  PatternGenerator pg(p);
+  double vmax = 0, cop = 0;
+  for (int n = 0; n <= 8000; ++n) {
+    const double t = n * p.control_dt;
+    pg.setCommand(t < 1.0 ? VelocityCommand{-0.30, 0.08, -0.34}
+                  : t < 2.0 ? VelocityCommand{0.01, -0.45, 0.11} : VelocityCommand{0.08, 0.76, -0.50});
+    const WalkingReference& r = pg.tick();
+    vmax = std::max(vmax, r.com_vel.head<2>().norm());
+    cop = std::max(cop, r.copOutside(pg.copPolygons()));
+    if (n % p.ticksPerSample() == 0) ASSERT_FALSE(pg.lastSample().fallback) << t;
+  }
+  EXPECT_LT(vmax, 0.5);
+  EXPECT_LT(cop, 0.008);
+  EXPECT_GT(pg.footsteps().size(), 8u);  // it walks on
+}
+
+// 200 sessions of 20 s: a new command every 50 ms, 200 ms, 1 s or 3 s, vx and vy in
+// [-1, 1] m/s, wz in [-1.5, 1.5] rad/s. (bench_robustness runs 10,000.)
+class RandomTeleopSessions : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomTeleopSessions, NeverDivergeNeverFailAQpAndKeepTheCopInTheSole) {
+  const double holds[] = {0.05, 0.2, 1.0, 3.0};
+  for (int k = 0; k < 25; ++k) {
+    test::RandomTeleop s;
+    s.seed = static_cast<uint64_t>(GetParam() * 25 + k + 1);
+    s.hold = holds[s.seed % 4];
+    const test::Outcome o = test::drive(s);
+    SCOPED_TRACE("seed " + std::to_string(s.seed) + ", a command every " + std::to_string(s.hold) + " s");
+    EXPECT_EQ(o.nonfinite, 0);
+    EXPECT_EQ(o.qp_failures, 0);
+    EXPECT_EQ(o.samples, 201);
+    EXPECT_LT(o.max_com_speed, 1.0);      // twice the fastest the walker goes
+    EXPECT_LE(o.max_cop_outside, 0.008);  // the relaxation's most
+    EXPECT_LT(o.worst_kkt, 1e-6);
+    EXPECT_TRUE(o.within_limits);
+  }
+}
+INSTANTIATE_TEST_SUITE_P(EightBatches, RandomTeleopSessions, ::testing::Range(0, 8));
+
+}  // namespace
+}  // namespace walker

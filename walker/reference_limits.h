@@ -1,0 +1,36 @@
+#pragma once
+// What the walker can do at most, from its own parameters: a step lasts step_period, lands
+// inside the foot-placement polygon (§V, Fig. 1) and turns the feet apart by at most
+// feet_angle_max (30). A velocity reference beyond these is saturated before the MPC sees it:
+// the QP could not track it anyway, and a reference far out of reach drives the plan to the
+// edge of what is feasible, where a quickly changing command can leave no feasible QP.
+#include <algorithm>
+
+#include "walker/params.h"
+#include "walker/types.h"
+
+namespace walker {
+
+struct ReferenceLimits {
+  double vx_forward = 0, vx_backward = 0;  // [m/s], both >= 0
+  double vy = 0;                           // sideways, either way [m/s]
+  double wz = 0;                           // yaw rate, either way [rad/s]
+
+  // One step forward (or back) of the longest the polygon allows per step period; sideways,
+  // a step out as wide as it allows and one in as narrow (two periods); a turn of
+  // feet_angle_max per step.
+  static ReferenceLimits of(const WalkerParams& p) {
+    ReferenceLimits l;
+    const double wide = -p.placement_y.minCoeff(), narrow = -p.placement_y.maxCoeff();
+    l.vx_forward = std::max(0.0, p.placement_x.maxCoeff()) / p.step_period;
+    l.vx_backward = std::max(0.0, -p.placement_x.minCoeff()) / p.step_period;
+    l.vy = std::max(0.0, wide - narrow) / (2.0 * p.step_period);
+    l.wz = p.feet_angle_max / p.step_period;
+    return l;
+  }
+  VelocityCommand saturate(const VelocityCommand& c) const {
+    return {std::clamp(c.vx, -vx_backward, vx_forward), std::clamp(c.vy, -vy, vy), std::clamp(c.wz, -wz, wz)};
+  }
+};
+
+}  // namespace walker
