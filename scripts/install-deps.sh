@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs walksim's build and test dependencies from Debian 12's archive.
-# Idempotent: when every package is already present it does nothing.
+# Idempotent: when every package is already present it does nothing. Extra package names
+# given as arguments are installed too (scripts/fuzz.sh asks for clang this way).
 set -euo pipefail
 
 PACKAGES=(
@@ -10,6 +11,7 @@ PACKAGES=(
   libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
   libopencv-dev ffmpeg libassimp-dev tmux xvfb x11-utils
   libegl-dev libgl-dev libgles-dev libopengl-dev libglvnd-dev libegl-mesa0 libgl1-mesa-dri
+  "$@"
 )
 
 missing=()

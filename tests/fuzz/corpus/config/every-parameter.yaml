@@ -1,0 +1,36 @@
+N: 16
+T: 0.1
+alpha: 1.0
+alpha_yaw: 1.0
+beta: 50.0
+beta_yaw: 1.0
+com_height: 0.814
+control_dt: 0.001
+cop_margin: 0.04
+double_support: 0.1
+ds_to_ss_delay: 0.4
+epsilon: 1e-05
+epsilon_yaw: 1e-06
+feet_angle_max: 0.35
+feet_distance: 0.2
+first_swing: "right"
+foot_length: 0.22
+foot_trunk_acc_max: 10.0
+foot_trunk_angle_in: 0.524
+foot_trunk_angle_out: 0.785
+foot_trunk_rate_max: 1.5
+foot_width: 0.14
+g: 9.81
+gamma: 0.0001
+gamma_double: 0.1
+gamma_yaw: 0.01
+placement_x: [-0.28, -0.2, 0.0, 0.2, 0.28]
+placement_y: [-0.2, -0.3, -0.4, -0.3, -0.2]
+qp_max_iter: 200
+sl: 2
+step_period: 0.8
+swing_freeze: 0.1
+swing_height: 0.05
+swing_vmax_x: 1.0
+swing_vmax_y: 1.0
+terminal_dcm: true
