@@ -4,9 +4,12 @@
 // failure, the worst planned CoP outside the sole [m] and the worst CoM speed [m/s]. All of
 // the first two must be 0. (`bench_robustness --benchmark_filter=/100$` for a quick look.)
 // And in physics: sessions of 30 s of the same commands (a new one every 50 ms) with the
-// humanoid walking in Bullet; counters: falls, QP failures, divergences.
+// humanoid walking in Bullet (counters: falls, QP failures, divergences); and a simulated hour
+// of feasible teleop in physics, its memory sampled every simulated minute.
 #include <cmath>
 #include <cstdio>
+
+#include <unistd.h>
 
 #include <benchmark/benchmark.h>
 
@@ -74,6 +77,54 @@ void PhysicsRandomTeleop(benchmark::State& st) {
   st.counters["simulated_s"] = sim_s;
 }
 BENCHMARK(PhysicsRandomTeleop)->Arg(10)->Arg(100)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The resident set size now [MB] (not the high-water mark).
+double rssMb() {
+  long pages = 0, resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * (sysconf(_SC_PAGESIZE) / 1048576.0);
+}
+
+// A simulated hour in physics of feasible random teleop (a new command every 2 s within
+// 0.25 m/s forward or back, 0.1 m/s sideways, 0.3 rad/s), the loop as `walksim run` drives it
+// but without outputs: memory is sampled every simulated minute. Counters: falls, the RSS after
+// the first minute and its growth to the end [MB].
+void PhysicsHour(benchmark::State& st) {
+  const walksim::RobotDescription robot = walksim::loadRobot(walksim::defaultRobotPath());
+  walker::WalkerParams p;
+  walksim::adaptToRobot(robot, p, {});
+  double first = 0, last = 0, most = 0;
+  bool fell = false;
+  for (auto _ : st) {
+    walker::test::RandomTeleop s;
+    s.seed = 7;
+    s.hold = 2.0;
+    s.duration = 3600.0;
+    s.max_vx = 0.25;
+    s.max_vy = 0.1;
+    s.max_wz = 0.3;
+    walksim::Simulation sim(&robot, p);
+    const int64_t ticks = std::llround(s.duration / p.control_dt), minute = std::llround(60.0 / p.control_dt);
+    for (int64_t n = 0; n <= ticks && !sim.fallen(); ++n) {
+      sim.step(s.at(n, p.control_dt));
+      if (n % minute == 0 && n > 0) {
+        last = rssMb();
+        if (n == minute) first = last;
+        most = std::max(most, last);
+      }
+    }
+    fell = sim.fallen();
+    if (fell) std::fprintf(stderr, "the hour fell at %.2f s\n", sim.fallTime());
+  }
+  st.counters["fell"] = fell;
+  st.counters["rss_after_1min_mb"] = first;
+  st.counters["rss_growth_mb"] = most - first;
+  st.counters["rss_end_mb"] = last;
+}
+BENCHMARK(PhysicsHour)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

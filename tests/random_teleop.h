@@ -16,17 +16,17 @@ struct RandomTeleop {
   uint64_t seed = 1;
   double duration = 20.0;  // [s]
   double hold = 0.05;      // a new command this often [s]
-  double max_v = 1.0, max_wz = 1.5;
+  double max_vx = 1.0, max_vy = 1.0, max_wz = 1.5;
 
   // The command in force at tick n (a pure function of the seed and n).
   VelocityCommand at(int64_t n, double control_dt) const {
     const int64_t k = static_cast<int64_t>(std::floor(n * control_dt / hold + 1e-9));
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(k));
-    std::uniform_real_distribution<double> v(-max_v, max_v), w(-max_wz, max_wz);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
     VelocityCommand c;
-    c.vx = v(rng);
-    c.vy = v(rng);
-    c.wz = w(rng);
+    c.vx = max_vx * u(rng);
+    c.vy = max_vy * u(rng);
+    c.wz = max_wz * u(rng);
     return c;
   }
 };
