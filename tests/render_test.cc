@@ -250,5 +250,31 @@ TEST(Video, BadOptionsAndAnUnwritableFileFailBeforeTheRun) {
   fs::remove_all(dir);
 }
 
+TEST(FrameHistory, StaysBoundedOverAnHourOfFramesAndKeepsItsStartAndItsLastSecondsWhole) {
+  FrameHistory h;
+  FrameState f;
+  f.measured = true;
+  const int frames = 3600 * 30;  // an hour at 30 frames a second
+  for (int k = 0; k < frames; ++k) {
+    f.t = k / 30.0;
+    f.com = Eigen::Vector3d(f.t, 0.0, 0.8);
+    f.cop = f.meas_cop = Eigen::Vector2d(f.t, 1.0);
+    f.meas_com = f.com;
+    h.add(f);
+    ASSERT_LE(h.t.size(), FrameHistory::kMax);
+  }
+  ASSERT_EQ(h.com.size(), h.t.size());
+  ASSERT_EQ(h.meas_cop.size(), h.t.size());
+  EXPECT_EQ(h.t.front(), 0.0);
+  for (size_t k = 1; k < h.t.size(); ++k) {
+    ASSERT_LT(h.t[k - 1], h.t[k]);
+    ASSERT_EQ(h.com[k].x(), h.t[k]);  // the arrays stay parallel
+    ASSERT_EQ(h.meas_cop[k].x(), h.t[k]);
+  }
+  // the last kRecent frames as they came (the CoP trail's half second and more)
+  for (size_t k = 0; k < FrameHistory::kRecent; ++k)
+    EXPECT_DOUBLE_EQ(h.t[h.t.size() - 1 - k], (frames - 1 - static_cast<int>(k)) / 30.0);
+}
+
 }  // namespace
 }  // namespace telemetry

@@ -52,7 +52,10 @@ struct FrameState {
 // The past of the run that a frame draws: one entry per trace row so far.
 struct FrameHistory {
   std::vector<double> t;
-  std::vector<Eigen::Vector2d> com, meas_com, cop, meas_cop;
+  std::vector<Eigen::Vector2d> com, meas_com, cop, meas_cop;  // meas_*: empty, or parallel to t
+  // Bounded whatever the run's length: past kMax points the older ones are thinned to every
+  // second (the top view's path keeps its shape), the last kRecent (the CoP trail) kept whole.
+  static constexpr size_t kMax = 20000, kRecent = 2000;
   void add(const FrameState& f) {
     t.push_back(f.t);
     com.push_back(f.com.head<2>());
@@ -61,6 +64,25 @@ struct FrameHistory {
       meas_com.push_back(f.meas_com.head<2>());
       meas_cop.push_back(f.meas_cop);
     }
+    if (t.size() > kMax) thin();
+  }
+
+ private:
+  template <class V>
+  void thin(V& v, size_t older) {
+    if (v.size() != t.size()) return;
+    size_t w = 0;
+    for (size_t r = 0; r < older; r += 2) v[w++] = v[r];
+    for (size_t r = older; r < v.size(); ++r) v[w++] = v[r];
+    v.resize(w);
+  }
+  void thin() {
+    const size_t older = t.size() - kRecent;
+    thin(com, older);
+    thin(cop, older);
+    thin(meas_com, older);
+    thin(meas_cop, older);
+    thin(t, older);  // last: the others compare their size with it
   }
 };
 
