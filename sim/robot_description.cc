@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace walksim {
 namespace {
@@ -40,6 +42,40 @@ walker::StartPose startPose(const RobotDescription& robot) {
   return s;
 }
 
+namespace {
+// The parameters adaptToRobot derived, validated: one out of range is the robot's fault (its
+// posture, soles or hips), so the error names the robot file and what the value came from.
+void blameTheRobot(const RobotDescription& robot, const walker::WalkerParams& p, const std::set<std::string>& set_by_config) {
+  try {
+    walker::validate(p);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const auto field = [&](const char* name) {
+      return what.find(std::string("'") + name + "'") != std::string::npos && !set_by_config.count(name);
+    };
+    char buf[256];
+    std::string why;
+    if (field("com_height")) {
+      std::snprintf(buf, sizeof buf, "the CoM of its half-sitting posture is %.3f m above the soles", p.com_height);
+      why = buf;
+    } else if (field("feet_distance")) {
+      std::snprintf(buf, sizeof buf, "its soles stand %.3f m apart in half-sitting", p.feet_distance);
+      why = buf;
+    } else if (field("foot_length") || field("foot_width") ||
+               (field("cop_margin") && !(set_by_config.count("foot_length") && set_by_config.count("foot_width")))) {
+      std::snprintf(buf, sizeof buf, "its soles (feet.*.sole_length x sole_width: %.3f x %.3f m) leave no room for the CoP "
+                    "inside cop_margin %.3f m of their edges", p.foot_length, p.foot_width, p.cop_margin);
+      why = buf;
+    } else if (field("foot_trunk_angle_in") || field("foot_trunk_angle_out")) {
+      why = "its hip yaw joints' limits leave the feet no turn";
+    } else {
+      throw;
+    }
+    throw walker::RobotModelError(robot.path + ": this robot does not suit the walker: " + why + " (" + what + ")");
+  }
+}
+}  // namespace
+
 void adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p, const std::set<std::string>& set_by_config) {
   walker::RobotData d(robot.model);
   walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, d);
@@ -61,6 +97,7 @@ void adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p, const 
   }
   if (!set_by_config.count("foot_trunk_angle_in")) p.foot_trunk_angle_in = in;
   if (!set_by_config.count("foot_trunk_angle_out")) p.foot_trunk_angle_out = out;
+  blameTheRobot(robot, p, set_by_config);
 }
 
 nlohmann::json describe(const RobotDescription& robot, double com_height) {

@@ -447,6 +447,25 @@ TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
             0);
 }
 
+TEST_F(Cli, ARobotThatDoesNotSuitTheWalkerIsBlamedNotTheWalkersParameters) {
+  // soles 2 cm wide leave no room for the 4 cm CoP margin: the robot file is at fault
+  fs::create_directories(dir);
+  for (const char* ext : {".urdf", ".yaml"}) fs::copy_file(kSrc + "/tests/assets/mini_biped" + ext, dir / (std::string("mini_biped") + ext));
+  std::string yaml;
+  {
+    std::ifstream in(dir / "mini_biped.yaml");
+    yaml.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  for (size_t at; (at = yaml.find("sole_width: 0.09")) != std::string::npos;) yaml.replace(at, 16, "sole_width: 0.02");
+  std::ofstream(dir / "narrow.yaml") << yaml;
+  const auto [rc, err] = walksim_test::runCapturing("run " + kSrc + "/assets/sessions/stand.yaml --no-plots --robot " +
+                                                    (dir / "narrow.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(err.find("narrow.yaml: this robot does not suit the walker: its soles"), std::string::npos) << err;
+  EXPECT_NE(err.find("0.160 x 0.020"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));  // refused before any output
+}
+
 TEST_F(Cli, MemoryDoesNotGrowWithTheRunsDuration) {
 #ifdef __SANITIZE_ADDRESS__
   GTEST_SKIP() << "AddressSanitizer keeps freed memory in quarantine: the peak is its, not ours";
