@@ -239,5 +239,18 @@ TEST(WalkerBehaviour, ASubMillimetreFootShiftAtTheFastestSpeedMovesThePlanByAbou
   EXPECT_LT(worst, 0.002);
 }
 
+TEST(WalkerBehaviour, WithoutCopCentringEveryQpIsStillSolved) {
+  // gamma = 0 (and in double support too): nothing weighs a footstep but the constraints, and
+  // the QP is only semidefinite without the least footstep weight the walker adds
+  WalkerParams p;
+  p.gamma = 0.0;
+  p.gamma_double = 0.0;
+  const Walk w = walk(walksim::loadSession(kSessions + "paper-fig3.yaml"), p);
+  EXPECT_EQ(w.failures, 0);
+  EXPECT_EQ(w.solves, 201);
+  EXPECT_LT(w.worst_kkt, 1e-8);
+  EXPECT_EQ(w.steps.size(), 25u);  // as with centring: 23 steps and the two initial stances
+}
+
 }  // namespace
 }  // namespace walker

@@ -1,5 +1,6 @@
 #include "walker/translation_qp.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace walker {
@@ -88,6 +89,10 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     Qx.col(fxo + col - 1).head(N) -= UzG_.row(j - 1).transpose();
     Qx(fxo + col - 1, fxo + col - 1) += gamma_[j - 1];
   }
+  // with gamma = 0 nothing weighs a footstep in single support (only the constraints place it):
+  // a least weight keeps Q positive definite, so the problem stays strictly convex (its
+  // solution unique) and the fast factorisation applies; the defaults weigh more already
+  for (int k = 0; k < m; ++k) Qx(fxo + k, fxo + k) = std::max(Qx(fxo + k, fxo + k), kLeastFootstepWeight);
   Qx.block(fxo, ox, m, N) = Qx.block(ox, fxo, N, m).transpose();
   qp_.Q.block(N + m, N + m, N + m, N + m) = Qx;
 

@@ -55,6 +55,7 @@ class TranslationQp {
   // The capturability rows at the horizon's end: as constraints, at an exact penalty, or none.
   enum class Terminal { Hard, Soft, None };
   static constexpr double kSoftLinear = 1e4, kSoftQuadratic = 1e6;  // per metre outside
+  static constexpr double kLeastFootstepWeight = 1e-6;
   void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, Terminal terminal);
   void supportRows(int row0, const ConvexPolygon& poly, double yaw, const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
                    double px0, double py0, int col, const TranslationInput& in, int m);
