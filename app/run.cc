@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -135,7 +136,13 @@ void makeOutputFolder(const std::filesystem::path& dir) {
 int exitCode(const Simulation& sim, int signal) {
   if (sim.diverged()) return kExitDiverged;
   if (sim.fallen()) return kExitFell;
-  return signal ? kExitInterrupted + signal : kExitOk;
+  if (signal) return kExitInterrupted + signal;
+  if (const int64_t n = sim.walker().qpFailures()) {
+    std::fprintf(stderr, "walksim: the walker failed: %lld translation QPs had no solution (it followed its previous plan; "
+                 "run.json's walker_events says when)\n", static_cast<long long>(n));
+    return kExitWalkerFailed;
+  }
+  return kExitOk;
 }
 
 }  // namespace walksim

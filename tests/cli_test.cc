@@ -447,6 +447,16 @@ TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
             0);
 }
 
+TEST_F(Cli, ARunInWhichTheWalkerFailedSaysSoAndExitsFive) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "one-iteration.yaml") << "qp_max_iter: 1\n";  // no QP is solved in one step
+  const auto [rc, err] = walksim_test::runCapturing("run " + kSrc + "/assets/sessions/paper-fig4-slow.yaml --no-physics --no-plots --config " +
+                                                    (dir / "one-iteration.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(rc, 5);
+  EXPECT_NE(err.find("the walker failed:"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "run.json"));  // the run went on to its end, every file whole
+}
+
 TEST_F(Cli, ARobotThatDoesNotSuitTheWalkerIsBlamedNotTheWalkersParameters) {
   // soles 2 cm wide leave no room for the 4 cm CoP margin: the robot file is at fault
   fs::create_directories(dir);

@@ -188,6 +188,7 @@ void PatternGenerator::runMpc(int64_t i) {
   } else {
     // keep following the last feasible plan, shifted by the samples since it was made
     ++fallback_age_;
+    ++qp_failures_;
     const bool have = fallback_age_ < N;
     jerk_[0] = have ? prev_u_[fallback_age_] : 0.0;
     jerk_[1] = have ? prev_u_[N + fallback_age_] : 0.0;

@@ -114,6 +114,8 @@ class PatternGenerator {
   // The first kMaxEvents events; those past it are only counted.
   const std::vector<WalkerEvent>& events() const { return events_; }
   int64_t eventsDropped() const { return events_dropped_; }
+  // MPC samples whose translation QP had no solution (the previous plan was followed).
+  int64_t qpFailures() const { return qp_failures_; }
   static constexpr size_t kMaxEvents = 1000;
   const SupportState& support() const { return support_; }
   // The footsteps the last MPC sample previewed (F-bar, eq. 13), in order, and their feet.
@@ -184,7 +186,7 @@ class PatternGenerator {
   WalkingReference ref_;
   std::vector<Footstep> footsteps_;
   std::vector<WalkerEvent> events_;
-  int64_t events_dropped_ = 0;
+  int64_t events_dropped_ = 0, qp_failures_ = 0;
 };
 
 }  // namespace walker
