@@ -252,5 +252,38 @@ TEST(WalkerBehaviour, WithoutCopCentringEveryQpIsStillSolved) {
   EXPECT_EQ(w.steps.size(), 25u);  // as with centring: 23 steps and the two initial stances
 }
 
+TEST(WalkerBehaviour, AStopSettlesBetweenTheFeetWithinOneAndAHalfSeconds) {
+  // whatever the walk that stops, within 1.5 s of the last landing the planned CoM is within
+  // 5 mm of the feet's middle and slower than 1 mm/s, and stays so
+  const WalkerParams p;
+  int cases = 0;
+  for (double vx : {-0.2, 0.0, 0.2, 0.3})
+    for (double vy : {-0.1, 0.0, 0.1})
+      for (double wz : {-0.3, 0.0, 0.3}) {
+        if (vx == 0 && vy == 0 && wz == 0) continue;
+        PatternGenerator pg(p);
+        double last_landing = -1;
+        double worst_off = 0, worst_speed = 0;
+        for (int64_t n = 0; n <= 16000; ++n) {
+          const double t = n * p.control_dt;
+          pg.setCommand(t < 8.0 ? VelocityCommand{vx, vy, wz} : VelocityCommand{});
+          const WalkingReference& r = pg.tick();
+          if (r.phase == std::string("double") && t > 8.0) last_landing = std::max(last_landing, pg.footsteps().back().t_touchdown);
+          if (last_landing > 0 && t >= last_landing + 1.5 && pg.footsteps().back().t_touchdown == last_landing) {
+            const Eigen::Vector2d mid(0.5 * (r.foot[0].x + r.foot[1].x), 0.5 * (r.foot[0].y + r.foot[1].y));
+            worst_off = std::max(worst_off, (r.com.head<2>() - mid).norm());
+            worst_speed = std::max(worst_speed, r.com_vel.head<2>().norm());
+          }
+        }
+        SCOPED_TRACE(testing::Message() << "vx " << vx << " vy " << vy << " wz " << wz);
+        ASSERT_GT(last_landing, 8.0);
+        ASSERT_LT(last_landing, 14.5);  // it stopped, and was watched for at least 1.5 s
+        EXPECT_LT(worst_off, 0.005);
+        EXPECT_LT(worst_speed, 0.001);
+        ++cases;
+      }
+  EXPECT_EQ(cases, 35);
+}
+
 }  // namespace
 }  // namespace walker

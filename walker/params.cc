@@ -30,7 +30,7 @@ void validate(const WalkerParams& p) {
   require(p.sl >= 0 && p.sl <= 100, "sl", "an integer in [0, 100]");
   require(finite(p.com_height) && p.com_height > 0, "com_height", "a positive height in metres");
   require(finite(p.g) && p.g > 0, "g", "a positive acceleration");
-  for (auto [v, n] : {std::pair{p.alpha, "alpha"}, {p.beta, "beta"}, {p.gamma, "gamma"}, {p.gamma_double, "gamma_double"}, {p.alpha_yaw, "alpha_yaw"},
+  for (auto [v, n] : {std::pair{p.alpha, "alpha"}, {p.beta, "beta"}, {p.gamma, "gamma"}, {p.gamma_double, "gamma_double"}, {p.com_centring, "com_centring"}, {p.alpha_yaw, "alpha_yaw"},
                       {p.beta_yaw, "beta_yaw"}, {p.gamma_yaw, "gamma_yaw"}})
     require(finite(v) && v >= 0, n, "a non-negative weight");
   require(finite(p.epsilon) && p.epsilon > 0, "epsilon", "a positive weight (it keeps the QP strictly convex)");

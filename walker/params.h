@@ -28,6 +28,7 @@ struct WalkerParams {
   double gamma = 1e-4;    // CoP centring on the feet
   double gamma_double = 0.1;   // CoP centring in double support (brings a standing CoM between the feet)
   double epsilon = 1e-5;  // CoM jerk
+  double com_centring = 30.0;  // CoM to the feet's middle in the double support of a stop (ours)
 
   // orientation preview weights, eq. (27)-(28)
   double alpha_yaw = 1.0;     // trunk yaw-rate tracking

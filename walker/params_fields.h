@@ -22,6 +22,7 @@ void forEachParam(P& p, F&& f) {
   f("gamma", p.gamma);
   f("gamma_double", p.gamma_double);
   f("epsilon", p.epsilon);
+  f("com_centring", p.com_centring);
   f("alpha_yaw", p.alpha_yaw);
   f("beta_yaw", p.beta_yaw);
   f("gamma_yaw", p.gamma_yaw);

@@ -151,6 +151,7 @@ void PatternGenerator::runMpc(int64_t i) {
   in.cy = c_[1];
   in.support = ground_[static_cast<int>(support_.foot)];
   in.vref = {walk_.vx, walk_.vy};
+  in.stopping = !reference;
   const bool single = support_.phase == SupportPhase::Single;
   in.swing_lands_as_step1 = single && preview_.steps() >= 1 && i + preview_.step_begin[0] == support_.end;
   Eigen::Vector3d sx(target_.x(), 0, 0), sy(target_.y(), 0, 0);  // swing state now

@@ -17,6 +17,8 @@ TranslationQp::TranslationQp(const WalkerParams& p, const JerkIntegration& m, co
   Hjj_.diagonal().array() += p.epsilon;
   gamma_.resize(m.N);
   UzG_.resize(m.N, m.N);
+  delta_.resize(m.N);
+  UpD_.resize(m.N, m.N);
 }
 
 // Rows row0.. of "point inside the support polygon" (eq. 22-26): the point is
@@ -69,6 +71,14 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   for (int j = 1; j <= N; ++j)
     gamma_[j - 1] = pv.state[j].phase == SupportPhase::Double ? p_.gamma_double : p_.gamma;
   UzG_ = gamma_.asDiagonal() * m_.Uz;
+  // CoM-centring weight per sample (ours): in the double support of a stop the CoM itself is
+  // drawn to the feet's middle -- the CoP term alone lets it stand wherever the CoP balances it
+  bool centring = false;
+  for (int j = 1; j <= N; ++j) {
+    delta_[j - 1] = in.stopping && pv.state[j].phase == SupportPhase::Double ? p_.com_centring : 0.0;
+    centring = centring || delta_[j - 1] > 0;
+  }
+  if (centring) UpD_ = delta_.asDiagonal() * m_.Up;
   // mean reference over each two-step window of (16)
   const int S2 = 2 * p_.samplesPerStep();
   mx_.resize(Ep_.rows()); my_.resize(Ep_.rows());
@@ -92,6 +102,15 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   // with gamma = 0 nothing weighs a footstep in single support (only the constraints place it):
   // a least weight keeps Q positive definite, so the problem stays strictly convex (its
   // solution unique) and the fast factorisation applies; the defaults weigh more already
+  if (centring) {  // delta |Up u + Sp c - V f - V-bar F-bar - centre|^2, like the CoP term
+    Qx.topLeftCorner(N, N).noalias() += m_.Up.transpose() * UpD_;
+    for (int j = 1; j <= N; ++j) {
+      const int col = pv.column[j];
+      if (col == 0 || delta_[j - 1] == 0) continue;
+      Qx.col(fxo + col - 1).head(N) -= UpD_.row(j - 1).transpose();
+      Qx(fxo + col - 1, fxo + col - 1) += delta_[j - 1];
+    }
+  }
   for (int k = 0; k < m; ++k) Qx(fxo + k, fxo + k) = std::max(Qx(fxo + k, fxo + k), kLeastFootstepWeight);
   Qx.block(fxo, ox, m, N) = Qx.block(ox, fxo, N, m).transpose();
   qp_.Q.block(N + m, N + m, N + m, N + m) = Qx;
@@ -117,6 +136,13 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
       t3_ += e0_ * c[0];
       t3_ -= mref;
       g.noalias() += p_.beta * (EpUp_.transpose() * t3_);
+    }
+    if (centring) {
+      t2_.noalias() = m_.Sp * c;
+      t2_ -= f;  // CoM minus its target with zero jerk and zero footsteps
+      g.noalias() += UpD_.transpose() * t2_;
+      for (int j = 1; j <= N; ++j)
+        if (pv.column[j] > 0) qp_.p[of + pv.column[j] - 1] -= delta_[j - 1] * t2_[j - 1];
     }
     qp_.p.segment(oj, N) = g;
     for (int j = 1; j <= N; ++j)

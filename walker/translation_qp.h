@@ -24,6 +24,7 @@ struct TranslationInput {
   Eigen::Vector2d swing_target{0, 0}; // where it is aimed now
   double time_to_touchdown = 0.0;
   Eigen::Vector2d vref{0, 0};      // (vx, vy) in the trunk frame
+  bool stopping = false;           // every reference is zero: the walk ends, or the robot stands
 };
 
 struct TranslationSolution {
@@ -70,6 +71,8 @@ class TranslationQp {
   Eigen::MatrixXd EpUp_;
   Eigen::VectorXd gamma_;  // CoP-centring weight per sample
   Eigen::MatrixXd UzG_;    // diag(gamma) Uz
+  Eigen::VectorXd delta_;  // CoM-centring weight per sample
+  Eigen::MatrixXd UpD_;    // diag(delta) Up
   Eigen::VectorXd t1_, t2_, t3_;  // workspace
   Eigen::RowVectorXd xiRow_;
   Eigen::VectorXd uA0_;  // the bounds as built, while the constraints give way
