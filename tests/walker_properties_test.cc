@@ -8,6 +8,7 @@
 
 #include "app/session.h"
 #include "tests/kkt.h"
+#include "walker/params_fields.h"
 #include "walker/pattern_generator.h"
 
 namespace walker {
@@ -237,6 +238,22 @@ TEST(WalkerBehaviour, ASubMillimetreFootShiftAtTheFastestSpeedMovesThePlanByAbou
   double worst = 0;
   for (size_t n = 0; n < a.size(); ++n) worst = std::max(worst, (a[n] - b[n]).norm());
   EXPECT_LT(worst, 0.002);
+}
+
+TEST(WalkerBehaviour, AnyWeightAtZeroLeavesEveryQpSolved) {
+  // a weight of 0 (the paper's terms switched off one by one) never leaves a QP unsolved:
+  // the jerk weight epsilon (which validate keeps positive) and the least footstep weight keep
+  // the translation QP strictly convex
+  for (const char* name : {"alpha", "beta", "gamma", "gamma_double", "com_centring", "alpha_yaw", "beta_yaw", "gamma_yaw"})
+    for (const char* session : {"paper-fig4-slow.yaml", "paper-fig7-lateral.yaml", "paper-fig6-turn-in-place.yaml"}) {
+      WalkerParams p;
+      forEachParam(p, [&](const char* n, auto& v) {
+        if (std::string(n) == name) v = 0;
+      });
+      const Walk w = walk(walksim::loadSession(kSessions + session), p);
+      EXPECT_EQ(w.failures, 0) << name << " = 0, " << session;
+      EXPECT_LT(w.worst_kkt, 1e-8) << name << " = 0, " << session;
+    }
 }
 
 TEST(WalkerBehaviour, WithoutCopCentringEveryQpIsStillSolved) {
