@@ -18,17 +18,23 @@ struct RandomTeleop {
   double hold = 0.05;      // a new command this often [s]
   double max_vx = 1.0, max_vy = 1.0, max_wz = 1.5;
 
-  // The command in force at tick n (a pure function of the seed and n).
+  // The command in force at tick n (a pure function of the seed and n; drawn once per hold,
+  // not per tick: seeding the generator is the costly part).
   VelocityCommand at(int64_t n, double control_dt) const {
     const int64_t k = static_cast<int64_t>(std::floor(n * control_dt / hold + 1e-9));
+    if (k == drawn_) return last_;
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(k));
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    VelocityCommand c;
-    c.vx = max_vx * u(rng);
-    c.vy = max_vy * u(rng);
-    c.wz = max_wz * u(rng);
-    return c;
+    last_.vx = max_vx * u(rng);
+    last_.vy = max_vy * u(rng);
+    last_.wz = max_wz * u(rng);
+    drawn_ = k;
+    return last_;
   }
+
+ private:
+  mutable int64_t drawn_ = -1;  // the hold last_ was drawn for
+  mutable VelocityCommand last_;
 };
 
 struct Outcome {

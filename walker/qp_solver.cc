@@ -382,17 +382,9 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   exportActiveSet(out);
   // x is updated step by step: at an ill-conditioned vertex (as many active rows as unknowns)
   // it can drift off the active rows. Such an "optimum" is refused rather than returned.
-  Ax_.noalias() = qp.A * x;
   for (int id = 0; id < total; ++id) {
-    double s;
-    if (id < meq) s = -std::abs(qp.Aeq.row(id).dot(x) - qp.beq[id]);
-    else if (id < meq + 2 * mA) {
-      const int r = (id - meq) / 2;
-      s = (id - meq) % 2 == 0 ? Ax_[r] - qp.lA[r] : qp.uA[r] - Ax_[r];
-    } else {
-      s = slack(qp, id, x);
-    }
-    if (s < -opt_.accept_tol) return QpStatus::Infeasible;
+    const double s = slack(qp, id, x);
+    if ((id < meq ? -std::abs(s) : s) < -opt_.accept_tol) return QpStatus::Infeasible;
   }
   return QpStatus::Optimal;
 }

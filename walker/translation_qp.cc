@@ -91,26 +91,23 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   // Hessian (19)-(20): Q' built once in the x block, then copied to the y block
   auto Qx = qp_.Q.topLeftCorner(N + m, N + m);
   Qx.topLeftCorner(N, N) = Hjj_;
-  Qx.topLeftCorner(N, N).noalias() += m_.Uz.transpose() * UzG_;
-  for (int j = 1; j <= N; ++j) {
-    const int col = pv.column[j];
-    if (col == 0) continue;
-    // -gamma Uz' V-bar and gamma V-bar' V-bar
-    Qx.col(fxo + col - 1).head(N) -= UzG_.row(j - 1).transpose();
-    Qx(fxo + col - 1, fxo + col - 1) += gamma_[j - 1];
-  }
+  // w_j |U_j u + S_j c - V f - V-bar F-bar - centre|^2 per sample, UW = diag(w) U: the Hessian
+  // of the CoP centring of (15) (U = Uz) and of our CoM centring (U = Up) -- U'UW on the
+  // jerks, -UW' V-bar between jerks and footsteps, w V-bar'V-bar on the footsteps
+  const auto centringHessian = [&](const Eigen::MatrixXd& U, const Eigen::MatrixXd& UW, const Eigen::VectorXd& w) {
+    Qx.topLeftCorner(N, N).noalias() += U.transpose() * UW;
+    for (int j = 1; j <= N; ++j) {
+      const int col = pv.column[j];
+      if (col == 0) continue;
+      Qx.col(fxo + col - 1).head(N) -= UW.row(j - 1).transpose();
+      Qx(fxo + col - 1, fxo + col - 1) += w[j - 1];
+    }
+  };
+  centringHessian(m_.Uz, UzG_, gamma_);
+  if (centring) centringHessian(m_.Up, UpD_, delta_);
   // with gamma = 0 nothing weighs a footstep in single support (only the constraints place it):
   // a least weight keeps Q positive definite, so the problem stays strictly convex (its
   // solution unique) and the fast factorisation applies; the defaults weigh more already
-  if (centring) {  // delta |Up u + Sp c - V f - V-bar F-bar - centre|^2, like the CoP term
-    Qx.topLeftCorner(N, N).noalias() += m_.Up.transpose() * UpD_;
-    for (int j = 1; j <= N; ++j) {
-      const int col = pv.column[j];
-      if (col == 0 || delta_[j - 1] == 0) continue;
-      Qx.col(fxo + col - 1).head(N) -= UpD_.row(j - 1).transpose();
-      Qx(fxo + col - 1, fxo + col - 1) += delta_[j - 1];
-    }
-  }
   for (int k = 0; k < m; ++k) Qx(fxo + k, fxo + k) = std::max(Qx(fxo + k, fxo + k), kLeastFootstepWeight);
   Qx.block(fxo, ox, m, N) = Qx.block(ox, fxo, N, m).transpose();
   qp_.Q.block(N + m, N + m, N + m, N + m) = Qx;
