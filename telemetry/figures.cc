@@ -72,7 +72,8 @@ void trunkFrameSpeeds(const std::string& dir, const std::string& title, const Ru
       mlat[k] = v.y();
     }
   }
-  std::vector<Series> f4 = {line(s.t, s.ref_vx, 200, 80, 30, "reference", 2), line(s.t, fwd, 30, 30, 220, "CoM", 2)};
+  std::vector<Series> f4 = {line(s.t, s.ref_vx, 200, 80, 30, "reference", 2), line(s.t, s.walk_vx, 200, 170, 120, "planned for", 1),
+                            line(s.t, fwd, 30, 30, 220, "CoM", 2)};
   if (s.measured) f4.push_back(line(s.t, mfwd, 0, 150, 255, "measured CoM", 1));
   plotLines(dir + "/fig4-forward-speed.png", title + ": forward speed of the CoM (trunk frame)", "t [s]", "m/s", f4);
   // the mean lateral speed over the prediction horizon starting at each row
@@ -86,7 +87,7 @@ void trunkFrameSpeeds(const std::string& dir, const std::string& title, const Ru
     mean.push_back((prefix[b] - prefix[a]) / static_cast<double>(b - a));
   }
   std::vector<Series> f7 = {line(s.t, lat, 30, 30, 220, "CoM", 2), line(mt, mean, 150, 150, 150, "mean over horizon", 2),
-                            line(s.t, s.ref_vy, 200, 80, 30, "reference", 2)};
+                            line(s.t, s.ref_vy, 200, 80, 30, "reference", 2), line(s.t, s.walk_vy, 200, 170, 120, "planned for", 1)};
   if (s.measured) f7.push_back(line(s.t, mlat, 0, 150, 255, "measured CoM", 1));
   plotLines(dir + "/fig7-lateral-speed.png", title + ": lateral speed of the CoM (trunk frame)", "t [s]", "m/s", f7);
 }
@@ -145,7 +146,7 @@ void RunSeries::halve() {
     for (size_t k = 0; k < v.size(); k += 2) v[w++] = v[k];
     v.resize(w);
   };
-  for (auto* v : {&t, &ref_vx, &ref_vy, &ref_wz, &trunk_yaw, &com_x, &com_y, &com_vx, &com_vy, &cop_x, &cop_y,
+  for (auto* v : {&t, &ref_vx, &ref_vy, &ref_wz, &walk_vx, &walk_vy, &trunk_yaw, &com_x, &com_y, &com_vx, &com_vy, &cop_x, &cop_y,
                   &foot_x[0], &foot_x[1], &foot_y[0], &foot_y[1], &foot_yaw[0], &foot_yaw[1], &meas_com_x, &meas_com_y,
                   &meas_vx, &meas_vy, &meas_yaw, &meas_cop_x, &meas_cop_y})
     keepEven(*v);
@@ -163,6 +164,8 @@ void RunSeries::add(const FrameState& f) {
   ref_vx.push_back(f.ref.x());
   ref_vy.push_back(f.ref.y());
   ref_wz.push_back(f.ref.z());
+  walk_vx.push_back(f.walk.x());
+  walk_vy.push_back(f.walk.y());
   trunk_yaw.push_back(f.trunk_yaw);
   com_x.push_back(f.com.x());
   com_y.push_back(f.com.y());

@@ -25,7 +25,7 @@ namespace telemetry {
 struct RunSeries {
   static constexpr size_t kMaxRows = 20000;
   bool measured = false;
-  std::vector<double> t, ref_vx, ref_vy, ref_wz, trunk_yaw, com_x, com_y, com_vx, com_vy, cop_x, cop_y;
+  std::vector<double> t, ref_vx, ref_vy, ref_wz, walk_vx, walk_vy, trunk_yaw, com_x, com_y, com_vx, com_vy, cop_x, cop_y;
   std::vector<double> foot_x[2], foot_y[2], foot_yaw[2];
   std::vector<int> phase;  // 0 double, 1 left, 2 right
   std::vector<double> meas_com_x, meas_com_y, meas_vx, meas_vy, meas_yaw, meas_cop_x, meas_cop_y;

@@ -28,6 +28,8 @@ TraceFrames::TraceFrames(const CsvTable& c, const walker::RobotModel* model) : c
   t = col("t"), phase = col("phase"), yaw = col("trunk_yaw"), iters = col("qp_iters"), status = col("qp_status");
   const char* xyz[] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) ref[k] = col(std::string("ref_") + (k < 2 ? std::string("v") + xyz[k] : "wz"));
+  if (c.has("walk_vx"))  // older traces have none: their walk is their ref
+    for (int k = 0; k < 3; ++k) walk[k] = col(std::string("walk_") + (k < 2 ? std::string("v") + xyz[k] : "wz"));
   for (int k = 0; k < 3; ++k) com[k] = col(std::string("com_") + xyz[k]);
   for (int k = 0; k < 2; ++k) {
     com_v[k] = col(std::string("com_v") + xyz[k]);
@@ -56,6 +58,7 @@ void TraceFrames::read(size_t r, FrameState& f) const {
   f.t = n(k.t);
   f.phase = c.text(r, k.phase);
   f.ref = {n(k.ref[0]), n(k.ref[1]), n(k.ref[2])};
+  f.walk = k.walk[0] >= 0 ? Eigen::Vector3d(n(k.walk[0]), n(k.walk[1]), n(k.walk[2])) : f.ref;
   f.com = {n(k.com[0]), n(k.com[1]), n(k.com[2])};
   f.com_vel = {n(k.com_v[0]), n(k.com_v[1])};
   f.cop = {n(k.cop[0]), n(k.cop[1])};

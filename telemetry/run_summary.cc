@@ -59,7 +59,7 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
                        {"double_right_stance", vertices(pg.copPolygons().double_right)}};
   j_["placement_polygon"] = vertices(pg.placement().right_from_left);
   const walker::ReferenceLimits& lim = pg.referenceLimits();
-  j_["reference_limits"] = {{"vx_forward", lim.vx_forward}, {"vx_backward", lim.vx_backward}, {"vy", lim.vy}, {"wz", lim.wz}};
+  j_["reference_limits"] = {{"vx_forward", lim.vx_forward}, {"vx_backward", lim.vx_backward}, {"vy", lim.vy}, {"wz", lim.wz}, {"accel", lim.accel}, {"yaw_accel", lim.yaw_accel}};
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : pg.events()) events.push_back({{"t", e.t}, {"what", e.what}});
   j_["walker_events"] = events;

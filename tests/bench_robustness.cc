@@ -4,7 +4,8 @@
 // failure, the worst planned CoP outside the sole [m] and the worst CoM speed [m/s]. All of
 // the first two must be 0. (`bench_robustness --benchmark_filter=/100$` for a quick look.)
 // And in physics: sessions of 30 s of the same commands (a new one every 50 ms) with the
-// humanoid walking in Bullet (counters: falls, QP failures, divergences); and a simulated hour
+// humanoid walking in Bullet (counters: falls, QP failures, divergences; seeds 1-100, or
+// `--benchmark_filter='PhysicsRandomTeleop/50/1/'` and `/50/51/` for its halves); and a simulated hour
 // of feasible teleop in physics, its memory sampled every simulated minute.
 #include <cmath>
 #include <cstdio>
@@ -49,10 +50,11 @@ void PhysicsRandomTeleop(benchmark::State& st) {
   const walksim::RobotDescription robot = walksim::loadRobot(walksim::defaultRobotPath());
   walker::WalkerParams p;
   walksim::adaptToRobot(robot, p, {});
+  const int first = static_cast<int>(st.range(1));
   int falls = 0, failed = 0, diverged = 0;
   double sim_s = 0;
   for (auto _ : st) {
-    for (int k = 1; k <= sessions; ++k) {
+    for (int k = first; k < first + sessions; ++k) {
       walker::test::RandomTeleop s;
       s.seed = static_cast<uint64_t>(k);
       s.duration = 30.0;
@@ -76,7 +78,8 @@ void PhysicsRandomTeleop(benchmark::State& st) {
   st.counters["diverged"] = diverged;
   st.counters["simulated_s"] = sim_s;
 }
-BENCHMARK(PhysicsRandomTeleop)->Arg(10)->Arg(100)->Iterations(1)->Unit(benchmark::kSecond);
+// sessions, first seed: the 100, or its halves to run side by side on two cores
+BENCHMARK(PhysicsRandomTeleop)->Args({10, 1})->Args({100, 1})->Args({50, 1})->Args({50, 51})->Iterations(1)->Unit(benchmark::kSecond);
 
 // The resident set size now [MB] (not the high-water mark).
 double rssMb() {

@@ -222,6 +222,7 @@ struct Acceptance {
   double cop_inside = 1.0;                          // fraction of single-support ticks
   double cop_outside = 0;                           // farthest the CoP went out of the stance sole [m]
   double worst_ik_residual = 0;
+  double worst_com = 0;                             // measured CoM off the planned one [m]
   int single_ticks = 0;
 };
 Acceptance measure(const fs::path& out) {
@@ -239,6 +240,7 @@ Acceptance measure(const fs::path& out) {
   int inside = 0;
   for (size_t r = 1; r < tr.rows.size(); ++r) {
     a.worst_ik_residual = std::max(a.worst_ik_residual, tr.at(r, "ik_residual"));
+    a.worst_com = std::max(a.worst_com, std::hypot(tr.at(r, "meas_com_x") - tr.at(r, "com_x"), tr.at(r, "meas_com_y") - tr.at(r, "com_y")));
     const std::string& phase = tr.rows[r][tr.col("phase")];
     if (phase != "left" && phase != "right") continue;
     const std::string f = phase == "left" ? "meas_lfoot_" : "meas_rfoot_";
@@ -301,21 +303,39 @@ TEST_F(Cli, EveryShippedSessionWalksInPhysicsOnItsPlan) {
 }
 
 TEST_F(Cli, TheStabiliserTheFootFeedbackAndTheFeedForwardEachDoTheirPart) {
-  // Each switched off in turn, on Fig. 4 medium (0.35 m/s): without the stabiliser the robot
-  // falls; without the foot feedback the landings drift off their plan; without the servo's
-  // feed-forward torques the swing sole touches down early and the CoP leaves the stance sole.
+  // Each switched off in turn, on Fig. 4 medium (0.35 m/s): without the stabiliser the measured
+  // CoM strays from the plan (2.6 mm with it, 6.3 without; the robot fell without it before
+  // the walking reference was ramped); without the foot feedback the landings drift off their
+  // plan; without the servo's feed-forward torques the swing sole touches down early and the
+  // CoP leaves the stance sole.
   const std::string s = kSrc + "/assets/sessions/paper-fig4-medium.yaml --no-plots --trace-rate 1000 --out ";
   ASSERT_EQ(run("run " + s + (dir / "all").string()), 0);
   const Acceptance all = measure(dir / "all");
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "all" / "run.json"))["control"],
             nlohmann::json({{"stabilizer", true}, {"foot_feedback", true}, {"feedforward", true}}));
-  EXPECT_EQ(run("run " + s + (dir / "no_stab").string() + " --no-stabilizer"), 3);
+  ASSERT_EQ(run("run " + s + (dir / "no_stab").string() + " --no-stabilizer"), 0);
+  EXPECT_GT(measure(dir / "no_stab").worst_com, 2 * all.worst_com);
   ASSERT_EQ(run("run " + s + (dir / "no_feet").string() + " --no-foot-feedback"), 0);
   EXPECT_GT(measure(dir / "no_feet").worst_landing, 3 * all.worst_landing);
   ASSERT_EQ(run("run " + s + (dir / "no_ff").string() + " --no-feedforward"), 0);
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "no_ff" / "run.json"))["control"]["feedforward"], false);
   EXPECT_LE(all.cop_outside, 0.01);
   EXPECT_GT(measure(dir / "no_ff").cop_outside, 0.05);
+}
+
+TEST_F(Cli, AShoveNoStepCanCatchEndsTheRunAsAFallWithExitThree) {
+  // 400 N for 0.2 s on the trunk while walking: the robot falls; the run stops there, exit 3,
+  // the fall in the trace's last row and in run.json
+  fs::create_directories(dir);
+  std::ofstream(dir / "shove.yaml") << "duration: 4.0\nevents:\n  - {t: 0.0, set: {vx: 0.2}}\n"
+                                       "  - {t: 2.0, push: {force: [400, 0, 0], duration: 0.2}}\n";
+  ASSERT_EQ(run("run " + (dir / "shove.yaml").string() + " --no-plots --out " + (dir / "out").string()), 3);
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "run.json"));
+  EXPECT_TRUE(j["summary"]["fallen"].get<bool>());
+  const Trace tr(dir / "out" / "trace.csv");
+  EXPECT_EQ(tr.rows.back()[tr.col("fallen")], "1");
+  EXPECT_LT(tr.at(tr.rows.size() - 1, "t"), 4.0);  // it stopped at the fall
+  EXPECT_GT(tr.at(tr.rows.size() - 1, "t"), 2.0);
 }
 
 TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {

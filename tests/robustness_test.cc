@@ -25,6 +25,45 @@ TEST(ReferenceLimits, AreWhatTheStepTimingThePlacementPolygonAndTheFeetAngleAllo
   EXPECT_EQ(s.wz, -l.wz);
 }
 
+TEST(ReferenceLimits, TheWalkingReferenceRampsToTheSaturatedCommandAtItsAccelerations) {
+  // commands flipping every 50 ms between extremes: the reference the MPC plans for changes
+  // by at most ref_accel T in (vx, vy) and ref_yaw_accel T in wz per sample, along the line to
+  // the saturated command (a diagonal keeps its direction), and meets it exactly when held
+  const WalkerParams p;
+  EXPECT_EQ(p.ref_accel, 0.5);
+  EXPECT_EQ(p.ref_yaw_accel, 1.0);
+  const ReferenceLimits l = ReferenceLimits::of(p);
+  const VelocityCommand d = l.approach({0, 0, 0}, {0.3, 0.4, -2.0}, 0.1);
+  EXPECT_NEAR(d.vx, 0.03, 1e-15);
+  EXPECT_NEAR(d.vy, 0.04, 1e-15);
+  EXPECT_NEAR(d.wz, -0.1, 1e-15);
+  PatternGenerator pg(p);
+  test::RandomTeleop s;
+  s.seed = 11;
+  VelocityCommand last = pg.walkingCommand();
+  int moved = 0;
+  for (int64_t n = 0; n <= 20000; ++n) {
+    pg.setCommand(n < 15000 ? s.at(n, p.control_dt) : VelocityCommand{0.9, -0.9, 0.9});
+    pg.tick();
+    if (n % p.ticksPerSample() != 0) {
+      ASSERT_EQ(pg.walkingCommand().vx, last.vx) << n;  // it changes at samples only
+      continue;
+    }
+    const VelocityCommand& w = pg.walkingCommand();
+    ASSERT_LE(std::hypot(w.vx - last.vx, w.vy - last.vy), p.ref_accel * p.T + 1e-12) << n;
+    ASSERT_LE(std::abs(w.wz - last.wz), p.ref_yaw_accel * p.T + 1e-12) << n;
+    moved += std::hypot(w.vx - last.vx, w.vy - last.vy) > 0.9 * p.ref_accel * p.T;
+    last = w;
+  }
+  EXPECT_GT(moved, 50);  // the ramp was at its limit often, not idle
+  const VelocityCommand& w = pg.walkingCommand(), &a = pg.saturatedCommand();
+  EXPECT_EQ(w.vx, a.vx);  // held for 5 s: reached
+  EXPECT_EQ(w.vy, a.vy);
+  EXPECT_EQ(w.wz, a.wz);
+  EXPECT_EQ(a.vx, l.vx_forward);
+  EXPECT_EQ(a.vy, -l.vy);
+}
+
 TEST(AnyCommand, ANonFiniteCommandIsRefused) {
   PatternGenerator pg{WalkerParams{}};
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();

@@ -69,7 +69,7 @@ TEST(Simulation, InPhysicsTheRobotWalksOnThePlanAndLandsWhereItIsMeasured) {
   ASSERT_TRUE(sim.drivesRobot());
   double worst = 0;
   int landings = 0;
-  for (int64_t n = 0; n <= 2500; ++n) {
+  for (int64_t n = 0; n <= 3500; ++n) {  // the sideways command is reached at 1.65 s (ramp)
     const Tick& tick = sim.step(command(sim.nextTime()));
     ASSERT_FALSE(sim.fallen()) << "tick " << n;
     EXPECT_LE(tick.cop_outside, 0.002);

@@ -218,9 +218,10 @@ TEST(WalkerBehaviour, ASubMillimetreFootShiftAtTheFastestSpeedMovesThePlanByAbou
     c.vx = 0.6;
     pg.setCommand(c);
     EXPECT_TRUE(pg.saturated());
-    EXPECT_NEAR(pg.walkingCommand().vx, 0.35, 1e-12);
+    EXPECT_NEAR(pg.saturatedCommand().vx, 0.35, 1e-12);
     std::vector<Eigen::Vector2d> com;
     for (int n = 0; n <= 3000; ++n) {
+      if (n == 1000) EXPECT_NEAR(pg.walkingCommand().vx, 0.35, 1e-12);  // ramped up by then (0.7 s)
       if (shift && n == 500) pg.setMeasuredFoot(Foot::Left, {-1.9e-4, 0.1, 0.0});
       com.push_back(pg.tick().com.head<2>());
       EXPECT_FALSE(pg.lastSample().fallback) << n;
@@ -262,11 +263,12 @@ TEST(WalkerBehaviour, WithoutCopCentringEveryQpIsStillSolved) {
   WalkerParams p;
   p.gamma = 0.0;
   p.gamma_double = 0.0;
-  const Walk w = walk(walksim::loadSession(kSessions + "paper-fig3.yaml"), p);
+  const walksim::Session s = walksim::loadSession(kSessions + "paper-fig3.yaml");
+  const Walk w = walk(s, p);
   EXPECT_EQ(w.failures, 0);
   EXPECT_EQ(w.solves, 201);
   EXPECT_LT(w.worst_kkt, 1e-8);
-  EXPECT_EQ(w.steps.size(), 25u);  // as with centring: 23 steps and the two initial stances
+  EXPECT_EQ(w.steps.size(), walk(s).steps.size());  // as many steps as with centring
 }
 
 TEST(WalkerBehaviour, AStopSettlesBetweenTheFeetWithinOneAndAHalfSeconds) {

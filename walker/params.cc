@@ -46,6 +46,8 @@ void validate(const WalkerParams& p) {
   require(finite(p.swing_height) && p.swing_height >= 0, "swing_height", "a non-negative height");
   require(finite(p.swing_freeze) && p.swing_freeze >= 0, "swing_freeze", "a non-negative duration");
   require(p.placement_x.allFinite() && p.placement_y.allFinite(), "placement_x/placement_y", "finite vertices");
+  require(finite(p.ref_accel) && p.ref_accel >= 0, "ref_accel", "a non-negative acceleration [m/s^2] (0: none)");
+  require(finite(p.ref_yaw_accel) && p.ref_yaw_accel >= 0, "ref_yaw_accel", "a non-negative acceleration [rad/s^2] (0: none)");
   require(p.qp_max_iter >= 1, "qp_max_iter", "a positive integer");
 }
 

@@ -62,6 +62,13 @@ struct WalkerParams {
   // motion c + dc/omega at t_{i+N} stays in the last support polygon
   bool terminal_dcm = true;
 
+  // how fast the walking reference may change (ours): it follows the saturated command at
+  // most this fast, so that a reversal is a deceleration the legs can follow, not a jump
+  // (commands flipping every 50 ms between full speed forward and back: 26 of 100 physics
+  // sessions fell unramped, 1 at 1 m/s^2, none at 0.5 -- the keyboard's own ramp)
+  double ref_accel = 0.5;      // of (vx, vy) [m/s^2]; 0: at once
+  double ref_yaw_accel = 1.0;  // of wz [rad/s^2]; 0: at once
+
   // solver
   int qp_max_iter = 200;  // active-set iterations before giving up
 

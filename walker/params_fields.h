@@ -42,6 +42,8 @@ void forEachParam(P& p, F&& f) {
   f("swing_vmax_y", p.swing_vmax_y);
   f("qp_max_iter", p.qp_max_iter);
   f("terminal_dcm", p.terminal_dcm);
+  f("ref_accel", p.ref_accel);
+  f("ref_yaw_accel", p.ref_yaw_accel);
 }
 
 }  // namespace walker

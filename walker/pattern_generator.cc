@@ -65,7 +65,7 @@ void PatternGenerator::setCommand(const VelocityCommand& c) {
   if (!std::isfinite(c.vx) || !std::isfinite(c.vy) || !std::isfinite(c.wz))
     throw std::invalid_argument("velocity command: expected finite vx, vy and wz");
   cmd_ = c;
-  walk_ = limits_.saturate(c);
+  aim_ = limits_.saturate(c);
 }
 
 FootPose PatternGenerator::stanceBeside(Foot stance) const {
@@ -122,6 +122,7 @@ const WalkingReference& PatternGenerator::tick() {
 }
 
 void PatternGenerator::runMpc(int64_t i) {
+  walk_ = limits_.approach(walk_, aim_, p_.T);
   const bool reference = !walk_.isZero();
   const int64_t now = i * tps_;
   fsm_.advance(support_, i, reference);

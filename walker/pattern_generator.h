@@ -89,8 +89,8 @@ class PatternGenerator {
   PatternGenerator& operator=(const PatternGenerator&) = delete;
 
   // The velocity reference from the next tick on, in the trunk frame. The MPC plans for it
-  // saturated to referenceLimits() (walkingCommand()); a non-finite one is refused
-  // (std::invalid_argument).
+  // saturated to referenceLimits() and reached under its acceleration limits, one step each
+  // sample (walkingCommand()); a non-finite one is refused (std::invalid_argument).
   void setCommand(const VelocityCommand& c);
   // Closes the loop on the feet (a simulated or real robot): at the next MPC sample the sole
   // of `f`, if it is on the ground, is where this measured pose says, so that the steps after
@@ -100,8 +100,11 @@ class PatternGenerator {
     have_measured_[static_cast<int>(f)] = true;
   }
   const VelocityCommand& command() const { return cmd_; }  // as asked
-  const VelocityCommand& walkingCommand() const { return walk_; }  // as planned for
-  bool saturated() const { return walk_.vx != cmd_.vx || walk_.vy != cmd_.vy || walk_.wz != cmd_.wz; }
+  const VelocityCommand& saturatedCommand() const { return aim_; }  // within referenceLimits()
+  // as planned for at the last sample: the saturated command, approached at most as fast as
+  // ref_accel and ref_yaw_accel allow
+  const VelocityCommand& walkingCommand() const { return walk_; }
+  bool saturated() const { return aim_.vx != cmd_.vx || aim_.vy != cmd_.vy || aim_.wz != cmd_.wz; }
   const ReferenceLimits& referenceLimits() const { return limits_; }
 
   // Advance one control tick and return the reference for the new tick's time; the first
@@ -149,7 +152,7 @@ class PatternGenerator {
   OrientationPreview oqp_;
   TranslationQp tqp_;
 
-  VelocityCommand cmd_, walk_;  // as asked, and saturated
+  VelocityCommand cmd_, aim_, walk_;  // as asked, saturated, and as followed at the last sample
   int64_t n_ = 0;  // next tick to produce
   int tps_;        // ticks per sample
   SupportState support_;

@@ -5,6 +5,7 @@
 // the QP could not track it anyway, and a reference far out of reach drives the plan to the
 // edge of what is feasible, where a quickly changing command can leave no feasible QP.
 #include <algorithm>
+#include <cmath>
 
 #include "walker/params.h"
 #include "walker/types.h"
@@ -15,6 +16,7 @@ struct ReferenceLimits {
   double vx_forward = 0, vx_backward = 0;  // [m/s], both >= 0
   double vy = 0;                           // sideways, either way [m/s]
   double wz = 0;                           // yaw rate, either way [rad/s]
+  double accel = 0, yaw_accel = 0;         // rate of change of (vx, vy) and of wz; 0: unlimited
 
   // One step forward (or back) of the longest the polygon allows per step period; sideways,
   // a step out as wide as it allows and one in as narrow (two periods); a turn of
@@ -26,10 +28,23 @@ struct ReferenceLimits {
     l.vx_backward = std::max(0.0, -p.placement_x.minCoeff()) / p.step_period;
     l.vy = std::max(0.0, wide - narrow) / (2.0 * p.step_period);
     l.wz = p.feet_angle_max / p.step_period;
+    l.accel = p.ref_accel;
+    l.yaw_accel = p.ref_yaw_accel;
     return l;
   }
   VelocityCommand saturate(const VelocityCommand& c) const {
     return {std::clamp(c.vx, -vx_backward, vx_forward), std::clamp(c.vy, -vy, vy), std::clamp(c.wz, -wz, wz)};
+  }
+  // `from` moved towards `to` over dt at most as fast as accel and yaw_accel allow; (vx, vy)
+  // along the straight line between them, so that a diagonal command keeps its direction
+  VelocityCommand approach(const VelocityCommand& from, const VelocityCommand& to, double dt) const {
+    VelocityCommand r = to;
+    if (accel > 0) {
+      const double dx = to.vx - from.vx, dy = to.vy - from.vy, d = std::hypot(dx, dy), most = accel * dt;
+      if (d > most) r.vx = from.vx + dx * (most / d), r.vy = from.vy + dy * (most / d);
+    }
+    if (yaw_accel > 0) r.wz = from.wz + std::clamp(to.wz - from.wz, -yaw_accel * dt, yaw_accel * dt);
+    return r;
   }
 };
 

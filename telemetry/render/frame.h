@@ -28,6 +28,7 @@ struct FrameState {
   double t = 0;
   std::string phase = "double";                       // the feet on the ground: double, left, right
   Eigen::Vector3d ref{0, 0, 0};                       // vx, vy (trunk frame), wz
+  Eigen::Vector3d walk{0, 0, 0};                      // the reference as the MPC followed it (ramped)
   Eigen::Vector3d com{0, 0, 0};                       // planned
   Eigen::Vector2d com_vel{0, 0}, cop{0, 0};           // planned, world frame
   double trunk_yaw = 0;
