@@ -1,8 +1,16 @@
 // One MPC sample of the walker (support FSM, orientation QP, translation QP assembly and
 // solve) in steady walking at 0.2 m/s, straight and turning, for N = 16, 32, 64; and, as the floor, one dense
 // Cholesky factorisation and solve of the same unconstrained translation Hessian.
+// And the whole QP sequence of three shipped sessions (Fig. 3, Fig. 4 fast, Fig. 6), open loop,
+// each QP hot-started as the walker does: per-QP median and p99 of the translation QP solve,
+// of the whole MPC sample, and of a plain Cholesky solve of the same Hessian in the same run.
+#include <algorithm>
 #include <chrono>
 #include <memory>
+#include <string>
+#include <vector>
+
+#include "app/session.h"
 
 #include <Eigen/Cholesky>
 #include <benchmark/benchmark.h>
@@ -68,6 +76,55 @@ void CholeskyFloor(benchmark::State& st) {
   }
 }
 BENCHMARK(CholeskyFloor)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+void SessionQps(benchmark::State& st, const char* session) {
+  const walksim::Session s = walksim::loadSession(std::string(WALKSIM_SOURCE_DIR) + "/assets/sessions/" + session + ".yaml");
+  const walker::WalkerParams p;
+  std::vector<double> qp, mpc, llt_us, iters;
+  for (auto _ : st) {
+    walker::PatternGenerator pg(p);
+    walksim::SessionPlayer player(s, p.control_dt);
+    const int64_t ticks = std::llround(s.duration / p.control_dt);
+    const int tps = p.ticksPerSample();
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    Eigen::VectorXd x;
+    for (int64_t n = 0; n <= ticks; ++n) {
+      pg.setCommand(player.commandAt(n * p.control_dt));
+      const auto t0 = std::chrono::steady_clock::now();
+      pg.tick();
+      const auto t1 = std::chrono::steady_clock::now();
+      if (n % tps != 0) continue;
+      mpc.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      qp.push_back(pg.lastQpMicroseconds());
+      iters.push_back(pg.lastSample().iterations);
+      const walker::QpProblem& q = pg.translation().problem();
+      const auto c0 = std::chrono::steady_clock::now();
+      llt.compute(q.Q);
+      x = llt.solve(-q.p);
+      benchmark::DoNotOptimize(x.data());
+      llt_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
+    }
+  }
+  st.counters["qps"] = static_cast<double>(qp.size());
+  st.counters["qp_median_us"] = quantile(qp, 0.5);
+  st.counters["qp_p99_us"] = quantile(qp, 0.99);
+  st.counters["mpc_median_us"] = quantile(mpc, 0.5);
+  st.counters["mpc_p99_us"] = quantile(mpc, 0.99);
+  st.counters["llt_median_us"] = quantile(llt_us, 0.5);
+  st.counters["llt_p99_us"] = quantile(llt_us, 0.99);
+  st.counters["iters_median"] = quantile(iters, 0.5);
+  st.counters["iters_p99"] = quantile(iters, 0.99);
+}
+BENCHMARK_CAPTURE(SessionQps, fig3, "paper-fig3")->Iterations(30)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SessionQps, fig4_fast, "paper-fig4-fast")->Iterations(30)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(SessionQps, fig6, "paper-fig6-turn-in-place")->Iterations(30)->Unit(benchmark::kMillisecond);
 
 void InterpolationTick(benchmark::State& st) {
   auto pgp = walking(16);

@@ -64,6 +64,39 @@ TEST(ReferenceLimits, TheWalkingReferenceRampsToTheSaturatedCommandAtItsAccelera
   EXPECT_EQ(a.vy, -l.vy);
 }
 
+TEST(ReferenceLimits, ARampThroughZeroIsNoStop) {
+  // 0.05 m/s forward, then as much back: the ramp (0.05 a sample) meets zero exactly at the
+  // second sample on its way back, where the walker must go on walking (taking it for a stop
+  // once restarted the gait in the middle of random teleop: QP failures and the CoP 8 cm out)
+  const WalkerParams p;
+  PatternGenerator pg(p);
+  for (int n = 0; n <= 3000; ++n) {
+    pg.setCommand({n < p.ticksPerSample() ? 0.05 : -0.05, 0.0, 0.0});
+    pg.tick();
+    if (n % p.ticksPerSample() != 0) continue;
+    if (n == p.ticksPerSample()) EXPECT_TRUE(pg.walkingCommand().isZero());
+    EXPECT_TRUE(pg.lastSample().walking) << n;
+    EXPECT_FALSE(pg.lastSample().fallback) << n;
+  }
+  // a stop ramps down, walking until the reference is zero: -0.2 to 0 in four samples
+  for (int n = 0; n < 10 * p.ticksPerSample(); ++n) {
+    pg.setCommand({-0.2, 0.0, 0.0});
+    pg.tick();
+  }
+  const auto sample = [&] {
+    for (int n = 0; n < p.ticksPerSample(); ++n) pg.tick();
+  };
+  pg.setCommand({});
+  for (int k = 1; k <= 3; ++k) {
+    sample();
+    EXPECT_NEAR(pg.walkingCommand().vx, -0.2 + 0.05 * k, 1e-12);
+    EXPECT_TRUE(pg.lastSample().walking) << k;
+  }
+  sample();
+  EXPECT_TRUE(pg.walkingCommand().isZero());
+  EXPECT_FALSE(pg.lastSample().walking);
+}
+
 TEST(AnyCommand, ANonFiniteCommandIsRefused) {
   PatternGenerator pg{WalkerParams{}};
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();

@@ -123,7 +123,9 @@ const WalkingReference& PatternGenerator::tick() {
 
 void PatternGenerator::runMpc(int64_t i) {
   walk_ = limits_.approach(walk_, aim_, p_.T);
-  const bool reference = !walk_.isZero();
+  // walking while either is not zero: a ramp through zero on its way to the other side (a
+  // reversal) is no stop, and a ramp down to a stop walks until it gets there
+  const bool reference = !walk_.isZero() || !aim_.isZero();
   const int64_t now = i * tps_;
   fsm_.advance(support_, i, reference);
   if (support_.phase == SupportPhase::Single && support_.start == i) {
@@ -178,6 +180,7 @@ void PatternGenerator::runMpc(int64_t i) {
   stats_.yaw_relaxed = yaw_.relaxed;
   stats_.fallback = sol_.status != QpStatus::Optimal;
   stats_.saturated = saturated();
+  stats_.walking = reference;
   const int N = p_.N;
   if (!stats_.fallback) {
     const Eigen::VectorXd& u = tqp_.result().x;

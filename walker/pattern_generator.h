@@ -63,6 +63,7 @@ struct MpcSample {
   int yaw_iterations = 0, yaw_relaxed = 0;
   bool fallback = false;  // the translation QP failed and the previous plan was kept
   bool saturated = false; // the command was beyond referenceLimits() and planned for saturated
+  bool walking = false;   // a reference to follow (the walking one or the command not zero): no stop
 };
 
 // Something out of the ordinary (a QP failure and its fallback).

@@ -66,6 +66,18 @@ void QpSolver::normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd>
   }
 }
 
+// b of the constraint `id` as a'x >= b (normalOf's, without the row).
+double QpSolver::rhsOf(const QpProblem& qp, int id) const {
+  const int meq = qp.meq(), mA = qp.mA();
+  if (id < meq) return qp.beq[id];
+  if (id < meq + 2 * mA) {
+    const int r = (id - meq) / 2;
+    return (id - meq) % 2 == 0 ? qp.lA[r] : -qp.uA[r];
+  }
+  const int k = (id - meq - 2 * mA) / 2;
+  return (id - meq - 2 * mA) % 2 == 0 ? qp.lb[k] : -qp.ub[k];
+}
+
 // a'x - b for the constraint `id`; +infinity for an infinite bound.
 double QpSolver::slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) const {
   const int meq = qp.meq(), mA = qp.mA();
@@ -153,12 +165,7 @@ void QpSolver::dropFromFactor(int pos) {
 //   lambda = S^-1 (bW + W' L^-1 lin),   x = L^-T (W lambda - L^-1 lin).
 void QpSolver::solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin) {
   const int n = n_, k = k_;
-  auto a = a_.head(n);
-  for (int j = 0; j < k; ++j) {
-    double b;
-    normalOf(qp, W_[j], a, b);
-    bW_[j] = b;
-  }
+  for (int j = 0; j < k; ++j) bW_[j] = rhsOf(qp, W_[j]);
   w_.head(n) = lin;
   L_->triangularView<Eigen::Lower>().solveInPlace(w_.head(n));
   lam_.head(k) = bW_.head(k);
@@ -269,17 +276,14 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     auto X = Rs_.block(0, k_, k_, kw);
     X.noalias() = Wm_.leftCols(k_).topRows(n).transpose() * Wn;
     Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(X);
+    // S = Wn'Wn - X'X (its upper triangle, by rank updates), then S = U'U in place; a pivot
+    // that reveals a dependent guess refuses the block
     auto S = Rs_.block(k_, k_, kw, kw);
-    S.noalias() = Wn.transpose().lazyProduct(Wn);
-    S.noalias() -= X.transpose() * X;
-    // in-place Cholesky S = U'U (upper), refusing pivots that reveal a dependent guess
-    bool ok = true;
-    for (int j = 0; j < kw && ok; ++j) {
-      for (int i = 0; i < j; ++i) S(i, j) = (S(i, j) - S.col(i).head(i).dot(S.col(j).head(i))) / S(i, i);
-      const double d = S(j, j) - S.col(j).head(j).squaredNorm();
-      ok = d > 1e-9 * Wn.col(j).squaredNorm();
-      if (ok) S(j, j) = std::sqrt(d);
-    }
+    S.triangularView<Eigen::Upper>().setZero();
+    S.selfadjointView<Eigen::Upper>().rankUpdate(Wn.transpose());
+    if (k_ > 0) S.selfadjointView<Eigen::Upper>().rankUpdate(X.transpose(), -1.0);
+    bool ok = Eigen::internal::llt_inplace<double, Eigen::Upper>::blocked(S) < 0;
+    for (int j = 0; j < kw && ok; ++j) ok = S(j, j) * S(j, j) > 1e-9 * Wn.col(j).squaredNorm();
     if (ok) {
       S.triangularView<Eigen::StrictlyLower>().setZero();
       for (int id : warmIds_) W_.push_back(id);
@@ -382,10 +386,13 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   exportActiveSet(out);
   // x is updated step by step: at an ill-conditioned vertex (as many active rows as unknowns)
   // it can drift off the active rows. Such an "optimum" is refused rather than returned.
-  for (int id = 0; id < total; ++id) {
-    const double s = slack(qp, id, x);
-    if ((id < meq ? -std::abs(s) : s) < -opt_.accept_tol) return QpStatus::Infeasible;
-  }
+  for (int id = 0; id < meq; ++id)
+    if (std::abs(slack(qp, id, x)) > opt_.accept_tol) return QpStatus::Infeasible;
+  Ax_.noalias() = qp.A * x;
+  for (int r = 0; r < mA; ++r)
+    if (Ax_[r] - qp.lA[r] < -opt_.accept_tol || qp.uA[r] - Ax_[r] < -opt_.accept_tol) return QpStatus::Infeasible;
+  for (int id = meq + 2 * mA; id < total; ++id)
+    if (slack(qp, id, x) < -opt_.accept_tol) return QpStatus::Infeasible;
   return QpStatus::Optimal;
 }
 

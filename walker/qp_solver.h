@@ -86,6 +86,7 @@ class QpSolver {
   QpStatus dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin,
                          const std::vector<int>& warm, QpResult& out);
   void normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd> a, double& b) const;
+  double rhsOf(const QpProblem& qp, int id) const;
   double slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) const;
   double acceptable(const QpProblem& qp, int id) const;
   double direction(const Eigen::Ref<const Eigen::VectorXd>& a);

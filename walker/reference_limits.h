@@ -36,14 +36,18 @@ struct ReferenceLimits {
     return {std::clamp(c.vx, -vx_backward, vx_forward), std::clamp(c.vy, -vy, vy), std::clamp(c.wz, -wz, wz)};
   }
   // `from` moved towards `to` over dt at most as fast as accel and yaw_accel allow; (vx, vy)
-  // along the straight line between them, so that a diagonal command keeps its direction
+  // along the straight line between them, so that a diagonal command keeps its direction.
+  // Within rounding of the last step it lands on `to` exactly (a ramp takes a whole number of
+  // steps, and a stop is a zero).
   VelocityCommand approach(const VelocityCommand& from, const VelocityCommand& to, double dt) const {
+    constexpr double kRound = 1.0 + 1e-9;
     VelocityCommand r = to;
     if (accel > 0) {
       const double dx = to.vx - from.vx, dy = to.vy - from.vy, d = std::hypot(dx, dy), most = accel * dt;
-      if (d > most) r.vx = from.vx + dx * (most / d), r.vy = from.vy + dy * (most / d);
+      if (d > most * kRound) r.vx = from.vx + dx * (most / d), r.vy = from.vy + dy * (most / d);
     }
-    if (yaw_accel > 0) r.wz = from.wz + std::clamp(to.wz - from.wz, -yaw_accel * dt, yaw_accel * dt);
+    const double most = yaw_accel * dt;
+    if (yaw_accel > 0 && std::abs(to.wz - from.wz) > most * kRound) r.wz = from.wz + std::copysign(most, to.wz - from.wz);
     return r;
   }
 };
