@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
@@ -49,27 +50,52 @@ void axes(cv::Mat& img, const Frame& f, const std::string& title, const std::str
   cv::putText(img, yl, {8, f.T - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.55, ink, 1, cv::LINE_AA);
 }
 
-void draw(cv::Mat& img, const Frame& f, const std::vector<Series>& series) {
-  int ly = f.T + 20;
-  int labels = 0;  // the legend is drawn last, on a white box, so that no curve runs through it
+int legendLabels(const std::vector<Series>& series) {
+  int labels = 0;
   for (const Series& s : series) labels += !s.label.empty();
+  return labels;
+}
+
+constexpr int kLegendWidth = 232;
+int legendHeight(int labels) { return 4 + 22 * labels; }
+
+// The corner for the legend where it hides the fewest points of the curves (top right when
+// it is a tie), and how many it hides there.
+cv::Point legendCorner(const Frame& f, const std::vector<Series>& series, size_t& hidden) {
+  const int bh = legendHeight(legendLabels(series));
+  const cv::Point corners[] = {{f.W - f.R - 240, f.T + 4}, {f.L + 8, f.T + 4}, {f.W - f.R - 240, f.H - f.B - 8 - bh},
+                               {f.L + 8, f.H - f.B - 8 - bh}};
+  cv::Point at = corners[0];
+  hidden = SIZE_MAX;
+  for (const cv::Point& c : corners) {
+    const cv::Rect box(c.x, c.y, kLegendWidth, bh);
+    size_t n = 0;
+    for (const Series& s : series)
+      for (size_t k = 0; k < s.x.size(); ++k) n += box.contains(f.px(s.x[k], s.y[k]));
+    if (n < hidden) hidden = n, at = c;
+  }
+  return at;
+}
+
+void draw(cv::Mat& img, const Frame& f, const std::vector<Series>& series) {
   for (const Series& s : series) {
-    const cv::Scalar c(s.b, s.g, s.r);
     std::vector<cv::Point> pts;
     pts.reserve(s.x.size());
     for (size_t k = 0; k < s.x.size(); ++k) pts.push_back(f.px(s.x[k], s.y[k]));
-    if (pts.size() > 1) cv::polylines(img, pts, false, c, s.thickness, cv::LINE_AA);
+    if (pts.size() > 1) cv::polylines(img, pts, false, cv::Scalar(s.b, s.g, s.r), s.thickness, cv::LINE_AA);
   }
-  if (labels > 0)
-    cv::rectangle(img, {f.W - f.R - 240, f.T + 4}, {f.W - f.R - 8, f.T + 8 + 22 * labels},
-                  cv::Scalar(255, 255, 255), cv::FILLED);
+  const int labels = legendLabels(series);
+  if (labels == 0) return;
+  // the legend is drawn last, on a white box, so that no curve runs through it
+  size_t hidden = 0;
+  const cv::Point at = legendCorner(f, series, hidden);
+  cv::rectangle(img, cv::Rect(at.x, at.y, kLegendWidth, legendHeight(labels)), cv::Scalar(255, 255, 255), cv::FILLED);
+  int ly = at.y + 16;
   for (const Series& s : series) {
-    const cv::Scalar c(s.b, s.g, s.r);
-    if (!s.label.empty()) {
-      cv::line(img, {f.W - f.R - 230, ly - 5}, {f.W - f.R - 200, ly - 5}, c, 3, cv::LINE_AA);
-      cv::putText(img, s.label, {f.W - f.R - 190, ly}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {40, 40, 40}, 1, cv::LINE_AA);
-      ly += 22;
-    }
+    if (s.label.empty()) continue;
+    cv::line(img, {at.x + 10, ly - 5}, {at.x + 40, ly - 5}, cv::Scalar(s.b, s.g, s.r), 3, cv::LINE_AA);
+    cv::putText(img, s.label, {at.x + 50, ly}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {40, 40, 40}, 1, cv::LINE_AA);
+    ly += 22;
   }
 }
 
@@ -102,6 +128,13 @@ void plotLines(const std::string& path, const std::string& title, const std::str
   if (f.x1 <= f.x0) f.x1 = f.x0 + 1;
   f.W = width;
   f.H = height;
+  // when every corner of the legend would hide some curve, room for it above the curves
+  size_t hidden = 0;
+  legendCorner(f, series, hidden);
+  if (hidden > 0) {
+    const double top = f.y1 - pad, room = legendHeight(legendLabels(series)) + 12, plot = f.H - f.T - f.B;
+    if (room < plot) f.y1 = (top * plot - f.y0 * room) / (plot - room);
+  }
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   axes(img, f, title, xlabel, ylabel);
   draw(img, f, series);
