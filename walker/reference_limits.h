@@ -3,7 +3,10 @@
 // inside the foot-placement polygon (§V, Fig. 1) and turns the feet apart by at most
 // feet_angle_max (30). A velocity reference beyond these is saturated before the MPC sees it:
 // the QP could not track it anyway, and a reference far out of reach drives the plan to the
-// edge of what is feasible, where a quickly changing command can leave no feasible QP.
+// edge of what is feasible, where a quickly changing command can leave no feasible QP. And the
+// reference planned for follows the saturated one at most ref_accel / ref_yaw_accel fast
+// (approach(), once per MPC sample): a command reversed at once is a deceleration the legs
+// can follow, where a jump stretched a leg to its knee limit and threw the robot.
 #include <algorithm>
 #include <cmath>
 
