@@ -48,11 +48,9 @@ namespace {
 void blameTheRobot(const RobotDescription& robot, const walker::WalkerParams& p, const std::set<std::string>& set_by_config) {
   try {
     walker::validate(p);
-  } catch (const std::invalid_argument& e) {
+  } catch (const walker::ParamError& e) {
     const std::string what = e.what();
-    const auto field = [&](const char* name) {
-      return what.find(std::string("'") + name + "'") != std::string::npos && !set_by_config.count(name);
-    };
+    const auto field = [&](const char* name) { return e.field == name && !set_by_config.count(name); };
     char buf[256];
     std::string why;
     if (field("com_height")) {

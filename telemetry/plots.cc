@@ -61,20 +61,23 @@ int legendHeight(int labels) { return 4 + 22 * labels; }
 
 // The corner for the legend where it hides the fewest points of the curves (top right when
 // it is a tie), and how many it hides there.
-cv::Point legendCorner(const Frame& f, const std::vector<Series>& series, size_t& hidden) {
+struct LegendPlace {
+  cv::Point at;
+  size_t hidden = SIZE_MAX;
+};
+LegendPlace legendCorner(const Frame& f, const std::vector<Series>& series) {
   const int bh = legendHeight(legendLabels(series));
   const cv::Point corners[] = {{f.W - f.R - 240, f.T + 4}, {f.L + 8, f.T + 4}, {f.W - f.R - 240, f.H - f.B - 8 - bh},
                                {f.L + 8, f.H - f.B - 8 - bh}};
-  cv::Point at = corners[0];
-  hidden = SIZE_MAX;
+  LegendPlace best{corners[0]};
   for (const cv::Point& c : corners) {
     const cv::Rect box(c.x, c.y, kLegendWidth, bh);
     size_t n = 0;
     for (const Series& s : series)
       for (size_t k = 0; k < s.x.size(); ++k) n += box.contains(f.px(s.x[k], s.y[k]));
-    if (n < hidden) hidden = n, at = c;
+    if (n < best.hidden) best = {c, n};
   }
-  return at;
+  return best;
 }
 
 void draw(cv::Mat& img, const Frame& f, const std::vector<Series>& series) {
@@ -87,8 +90,7 @@ void draw(cv::Mat& img, const Frame& f, const std::vector<Series>& series) {
   const int labels = legendLabels(series);
   if (labels == 0) return;
   // the legend is drawn last, on a white box, so that no curve runs through it
-  size_t hidden = 0;
-  const cv::Point at = legendCorner(f, series, hidden);
+  const cv::Point at = legendCorner(f, series).at;
   cv::rectangle(img, cv::Rect(at.x, at.y, kLegendWidth, legendHeight(labels)), cv::Scalar(255, 255, 255), cv::FILLED);
   int ly = at.y + 16;
   for (const Series& s : series) {
@@ -129,9 +131,7 @@ void plotLines(const std::string& path, const std::string& title, const std::str
   f.W = width;
   f.H = height;
   // when every corner of the legend would hide some curve, room for it above the curves
-  size_t hidden = 0;
-  legendCorner(f, series, hidden);
-  if (hidden > 0) {
+  if (legendCorner(f, series).hidden > 0) {
     const double top = f.y1 - pad, room = legendHeight(legendLabels(series)) + 12, plot = f.H - f.T - f.B;
     if (room < plot) f.y1 = (top * plot - f.y0 * room) / (plot - room);
   }

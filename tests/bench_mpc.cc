@@ -4,13 +4,13 @@
 // And the whole QP sequence of three shipped sessions (Fig. 3, Fig. 4 fast, Fig. 6), open loop,
 // each QP hot-started as the walker does: per-QP median and p99 of the translation QP solve,
 // of the whole MPC sample, and of a plain Cholesky solve of the same Hessian in the same run.
-#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/session.h"
+#include "telemetry/timing_stats.h"
 
 #include <Eigen/Cholesky>
 #include <benchmark/benchmark.h>
@@ -77,17 +77,10 @@ void CholeskyFloor(benchmark::State& st) {
 }
 BENCHMARK(CholeskyFloor)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
-}
-
 void SessionQps(benchmark::State& st, const char* session) {
   const walksim::Session s = walksim::loadSession(std::string(WALKSIM_SOURCE_DIR) + "/assets/sessions/" + session + ".yaml");
   const walker::WalkerParams p;
-  std::vector<double> qp, mpc, llt_us, iters;
+  telemetry::TimingStats qp, mpc, llt_us, iters;  // exact below 8192 samples (30 runs of 201 QPs: 6030)
   for (auto _ : st) {
     walker::PatternGenerator pg(p);
     walksim::SessionPlayer player(s, p.control_dt);
@@ -101,26 +94,24 @@ void SessionQps(benchmark::State& st, const char* session) {
       pg.tick();
       const auto t1 = std::chrono::steady_clock::now();
       if (n % tps != 0) continue;
-      mpc.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-      qp.push_back(pg.lastQpMicroseconds());
-      iters.push_back(pg.lastSample().iterations);
+      mpc.add(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      qp.add(pg.lastQpMicroseconds());
+      iters.add(pg.lastSample().iterations);
       const walker::QpProblem& q = pg.translation().problem();
       const auto c0 = std::chrono::steady_clock::now();
       llt.compute(q.Q);
       x = llt.solve(-q.p);
       benchmark::DoNotOptimize(x.data());
-      llt_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
+      llt_us.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
     }
   }
-  st.counters["qps"] = static_cast<double>(qp.size());
-  st.counters["qp_median_us"] = quantile(qp, 0.5);
-  st.counters["qp_p99_us"] = quantile(qp, 0.99);
-  st.counters["mpc_median_us"] = quantile(mpc, 0.5);
-  st.counters["mpc_p99_us"] = quantile(mpc, 0.99);
-  st.counters["llt_median_us"] = quantile(llt_us, 0.5);
-  st.counters["llt_p99_us"] = quantile(llt_us, 0.99);
-  st.counters["iters_median"] = quantile(iters, 0.5);
-  st.counters["iters_p99"] = quantile(iters, 0.99);
+  st.counters["qps"] = static_cast<double>(qp.count());
+  for (auto [name, stats] : {std::pair{"qp", &qp}, {"mpc", &mpc}, {"llt", &llt_us}, {"iters", &iters}}) {
+    const nlohmann::json j = stats->json();
+    const std::string unit = std::string(name) == "iters" ? "" : "_us";
+    st.counters[std::string(name) + "_median" + unit] = j["median"].get<double>();
+    st.counters[std::string(name) + "_p99" + unit] = j["p99"].get<double>();
+  }
 }
 BENCHMARK_CAPTURE(SessionQps, fig3, "paper-fig3")->Iterations(30)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(SessionQps, fig4_fast, "paper-fig4-fast")->Iterations(30)->Unit(benchmark::kMillisecond);

@@ -74,7 +74,9 @@ TEST(ReferenceLimits, ARampThroughZeroIsNoStop) {
     pg.setCommand({n < p.ticksPerSample() ? 0.05 : -0.05, 0.0, 0.0});
     pg.tick();
     if (n % p.ticksPerSample() != 0) continue;
-    if (n == p.ticksPerSample()) EXPECT_TRUE(pg.walkingCommand().isZero());
+    if (n == p.ticksPerSample()) {
+      EXPECT_TRUE(pg.walkingCommand().isZero());
+    }
     EXPECT_TRUE(pg.lastSample().walking) << n;
     EXPECT_FALSE(pg.lastSample().fallback) << n;
   }
@@ -135,7 +137,9 @@ TEST(AnyCommand, ThreeOrdinaryCommandsThatOnceMadeThePlanDivergeAreWalked) {
     const WalkingReference& r = pg.tick();
     vmax = std::max(vmax, r.com_vel.head<2>().norm());
     cop = std::max(cop, r.copOutside(pg.copPolygons()));
-    if (n % p.ticksPerSample() == 0) ASSERT_FALSE(pg.lastSample().fallback) << t;
+    if (n % p.ticksPerSample() == 0) {
+      ASSERT_FALSE(pg.lastSample().fallback) << t;
+    }
   }
   EXPECT_LT(vmax, 0.5);
   EXPECT_LT(cop, 0.008);

@@ -150,7 +150,9 @@ TEST(Simulation, ANonFiniteStateIsFlaggedOnceAndTheFallTestTakesNaNForAFall) {
     if (n == 10) sim.push(humanoid().trunk_index, Eigen::Vector3d(std::nan(""), 0, 0), 0.1);
     const Tick& t = sim.step({});
     flagged += t.diverged;
-    if (n < 10) EXPECT_FALSE(sim.diverged()) << n;
+    if (n < 10) {
+      EXPECT_FALSE(sim.diverged()) << n;
+    }
   }
   EXPECT_EQ(flagged, 1);
   EXPECT_TRUE(sim.diverged());

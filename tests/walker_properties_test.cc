@@ -221,7 +221,9 @@ TEST(WalkerBehaviour, ASubMillimetreFootShiftAtTheFastestSpeedMovesThePlanByAbou
     EXPECT_NEAR(pg.saturatedCommand().vx, 0.35, 1e-12);
     std::vector<Eigen::Vector2d> com;
     for (int n = 0; n <= 3000; ++n) {
-      if (n == 1000) EXPECT_NEAR(pg.walkingCommand().vx, 0.35, 1e-12);  // ramped up by then (0.7 s)
+      if (n == 1000) {  // ramped up by then (0.7 s)
+        EXPECT_NEAR(pg.walkingCommand().vx, 0.35, 1e-12);
+      }
       if (shift && n == 500) pg.setMeasuredFoot(Foot::Left, {-1.9e-4, 0.1, 0.0});
       com.push_back(pg.tick().com.head<2>());
       EXPECT_FALSE(pg.lastSample().fallback) << n;

@@ -8,7 +8,7 @@ namespace walker {
 namespace {
 
 void require(bool ok, const std::string& field, const std::string& expected) {
-  if (!ok) throw std::invalid_argument("parameter '" + field + "': expected " + expected);
+  if (!ok) throw ParamError(field, expected);
 }
 bool multiple(double a, double b) { return std::abs(a / b - std::round(a / b)) < 1e-9; }
 

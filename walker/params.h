@@ -2,6 +2,8 @@
 // Every parameter of the pattern generator, with the defaults of an HRP-2-class robot
 // (paper §VII and its reference implementation). YAML overrides any field (app/config).
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "walker/types.h"
 
@@ -79,7 +81,13 @@ struct WalkerParams {
   int dsToSsSamples() const { return static_cast<int>(std::lround(ds_to_ss_delay / T)); }
 };
 
-// Throws std::invalid_argument naming the field and the allowed range.
-void validate(const WalkerParams& p);
+// A parameter out of its range (a std::invalid_argument): the message names it and what was
+// expected, `field` is its name.
+struct ParamError : std::invalid_argument {
+  ParamError(const std::string& name, const std::string& expected)
+      : std::invalid_argument("parameter '" + name + "': expected " + expected), field(name) {}
+  std::string field;
+};
+void validate(const WalkerParams& p);  // throws ParamError
 
 }  // namespace walker

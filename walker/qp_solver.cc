@@ -41,28 +41,17 @@ void QpProblem::resize(int n, int meq, int mA, bool bounds) {
 // The constraint `id` as a'x >= b (or a'x = b for an equality).
 void QpSolver::normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd> a, double& b) const {
   const int meq = qp.meq(), mA = qp.mA();
+  b = rhsOf(qp, id);
   if (id < meq) {
     a = qp.Aeq.row(id).transpose();
-    b = qp.beq[id];
   } else if (id < meq + 2 * mA) {
     const int r = (id - meq) / 2;
-    if ((id - meq) % 2 == 0) {
-      a = At_.col(r);
-      b = qp.lA[r];
-    } else {
-      a = -At_.col(r);
-      b = -qp.uA[r];
-    }
+    if ((id - meq) % 2 == 0) a = At_.col(r);
+    else a = -At_.col(r);
   } else {
     const int k = (id - meq - 2 * mA) / 2;
     a.setZero();
-    if ((id - meq - 2 * mA) % 2 == 0) {
-      a[k] = 1.0;
-      b = qp.lb[k];
-    } else {
-      a[k] = -1.0;
-      b = -qp.ub[k];
-    }
+    a[k] = (id - meq - 2 * mA) % 2 == 0 ? 1.0 : -1.0;
   }
 }
 
@@ -94,18 +83,7 @@ double QpSolver::slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) co
 // How far (scaled by the row's norm) a dependent constraint may be violated and still be
 // taken as satisfied: rounding only.
 double QpSolver::acceptable(const QpProblem& qp, int id) const {
-  const int meq = qp.meq(), mA = qp.mA();
-  double b;
-  if (id < meq) {
-    b = qp.beq[id];
-  } else if (id < meq + 2 * mA) {
-    const int r = (id - meq) / 2;
-    b = (id - meq) % 2 == 0 ? qp.lA[r] : qp.uA[r];
-  } else {
-    const int k = (id - meq - 2 * mA) / 2;
-    b = (id - meq - 2 * mA) % 2 == 0 ? qp.lb[k] : qp.ub[k];
-  }
-  return 1e3 * opt_.feas_tol * (1.0 + std::abs(b));
+  return 1e3 * opt_.feas_tol * (1.0 + std::abs(rhsOf(qp, id)));
 }
 
 // Range-space factorisation of the active set: W = L^-1 A_W' (n x k, one column per active
