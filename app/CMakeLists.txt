@@ -10,6 +10,9 @@ add_library(walksim_app STATIC
   teleop.cc
   diff.cc
   signals.cc
+  sweep_spec.cc
+  sweep.cc
+  plot_sweep.cc
 )
 target_compile_definitions(walksim_app PUBLIC WALKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(walksim_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -13,6 +13,9 @@
 #include "app/robot_description.h"
 #include "app/robot_info.h"
 #include "app/session.h"
+#include "app/plot_sweep.h"
+#include "app/sweep.h"
+#include "app/sweep_spec.h"
 
 namespace {
 
@@ -99,6 +102,9 @@ int dispatch(const std::function<int()>& command) {
   } catch (const walksim::ConfigError& e) {
     std::fprintf(stderr, "walksim: config error: %s\n", e.what());
     return 2;
+  } catch (const walksim::SweepError& e) {
+    std::fprintf(stderr, "walksim: sweep error: %s\n", e.what());
+    return 2;
   } catch (const walker::RobotModelError& e) {
     std::fprintf(stderr, "walksim: robot error: %s\n", e.what());
     return 2;
@@ -130,6 +136,48 @@ CLI::App* addDiff(CLI::App& app, walksim::DiffCommand& dc) {
   return diff;
 }
 
+CLI::App* addSweep(CLI::App& app, walksim::SweepOptions& so, std::string& collect) {
+  CLI::App* sw = app.add_subcommand("sweep", "Run a parameter sweep: every run its own process, results.csv a row each");
+  sw->add_option("spec", so.spec_path, "Sweep spec YAML (base session, robot, config, axes)")->check(CLI::ExistingFile);
+  sw->add_option("--jobs", so.jobs, "Runs at once (default: the cores available)")->check(CLI::PositiveNumber);
+  sw->add_option("--out", so.out_dir, "Output folder (default: out/<spec name>/)");
+  sw->add_flag("--resume", so.resume, "Go on with the sweep in --out, skipping the runs finished");
+  sw->add_flag("--quiet", so.quiet, "No progress on stderr");
+  sw->add_flag("--slurm", so.slurm, "Submit the sweep to Slurm as a job array and a dependent collect job");
+  sw->add_option("--partition", so.partition, "Slurm: the partition to submit to");
+  sw->add_option("--array-max", so.array_max, "Slurm: at most this many tasks in the job array")->check(CLI::PositiveNumber);
+  sw->add_option("--task", so.task, "Run this task's share of the runs (index % K == I)")->check(CLI::NonNegativeNumber);
+  sw->add_option("--of", so.of, "The number of tasks K the runs are shared among")->check(CLI::PositiveNumber);
+  sw->add_option("--collect", collect, "Merge a sweep's task results into DIR/results.csv")->check(CLI::ExistingDirectory);
+  return sw;
+}
+
+CLI::App* addPlotSweep(CLI::App& app, walksim::PlotSweepOptions& po) {
+  CLI::App* ps = app.add_subcommand("plot-sweep", "Draw a heat map of a sweep's results over two axes");
+  addRunFolder(ps, po.dir);
+  ps->add_option("--x", po.x, "The axis across (default: the sweep's first)");
+  ps->add_option("--y", po.y, "The axis up (default: the sweep's second)");
+  ps->add_option("--value", po.value, "The results.csv column to colour by")->capture_default_str();
+  ps->add_option("--reduce", po.reduce, "mean, min or max of the runs in a cell")->capture_default_str();
+  ps->add_option("--where", po.where, "AXIS=VALUE: only these runs (repeatable)")->take_all();
+  ps->add_option("--out", po.out, "The PNG (default: DIR/<value>-<x>-<y>.png)");
+  return ps;
+}
+
+// Which of sweep's modes the flags ask for; std::invalid_argument when they do not fit.
+int sweepCommand(const walksim::SweepOptions& so, const std::string& collect) {
+  if (!collect.empty()) {
+    if (!so.spec_path.empty()) throw std::invalid_argument("sweep --collect DIR: expected no spec");
+    return walksim::collectSweep(collect);
+  }
+  if (so.spec_path.empty()) throw std::invalid_argument("sweep: expected a spec (SPEC.yaml), or --collect DIR");
+  if ((so.task >= 0) != (so.of > 0)) throw std::invalid_argument("sweep: --task I and --of K go together");
+  if (so.slurm && so.task >= 0) throw std::invalid_argument("sweep: --slurm submits the tasks, --task runs one: not both");
+  if (!so.slurm && (!so.partition.empty() || so.array_max > 0))
+    throw std::invalid_argument("sweep: --partition and --array-max are for --slurm");
+  return so.slurm ? walksim::submitSweep(so) : walksim::runSweep(so);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -150,6 +198,11 @@ int main(int argc, char** argv) {
   CLI::App* plot = app.add_subcommand("plot", "Redraw every figure of a finished run from its files");
   addRunFolder(plot, plot_dir);
   CLI::App* diff = addDiff(app, dc);
+  walksim::SweepOptions so;
+  std::string collect;
+  CLI::App* sweep = addSweep(app, so, collect);
+  walksim::PlotSweepOptions po;
+  CLI::App* plot_sweep = addPlotSweep(app, po);
   std::string robot_path = walksim::defaultRobotPath();
   CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
   info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
@@ -166,6 +219,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (info->parsed()) return dispatch([&] { return walksim::robotInfo(robot_path); });
+  if (sweep->parsed()) return dispatch([&] { return sweepCommand(so, collect); });
+  if (plot_sweep->parsed()) return dispatch([&] { return walksim::plotSweep(po); });
   if (diff->parsed()) return dispatch([&] { return walksim::diffRuns(dc); });
   if (plot->parsed()) return dispatch([&] { return walksim::plotRun(plot_dir); });
   if (render->parsed())

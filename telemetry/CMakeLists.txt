@@ -10,6 +10,7 @@ add_library(telemetry STATIC
   csv_writer.cc
   qp_dump.cc
   plots.cc
+  heat_map.cc
   trace_sink.cc
   footsteps_sink.cc
   plot_sink.cc
