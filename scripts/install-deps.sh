@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
   libopencv-dev ffmpeg libassimp-dev tmux xvfb x11-utils
+  slurm-wlm munge
   libegl-dev libgl-dev libgles-dev libopengl-dev libglvnd-dev libegl-mesa0 libgl1-mesa-dri
   "$@"
 )

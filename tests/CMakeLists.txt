@@ -52,3 +52,7 @@ add_dependencies(golden_test walksim)
 walksim_test(sweep_test)
 add_dependencies(sweep_test walksim)
 target_include_directories(sweep_test PRIVATE ${OpenCV_INCLUDE_DIRS})
+# a one-node Slurm on this machine (root, slurm-wlm and munge: skipped otherwise)
+add_test(NAME SlurmSweep.AOneNodeClusterGivesTheLocalSweepsResults
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/slurm_sweep_test.sh $<TARGET_FILE:walksim>)
+set_tests_properties(SlurmSweep.AOneNodeClusterGivesTheLocalSweepsResults PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
