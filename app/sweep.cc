@@ -227,7 +227,11 @@ class Preparer {
     } catch (const std::exception& e) {
       throw SweepError(s_.path + ": run " + r.id + " (" + describe(r) + "): " + e.what());
     }
-    if (f.push_time) p.push_time = num(*f.push_time);
+    if (f.push_time) {  // as the session has it
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.10g", *f.push_time);
+      p.push_time = buf;
+    }
     const RunOptions o = runOptions(s_, p.dir, session_path, f);
     p.argv = {exe_, "run", o.session_path, "--out", o.out_dir, "--quiet", "--trace-rate", num(o.trace_rate)};
     if (!s_.plots) p.argv.push_back("--no-plots");
@@ -295,20 +299,35 @@ std::string duration(double s) {
   return buf;
 }
 
+bool failedRun(int code) { return code != kExitOk && code != kExitFell && code != kExitDiverged && code != kExitWalkerFailed; }
+
+// The runs that fell and those that failed among these results rows.
+std::pair<int, int> tally(const std::map<std::string, std::string>& rows, const Manifest& m) {
+  int fell = 0, failed = 0;
+  const size_t code_col = m.header.size() - kSweepResultColumns.size();
+  for (const auto& [id, line] : rows) {
+    const auto f = splitCsv(line);
+    const int code = f.size() > code_col ? std::atoi(f[code_col].c_str()) : kExitError;
+    fell += code == kExitFell;
+    failed += failedRun(code);
+  }
+  return {fell, failed};
+}
+
 // The progress bar on a terminal (redrawn), a line each tenth of the runs otherwise.
 class Progress {
  public:
-  Progress(size_t total, size_t already, bool quiet)
-      : total_(total), done_(already), start_done_(already), quiet_(quiet), tty_(isatty(2)) {}
+  // already: the runs finished before, `fell` and `failed` of them
+  Progress(size_t total, size_t already, std::pair<int, int> fell_failed, bool quiet)
+      : total_(total), done_(already), start_done_(already), quiet_(quiet), tty_(isatty(2)),
+        fell_(fell_failed.first), failed_(fell_failed.second) {}
   void finished(int exit_code) {
     ++done_;
-    if (exit_code == kExitFell) ++fell_;
-    else if (exit_code != kExitOk && exit_code != kExitDiverged && exit_code != kExitWalkerFailed) ++failed_;
+    fell_ += exit_code == kExitFell;
+    failed_ += failedRun(exit_code);
     draw(false);
   }
   void end() { draw(true); }
-  int failed() const { return failed_; }
-  int fell() const { return fell_; }
 
  private:
   void draw(bool last) {
@@ -332,7 +351,7 @@ class Progress {
 
   size_t total_, done_, start_done_, printed_ = static_cast<size_t>(-1);
   bool quiet_, tty_;
-  int fell_ = 0, failed_ = 0;
+  int fell_, failed_;
   Clock::time_point start_ = Clock::now();
 };
 
@@ -452,7 +471,7 @@ int runSweep(const SweepOptions& o) {
 
   const int jobs = o.jobs > 0 ? o.jobs : coresAvailable();
   const StopSignals signals;
-  Progress progress(mine, done.size(), o.quiet);
+  Progress progress(mine, done.size(), tally(done, m), o.quiet);
   std::map<pid_t, const PreparedRun*> running;
   size_t next = 0;
   std::vector<std::string> errors;
@@ -491,7 +510,7 @@ int runSweep(const SweepOptions& o) {
     std::fprintf(out, "%s\n", join(row).c_str());
     std::fflush(out);
     done.emplace(p.run.id, join(row));
-    if (code != kExitOk && code != kExitFell && code != kExitDiverged && code != kExitWalkerFailed)
+    if (failedRun(code))
       errors.push_back("run " + p.run.id + " exited " + std::to_string(code) + " (" + (p.dir / "log.txt").string() + ")");
     progress.finished(code);
   }
@@ -503,9 +522,10 @@ int runSweep(const SweepOptions& o) {
     return kExitInterrupted + signal;
   }
   sortResults(results, m, done);
+  const auto [fell, failed] = tally(done, m);
   for (size_t i = 0; i < errors.size() && i < 10; ++i) std::fprintf(stderr, "sweep: %s\n", errors[i].c_str());
   if (!o.quiet)
-    std::printf("sweep: %zu runs, %d fell, %d failed: %s\n", mine, progress.fell(), progress.failed(), results.c_str());
+    std::printf("sweep: %zu runs, %d fell, %d failed: %s\n", mine, fell, failed, results.c_str());
   return errors.empty() ? kExitOk : kExitError;
 }
 
