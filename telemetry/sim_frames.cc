@@ -11,7 +11,7 @@ void frameOf(const walksim::Simulation& sim, FrameState& f) {
   f.t = sim.last().t;
   f.phase = r.phase;
   f.ref = {cmd.vx, cmd.vy, cmd.wz};
-  const walker::VelocityCommand& w = sim.walker().walkingCommand();
+  const walker::VelocityCommand w = sim.walker().plannedCommand();
   f.walk = {w.vx, w.vy, w.wz};
   f.com = r.com;
   f.com_vel = r.com_vel.head<2>();

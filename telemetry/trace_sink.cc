@@ -79,7 +79,7 @@ void TraceSink::onRow(const walksim::Simulation& sim) {
     if (k < steps.size() && k < feet.size()) w.text(walker::name(feet[k]).data()).num(steps[k].x).num(steps[k].y).num(steps[k].yaw);
     else w.empty().empty().empty().empty();
   }
-  const walker::VelocityCommand& walk = sim.walker().walkingCommand();
+  const walker::VelocityCommand walk = sim.walker().plannedCommand();
   w.num(walk.vx).num(walk.vy).num(walk.wz);
   w.endRow();
 }

@@ -1,6 +1,7 @@
 // End-to-end properties of the walker on every shipped session: the constraints of the
 // paper hold, every QP solution is optimal, and the behaviours of §VII are reproduced.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -189,11 +190,94 @@ TEST(WalkerBehaviour, TheTrunkTurnsSlowerWhenTheFeetCannotFollow) {
   EXPECT_GT(fastest, 0.3);
 }
 
-TEST(WalkerBehaviour, LateralWalkKeepsTheMeanSpeed) {
-  const Walk w = walk(walksim::loadSession(kSessions + "paper-fig7-lateral.yaml"));
-  const double v = (w.ticks[9000].r.com[1] - w.ticks[4200].r.com[1]) / 4.8;  // six whole steps
-  EXPECT_GT(v, 0.08);  // asked 0.1 m/s: the sway costs a little of the mean (measured 0.086)
-  EXPECT_LT(v, 0.105);
+// The mean CoM velocity in the trunk frame over the ticks of [t0, t1) of a walk.
+Eigen::Vector2d meanTrunkVelocity(const Walk& w, double t0, double t1) {
+  Eigen::Vector2d sum(0, 0);
+  int n = 0;
+  for (const Tick& t : w.ticks)
+    if (t.r.t >= t0 - 1e-9 && t.r.t < t1 - 1e-9) sum += rot2(-t.r.trunk_yaw) * t.r.com_vel.head<2>(), ++n;
+  return sum / n;
+}
+
+TEST(WalkerBehaviour, LateralWalkKeepsTheMeanSpeedAsInThePapersFigSeven) {
+  // the paper: "only the desired mean value of the lateral CoM speed can be maintained" --
+  // over the four whole gait periods 2.0-8.4 s of Fig. 7 (vy = 0.1 m/s)
+  const walksim::Session s = walksim::loadSession(kSessions + "paper-fig7-lateral.yaml");
+  const Eigen::Vector2d v = meanTrunkVelocity(walk(s), 2.0, 8.4);
+  EXPECT_NEAR(v.y(), 0.1, 0.002);
+  EXPECT_NEAR(v.x(), 0.0, 0.002);
+  // the QP (15) alone, without the mean-velocity loop, falls 14% short: the loop is what keeps it
+  WalkerParams paper;
+  paper.mean_velocity_gain = paper.mean_velocity_gain_y = 0.0;
+  EXPECT_LT(meanTrunkVelocity(walk(s, paper), 2.0, 8.4).y(), 0.09);
+}
+
+TEST(WalkerBehaviour, TheMeanVelocityOverWholeGaitPeriodsIsTheReferenceOverAGrid) {
+  // Open loop, 20 s at each (vx, vy, wz) of the grid: over the nine whole gait periods from
+  // 5.2 s (gait periods start at 0.4 + 1.6 k s) the mean CoM velocity in the trunk frame is
+  // off the reference by at most 2% of its magnitude or 2 mm/s -- unless the walker says the
+  // command is beyond it (its mean-velocity loop hit the limits: the placement polygon cannot
+  // make 0.3 m/s forward with 0.1 sideways, nor a diagonal walk turning towards its side).
+  int checked = 0, beyond = 0;
+  for (double vx : {-0.2, 0.0, 0.2, 0.3})
+    for (double vy : {-0.1, 0.0, 0.1})
+      for (double wz : {-0.3, 0.0, 0.3}) {
+        walksim::Session s;
+        s.duration = 20.0;
+        walksim::SessionEvent e;
+        e.vx = vx, e.vy = vy, e.wz = wz;
+        s.events.push_back(e);
+        WalkerParams p;
+        PatternGenerator pg(p);
+        pg.setCommand({vx, vy, wz});
+        Eigen::Vector2d sum(0, 0);
+        int n = 0;
+        for (int k = 0; k < 20000; ++k) {
+          const WalkingReference& r = pg.tick();
+          if (r.t >= 5.2 - 1e-9 && r.t < 19.6 - 1e-9) sum += rot2(-r.trunk_yaw) * r.com_vel.head<2>(), ++n;
+        }
+        const Eigen::Vector2d err = sum / n - Eigen::Vector2d(vx, vy);
+        const double tol = std::max(0.02 * std::hypot(vx, vy), 0.002);
+        if (err.norm() >= tol) {  // short: only where the walker says it cannot do more
+          EXPECT_TRUE(pg.meanVelocityLoop().limited())
+              << "vx " << vx << " vy " << vy << " wz " << wz << ": mean " << (sum / n).transpose();
+          ++beyond;
+          continue;
+        }
+        if (vy == 0.0 && wz == 0.0) {
+          EXPECT_LT(err.norm(), 0.001) << "sagittal vx " << vx;  // as exact as ever
+        }
+        ++checked;
+      }
+  EXPECT_EQ(checked + beyond, 36);
+  EXPECT_LE(beyond, 8);  // measured: the four of vx 0.3 with vy +-0.1 (one turning away from its side is
+                         // within), the four diagonals at 0.2 turning towards their side
+}
+
+TEST(MeanVelocityLoop, IntegratesTheShortfallOnlyOnceAWholePeriodIsSteadyAndStartsAfreshAtEveryChange) {
+  const WalkerParams p;
+  const ReferenceLimits lim = ReferenceLimits::of(p);
+  MeanVelocityLoop loop(16, {0.5, 0.25}, 0.05);
+  const VelocityCommand aim{0.2, 0.1, 0.0};
+  const Eigen::Vector2d short_of(0.18, 0.08);  // a walker 2 cm/s short on each axis
+  for (int k = 0; k < 15; ++k) EXPECT_TRUE(loop.update(aim, aim, true, short_of, 0.1, lim).isZero()) << k;
+  // the 16th steady sample completes the window: one integration step, gain x T x shortfall
+  Eigen::Vector2d c = loop.update(aim, aim, true, short_of, 0.1, lim);
+  EXPECT_NEAR(c.x(), 0.5 * 0.1 * 0.02, 1e-12);
+  EXPECT_NEAR(c.y(), 0.25 * 0.1 * 0.02, 1e-12);
+  for (int k = 0; k < 1000; ++k) c = loop.update(aim, aim, true, short_of, 0.1, lim);
+  // clamped: at most 0.05, and vy + correction within the walker's 0.125 m/s
+  EXPECT_NEAR(c.x(), 0.05, 1e-12);
+  EXPECT_NEAR(c.y(), lim.vy - 0.1, 1e-12);
+  EXPECT_TRUE(loop.limited());
+  // a new command, a ramp still under way, a stop: no correction
+  const VelocityCommand other{0.2, -0.1, 0.0}, ramp{0.1, -0.05, 0.0};
+  EXPECT_TRUE(loop.update(other, ramp, true, short_of, 0.1, lim).isZero());
+  EXPECT_FALSE(loop.limited());
+  for (int k = 0; k < 40; ++k) EXPECT_TRUE(loop.update(other, ramp, true, short_of, 0.1, lim).isZero());
+  for (int k = 0; k < 20; ++k) c = loop.update(other, other, true, Eigen::Vector2d(0.2, -0.1), 0.1, lim);
+  EXPECT_TRUE(c.isZero());  // on the reference: nothing to correct
+  EXPECT_TRUE(loop.update(VelocityCommand{}, VelocityCommand{}, false, short_of, 0.1, lim).isZero());
 }
 
 TEST(WalkerBehaviour, Deterministic) {

@@ -48,6 +48,10 @@ void validate(const WalkerParams& p) {
   require(p.placement_x.allFinite() && p.placement_y.allFinite(), "placement_x/placement_y", "finite vertices");
   require(finite(p.ref_accel) && p.ref_accel >= 0, "ref_accel", "a non-negative acceleration [m/s^2] (0: none)");
   require(finite(p.ref_yaw_accel) && p.ref_yaw_accel >= 0, "ref_yaw_accel", "a non-negative acceleration [rad/s^2] (0: none)");
+  for (const auto& [v, n] : {std::pair{p.mean_velocity_gain, "mean_velocity_gain"}, {p.mean_velocity_gain_y, "mean_velocity_gain_y"}})
+    require(finite(v) && v >= 0 && v * p.T <= 0.5, n, "a non-negative gain [1/s] (0: off), at most 0.5 / T (the loop is stable well below)");
+  require(finite(p.mean_velocity_correction_max) && p.mean_velocity_correction_max >= 0, "mean_velocity_correction_max",
+          "a non-negative speed [m/s]");
   require(p.qp_max_iter >= 1, "qp_max_iter", "a positive integer");
 }
 

@@ -70,6 +70,11 @@ struct WalkerParams {
   // sessions fell unramped, 1 at 1 m/s^2, none at 0.5 -- the keyboard's own ramp)
   double ref_accel = 0.5;      // of (vx, vy) [m/s^2]; 0: at once
   double ref_yaw_accel = 1.0;  // of wz [rad/s^2]; 0: at once
+  // the mean-velocity loop (ours, walker/mean_velocity.h): the reference planned for corrected
+  // by the integral of the mean CoM velocity's shortfall over each gait period
+  double mean_velocity_gain = 0.5;            // [1/s], forward; 0: off (the paper's QP alone)
+  double mean_velocity_gain_y = 0.25;         // [1/s], sideways: the lateral response overshoots at more
+  double mean_velocity_correction_max = 0.05; // [m/s] per axis
 
   // solver
   int qp_max_iter = 200;  // active-set iterations before giving up

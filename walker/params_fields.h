@@ -44,6 +44,9 @@ void forEachParam(P& p, F&& f) {
   f("terminal_dcm", p.terminal_dcm);
   f("ref_accel", p.ref_accel);
   f("ref_yaw_accel", p.ref_yaw_accel);
+  f("mean_velocity_gain", p.mean_velocity_gain);
+  f("mean_velocity_gain_y", p.mean_velocity_gain_y);
+  f("mean_velocity_correction_max", p.mean_velocity_correction_max);
 }
 
 }  // namespace walker

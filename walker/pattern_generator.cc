@@ -34,6 +34,7 @@ PatternGenerator::PatternGenerator(const WalkerParams& p, const StartPose& start
       limits_(ReferenceLimits::of(p_)),
       oqp_(p_, m_),
       tqp_(p_, m_, cop_, place_),
+      mean_loop_(2 * p_.samplesPerStep(), {p_.mean_velocity_gain, p_.mean_velocity_gain_y}, p_.mean_velocity_correction_max),
       tps_(p.ticksPerSample()) {
   ground_[0] = start.feet[0];
   ground_[1] = start.feet[1];
@@ -153,7 +154,9 @@ void PatternGenerator::runMpc(int64_t i) {
   in.cx = c_[0];
   in.cy = c_[1];
   in.support = ground_[static_cast<int>(support_.foot)];
-  in.vref = {walk_.vx, walk_.vy};
+  // the CoM's velocity now in the trunk frame, for the mean-velocity loop
+  const Eigen::Vector2d v = rot2(-trunk_[0]) * Eigen::Vector2d(c_[0][1], c_[1][1]);
+  in.vref = Eigen::Vector2d(walk_.vx, walk_.vy) + mean_loop_.update(aim_, walk_, reference, v, p_.T, limits_);
   in.stopping = !reference;
   const bool single = support_.phase == SupportPhase::Single;
   in.swing_lands_as_step1 = single && preview_.steps() >= 1 && i + preview_.step_begin[0] == support_.end;

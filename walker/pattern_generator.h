@@ -10,6 +10,7 @@
 #include "walker/cop_constraints.h"
 #include "walker/foot_placement.h"
 #include "walker/jerk_integration.h"
+#include "walker/mean_velocity.h"
 #include "walker/orientation_preview.h"
 #include "walker/params.h"
 #include "walker/preview.h"
@@ -107,6 +108,14 @@ class PatternGenerator {
   const VelocityCommand& walkingCommand() const { return walk_; }
   bool saturated() const { return aim_.vx != cmd_.vx || aim_.vy != cmd_.vy || aim_.wz != cmd_.wz; }
   const ReferenceLimits& referenceLimits() const { return limits_; }
+  // What the mean-velocity loop added to walkingCommand()'s (vx, vy) at the last sample: the
+  // QP planned for their sum (walker/mean_velocity.h).
+  const Eigen::Vector2d& meanVelocityCorrection() const { return mean_loop_.correction(); }
+  // What the translation QP planned for at the last sample: walkingCommand() with that correction.
+  VelocityCommand plannedCommand() const {
+    return {walk_.vx + mean_loop_.correction().x(), walk_.vy + mean_loop_.correction().y(), walk_.wz};
+  }
+  const MeanVelocityLoop& meanVelocityLoop() const { return mean_loop_; }
 
   // Advance one control tick and return the reference for the new tick's time; the first
   // call returns t = 0.
@@ -152,6 +161,7 @@ class PatternGenerator {
   const ReferenceLimits limits_;
   OrientationPreview oqp_;
   TranslationQp tqp_;
+  MeanVelocityLoop mean_loop_;
 
   VelocityCommand cmd_, aim_, walk_;  // as asked, saturated, and as followed at the last sample
   int64_t n_ = 0;  // next tick to produce
