@@ -24,6 +24,8 @@ struct ConfigError : std::runtime_error {
 void loadConfig(const std::string& path, walker::WalkerParams& p, std::set<std::string>* keys = nullptr);
 void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p,
                  std::set<std::string>* keys = nullptr);
+// The same from the `walker:` section of a robot description (errors name that file and line).
+void applyRobotWalkerSection(const std::string& robot_path, walker::WalkerParams& p, std::set<std::string>* keys);
 
 nlohmann::json toJson(const walker::WalkerParams& p);
 

@@ -58,7 +58,7 @@ YAML::Node readRoot(const std::string& p) {
   }
   if (!root.IsMap()) throw walker::RobotModelError(p + ":1: expected a mapping with urdf, trunk, feet, postures");
   static const std::vector<std::string> kSections = {"urdf",    "trunk", "camera",  "feet",
-                                                     "postures", "servo", "contact", "stabilizer"};
+                                                     "postures", "servo", "contact", "stabilizer", "walker"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (std::find(kSections.begin(), kSections.end(), k) != kSections.end()) continue;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <vector>
 
 #include "app/config.h"
 #include "app/robot_description.h"
@@ -24,6 +25,7 @@ struct RunInputs {
   std::unique_ptr<RobotDescription> robot;  // null: open loop
   int64_t every = 1;                        // control ticks per trace row
   std::filesystem::path out;
+  std::vector<std::string> warnings;        // readWalkerSetup's
 };
 
 }  // namespace
@@ -51,6 +53,7 @@ RunInputs readInputs(const RunOptions& opt) {
   WalkerSetup setup = readWalkerSetup(opt);
   in.params = setup.params;
   in.robot = std::move(setup.robot);
+  in.warnings = setup.warnings;
   if (in.robot)
     for (const auto& e : in.session.events)
       if (e.kind == SessionEvent::Kind::Push && pushLink(e, *in.robot) < 0)
@@ -78,12 +81,24 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
       if (given) throw std::invalid_argument(std::string(flag) + ": only with physics, not with --no-physics");
   }
   WalkerSetup w;
-  std::set<std::string> keys;
-  if (!opt.config_path.empty()) loadConfig(opt.config_path, w.params, &keys);
+  std::set<std::string> keys, robot_keys;
   if (opt.physics) {
     w.robot = std::make_unique<RobotDescription>(loadRobot(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path));
-    // the walker plans for the robot's CoM height, stance and soles unless the config says otherwise
-    adaptToRobot(*w.robot, w.params, keys);
+    applyRobotWalkerSection(w.robot->path, w.params, &robot_keys);
+  }
+  if (!opt.config_path.empty()) loadConfig(opt.config_path, w.params, &keys);
+  if (opt.physics) {
+    // the walker plans for the robot's CoM height, stance and soles unless the config or the
+    // robot's walker section says otherwise; a value of that section unfit for the robot is the
+    // robot file's fault
+    std::set<std::string> given = keys;
+    given.insert(robot_keys.begin(), robot_keys.end());
+    try {
+      w.warnings = adaptToRobot(*w.robot, w.params, given);
+    } catch (const walker::ParamError& e) {
+      if (!robot_keys.count(e.field) || keys.count(e.field)) throw;
+      throw walker::RobotModelError(w.robot->path + ": walker." + e.field + " does not suit this robot: " + e.what());
+    }
     if (std::abs(w.params.control_dt - w.robot->physics.dt) > 1e-12)
       throw ConfigError(opt.config_path + ": control_dt: expected " + std::to_string(w.robot->physics.dt) +
                         " s in physics (the control tick is the physics step), got " + std::to_string(w.params.control_dt));
@@ -107,7 +122,8 @@ int runSession(const RunOptions& opt) {
   const int64_t ticks = std::llround(in.session.duration / in.params.control_dt);
   OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
-  Outputs out(oo, sim, {{"session", toJson(in.session)}, {"params", toJson(in.params)}}, started);
+  for (const auto& w : in.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
+  Outputs out(oo, sim, {{"session", toJson(in.session)}, {"params", toJson(in.params)}, {"warnings", in.warnings}}, started);
 
   // the loop: the session's commands and pushes, one tick at a time, until its end, a fall, a
   // non-finite state or a stop signal

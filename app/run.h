@@ -5,6 +5,7 @@
 // stabiliser, the foot feedback and the servo's feed-forward torques; with hold the servo
 // holds the half-sitting posture while the walker plans.
 #include <string>
+#include <vector>
 
 #include <filesystem>
 #include <memory>
@@ -44,10 +45,13 @@ constexpr int kExitWalkerFailed = 5;  // some translation QP had no solution (th
 // SIGINT / SIGTERM: the run ended at a tick boundary, its files whole: 128 + the signal
 constexpr int kExitInterrupted = 128;
 
-// The walker's parameters (the config's, adapted to the robot) and the robot (null: open loop).
+// The walker's parameters and the robot (null: open loop): the defaults, then the robot
+// description's `walker:` section, then the config, then what adaptToRobot derives for any
+// parameter neither set.
 struct WalkerSetup {
   walker::WalkerParams params;
   std::unique_ptr<RobotDescription> robot;
+  std::vector<std::string> warnings;  // where a default stood in for what the robot did not say
 };
 WalkerSetup readWalkerSetup(const RunOptions& opt);
 // Control ticks per trace row at `rate` rows per second; std::invalid_argument unless a divisor.

@@ -69,6 +69,7 @@ int runTeleop(TeleopOptions opt) {
                                 (std::getenv("DISPLAY") ? "DISPLAY names no X server that answers" : "DISPLAY is not set") +
                                 "); --video FILE.mp4 records the same view headlessly");
   WalkerSetup setup = readWalkerSetup(opt.run);
+  for (const auto& w : setup.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
   const int64_t every = traceEvery(opt.run.trace_rate, setup.params.control_dt);
   const std::filesystem::path dir = opt.run.out_dir.empty() ? std::filesystem::path("out/teleop") : std::filesystem::path(opt.run.out_dir);
   RawTerminal term;  // before any output: no terminal, nothing written
@@ -78,7 +79,7 @@ int runTeleop(TeleopOptions opt) {
   Session none;
   none.name = "teleop";
   none.teleop = opt.keys;
-  Outputs out(oo, sim, {{"session", toJson(none)}, {"params", toJson(setup.params)}}, started);
+  Outputs out(oo, sim, {{"session", toJson(none)}, {"params", toJson(setup.params)}, {"warnings", setup.warnings}}, started);
   std::unique_ptr<telemetry::LiveWindowSink> live;
   if (opt.live) out.sinks().add(*(live = std::make_unique<telemetry::LiveWindowSink>(opt.run.video.view, opt.run.video.fps, sim, every)));
 

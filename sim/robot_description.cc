@@ -74,7 +74,10 @@ void blameTheRobot(const RobotDescription& robot, const walker::WalkerParams& p,
 }
 }  // namespace
 
-void adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p, const std::set<std::string>& set_by_config) {
+std::vector<std::string> adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p,
+                                      const std::set<std::string>& set_by_config) {
+  std::vector<std::string> warnings;
+  char buf[512];
   walker::RobotData d(robot.model);
   walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, d);
   const walker::StartPose s = startPose(robot);
@@ -83,12 +86,30 @@ void adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p, const 
     p.feet_distance = std::hypot(s.feet[0].x - s.feet[1].x, s.feet[0].y - s.feet[1].y);
   if (!set_by_config.count("foot_length")) p.foot_length = std::min(robot.feet[0].length, robot.feet[1].length);
   if (!set_by_config.count("foot_width")) p.foot_width = std::min(robot.feet[0].width, robot.feet[1].width);
+  // the CoP's security margin: the default where the soles leave room for it, else a quarter of
+  // their smaller side (a narrow sole keeps half of its width for the CoP)
+  const double side = std::min(p.foot_length, p.foot_width);
+  if (!set_by_config.count("cop_margin") && !(2 * p.cop_margin < side)) {
+    std::snprintf(buf, sizeof buf,
+                  "%s: cop_margin %.3f m leaves no room for the CoP in soles %.3f m across: %.3f m used (a quarter of "
+                  "it); set walker: {cop_margin: ...} in the robot description to choose",
+                  robot.path.c_str(), p.cop_margin, side, side / 4);
+    warnings.push_back(buf);
+    p.cop_margin = side / 4;
+  }
   // (31): a foot turns from the trunk no further than its hip's yaw joint allows, less a margin
   // for the IK (beyond it the sole's yaw target is out of reach and the swing leg jerks)
   double in = p.foot_trunk_angle_in, out = p.foot_trunk_angle_out;
   for (int f = 0; f < 2; ++f) {
     double lo, hi;  // the yaw the hip allows the foot, about the world's z
-    if (!hipYawRange(robot, d, f, lo, hi)) continue;
+    if (!hipYawRange(robot, d, f, lo, hi)) {
+      std::snprintf(buf, sizeof buf,
+                    "%s: no vertical-axis joint on the %s leg (its hip yaw): the feet's turn from the trunk, eq. (31), "
+                    "keeps the defaults foot_trunk_angle_in %.3f and foot_trunk_angle_out %.3f rad",
+                    robot.path.c_str(), f == 0 ? "left" : "right", p.foot_trunk_angle_in, p.foot_trunk_angle_out);
+      warnings.push_back(buf);
+      continue;
+    }
     const double inward = f == 0 ? -lo : hi, outward = f == 0 ? hi : -lo;  // left turns in to -yaw
     in = std::min(in, inward - kHipYawMargin);
     out = std::min(out, outward - kHipYawMargin);
@@ -96,6 +117,7 @@ void adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p, const 
   if (!set_by_config.count("foot_trunk_angle_in")) p.foot_trunk_angle_in = in;
   if (!set_by_config.count("foot_trunk_angle_out")) p.foot_trunk_angle_out = out;
   blameTheRobot(robot, p, set_by_config);
+  return warnings;
 }
 
 nlohmann::json describe(const RobotDescription& robot, double com_height) {

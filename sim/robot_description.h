@@ -59,7 +59,9 @@ walker::StartPose startPose(const RobotDescription& robot);
 // The walker's parameters that describe the robot -- CoM height, feet distance, sole size, and
 // eq. (31)'s foot-trunk angles from the hip yaw joints' limits -- taken from it unless the
 // config set them (their names in `set_by_config`).
-void adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p, const std::set<std::string>& set_by_config);
+// Returns a warning for each default it had to use instead of the robot's own value.
+std::vector<std::string> adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p,
+                                      const std::set<std::string>& set_by_config);
 
 // The robot in run.json: name, files, mass, joints with their limits.
 nlohmann::json describe(const RobotDescription& robot, double com_height);

@@ -477,8 +477,9 @@ TEST_F(Cli, ARunInWhichTheWalkerFailedSaysSoAndExitsFive) {
   EXPECT_TRUE(fs::exists(dir / "out" / "run.json"));  // the run went on to its end, every file whole
 }
 
-TEST_F(Cli, ARobotThatDoesNotSuitTheWalkerIsBlamedNotTheWalkersParameters) {
-  // soles 2 cm wide leave no room for the 4 cm CoP margin: the robot file is at fault
+TEST_F(Cli, NarrowSolesGetACopMarginThatFitsThemAndSaySo) {
+  // soles 2 cm wide leave no room for the default 4 cm CoP margin: a quarter of the sole is used,
+  // with a warning; a margin the robot's walker section sets too wide is the robot file's fault
   fs::create_directories(dir);
   for (const char* ext : {".urdf", ".yaml"}) fs::copy_file(kSrc + "/tests/assets/mini_biped" + ext, dir / (std::string("mini_biped") + ext));
   std::string yaml;
@@ -488,12 +489,49 @@ TEST_F(Cli, ARobotThatDoesNotSuitTheWalkerIsBlamedNotTheWalkersParameters) {
   }
   for (size_t at; (at = yaml.find("sole_width: 0.09")) != std::string::npos;) yaml.replace(at, 16, "sole_width: 0.02");
   std::ofstream(dir / "narrow.yaml") << yaml;
-  const auto [rc, err] = walksim_test::runCapturing("run " + kSrc + "/assets/sessions/stand.yaml --no-plots --robot " +
-                                                    (dir / "narrow.yaml").string() + " --out " + (dir / "out").string());
+  std::ofstream(dir / "stand.yaml") << "duration: 3\nevents: []\n";
+  const std::string stand = "run " + (dir / "stand.yaml").string() + " --no-plots --out " + (dir / "out").string();
+  const auto [rc, err] = walksim_test::runCapturing(stand + " --robot " + (dir / "narrow.yaml").string());
+  EXPECT_EQ(rc, 0) << err;
+  EXPECT_NE(err.find("warning: " + (dir / "narrow.yaml").string() + ": cop_margin 0.040 m leaves no room"), std::string::npos)
+      << err;
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "run.json"));
+  EXPECT_DOUBLE_EQ(j["params"]["cop_margin"].get<double>(), 0.005);
+  // and this little biped has no hip yaw joints: eq. (31)'s defaults, said too
+  ASSERT_EQ(j["warnings"].size(), 3u);
+  EXPECT_NE(j["warnings"][1].get<std::string>().find("no vertical-axis joint on the left leg"), std::string::npos);
+  EXPECT_FALSE(j["summary"]["fallen"].get<bool>());
+
+  std::ofstream(dir / "wide-margin.yaml") << yaml << "walker: {cop_margin: 0.04}\n";
+  const auto [rc2, err2] = walksim_test::runCapturing(stand + "2 --robot " + (dir / "wide-margin.yaml").string());
+  EXPECT_EQ(rc2, 2);
+  EXPECT_NE(err2.find("wide-margin.yaml: walker.cop_margin does not suit this robot"), std::string::npos) << err2;
+  EXPECT_FALSE(fs::exists(dir / "out2" / "trace.csv"));  // refused before any output
+}
+
+TEST_F(Cli, TheRobotDescriptionsWalkerSectionSetsParametersAndTheConfigOverridesIt) {
+  fs::create_directories(dir);
+  std::string yaml = slurp(kSrc + "/assets/robots/walksim_humanoid.yaml");
+  yaml.replace(yaml.find("urdf: walksim_humanoid.urdf"), 27, "urdf: " + kSrc + "/assets/robots/walksim_humanoid.urdf");
+  std::ofstream(dir / "robot.yaml") << yaml << "walker:\n  cop_margin: 0.03\n  alpha: 2\n";
+  std::ofstream(dir / "config.yaml") << "alpha: 3\n";
+  std::ofstream(dir / "stand.yaml") << "duration: 1\nevents: []\n";
+  const std::string stand = "run " + (dir / "stand.yaml").string() + " --no-plots --robot " + (dir / "robot.yaml").string();
+  ASSERT_EQ(run(stand + " --out " + (dir / "a").string()), 0);
+  ASSERT_EQ(run(stand + " --config " + (dir / "config.yaml").string() + " --out " + (dir / "b").string()), 0);
+  const auto a = nlohmann::json::parse(slurp(dir / "a" / "run.json")), b = nlohmann::json::parse(slurp(dir / "b" / "run.json"));
+  EXPECT_DOUBLE_EQ(a["params"]["cop_margin"].get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(a["params"]["alpha"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(b["params"]["alpha"].get<double>(), 3.0);  // the config last
+  EXPECT_DOUBLE_EQ(b["params"]["cop_margin"].get<double>(), 0.03);
+  EXPECT_TRUE(a["warnings"].empty());  // our humanoid: nothing defaulted
+  // an unknown parameter there: exit 2 naming the robot file's line
+  std::ofstream(dir / "typo.yaml") << yaml << "walker:\n  cop_margn: 0.03\n";
+  const auto [rc, err] = walksim_test::runCapturing(stand.substr(0, stand.find(" --robot")) + " --robot " +
+                                                    (dir / "typo.yaml").string() + " --out " + (dir / "c").string());
   EXPECT_EQ(rc, 2);
-  EXPECT_NE(err.find("narrow.yaml: this robot does not suit the walker: its soles"), std::string::npos) << err;
-  EXPECT_NE(err.find("0.160 x 0.020"), std::string::npos) << err;
-  EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));  // refused before any output
+  EXPECT_NE(err.find("typo.yaml:"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown parameter 'cop_margn'"), std::string::npos) << err;
 }
 
 TEST_F(Cli, MemoryDoesNotGrowWithTheRunsDuration) {

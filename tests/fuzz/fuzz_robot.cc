@@ -1,11 +1,13 @@
 // libFuzzer harness of the robot-description parser (app/robot_description.cc): any bytes,
-// as a robot YAML beside the shipped URDFs, load into a robot or throw RobotModelError.
+// as a robot YAML beside the shipped URDFs, load into a robot or throw RobotModelError; its
+// walker section, if any, sets walker parameters or throws ConfigError.
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
 
+#include "app/config.h"
 #include "app/robot_description.h"
 #include "tests/fuzz/fuzz_input.h"
 
@@ -33,7 +35,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   try {
     walksim::loadRobot(path);
+    walker::WalkerParams p;
+    walksim::applyRobotWalkerSection(path, p, nullptr);
   } catch (const walker::RobotModelError&) {
+  } catch (const walksim::ConfigError&) {
   }
   return 0;
 }
