@@ -4,6 +4,7 @@ add_library(walksim_app STATIC
   run.cc
   robot_description.cc
   robot_info.cc
+  urdf_describe.cc
   render.cc
   outputs.cc
   terminal.cc

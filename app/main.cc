@@ -205,9 +205,11 @@ int main(int argc, char** argv) {
   CLI::App* plot_sweep = addPlotSweep(app, po);
   std::string robot_path = walksim::defaultRobotPath();
   CLI::App* info = app.add_subcommand("robot-info", "Describe a robot: joints and limits, mass, CoM, feet");
-  info->add_option("robot", robot_path, "Robot description YAML, or a URDF with its .yaml beside it")
+  info->add_option("robot", robot_path, "Robot description YAML, or a URDF (with its .yaml beside it, or bare)")
       ->check(CLI::ExistingFile)
       ->capture_default_str();
+  bool describe = false;
+  info->add_flag("--describe", describe, "Print a starter robot description guessed from the URDF (> ROBOT.yaml)");
 
   try {
     app.parse(argc, argv);
@@ -218,7 +220,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");
     return 2;
   }
-  if (info->parsed()) return dispatch([&] { return walksim::robotInfo(robot_path); });
+  if (info->parsed()) return dispatch([&] { return walksim::robotInfo(robot_path, describe); });
   if (sweep->parsed()) return dispatch([&] { return sweepCommand(so, collect); });
   if (plot_sweep->parsed()) return dispatch([&] { return walksim::plotSweep(po); });
   if (diff->parsed()) return dispatch([&] { return walksim::diffRuns(dc); });

@@ -1,12 +1,41 @@
 #include "app/robot_info.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "app/robot_description.h"
+#include "app/urdf_describe.h"
 
 namespace walksim {
+namespace {
 
-int robotInfo(const std::string& path) {
+int bareUrdf(const std::string& path, bool describe) {
+  const walker::RobotModel m = walker::RobotModel::fromUrdfFile(path);
+  const std::string guess = guessDescription(m, std::filesystem::path(path).filename().string());
+  if (describe) {
+    std::fputs(guess.c_str(), stdout);
+    return 0;
+  }
+  std::printf("robot %s (%s): no robot description beside it\n", m.name().c_str(), path.c_str());
+  std::printf("links %zu, joints %zu, degrees of freedom %d actuated + 6 floating base\n", m.links().size(),
+              m.joints().size(), m.nq());
+  std::printf("mass %.3f kg\n\n%s\n", m.mass(), describeTree(m).c_str());
+  std::printf("a starter description (robot-info %s --describe > ROBOT.yaml writes it):\n\n%s", path.c_str(),
+              guess.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int robotInfo(const std::string& path, bool describe) {
+  std::filesystem::path yaml(path);
+  if (yaml.extension() == ".urdf") {
+    yaml.replace_extension(".yaml");
+    if (!std::filesystem::exists(yaml) || describe) return bareUrdf(path, describe);
+  } else if (describe) {
+    const RobotDescription r = loadRobot(path);
+    return bareUrdf(r.urdf_path, true);
+  }
   const RobotDescription r = loadRobot(path);
   const auto& m = r.model;
   walker::RobotData d(m);

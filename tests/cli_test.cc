@@ -17,6 +17,7 @@
 #include "telemetry/qp_dump.h"
 #include "tests/kkt.h"
 
+#include "app/robot_description.h"
 #include "tests/cli_helpers.h"
 
 namespace {
@@ -475,6 +476,42 @@ TEST_F(Cli, ARunInWhichTheWalkerFailedSaysSoAndExitsFive) {
   EXPECT_EQ(rc, 5);
   EXPECT_NE(err.find("the walker failed:"), std::string::npos) << err;
   EXPECT_TRUE(fs::exists(dir / "out" / "run.json"));  // the run went on to its end, every file whole
+}
+
+TEST_F(Cli, ABareUrdfIsDescribedAndItsStarterDescriptionStandsAndWalks) {
+  fs::create_directories(dir);
+  for (const char* urdf : {"/assets/robots/walksim_humanoid.urdf", "/tests/assets/mini_biped.urdf"})
+    fs::copy_file(kSrc + urdf, dir / fs::path(urdf).filename());  // without their descriptions
+  const auto [rc, out] = walksim_test::runCapturing("robot-info " + (dir / "mini_biped.urdf").string(), true);
+  EXPECT_EQ(rc, 0) << out;
+  for (const char* want : {"no robot description beside it", "mass 10.600 kg", "hips: 4 kg, collides as box",
+                           "      left_lower: 1 kg, collides as nothing <- left_knee_joint (revolute, axis 0 1 0)",
+                           "--describe > ROBOT.yaml"})
+    EXPECT_NE(out.find(want), std::string::npos) << want << "\n" << out;
+  std::ofstream(dir / "stand.yaml") << "duration: 3\nevents: []\n";
+  for (const std::string name : {"mini_biped", "walksim_humanoid"}) {
+    const fs::path yaml = dir / (name + ".yaml");
+    ASSERT_EQ(std::system((kBin + " robot-info " + (dir / (name + ".urdf")).string() + " --describe > " + yaml.string()).c_str()), 0);
+    // unedited, it stands
+    ASSERT_EQ(run("run " + (dir / "stand.yaml").string() + " --no-plots --robot " + yaml.string() + " --out " +
+                  (dir / ("stand-" + name)).string()),
+              0)
+        << slurp(yaml);
+  }
+  // the little biped's guess is its hand-written description's feet, soles and posture
+  const walksim::RobotDescription guessed = walksim::loadRobot((dir / "mini_biped.yaml").string());
+  const walksim::RobotDescription written = walksim::loadRobot(kSrc + "/tests/assets/mini_biped.yaml");
+  for (int f = 0; f < 2; ++f) {
+    EXPECT_EQ(guessed.feet[f].link, written.feet[f].link);
+    EXPECT_DOUBLE_EQ(guessed.feet[f].length, written.feet[f].length);
+    EXPECT_DOUBLE_EQ(guessed.feet[f].width, written.feet[f].width);
+    EXPECT_TRUE(guessed.feet[f].center.isApprox(written.feet[f].center)) << guessed.feet[f].center.transpose();
+  }
+  EXPECT_TRUE(guessed.half_sitting.isApprox(written.half_sitting)) << guessed.half_sitting.transpose();
+  // and our humanoid, from its bare URDF, walks Fig. 4 (slow) without a fall
+  EXPECT_EQ(run("run " + kSrc + "/assets/sessions/paper-fig4-slow.yaml --no-plots --robot " +
+                (dir / "walksim_humanoid.yaml").string() + " --out " + (dir / "walk").string()),
+            0);
 }
 
 TEST_F(Cli, NarrowSolesGetACopMarginThatFitsThemAndSaySo) {
