@@ -189,7 +189,7 @@ RunOptions runOptions(const SweepSpec& s, const fs::path& dir, const std::string
 
 class Preparer {
  public:
-  Preparer(const SweepSpec& s, const fs::path& out) : s_(s), out_(out), exe_(selfExe()) {}
+  Preparer(const SweepSpec& s, const fs::path& out) : s_(s), out_(out), exe_(selfExe()), by_step_(timedByStep(s)) {}
 
   // Writes the run's inputs and checks them as `walksim run` would (bad input: exit 2 before
   // anything runs, naming the run and its axis values).
@@ -205,7 +205,7 @@ class Preparer {
       const RunOptions plain_opt = runOptions(s_, p.dir, s_.session_path, plain);
       const WalkerSetup setup = readWalkerSetup(plain_opt);
       const StepTimes* times = nullptr;
-      if (needsStepTimes(r)) {
+      if (by_step_) {
         const std::string key = plain.session_yaml + '\0' + plain.config_yaml + '\0' + plain.robot_yaml;
         auto it = step_times_.find(key);
         if (it == step_times_.end()) {
@@ -254,23 +254,18 @@ class Preparer {
   }
 
  private:
-  bool needsStepTimes(const SweepRun& r) const {
+  // whether the push is timed by a footstep (push.step, unless push.time comes after it)
+  static bool timedByStep(const SweepSpec& s) {
     bool by_step = false;
-    for (const auto& [name, value] : s_.fixed) {
-      if (name == "push.step") by_step = true;
-      if (name == "push.time") by_step = false;
-    }
-    for (size_t i = 0; i < s_.axes.size(); ++i) {
-      if (s_.axes[i].name == "push.step") by_step = true;
-      if (s_.axes[i].name == "push.time") by_step = false;
-    }
-    (void)r;
+    for (const auto& [name, value] : s.fixed) by_step = name == "push.step" || (by_step && name != "push.time");
+    for (const auto& a : s.axes) by_step = a.name == "push.step" || (by_step && a.name != "push.time");
     return by_step;
   }
 
   const SweepSpec& s_;
   fs::path out_;
   std::string exe_;
+  bool by_step_;
   std::map<std::string, StepTimes> step_times_;
 };
 
