@@ -202,8 +202,11 @@ class Preparer {
       const RunFiles plain = unpushedFiles(s_, r);
       if (!plain.config_yaml.empty()) writeFile(p.dir / "config.yaml", plain.config_yaml);
       if (!plain.robot_yaml.empty()) writeFile(p.dir / "robot.yaml", plain.robot_yaml);
-      const RunOptions plain_opt = runOptions(s_, p.dir, s_.session_path, plain);
-      const WalkerSetup setup = readWalkerSetup(plain_opt);
+      // the walker's setup, checked once for each distinct config and robot (it loads the URDF)
+      const std::string setup_key = plain.config_yaml + '\0' + plain.robot_yaml;
+      auto setup = setups_.find(setup_key);
+      if (setup == setups_.end())
+        setup = setups_.emplace(setup_key, readWalkerSetup(runOptions(s_, p.dir, s_.session_path, plain)).params).first;
       const StepTimes* times = nullptr;
       if (by_step_) {
         const std::string key = plain.session_yaml + '\0' + plain.config_yaml + '\0' + plain.robot_yaml;
@@ -211,7 +214,7 @@ class Preparer {
         if (it == step_times_.end()) {
           const Session unpushed = plain.session_yaml.empty() ? loadSession(s_.session_path)
                                                               : parseSession(plain.session_yaml, s_.session_path);
-          it = step_times_.emplace(key, stepTimes(unpushed, setup.params)).first;
+          it = step_times_.emplace(key, stepTimes(unpushed, setup->second)).first;
         }
         times = &it->second;
       }
@@ -266,6 +269,7 @@ class Preparer {
   fs::path out_;
   std::string exe_;
   bool by_step_;
+  std::map<std::string, walker::WalkerParams> setups_;  // by config and robot text
   std::map<std::string, StepTimes> step_times_;
 };
 
@@ -435,16 +439,38 @@ std::vector<std::string> runResults(const std::string& run_dir, int exit_code) {
   return out;
 }
 
+namespace {
+
+// A sweep's spec, runs and folder, its sweep.json written or checked: what running it locally,
+// as a task, and submitting it share. A folder holding a sweep already needs --resume (a task
+// always goes on with the one its submission wrote).
+struct OpenSweep {
+  SweepSpec spec;
+  std::vector<SweepRun> all;
+  fs::path dir;
+  Manifest m;
+};
+
+OpenSweep openSweep(const SweepOptions& o) {
+  OpenSweep w{loadSweepSpec(o.spec_path), {}, outDir(o), {}};
+  w.all = sweepRuns(w.spec);
+  w.m = manifestOf(w.spec, w.all);
+  if (o.task < 0 && !o.resume && fs::exists(w.dir / "sweep.json"))
+    throw std::invalid_argument(w.dir.string() + " holds a sweep already: --resume to go on with it, or a new --out");
+  settleManifest(w.dir, w.m);
+  return w;
+}
+
+}  // namespace
+
 int runSweep(const SweepOptions& o) {
-  const SweepSpec spec = loadSweepSpec(o.spec_path);
-  const std::vector<SweepRun> all = sweepRuns(spec);
-  const fs::path dir = outDir(o);
-  const Manifest m = manifestOf(spec, all);
-  const fs::path results = resultsFile(dir, o);
-  if (o.task < 0 && !o.resume && fs::exists(dir / "sweep.json"))
-    throw std::invalid_argument(dir.string() + " holds a sweep already: --resume to go on with it, or a new --out");
   if (o.task >= 0 && !(o.of > 0 && o.task < o.of)) throw std::invalid_argument("--task I --of K: expected 0 <= I < K");
-  settleManifest(dir, m);
+  const OpenSweep w = openSweep(o);
+  const SweepSpec& spec = w.spec;
+  const std::vector<SweepRun>& all = w.all;
+  const fs::path& dir = w.dir;
+  const Manifest& m = w.m;
+  const fs::path results = resultsFile(dir, o);
   fs::create_directories(results.parent_path());
   auto done = readRows(results, m.header.size());
   std::vector<SweepRun> todo;
@@ -566,14 +592,11 @@ std::string jobId(const std::string& parsable) {  // "123" or "123;cluster"
 }  // namespace
 
 int submitSweep(const SweepOptions& o) {
-  const SweepSpec spec = loadSweepSpec(o.spec_path);
-  const std::vector<SweepRun> all = sweepRuns(spec);
-  const fs::path dir = outDir(o);
-  if (!o.resume && fs::exists(dir / "sweep.json"))
-    throw std::invalid_argument(dir.string() + " holds a sweep already: --resume to go on with it, or a new --out");
   if (o.array_max < 0) throw std::invalid_argument("--array-max: expected a positive number of tasks");
-  const Manifest m = manifestOf(spec, all);
-  settleManifest(dir, m);
+  const OpenSweep w = openSweep(o);
+  const SweepSpec& spec = w.spec;
+  const std::vector<SweepRun>& all = w.all;
+  const fs::path& dir = w.dir;
   {  // every run's inputs checked here, before anything is queued
     Preparer prep(spec, dir);
     for (const auto& r : all) prep.prepare(r);

@@ -38,9 +38,13 @@ int labelEvery(const std::vector<std::string>& labels, int room, double scale) {
 }  // namespace
 
 std::array<unsigned char, 3> heatColour(double u) {
-  cv::Mat in(1, 1, CV_8UC1, cv::Scalar(std::clamp(std::lround(u * 255.0), 0L, 255L))), out;
-  cv::applyColorMap(in, out, cv::COLORMAP_VIRIDIS);
-  const cv::Vec3b c = out.at<cv::Vec3b>(0, 0);
+  static const cv::Mat lut = [] {  // OpenCV's viridis, its 256 colours looked up once
+    cv::Mat levels(1, 256, CV_8UC1), colours;
+    for (int k = 0; k < 256; ++k) levels.at<unsigned char>(0, k) = static_cast<unsigned char>(k);
+    cv::applyColorMap(levels, colours, cv::COLORMAP_VIRIDIS);
+    return colours;
+  }();
+  const cv::Vec3b c = lut.at<cv::Vec3b>(0, static_cast<int>(std::clamp(std::lround(u * 255.0), 0L, 255L)));
   return {c[0], c[1], c[2]};
 }
 
