@@ -1,6 +1,8 @@
 // The QP solver against the KKT conditions on random, degenerate and infeasible problems.
 #include "walker/qp_solver.h"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -199,6 +201,138 @@ TEST(QpSolver, InfeasibleIsAStatusNeverNaN) {
     QpProblem q = randomProblem(rng, 6, 0, 8, true);
     q.lb[trial % 6] = q.ub[trial % 6] + 0.1;
     solver.solve(q, {}, r);
+    EXPECT_EQ(r.status, QpStatus::Infeasible) << trial;
+    EXPECT_TRUE(r.x.allFinite());
+  }
+}
+
+
+// A problem with the two-axis structure (QpAxes) of the walker's translation QP: two halves of
+// nb variables with the same Hessian block, rows (c0 C_k, c1 C_k), bounds on the last `bounded`
+// variables of each half (unit rows of C), some of them equal (lb = ub), from a feasible point.
+QpProblem randomTwoAxisProblem(std::mt19937& rng, int nb, int mA, int bounded) {
+  std::normal_distribution<double> N01;
+  const int n = 2 * nb, nbasis = mA / 3 + 1;
+  QpProblem qp;
+  qp.resize(n, 0, mA, true);
+  Eigen::MatrixXd M(nb + 2, nb);
+  for (int i = 0; i < M.rows(); ++i)
+    for (int j = 0; j < nb; ++j) M(i, j) = N01(rng);
+  Eigen::MatrixXd Qb = M.transpose() * M;
+  Qb.diagonal().array() += 0.1;
+  qp.Q.topLeftCorner(nb, nb) = Qb;
+  qp.Q.bottomRightCorner(nb, nb) = Qb;
+  for (int j = 0; j < n; ++j) qp.p[j] = 3.0 * N01(rng);
+  QpAxes& ax = qp.axes;
+  ax.C.setZero(nbasis + bounded, nb);
+  for (int k = 0; k < nbasis; ++k)
+    for (int j = 0; j < nb; ++j) ax.C(k, j) = N01(rng);
+  ax.row_basis.assign(mA, 0);
+  ax.coef.setZero(mA, 2);
+  ax.bound_basis.assign(nb, -1);
+  for (int b = 0; b < bounded; ++b) {
+    ax.C(nbasis + b, nb - bounded + b) = 1.0;
+    ax.bound_basis[nb - bounded + b] = nbasis + b;
+  }
+  ax.used = true;
+  Eigen::VectorXd x0(n);
+  for (int j = 0; j < n; ++j) x0[j] = 0.5 * N01(rng);
+  for (int r = 0; r < mA; ++r) {
+    const double th = 6.283 * (r % 7) / 7.0 + 0.1 * N01(rng);  // edge normals, as a polygon's
+    ax.setRow(qp.A, r, r % nbasis, std::cos(th), std::sin(th));
+    const double a = qp.A.row(r).dot(x0);
+    qp.uA[r] = a + 0.3 * std::abs(N01(rng));
+    if (r % 4 == 0) qp.lA[r] = a - 0.3 * std::abs(N01(rng));
+  }
+  for (int b = 0; b < bounded; ++b)
+    for (int h = 0; h < 2; ++h) {
+      const int v = h * nb + nb - bounded + b;
+      if (b == 0 && h == 0 && mA % 2 == 0) {
+        qp.lb[v] = qp.ub[v] = x0[v];  // a frozen landing point
+      } else {
+        qp.lb[v] = x0[v] - 0.2;
+        qp.ub[v] = x0[v] + 0.2;
+      }
+    }
+  return qp;
+}
+
+TEST(QpSolver, TheTwoAxisPathSolvesAsTheDenseOne) {
+  std::mt19937 rng(23);
+  QpSolver two, dense;
+  QpResult rt, rd, hot;
+  int constrained = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int nb = 4 + trial % 16, mA = 4 + (trial * 5) % 60;
+    QpProblem qp = randomTwoAxisProblem(rng, nb, mA, 1 + trial % 3);
+    ASSERT_TRUE(qp.structured());
+    QpProblem plain = qp;
+    plain.axes.used = false;
+    two.solve(qp, {}, rt);
+    EXPECT_TRUE(two.stats().structured);
+    dense.solve(plain, {}, rd);
+    EXPECT_FALSE(dense.stats().structured);
+    ASSERT_EQ(rt.status, QpStatus::Optimal) << trial;
+    ASSERT_EQ(rd.status, QpStatus::Optimal) << trial;
+    EXPECT_LT(test::kkt(qp, rt).worst(), 1e-8) << trial;
+    EXPECT_LT((rt.x - rd.x).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + rd.x.lpNorm<Eigen::Infinity>())) << trial;
+    std::vector<int> a = rt.active, b = rd.active;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << trial;
+    constrained += rt.active.size() > 2;
+    // hot-started from its own solution: no step but entering the frozen bound (an equality);
+    // from half of it and a wrong guess: the same solution
+    two.solve(qp, rt.active, hot);
+    EXPECT_EQ(hot.iterations, mA % 2 == 0 ? 1 : 0) << trial;
+    std::vector<int> half(a.begin(), a.begin() + a.size() / 2);
+    half.push_back(1);  // and a wrong one
+    two.solve(qp, half, hot);
+    ASSERT_EQ(hot.status, QpStatus::Optimal) << trial;
+    EXPECT_LT((hot.x - rd.x).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + rd.x.lpNorm<Eigen::Infinity>())) << trial;
+  }
+  EXPECT_GT(constrained, 150);
+}
+
+TEST(QpSolver, AStructureThatDoesNotHoldIsNotUsed) {
+  std::mt19937 rng(29);
+  QpProblem qp = randomTwoAxisProblem(rng, 6, 12, 2);
+  ASSERT_TRUE(qp.structured());
+  QpProblem bound = qp;  // a finite bound on a variable the structure has no unit row for
+  bound.lb[0] = -1.0;
+  EXPECT_FALSE(bound.structured());
+  QpProblem sizes = qp;
+  sizes.axes.row_basis.pop_back();
+  EXPECT_FALSE(sizes.structured());
+  QpProblem eq = qp;  // equalities are not part of the structure
+  eq.Aeq.setOnes(1, qp.n());
+  eq.beq.setZero(1);
+  EXPECT_FALSE(eq.structured());
+  QpProblem reset = qp;
+  reset.resize(qp.n(), 0, qp.mA(), true);
+  EXPECT_FALSE(reset.structured());
+  // the dense path still solves what the structure would have
+  QpSolver s;
+  QpResult r;
+  s.solve(bound, {}, r);
+  EXPECT_FALSE(s.stats().structured);
+  ASSERT_EQ(r.status, QpStatus::Optimal);
+  EXPECT_LT(test::kkt(bound, r).worst(), 1e-8);
+}
+
+TEST(QpSolver, TheTwoAxisPathDetectsInfeasibility) {
+  std::mt19937 rng(31);
+  QpSolver s;
+  QpResult r;
+  for (int trial = 0; trial < 20; ++trial) {
+    QpProblem qp = randomTwoAxisProblem(rng, 8, 20, 2);
+    // a row and its mirror image a unit apart: a'x <= b and -a'x <= -b - 1
+    const int k = qp.axes.row_basis[0];
+    qp.axes.setRow(qp.A, 1, k, -qp.axes.coef(0, 0), -qp.axes.coef(0, 1));
+    qp.uA[1] = -qp.uA[0] - 1.0;
+    qp.lA[1] = -kInf;
+    s.solve(qp, {}, r);
+    EXPECT_TRUE(s.stats().structured);
     EXPECT_EQ(r.status, QpStatus::Infeasible) << trial;
     EXPECT_TRUE(r.x.allFinite());
   }

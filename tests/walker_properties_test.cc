@@ -29,6 +29,8 @@ struct Walk {
   double worst_cop_sample = -1.0;   // at sample instants, in the polygon the QP enforced
   double worst_cop_between = -1.0;  // at every tick, in the hull of the feet on the ground
   int solves = 0, failures = 0;
+  int structured = 0, structurable = 0;  // solves on the two-axis path, of those that could be
+  double worst_dense_gap = 0.0;          // |x - x of the dense path on the same QP|, relative
   std::vector<WalkerEvent> events;
 };
 
@@ -51,7 +53,18 @@ Walk walk(const walksim::Session& s, const WalkerParams& p = {}) {
     ++w.solves;
     const auto& res = pg.translation().result();
     if (res.status == QpStatus::Optimal) {
-      w.worst_kkt = std::max(w.worst_kkt, test::kkt(pg.translation().problem(), res).worst());
+      const QpProblem& qp = pg.translation().problem();
+      w.worst_kkt = std::max(w.worst_kkt, test::kkt(qp, res).worst());
+      w.structurable += qp.structured();
+      w.structured += pg.translation().solverStats().structured;
+      QpProblem plain = qp;  // the same QP, solved without the structure and cold
+      plain.axes.used = false;
+      QpSolver dense;
+      QpResult d;
+      dense.solve(plain, {}, d);
+      if (d.status != QpStatus::Optimal) w.worst_dense_gap = 1e300;
+      else w.worst_dense_gap = std::max(w.worst_dense_gap, (d.x - res.x).lpNorm<Eigen::Infinity>() /
+                                                               (1.0 + d.x.lpNorm<Eigen::Infinity>()));
     } else {
       ++w.failures;
     }
@@ -89,6 +102,11 @@ TEST_P(EverySession, PaperConstraintsHoldAndEveryQpIsOptimal) {
   const Walk w = walk(s, p);
   EXPECT_EQ(w.failures, 0);
   EXPECT_LT(w.worst_kkt, 1e-8) << "KKT residual of the translation QP";
+  // the translation QP declares its two-axis structure on every sample (all but the soft
+  // terminal's, which has one more variable), the solver takes it, and it changes nothing
+  EXPECT_GT(w.structurable, w.solves * 9 / 10);
+  EXPECT_EQ(w.structured, w.structurable);
+  EXPECT_LT(w.worst_dense_gap, 1e-8) << "the two-axis and the dense path disagree";
   EXPECT_LT(w.worst_cop_sample, 1e-6) << "CoP outside its polygon at a sample instant";
   EXPECT_LT(w.worst_cop_between, 0.01) << "CoP more than 1 cm outside the feet between samples";
   for (const Tick& t : w.ticks) {

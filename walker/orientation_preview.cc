@@ -1,5 +1,6 @@
 #include "walker/orientation_preview.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace walker {
@@ -36,19 +37,22 @@ OrientationPreview::OrientationPreview(const WalkerParams& p, const JerkIntegrat
 void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const Eigen::Vector3d& trunk,
                                const Eigen::Vector3d foot[2], double wz, int relax) {
   const int N = m_.N;
-  // Fixed layout, so that the problem keeps its size from sample to sample: trunk jerks,
-  // then N jerks per foot. A foot's jerk on an interval it spends on the ground is zero by
-  // (29): such a variable appears in no constraint and costs epsilon/2 x^2, so it is 0.
+  // Variables: the N trunk jerks, then for each foot `cap_` jerks: those of the intervals it
+  // spends in the air, then unused ones. On the ground a foot's jerk is zero by (29), so it is
+  // no variable at all; an unused variable appears in no constraint and costs epsilon/2 x^2,
+  // so it is 0. cap_ only grows (to the most intervals a foot has spent in the air in one
+  // preview, 7 of 16 when walking), so the size stays put and nothing is allocated.
   for (int f = 0; f < 2; ++f) {
     free_[f].clear();
-    for (int c = 0; c < N; ++c) {
-      const bool air = fsm.swinging(pv.state[c], pv.sample + c, static_cast<Foot>(f));
-      freeOf_[f][c] = air ? c : -1;
-      if (air) free_[f].push_back(c);
-    }
+    for (int c = 0; c < N; ++c)
+      if (fsm.swinging(pv.state[c], pv.sample + c, static_cast<Foot>(f))) free_[f].push_back(c);
+    cap_ = std::max(cap_, static_cast<int>(free_[f].size()));
   }
-  const int n = 3 * N;
-  const int off[2] = {N, 2 * N};
+  const int n = N + 2 * cap_;
+  for (int f = 0; f < 2; ++f) {
+    std::fill(freeOf_[f].begin(), freeOf_[f].end(), -1);
+    for (int i = 0; i < static_cast<int>(free_[f].size()); ++i) freeOf_[f][free_[f][i]] = N + f * cap_ + i;
+  }
 
   // equalities: touch-down with zero yaw rate and acceleration; equal yaws at a stop. Unused
   // rows stay zero (redundant, consistent), again to keep the size fixed.
@@ -75,6 +79,7 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
   // objective (27)-(28)
   tp_.noalias() = m_.Sp * trunk;  // trunk yaw with zero jerk
   qp_.Q.topLeftCorner(N, N) = Htrunk_;
+  for (int v = N; v < n; ++v) qp_.Q(v, v) = p_.epsilon_yaw;
   vr_.noalias() = m_.Sv * trunk;
   vr_.array() -= wz;
   g_.noalias() = p_.alpha_yaw * (m_.Uv.transpose() * vr_);
@@ -88,12 +93,12 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
     dev_.noalias() = m_.Sp * foot[f];
     dev_ -= tp_;  // foot minus trunk, zero jerks
     g_.noalias() -= p_.gamma_yaw * (m_.Up.transpose() * dev_);
-    for (int c = 0; c < N; ++c) qp_.Q(off[f] + c, off[f] + c) = p_.epsilon_yaw;
     for (int ca : free_[f]) {
-      for (int cb : free_[f]) qp_.Q(off[f] + ca, off[f] + cb) += p_.gamma_yaw * UpTUp_(ca, cb);
-      qp_.Q.col(off[f] + ca).head(N) = -p_.gamma_yaw * UpTUp_.col(ca);
-      qp_.Q.row(off[f] + ca).head(N) = -p_.gamma_yaw * UpTUp_.col(ca).transpose();
-      qp_.p[off[f] + ca] = p_.gamma_yaw * m_.Up.col(ca).dot(dev_);
+      const int va = freeOf_[f][ca];
+      for (int cb : free_[f]) qp_.Q(va, freeOf_[f][cb]) += p_.gamma_yaw * UpTUp_(ca, cb);
+      qp_.Q.col(va).head(N) = -p_.gamma_yaw * UpTUp_.col(ca);
+      qp_.Q.row(va).head(N) = -p_.gamma_yaw * UpTUp_.col(ca).transpose();
+      qp_.p[va] = p_.gamma_yaw * m_.Up.col(ca).dot(dev_);
     }
   }
   qp_.p.head(N) = g_;
@@ -104,8 +109,8 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
     for (int t = 0; t < ntouch[f]; ++t) {
       const int j = touch[f][t];
       for (int c : free_[f]) {
-        qp_.Aeq(e, off[f] + c) = m_.Uv(j - 1, c);
-        qp_.Aeq(e + 1, off[f] + c) = m_.Ua(j - 1, c);
+        qp_.Aeq(e, freeOf_[f][c]) = m_.Uv(j - 1, c);
+        qp_.Aeq(e + 1, freeOf_[f][c]) = m_.Ua(j - 1, c);
       }
       qp_.beq[e] = -m_.Sv.row(j - 1).dot(foot[f]);
       qp_.beq[e + 1] = -m_.Sa.row(j - 1).dot(foot[f]);
@@ -115,7 +120,7 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
   if (stop_j > 0) {  // at the stop, yaw_L(j) = yaw_R(j) = trunk yaw(j): feet side by side under the trunk
     for (int f = 0; f < 2; ++f) {
       qp_.Aeq.row(e + f).head(N) = -m_.Up.row(stop_j - 1);
-      for (int c : free_[f]) qp_.Aeq(e + f, off[f] + c) = m_.Up(stop_j - 1, c);
+      for (int c : free_[f]) qp_.Aeq(e + f, freeOf_[f][c]) = m_.Up(stop_j - 1, c);
       qp_.beq[e + f] = -(m_.Sp.row(stop_j - 1).dot(foot[f]) - m_.Sp.row(stop_j - 1).dot(trunk));
     }
   }
@@ -132,7 +137,7 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
       for (int f = 0; f < 2; ++f) {     // foot minus trunk
         const int r = r0 + 2 * d + f;
         qp_.A.row(r).head(N) = -U[d]->row(j - 1);
-        for (int c : free_[f]) qp_.A(r, off[f] + c) = (*U[d])(j - 1, c);
+        for (int c : free_[f]) qp_.A(r, freeOf_[f][c]) = (*U[d])(j - 1, c);
         const double shift = S[d]->row(j - 1).dot(foot[f]) - S[d]->row(j - 1).dot(trunk);
         const double l = d == 0 ? lo[f] : d == 1 ? -p_.foot_trunk_rate_max : -p_.foot_trunk_acc_max;
         const double h = d == 0 ? hi[f] : d == 1 ? p_.foot_trunk_rate_max : p_.foot_trunk_acc_max;
@@ -142,7 +147,7 @@ void OrientationPreview::build(const SupportFsm& fsm, const Preview& pv, const E
     }
     const int r = r0 + 6;  // (30): yaw_R - yaw_L
     for (int f = 0; f < 2; ++f)
-      for (int c : free_[f]) qp_.A(r, off[f] + c) = (f == 1 ? 1.0 : -1.0) * m_.Up(j - 1, c);
+      for (int c : free_[f]) qp_.A(r, freeOf_[f][c]) = (f == 1 ? 1.0 : -1.0) * m_.Up(j - 1, c);
     const double shift = m_.Sp.row(j - 1).dot(foot[1]) - m_.Sp.row(j - 1).dot(foot[0]);
     qp_.lA[r] = -p_.feet_angle_max - shift;
     qp_.uA[r] = p_.feet_angle_max - shift;
@@ -186,7 +191,7 @@ void OrientationPreview::solve(const SupportFsm& fsm, const Preview& pv, const E
     if (res_.status == QpStatus::Optimal) {  // else zero jerks: the yaws coast
       jt_ = res_.x.head(N);
       for (int f = 0; f < 2; ++f)
-        for (int c : free_[f]) jf_[f][c] = res_.x[N + f * N + c];
+        for (int c : free_[f]) jf_[f][c] = res_.x[freeOf_[f][c]];
     }
   }
   prev_sample_ = pv.sample;

@@ -59,6 +59,7 @@ class OrientationPreview {
   QpResult res_;
   std::vector<int> warm_, shifted_;
   int64_t prev_sample_ = -1;
+  int cap_ = 0;  // jerk variables per foot (see build)
 };
 
 // Rows of the two-step mean-velocity matrix E of eq. (16) over the horizon: row r gives

@@ -9,6 +9,7 @@
 namespace walker {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
 }  // namespace
 
 const char* toString(QpStatus s) {
@@ -36,6 +37,28 @@ void QpProblem::resize(int n, int meq, int mA, bool bounds) {
     lb.resize(0);
     ub.resize(0);
   }
+  axes.used = false;
+}
+
+bool QpProblem::structured() const {
+  const int nn = n(), nb = nn / 2;
+  if (!axes.used || meq() != 0 || nn % 2 != 0 || axes.C.cols() != nb || Q.rows() != nn) return false;
+  if (static_cast<int>(axes.row_basis.size()) != mA() || axes.coef.rows() != mA() ||
+      static_cast<int>(axes.bound_basis.size()) != nb)
+    return false;
+  if (hasBounds())
+    for (int v = 0; v < nn; ++v)
+      if (axes.bound_basis[v % nb] < 0 && (std::isfinite(lb[v]) || std::isfinite(ub[v]))) return false;
+  return true;
+}
+
+void QpAxes::setRow(Eigen::MatrixXd& A, int r, int k, double cx, double cy) {
+  const int nb = static_cast<int>(C.cols());
+  A.row(r).head(nb) = cx * C.row(k);
+  A.row(r).segment(nb, nb) = cy * C.row(k);
+  row_basis[r] = k;
+  coef(r, 0) = cx;
+  coef(r, 1) = cy;
 }
 
 // The constraint `id` as a'x >= b (or a'x = b for an equality).
@@ -67,41 +90,185 @@ double QpSolver::rhsOf(const QpProblem& qp, int id) const {
   return (id - meq - 2 * mA) % 2 == 0 ? qp.lb[k] : -qp.ub[k];
 }
 
-// a'x - b for the constraint `id`; +infinity for an infinite bound.
-double QpSolver::slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) const {
-  const int meq = qp.meq(), mA = qp.mA();
-  if (id < meq) return qp.Aeq.row(id).dot(x) - qp.beq[id];
-  if (id < meq + 2 * mA) {
-    const int r = (id - meq) / 2;
-    const double ax = At_.col(r).dot(x);
-    return (id - meq) % 2 == 0 ? ax - qp.lA[r] : qp.uA[r] - ax;
-  }
-  const int k = (id - meq - 2 * mA) / 2;
-  return (id - meq - 2 * mA) % 2 == 0 ? x[k] - qp.lb[k] : qp.ub[k] - x[k];
-}
-
 // How far (scaled by the row's norm) a dependent constraint may be violated and still be
 // taken as satisfied: rounding only.
 double QpSolver::acceptable(const QpProblem& qp, int id) const {
   return 1e3 * opt_.feas_tol * (1.0 + std::abs(rhsOf(qp, id)));
 }
 
+// Any problem: w = L^-1 a by a triangular solve, the slacks from x = L^-T y.
+class QpSolver::Dense {
+ public:
+  Dense(QpSolver& s, const QpProblem& qp) : s_(s), qp_(qp), L_(*s.L_) {}
+  void rowNorms(Eigen::VectorXd& norm) const {
+    const int meq = qp_.meq(), mA = qp_.mA();
+    for (int id = 0; id < meq; ++id) norm[id] = qp_.Aeq.row(id).norm();
+    for (int r = 0; r < mA; ++r) norm[meq + 2 * r] = norm[meq + 2 * r + 1] = s_.At_.col(r).norm();
+    for (int id = meq + 2 * mA; id < norm.size(); ++id) norm[id] = 1.0;
+  }
+  void initial(const Eigen::VectorXd& lin, Eigen::VectorXd& y0) const {
+    y0 = -lin;
+    L_.triangularView<Eigen::Lower>().solveInPlace(y0);
+  }
+  void normal(int id, Eigen::Ref<Eigen::VectorXd> w) const {
+    double b;
+    s_.normalOf(qp_, id, w, b);
+    L_.triangularView<Eigen::Lower>().solveInPlace(w);
+  }
+  // Wn = L^-1 A' of the ids by one triangular solve; X0 = W_active' Wn; S's upper = Wn'Wn
+  template <class Wb, class Xb, class Sb>
+  void block(const std::vector<int>& ids, Wb Wn, Xb X0, Sb S) const {
+    double b;
+    for (int j = 0; j < static_cast<int>(ids.size()); ++j) s_.normalOf(qp_, ids[j], Wn.col(j), b);
+    L_.triangularView<Eigen::Lower>().solveInPlace(Wn);
+    X0.noalias() = s_.Wm_.leftCols(s_.k_).transpose() * Wn;
+    S.template triangularView<Eigen::Upper>().setZero();
+    S.template selfadjointView<Eigen::Upper>().rankUpdate(Wn.transpose());
+  }
+  void toX(const Eigen::VectorXd& y, Eigen::VectorXd& x) const {
+    x = y;
+    L_.triangularView<Eigen::Lower>().transpose().solveInPlace(x);
+  }
+  // v = W'w for the active set, w being dir_ (set by direction)
+  void cross(int, Eigen::VectorXd& v) const {
+    v.head(s_.k_).noalias() = s_.Wm_.leftCols(s_.k_).transpose() * s_.dir_.head(s_.n_);
+  }
+  // a'x - b of every constraint (+infinity for an infinite b); x is left in `x`
+  void slacks(const Eigen::VectorXd& y, Eigen::VectorXd& x, Eigen::VectorXd& slack) {
+    const int meq = qp_.meq(), mA = qp_.mA(), n = qp_.n();
+    toX(y, x);
+    for (int id = 0; id < meq; ++id) slack[id] = qp_.Aeq.row(id).dot(x) - qp_.beq[id];
+    s_.Ax_.noalias() = qp_.A * x;
+    for (int r = 0; r < mA; ++r) {
+      slack[meq + 2 * r] = s_.Ax_[r] - qp_.lA[r];
+      slack[meq + 2 * r + 1] = qp_.uA[r] - s_.Ax_[r];
+    }
+    if (qp_.hasBounds())
+      for (int k = 0; k < n; ++k) {
+        slack[meq + 2 * mA + 2 * k] = x[k] - qp_.lb[k];
+        slack[meq + 2 * mA + 2 * k + 1] = qp_.ub[k] - x[k];
+      }
+  }
+
+ private:
+  QpSolver& s_;
+  const QpProblem& qp_;
+  const Eigen::MatrixXd& L_;
+};
+
+// The two-axis structure (QpAxes): the constraint id is (c0 C_k, c1 C_k), so w = (c0 g_k, c1 g_k)
+// with g_k a column of G = Lb^-1 C', and w_a'w_b = (c_a . c_b) M(k_a, k_b) with M = G'G.
+class QpSolver::TwoAxis {
+ public:
+  TwoAxis(QpSolver& s, const QpProblem& qp, const AxesFactor& f)
+      : s_(s), qp_(qp), f_(f), nb_(qp.n() / 2), mA_(qp.mA()) {}
+  void basis(int id, int& k, double& c0, double& c1) const {
+    if (id < 2 * mA_) {
+      const int r = id / 2;
+      const double sg = id % 2 == 0 ? 1.0 : -1.0;
+      k = qp_.axes.row_basis[r];
+      c0 = sg * qp_.axes.coef(r, 0);
+      c1 = sg * qp_.axes.coef(r, 1);
+    } else {
+      const int v = (id - 2 * mA_) / 2;
+      const double sg = (id - 2 * mA_) % 2 == 0 ? 1.0 : -1.0;
+      k = qp_.axes.bound_basis[v % nb_];
+      c0 = v < nb_ ? sg : 0.0;
+      c1 = v < nb_ ? 0.0 : sg;
+    }
+  }
+  void rowNorms(Eigen::VectorXd& norm) const {
+    for (int r = 0; r < mA_; ++r)
+      norm[2 * r] = norm[2 * r + 1] =
+          std::sqrt(qp_.axes.coef(r, 0) * qp_.axes.coef(r, 0) + qp_.axes.coef(r, 1) * qp_.axes.coef(r, 1)) * f_.cnorm[qp_.axes.row_basis[r]];
+    for (int id = 2 * mA_; id < norm.size(); ++id) norm[id] = 1.0;
+  }
+  void initial(const Eigen::VectorXd& lin, Eigen::VectorXd& y0) const {
+    y0 = -lin;
+    f_.llt.matrixL().solveInPlace(y0.head(nb_));
+    f_.llt.matrixL().solveInPlace(y0.tail(nb_));
+  }
+  template <class V>
+  void normal(int id, V&& w) const {
+    int k;
+    double c0, c1;
+    basis(id, k, c0, c1);
+    w.head(nb_) = c0 * f_.G.col(k);
+    w.tail(nb_) = c1 * f_.G.col(k);
+  }
+  double gram(int a, int b) const {
+    int ka, kb;
+    double a0, a1, b0, b1;
+    basis(a, ka, a0, a1);
+    basis(b, kb, b0, b1);
+    return (a0 * b0 + a1 * b1) * f_.M(ka, kb);
+  }
+  void cross(int id, Eigen::VectorXd& v) const {
+    int kp;
+    double p0, p1;
+    basis(id, kp, p0, p1);
+    for (int j = 0; j < s_.k_; ++j) {
+      int kj;
+      double c0, c1;
+      basis(s_.W_[j], kj, c0, c1);
+      v[j] = (c0 * p0 + c1 * p1) * f_.M(kj, kp);
+    }
+  }
+  template <class Wb, class Xb, class Sb>
+  void block(const std::vector<int>& ids, Wb Wn, Xb X0, Sb S) const {
+    const int kw = static_cast<int>(ids.size());
+    for (int j = 0; j < kw; ++j) normal(ids[j], Wn.col(j));
+    for (int j = 0; j < kw; ++j) {
+      for (int i = 0; i < s_.k_; ++i) X0(i, j) = gram(s_.W_[i], ids[j]);
+      for (int i = 0; i <= j; ++i) S(i, j) = gram(ids[i], ids[j]);
+    }
+  }
+  void toX(const Eigen::VectorXd& y, Eigen::VectorXd& x) const {
+    x = y;
+    f_.llt.matrixU().solveInPlace(x.head(nb_));
+    f_.llt.matrixU().solveInPlace(x.tail(nb_));
+  }
+  void slacks(const Eigen::VectorXd& y, Eigen::VectorXd& x, Eigen::VectorXd& slack) {
+    (void)x;
+    s_.hx_.noalias() = f_.G.transpose() * y.head(nb_);
+    s_.hy_.noalias() = f_.G.transpose() * y.tail(nb_);
+    for (int r = 0; r < mA_; ++r) {
+      const int k = qp_.axes.row_basis[r];
+      const double ax = qp_.axes.coef(r, 0) * s_.hx_[k] + qp_.axes.coef(r, 1) * s_.hy_[k];
+      slack[2 * r] = ax - qp_.lA[r];
+      slack[2 * r + 1] = qp_.uA[r] - ax;
+    }
+    if (qp_.hasBounds())
+      for (int v = 0; v < 2 * nb_; ++v) {
+        const int k = qp_.axes.bound_basis[v % nb_];
+        const double xv = k < 0 ? 0.0 : (v < nb_ ? s_.hx_[k] : s_.hy_[k]);
+        slack[2 * mA_ + 2 * v] = k < 0 ? kInf : xv - qp_.lb[v];
+        slack[2 * mA_ + 2 * v + 1] = k < 0 ? kInf : qp_.ub[v] - xv;
+      }
+  }
+
+ private:
+  QpSolver& s_;
+  const QpProblem& qp_;
+  const AxesFactor& f_;
+  const int nb_, mA_;
+};
+
 // Range-space factorisation of the active set: W = L^-1 A_W' (n x k, one column per active
 // constraint) and S = A_W Q^-1 A_W' = W'W = Rs'Rs (Rs upper triangular, k x k).
 
-// dir_ = L^-1 a, then u = W' dir_, v_ = Rs^-T u, r_ = Rs^-1 v_ (the dual direction),
-// z_ = L^-T (dir_ - W r_) (the primal direction); returns rho^2 = |dir_|^2 - |v_|^2 = a'z.
-double QpSolver::direction(const Eigen::Ref<const Eigen::VectorXd>& a) {
+// dir_ = w = L^-1 a, then u = W' dir_, v_ = Rs^-T u, r_ = Rs^-1 v_ (the dual direction),
+// zt_ = dir_ - W r_ (the primal direction, in y = L'x); returns rho^2 = |dir_|^2 - |v_|^2 = a'z.
+template <class Space>
+double QpSolver::direction(const Space& sp, int id, const Eigen::Ref<const Eigen::VectorXd>& w) {
   const int n = n_, k = k_;
-  dir_.head(n) = a;
-  L_->triangularView<Eigen::Lower>().solveInPlace(dir_.head(n));
-  v_.head(k).noalias() = Wm_.leftCols(k).transpose() * dir_.head(n);
+  dir_.head(n) = w;
+  sp.cross(id, v_);  // u = W'w
   Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().transpose().solveInPlace(v_.head(k));
   r_.head(k) = v_.head(k);
   Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(r_.head(k));
-  z_.head(n) = dir_.head(n);
-  z_.head(n).noalias() -= Wm_.leftCols(k) * r_.head(k);
-  L_->triangularView<Eigen::Lower>().transpose().solveInPlace(z_.head(n));
+  zt_.head(n) = dir_.head(n);
+  zt_.head(n).noalias() -= Wm_.leftCols(k) * r_.head(k);
   return dir_.head(n).squaredNorm() - v_.head(k).squaredNorm();
 }
 
@@ -118,10 +285,11 @@ bool QpSolver::addToFactor(double rho2) {
 
 // Removes the active constraint at position pos; Givens rotations restore Rs's triangle.
 void QpSolver::dropFromFactor(int pos) {
-  for (int j = pos; j < k_ - 1; ++j) {
-    Wm_.col(j).head(n_) = Wm_.col(j + 1).head(n_);
-    Rs_.col(j).head(j + 2) = Rs_.col(j + 1).head(j + 2);
-  }
+  // shift the later columns left (whole columns: Wm_ and Rs_ are n x n, so contiguous); what
+  // lands below Rs's subdiagonal is never read
+  const size_t cols = static_cast<size_t>(k_ - 1 - pos), ld = static_cast<size_t>(Wm_.rows());
+  std::memmove(Wm_.data() + pos * ld, Wm_.data() + (pos + 1) * ld, sizeof(double) * cols * ld);
+  std::memmove(Rs_.data() + pos * ld, Rs_.data() + (pos + 1) * ld, sizeof(double) * cols * ld);
   for (int j = pos; j < k_ - 1; ++j) {
     const double a = Rs_(j, j), b = Rs_(j + 1, j);
     if (b == 0.0) continue;
@@ -139,21 +307,17 @@ void QpSolver::dropFromFactor(int pos) {
   --k_;
 }
 
-// x and multipliers of min 1/2 x'Qx + lin'x s.t. the active rows as equalities:
-//   lambda = S^-1 (bW + W' L^-1 lin),   x = L^-T (W lambda - L^-1 lin).
-void QpSolver::solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin) {
+// y and multipliers of min 1/2 |y - y0|^2 s.t. the active rows as equalities (W'y = bW):
+//   lambda = S^-1 (bW - W'y0),   y = y0 + W lambda.
+void QpSolver::solveSubproblem(const QpProblem& qp) {
   const int n = n_, k = k_;
   for (int j = 0; j < k; ++j) bW_[j] = rhsOf(qp, W_[j]);
-  w_.head(n) = lin;
-  L_->triangularView<Eigen::Lower>().solveInPlace(w_.head(n));
   lam_.head(k) = bW_.head(k);
-  lam_.head(k).noalias() += Wm_.leftCols(k).transpose() * w_.head(n);
+  lam_.head(k).noalias() -= Wm_.leftCols(k).transpose() * y0_.head(n);
   Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().transpose().solveInPlace(lam_.head(k));
   Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(lam_.head(k));
-  Eigen::VectorXd& x = xs_;  // the caller copies it out
-  x.head(n) = -w_.head(n);
-  x.head(n).noalias() += Wm_.leftCols(k) * lam_.head(k);
-  L_->triangularView<Eigen::Lower>().transpose().solveInPlace(x.head(n));
+  ys_.head(n) = y0_.head(n);
+  ys_.head(n).noalias() += Wm_.leftCols(k) * lam_.head(k);
 }
 
 // The active set in the caller's numbering; an equality-like row or bound is reported on the
@@ -169,7 +333,8 @@ void QpSolver::exportActiveSet(QpResult& out) const {
   }
 }
 
-QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin,
+template <class Space>
+QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::VectorXd& lin,
                                  const std::vector<int>& warm, QpResult& out) {
   const int n = qp.n(), meq = qp.meq(), mA = qp.mA();
   const int total = meq + 2 * mA + (qp.hasBounds() ? 2 * n : 0);
@@ -177,24 +342,38 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   meq_ = meq;
   k_ = 0;
   W_.clear();
+  // sized for the worst case once, so that a larger active set later allocates nothing
+  W_.reserve(n);
+  warmIds_.reserve(n);
+  cand_.reserve(total);
+  eqlike_.reserve(meq + mA + n);
+  out.active.reserve(n);
+  out.multipliers.reserve(n);
   isActive_.assign(total, 0);
   Wm_.resize(n, n);
   Rs_.resize(n, n);
-  dir_.resize(n); v_.resize(n); z_.resize(n); r_.resize(n); a_.resize(n);
-  lam_.resize(n); bW_.resize(n); w_.resize(n); xs_.resize(n);
+  dir_.resize(n); v_.resize(n); zt_.resize(n); r_.resize(n); a_.resize(n);
+  lam_.resize(n); bW_.resize(n); y_.resize(n); y0_.resize(n); ys_.resize(n);
   rownorm_.resize(total);
-  for (int id = 0; id < meq; ++id) rownorm_[id] = qp.Aeq.row(id).norm();
-  for (int r = 0; r < mA; ++r) rownorm_[meq + 2 * r] = rownorm_[meq + 2 * r + 1] = At_.col(r).norm();
-  for (int id = meq + 2 * mA; id < total; ++id) rownorm_[id] = 1.0;
+  slack_.resize(total);
+  sp.rowNorms(rownorm_);
   for (int id = 0; id < total; ++id)
     if (rownorm_[id] == 0.0) rownorm_[id] = 1.0;
+  // the inequalities that can be violated at all: those with a finite bound
+  cand_.clear();
+  for (int id = meq; id < total; ++id)
+    if (std::isfinite(rhsOf(qp, id))) cand_.push_back(id);
   Eigen::VectorXd& x = out.x;
   x.resize(n);
-  x = -lin;  // unconstrained minimum -Q^-1 lin
-  L_->triangularView<Eigen::Lower>().solveInPlace(x);
-  L_->triangularView<Eigen::Lower>().transpose().solveInPlace(x);
+  sp.initial(lin, y0_);  // the unconstrained minimum, y0 = -L^-1 lin
+  y_ = y0_;
   out.iterations = 0;
-  auto a = a_.head(n);
+  const auto finish = [&](QpStatus st) {
+    sp.toX(y_, x);
+    exportActiveSet(out);
+    return st;
+  };
+  auto w = a_.head(n);
   double b = 0.0;
 
   // equalities first, and rows or bounds whose two sides coincide; they stay active for good
@@ -209,21 +388,22 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   for (int id : eqlike_) {
     fixed_[id] = 1;
     if (id >= meq) isActive_[id + 1] = 1;  // the upper side is the same hyperplane
-    normalOf(qp, id, a, b);
-    const double s = a.dot(x) - b;
-    if (a.squaredNorm() == 0.0) {  // an empty row: consistent or infeasible, nothing to factor
-      if (std::abs(b) > opt_.feas_tol) return QpStatus::Infeasible;
+    b = rhsOf(qp, id);
+    sp.normal(id, w);
+    if (w.squaredNorm() == 0.0) {  // an empty row: consistent or infeasible, nothing to factor
+      if (std::abs(b) > opt_.feas_tol) return finish(QpStatus::Infeasible);
       isActive_[id] = 2;
       continue;
     }
-    const double rho2 = direction(a);
+    const double s = w.dot(y_) - b;
+    const double rho2 = direction(sp, id, w);
     if (!(rho2 > opt_.dependence_tol * dir_.head(n).squaredNorm())) {
-      if (std::abs(s) > opt_.feas_tol * rownorm_[id] * (1.0 + std::abs(b))) return QpStatus::Infeasible;
+      if (std::abs(s) > opt_.feas_tol * rownorm_[id] * (1.0 + std::abs(b))) return finish(QpStatus::Infeasible);
       isActive_[id] = 2;
       continue;  // redundant equality
     }
-    const double t = -s / z_.dot(a);
-    x += t * z_;
+    const double t = -s / zt_.head(n).dot(dir_.head(n));
+    y_ += t * zt_.head(n);
     lam_.head(k_) -= t * r_.head(k_);
     addToFactor(rho2);
     isActive_[id] = 1;
@@ -232,8 +412,8 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     ++out.iterations;
   }
 
-  // hot start: enter the guessed inequalities all at once (W = L^-1 A_W' by one triangular
-  // solve, their block of Rs by one Cholesky), then drop those with negative multipliers
+  // hot start: enter the guessed inequalities all at once (their block of W, and of Rs by one
+  // Cholesky), then drop those with negative multipliers
   bool warmed = false;
   int kw = 0;
   warmIds_.clear();
@@ -242,24 +422,22 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
     if (id < meq + 2 * mA && isActive_[meq + ((id - meq) ^ 1)]) continue;  // never both sides of one row
     if (id >= meq + 2 * mA && isActive_[meq + 2 * mA + (((id - meq - 2 * mA) ^ 1))]) continue;
     if (k_ + kw >= n) break;
-    normalOf(qp, id, Wm_.col(k_ + kw).head(n), b);
-    if (!std::isfinite(b)) continue;
+    if (!std::isfinite(rhsOf(qp, id))) continue;
     isActive_[id] = 1;  // provisionally, so that a duplicate in `warm` is skipped
     warmIds_.push_back(id);
     ++kw;
   }
   if (kw > 0) {
     auto Wn = Wm_.middleCols(k_, kw).topRows(n);
-    L_->triangularView<Eigen::Lower>().solveInPlace(Wn);
     auto X = Rs_.block(0, k_, k_, kw);
-    X.noalias() = Wm_.leftCols(k_).topRows(n).transpose() * Wn;
-    Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(X);
-    // S = Wn'Wn - X'X (its upper triangle, by rank updates), then S = U'U in place; a pivot
-    // that reveals a dependent guess refuses the block
     auto S = Rs_.block(k_, k_, kw, kw);
-    S.triangularView<Eigen::Upper>().setZero();
-    S.selfadjointView<Eigen::Upper>().rankUpdate(Wn.transpose());
-    if (k_ > 0) S.selfadjointView<Eigen::Upper>().rankUpdate(X.transpose(), -1.0);
+    sp.block(warmIds_, Wn, X, S);
+    // S = Wn'Wn - X'X with X = Rs^-T W'Wn (its upper triangle), then S = U'U in place; a
+    // pivot that reveals a dependent guess refuses the block
+    if (k_ > 0) {
+      Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(X);
+      S.selfadjointView<Eigen::Upper>().rankUpdate(X.transpose(), -1.0);
+    }
     bool ok = Eigen::internal::llt_inplace<double, Eigen::Upper>::blocked(S) < 0;
     for (int j = 0; j < kw && ok; ++j) ok = S(j, j) * S(j, j) > 1e-9 * Wn.col(j).squaredNorm();
     if (ok) {
@@ -271,8 +449,8 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       // (nearly) dependent guesses: enter them one by one, skipping the dependent ones
       for (int id : warmIds_) isActive_[id] = 0;
       for (int id : warmIds_) {
-        normalOf(qp, id, a, b);
-        const double rho2 = direction(a);
+        sp.normal(id, w);
+        const double rho2 = direction(sp, id, w);
         if (!(rho2 > 1e-9 * dir_.head(n).squaredNorm())) continue;
         addToFactor(rho2);
         W_.push_back(id);
@@ -283,7 +461,7 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
   }
   if (warmed) {
     for (;;) {
-      solveSubproblem(qp, lin);
+      solveSubproblem(qp);
       int worst = -1;
       double most = 0.0;
       for (int j = 0; j < k_; ++j)
@@ -291,37 +469,30 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       if (worst < 0) break;
       dropFromFactor(worst);
     }
-    x = xs_.head(n);
+    y_ = ys_.head(n);
   }
 
   // the dual method: add the most violated constraint, dropping blocking ones on the way
   for (;;) {
     int p = -1;
     double worst = -opt_.feas_tol;
-    Ax_.noalias() = qp.A * x;
+    sp.slacks(y_, x, slack_);
     // a constraint once accepted within rounding (isActive_ 2) is looked at again: the
     // steps since may have moved x off it by more than rounding
-    const auto candidate = [&](int id, double s) {
-      if (isActive_[id] == 1) return;
-      if (isActive_[id] == 2 && -s <= acceptable(qp, id)) return;
+    for (int id : cand_) {
+      if (isActive_[id] == 1) continue;
+      const double s = slack_[id] / rownorm_[id];
+      if (isActive_[id] == 2 && -s <= acceptable(qp, id)) continue;
       if (s < worst) { worst = s; p = id; }
-    };
-    for (int r = 0; r < mA; ++r) {
-      const int lo = meq + 2 * r;
-      candidate(lo, (Ax_[r] - qp.lA[r]) / rownorm_[lo]);
-      candidate(lo + 1, (qp.uA[r] - Ax_[r]) / rownorm_[lo]);
     }
-    for (int id = meq + 2 * mA; id < total; ++id) candidate(id, slack(qp, id, x));
     if (p < 0) break;  // optimal
     isActive_[p] = 0;
-    normalOf(qp, p, a, b);
+    sp.normal(p, w);
+    b = rhsOf(qp, p);
     double lam_p = 0.0;
     for (;;) {
-      if (++out.iterations > opt_.max_iter) {
-        exportActiveSet(out);
-        return QpStatus::MaxIterations;
-      }
-      const double rho2 = direction(a);
+      if (++out.iterations > opt_.max_iter) return finish(QpStatus::MaxIterations);
+      const double rho2 = direction(sp, p, w);
       // dual step: largest t keeping the active inequalities' multipliers >= 0
       double t1 = kInf;
       int l = -1;
@@ -333,25 +504,22 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       // primal step: the t that makes constraint p active
       // (n active rows span everything: a new one depends on them whatever rounding says)
       const bool independent = k_ < n && rho2 > opt_.dependence_tol * dir_.head(n).squaredNorm();
-      const double zn = z_.head(n).dot(a);
-      const double t2 = independent && zn > 0.0 ? -slack(qp, p, x) / zn : kInf;
+      const double zn = zt_.head(n).dot(dir_.head(n));
+      const double sp_now = dir_.head(n).dot(y_) - b;
+      const double t2 = independent && zn > 0.0 ? -sp_now / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
-        if (-slack(qp, p, x) <= acceptable(qp, p) * rownorm_[p]) {
+        if (-sp_now <= acceptable(qp, p) * rownorm_[p]) {
           isActive_[p] = 2;  // dependent and violated by rounding only: accept as is
           break;
         }
-        exportActiveSet(out);
-        return QpStatus::Infeasible;
+        return finish(QpStatus::Infeasible);
       }
       const double t = std::min(t1, t2);
-      if (t2 != kInf) x += t * z_.head(n);
+      if (t2 != kInf) y_ += t * zt_.head(n);
       lam_.head(k_) -= t * r_.head(k_);
       lam_p += t;
       if (t2 <= t1) {
-        if (!addToFactor(rho2)) {  // numerically dependent: treat as infeasible
-          exportActiveSet(out);
-          return QpStatus::Infeasible;
-        }
+        if (!addToFactor(rho2)) return finish(QpStatus::Infeasible);  // numerically dependent
         lam_[k_ - 1] = lam_p;
         W_.push_back(p);
         isActive_[p] = 1;
@@ -361,17 +529,14 @@ QpStatus QpSolver::dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin
       dropFromFactor(l);
     }
   }
-  exportActiveSet(out);
-  // x is updated step by step: at an ill-conditioned vertex (as many active rows as unknowns)
-  // it can drift off the active rows. Such an "optimum" is refused rather than returned.
+  // y is updated step by step: at an ill-conditioned vertex (as many active rows as unknowns)
+  // it can drift off the active rows. Such an "optimum" is refused rather than returned; the
+  // last look for a violated row has every slack at the final y.
   for (int id = 0; id < meq; ++id)
-    if (std::abs(slack(qp, id, x)) > opt_.accept_tol) return QpStatus::Infeasible;
-  Ax_.noalias() = qp.A * x;
-  for (int r = 0; r < mA; ++r)
-    if (Ax_[r] - qp.lA[r] < -opt_.accept_tol || qp.uA[r] - Ax_[r] < -opt_.accept_tol) return QpStatus::Infeasible;
-  for (int id = meq + 2 * mA; id < total; ++id)
-    if (slack(qp, id, x) < -opt_.accept_tol) return QpStatus::Infeasible;
-  return QpStatus::Optimal;
+    if (std::abs(slack_[id]) > opt_.accept_tol) return finish(QpStatus::Infeasible);
+  for (int id : cand_)
+    if (slack_[id] < -opt_.accept_tol) return finish(QpStatus::Infeasible);
+  return finish(QpStatus::Optimal);
 }
 
 // The Cholesky factor of Q, reused when the same Q comes again (the walker's Hessian
@@ -382,6 +547,7 @@ const QpSolver::Factor& QpSolver::factorOf(const Eigen::MatrixXd& Q) {
     if (f.Q.rows() == Q.rows() && f.Q.cols() == Q.cols() &&
         std::memcmp(f.Q.data(), Q.data(), sizeof(double) * Q.size()) == 0) {
       f.used = clock_;
+      stats_.factor_hit = true;
       return f;
     }
   Factor* slot = &cache_[0];
@@ -400,7 +566,69 @@ const QpSolver::Factor& QpSolver::factorOf(const Eigen::MatrixXd& Q) {
   return *slot;
 }
 
+// The two-axis path's factor of Qb (Q's top-left block) with G and M for this C; cached like
+// factorOf, keyed by Qb and C bit for bit.
+const QpSolver::AxesFactor* QpSolver::axesFactorOf(const QpProblem& qp) {
+  ++clock_;
+  const int nb = qp.n() / 2;
+  const Eigen::MatrixXd& C = qp.axes.C;
+  const auto same = [&](const AxesFactor& f) {
+    if (f.Qb.rows() != nb || f.C.rows() != C.rows() || f.C.cols() != C.cols()) return false;
+    for (int j = 0; j < nb; ++j)
+      if (std::memcmp(f.Qb.col(j).data(), qp.Q.col(j).data(), sizeof(double) * nb) != 0) return false;
+    return std::memcmp(f.C.data(), C.data(), sizeof(double) * C.size()) == 0;
+  };
+  for (AxesFactor& f : axes_cache_)
+    if (same(f)) {
+      f.used = clock_;
+      stats_.factor_hit = true;
+      return &f;
+    }
+  AxesFactor* slot = &axes_cache_[0];
+  for (AxesFactor& f : axes_cache_)
+    if (f.used < slot->used) slot = &f;
+  slot->Qb = qp.Q.topLeftCorner(nb, nb);
+  slot->C = C;
+  slot->used = clock_;
+  slot->llt.compute(slot->Qb);
+  slot->pd = slot->llt.info() == Eigen::Success && nb > 0;
+  if (slot->pd) {
+    const double maxdiag = slot->Qb.diagonal().cwiseAbs().maxCoeff();
+    const double mindiag = slot->llt.matrixLLT().diagonal().cwiseAbs().minCoeff();
+    slot->pd = mindiag * mindiag > 1e-13 * std::max(maxdiag, 1e-300);
+  }
+  if (!slot->pd) return slot;
+  slot->G = C.transpose();
+  slot->llt.matrixL().solveInPlace(slot->G);
+  slot->M.noalias() = slot->G.transpose() * slot->G;
+  slot->cnorm = C.rowwise().norm();
+  return slot;
+}
+
+// The dual method from the guess, and afresh if that failed: a poor guess can lead it through
+// badly scaled iterates.
+template <class Space>
+QpStatus QpSolver::hotThenCold(Space& sp, const QpProblem& qp, const std::vector<int>& warm, QpResult& out) {
+  QpStatus st = dualActiveSet(sp, qp, qp.p, warm, out);
+  if (st != QpStatus::Optimal && !warm.empty()) {
+    const int it = out.iterations;
+    st = dualActiveSet(sp, qp, qp.p, {}, out);
+    out.iterations += it;
+  }
+  return st;
+}
+
 void QpSolver::solve(const QpProblem& qp, const std::vector<int>& warm, QpResult& out) {
+  stats_ = Stats{};
+  if (qp.structured()) {
+    const AxesFactor* f = axesFactorOf(qp);
+    if (f->pd) {
+      stats_.structured = true;
+      TwoAxis sp(*this, qp, *f);
+      out.status = hotThenCold(sp, qp, warm, out);
+      return;
+    }
+  }
   const int n = qp.n();
   const double maxdiag = n > 0 ? qp.Q.diagonal().cwiseAbs().maxCoeff() : 1.0;
   At_ = qp.A.transpose();
@@ -408,14 +636,9 @@ void QpSolver::solve(const QpProblem& qp, const std::vector<int>& warm, QpResult
   const Factor& fac = factorOf(qp.Q);
   const bool pd = fac.pd;
   L_ = &fac.llt.matrixLLT();
+  Dense dense(*this, qp);
   if (pd) {
-    out.status = dualActiveSet(qp, qp.p, warm, out);
-    if (out.status != QpStatus::Optimal && !warm.empty()) {
-      // a poor guess can lead the dual method through badly scaled iterates: start afresh
-      const int it = out.iterations;
-      out.status = dualActiveSet(qp, qp.p, {}, out);
-      out.iterations += it;
-    }
+    out.status = hotThenCold(dense, qp, warm, out);
     return;
   }
   // proximal point on the semidefinite problem: x+ = argmin f(x) + mu/2 |x - x_k|^2
@@ -428,13 +651,15 @@ void QpSolver::solve(const QpProblem& qp, const std::vector<int>& warm, QpResult
     return;
   }
   L_ = &llt_.matrixLLT();
+  Dense prox(*this, qp);
   Eigen::VectorXd xk = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd lin(n);
   std::vector<int> act = warm;
   int iters = 0;
   double first_norm = 0.0;
   for (int outer = 0; outer < opt_.psd_max_outer; ++outer) {
-    lin_ = qp.p - mu * xk;
-    out.status = dualActiveSet(qp, lin_, act, out);
+    lin = qp.p - mu * xk;
+    out.status = dualActiveSet(prox, qp, lin, act, out);
     iters += out.iterations;
     out.iterations = iters;
     if (out.status != QpStatus::Optimal) return;

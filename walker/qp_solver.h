@@ -12,6 +12,12 @@
 // triangular solves, a dropped one a few k x k rotations; the Cholesky factor of Q is cached,
 // since the walker's Hessian cycles with the support phases. A Q that is only positive
 // semidefinite is handled by proximal point iterations on Q + mu I. Infeasibility is a status, never an exception or a NaN.
+//
+// The iterate is kept as y = L'x, where a constraint a'x >= b reads w'y >= b with w = L^-1 a.
+// A problem may declare the two-axis structure of the walker's translation QP (QpAxes): then
+// every w is a signed pair of columns of G = Lb^-1 C', S = W'W comes from the cached Gram
+// matrix G'G, and no n x n triangular solve is made per constraint -- the structure changes
+// how the same problem is solved, never its solution.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -21,6 +27,22 @@
 
 namespace walker {
 
+// The two-axis structure of a problem whose variables are an x half and a y half of nb each
+// (the walker's u of eq. 18): Q = diag(Qb, Qb), and every row r of A is
+// (coef(r,0) C_k, coef(r,1) C_k) with k = row_basis[r] a row of C; the bounds of variable v
+// of either half are on the row bound_basis[v] of C, which must be e_v' (-1: v has no finite
+// bound in either half). A, Q and the bounds stay filled as usual: the structure only lets the
+// solver use it.
+struct QpAxes {
+  bool used = false;
+  Eigen::MatrixXd C;                 // nc x nb
+  std::vector<int> row_basis;        // mA entries
+  Eigen::MatrixXd coef;              // mA x 2
+  std::vector<int> bound_basis;      // nb entries
+  // row r of A from the structure: A's first 2 nb columns written here too, so that they agree
+  void setRow(Eigen::MatrixXd& A, int r, int k, double cx, double cy);
+};
+
 struct QpProblem {
   Eigen::MatrixXd Q;    // n x n, symmetric positive (semi)definite
   Eigen::VectorXd p;    // n
@@ -29,14 +51,18 @@ struct QpProblem {
   Eigen::MatrixXd A;    // mA x n general inequalities (0 rows: none)
   Eigen::VectorXd lA, uA;  // +-infinity for a one-sided row
   Eigen::VectorXd lb, ub;  // empty: no bounds; else n entries, +-infinity allowed
+  QpAxes axes;             // optional structure, see QpAxes
 
   int n() const { return static_cast<int>(p.size()); }
   int meq() const { return static_cast<int>(Aeq.rows()); }
   int mA() const { return static_cast<int>(A.rows()); }
   bool hasBounds() const { return lb.size() != 0; }
   // Resize everything for n variables, meq equalities and mA inequalities, filled with
-  // zeros and infinite bounds. Allocates only when a size grows.
+  // zeros and infinite bounds, without structure. Allocates only when a size grows.
   void resize(int n, int meq, int mA, bool bounds);
+  // Whether the declared structure can be used: no equalities, n even, sizes consistent, the
+  // Hessian's off-diagonal blocks zero is the caller's promise (checked by the tests).
+  bool structured() const;
 };
 
 enum class QpStatus { Optimal, Infeasible, MaxIterations, Unbounded };
@@ -62,6 +88,10 @@ struct QpResult {
 
 class QpSolver {
  public:
+  struct Stats {  // of the last solve, for benchmarks and tests
+    bool structured = false;  // the two-axis path was taken
+    bool factor_hit = false;  // the Hessian's factor came from the cache
+  };
   struct Options {
     int max_iter = 200;              // add/drop steps before MaxIterations
     double feas_tol = 1e-10;         // accepted violation, scaled by the row's norm
@@ -79,21 +109,26 @@ class QpSolver {
   void solve(const QpProblem& qp, const std::vector<int>& warm, QpResult& out);
 
   const Options& options() const { return opt_; }
+  const Stats& stats() const { return stats_; }
   void setOptions(const Options& o) { opt_ = o; }
 
  private:
-  // one pass of the dual method on the Q whose Cholesky factor is L_, linear term lin
-  QpStatus dualActiveSet(const QpProblem& qp, const Eigen::VectorXd& lin,
+  class Dense;       // any problem: w = L^-1 a by a triangular solve
+  class TwoAxis;     // QpAxes: w a signed pair of columns of G
+  template <class Space>
+  QpStatus dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::VectorXd& lin,
                          const std::vector<int>& warm, QpResult& out);
+  template <class Space>
+  QpStatus hotThenCold(Space& sp, const QpProblem& qp, const std::vector<int>& warm, QpResult& out);
   void normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd> a, double& b) const;
   double rhsOf(const QpProblem& qp, int id) const;
-  double slack(const QpProblem& qp, int id, const Eigen::VectorXd& x) const;
   double acceptable(const QpProblem& qp, int id) const;
-  double direction(const Eigen::Ref<const Eigen::VectorXd>& a);
+  template <class Space>
+  double direction(const Space& sp, int id, const Eigen::Ref<const Eigen::VectorXd>& w);
   bool addToFactor(double rho2);
   void dropFromFactor(int pos);
 
-  void solveSubproblem(const QpProblem& qp, const Eigen::VectorXd& lin);
+  void solveSubproblem(const QpProblem& qp);
   void exportActiveSet(QpResult& out) const;
 
   struct Factor {
@@ -103,23 +138,35 @@ class QpSolver {
     uint64_t used = 0;
   };
   const Factor& factorOf(const Eigen::MatrixXd& Q);
+  // the two-axis path's Lb, G = Lb^-1 C', G'G and |C_k|, cached per (Qb, C)
+  struct AxesFactor {
+    Eigen::MatrixXd Qb, C;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    Eigen::MatrixXd G, M;
+    Eigen::VectorXd cnorm;
+    bool pd = false;
+    uint64_t used = 0;
+  };
+  const AxesFactor* axesFactorOf(const QpProblem& qp);
 
   Options opt_;
+  Stats stats_;
   std::array<Factor, 12> cache_;
+  std::array<AxesFactor, 16> axes_cache_;
   uint64_t clock_ = 0;
-  const Eigen::MatrixXd* L_ = nullptr;  // lower Cholesky factor of the Q being solved
+  const Eigen::MatrixXd* L_ = nullptr;  // lower Cholesky factor of the Q being solved (Dense)
   Eigen::MatrixXd At_;                  // A' (its rows as contiguous columns)
-  Eigen::VectorXd Ax_;
+  Eigen::VectorXd Ax_, hx_, hy_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::MatrixXd Qreg_;
-  Eigen::MatrixXd Wm_;   // n x n, first k columns: L^-1 a_j of the active constraints
+  Eigen::MatrixXd Wm_;   // n x n, first k columns: w = L^-1 a_j of the active constraints
   Eigen::MatrixXd Rs_;   // n x n, upper triangle of the first k columns: chol(W'W)
-  Eigen::VectorXd dir_, v_, z_, r_, a_, lam_, bW_, w_, lin_, xs_;
-  Eigen::VectorXd rownorm_;
+  Eigen::VectorXd y_, y0_, dir_, v_, zt_, r_, a_, lam_, bW_, ys_;
+  Eigen::VectorXd rownorm_, slack_;
   std::vector<int> W_;   // active ids, in factor order
   std::vector<char> isActive_;  // 1: active (or its twin is), 2: accepted within rounding
   std::vector<char> fixed_;     // equality-like: never dropped, multiplier of either sign
-  std::vector<int> eqlike_, warmIds_;
+  std::vector<int> eqlike_, warmIds_, cand_;
 
   int k_ = 0;            // size of the active set
   int n_ = 0;

@@ -19,27 +19,37 @@ TranslationQp::TranslationQp(const WalkerParams& p, const JerkIntegration& m, co
   UzG_.resize(m.N, m.N);
   delta_.resize(m.N);
   UpD_.resize(m.N, m.N);
+  // active sets have at most as many rows as there are variables (2 (N + m) + 1, m <= N):
+  // reserved once, so that carrying them over never allocates
+  const size_t most = static_cast<size_t>(4 * m.N + 1);
+  warm_.reserve(most);
+  shifted_.reserve(most);
+  history_.resize(static_cast<size_t>(2 * p.samplesPerStep()));
+  for (GaitMemory& g : history_) {
+    g.pattern.reserve(static_cast<size_t>(m.N + 1));
+    g.active.reserve(most);
+  }
+  pattern_.reserve(static_cast<size_t>(m.N + 1));
 }
 
 // Rows row0.. of "point inside the support polygon" (eq. 22-26): the point is
 // (u . jerk_x + px0, u . jerk_y + py0), the polygon belongs to the support foot of column
-// `col` (f_i when 0, else footstep col of F-bar) rotated by `yaw`.
-void TranslationQp::supportRows(int row0, const ConvexPolygon& poly, double yaw, const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
-                                double px0, double py0, int col, const TranslationInput& in, int m) {
-  const int N = m_.N, ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;
+// `col` (f_i when 0, else footstep col of F-bar) rotated by `yaw`. Each row is the edge's
+// normal times the row `basis` of the two-axis structure, (u, -e_col).
+void TranslationQp::supportRows(int row0, int basis, const ConvexPolygon& poly, double yaw,
+                                const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
+                                double px0, double py0, int col, const TranslationInput& in) {
+  const int N = m_.N;
+  QpAxes& ax = qp_.axes;
+  ax.C.row(basis).head(N) = u;
+  if (col > 0) ax.C(basis, N + col - 1) = -1.0;
   const Eigen::Matrix2d R = rot2(yaw);
   for (int e = 0; e < poly.edges(); ++e) {
     const Eigen::Vector2d nr = R * poly.normals[e];
     const int row = row0 + e;
-    qp_.A.row(row).segment(ox, N) = nr.x() * u;
-    qp_.A.row(row).segment(oy, N) = nr.y() * u;
+    ax.setRow(qp_.A, row, basis, nr.x(), nr.y());
     double rhs = poly.offsets[e] - nr.x() * px0 - nr.y() * py0;
-    if (col == 0) {
-      rhs += nr.x() * in.support.x + nr.y() * in.support.y;
-    } else {
-      qp_.A(row, fxo + col - 1) = -nr.x();
-      qp_.A(row, fyo + col - 1) = -nr.y();
-    }
+    if (col == 0) rhs += nr.x() * in.support.x + nr.y() * in.support.y;
     qp_.uA[row] = rhs;
   }
 }
@@ -52,6 +62,20 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   const int ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;  // blocks of u, eq. (18)
   const int ncop = 4 * N, nplace = 5 * m, nterm = terminal != Terminal::None ? 4 : 0;
   qp_.resize(n, 0, ncop + nplace + nterm, true);
+  // the two-axis structure (QpAxes): Q = diag(Q', Q') and every row is (n_x c', n_y c') for a
+  // row c of C: one per sample (CoP rows), per footstep (placement), the terminal rows, and
+  // the unit rows of the footsteps' bounds. The soft terminal's slack breaks it.
+  const int nb = N + m, kPlace = N, kTerm = N + m, kBound = N + m + 1;
+  QpAxes& ax = qp_.axes;
+  ax.C.setZero(N + 2 * m + 1, nb);
+  ax.row_basis.assign(qp_.mA(), 0);
+  ax.coef.setZero(qp_.mA(), 2);
+  ax.bound_basis.assign(nb, -1);
+  for (int k = 0; k < m; ++k) {
+    ax.C(kBound + k, N + k) = 1.0;
+    ax.bound_basis[N + k] = kBound + k;
+  }
+  ax.used = !soft;
 
   // per-sample references: velocity rotated by the previewed trunk yaw, and the known part
   // of the CoP target F = V f_i + V-bar F-bar + centre offset (eq. 13, §VI)
@@ -150,8 +174,8 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   for (int j = 1; j <= N; ++j) {
     const SupportState& s = pv.state[j];
     const double zx0 = m_.Sz.row(j - 1).dot(in.cx), zy0 = m_.Sz.row(j - 1).dot(in.cy);
-    supportRows(4 * (j - 1), cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][j], m_.Uz.row(j - 1),
-                zx0, zy0, pv.column[j], in, m);
+    supportRows(4 * (j - 1), j - 1, cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][j],
+                m_.Uz.row(j - 1), zx0, zy0, pv.column[j], in);
   }
 
   // foot placement (34)-(35): footstep k inside the polygon of the previous support
@@ -162,17 +186,15 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     const int jb = pv.step_begin[k - 1];
     const ConvexPolygon& poly = place_.of(landing);
     const Eigen::Matrix2d R = rot2(yaw.foot[static_cast<int>(other(landing))][jb]);
+    const int basis = kPlace + k - 1;  // (footstep k) - (footstep k-1, or the fixed f_i)
+    ax.C(basis, N + k - 1) = 1.0;
+    if (k > 1) ax.C(basis, N + k - 2) = -1.0;
     for (int e = 0; e < poly.edges(); ++e) {
       const Eigen::Vector2d nr = R * poly.normals[e];
       const int row = ncop + 5 * (k - 1) + e;
-      qp_.A(row, fxo + k - 1) = nr.x();
-      qp_.A(row, fyo + k - 1) = nr.y();
+      ax.setRow(qp_.A, row, basis, nr.x(), nr.y());
       double rhs = poly.offsets[e];
       if (k == 1) rhs += nr.x() * in.support.x + nr.y() * in.support.y;
-      else {
-        qp_.A(row, fxo + k - 2) = -nr.x();
-        qp_.A(row, fyo + k - 2) = -nr.y();
-      }
       qp_.uA[row] = rhs;
     }
   }
@@ -188,8 +210,8 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     xiRow_ = m_.Up.row(N - 1) + iw * m_.Uv.row(N - 1);
     const double xx0 = m_.Sp.row(N - 1).dot(in.cx) + iw * m_.Sv.row(N - 1).dot(in.cx);
     const double xy0 = m_.Sp.row(N - 1).dot(in.cy) + iw * m_.Sv.row(N - 1).dot(in.cy);
-    supportRows(ncop + nplace, cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][N], xiRow_, xx0, xy0,
-                pv.column[N], in, m);
+    supportRows(ncop + nplace, kTerm, cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][N], xiRow_, xx0,
+                xy0, pv.column[N], in);
     if (soft) {
       // a' u - sigma <= b, sigma >= 0, at the price kSoftLinear sigma + kSoftQuadratic sigma^2 / 2:
       // an exact penalty, so the DCM leaves the polygon only when nothing else is feasible,
@@ -247,6 +269,17 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
     }
     shifted_.push_back(2 * row + side);
   }
+  // the gait is periodic: the QP one period (two steps) ago had the same preview pattern, and
+  // its final active set is the better guess where the shifted one is worst -- right after a
+  // step, when a new footstep enters the horizon and the binding CoP edges move. It is taken
+  // whenever that pattern is the same as now, else the shifted set
+  const int period = 2 * p_.samplesPerStep();
+  pattern_.resize(N + 1);
+  for (int j = 0; j <= N; ++j)
+    pattern_[j] = 4 * pv.column[j] + 2 * static_cast<int>(pv.state[j].foot) + static_cast<int>(pv.state[j].phase);
+  GaitMemory& ago = history_[static_cast<size_t>(pv.sample % period)];
+  const bool periodic = ago.sample == pv.sample - period && ago.mA == qp_.mA() && ago.pattern == pattern_;
+  if (periodic) shifted_ = ago.active;
   solver_.solve(qp_, shifted_, res_);
   out.iterations = res_.iterations;
   out.relaxed = out.soft_terminal = false;
@@ -283,8 +316,17 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
     }
   }
   out.status = res_.status;
+  relaxed_ = out.relaxed;
   out.active = static_cast<int>(res_.active.size());
   warm_ = res_.active;
+  if (res_.status == QpStatus::Optimal && !out.relaxed) {
+    ago.sample = pv.sample;
+    ago.mA = qp_.mA();
+    ago.pattern = pattern_;
+    ago.active = res_.active;
+  } else {
+    ago.sample = -1;
+  }
   prev_m_ = m;
   prev_mA_ = qp_.mA();
   prev_sample_ = pv.sample;

@@ -50,6 +50,10 @@ class TranslationQp {
 
   const QpProblem& problem() const { return qp_; }
   const QpResult& result() const { return res_; }
+  // the active set the last solve was hot-started from (the one before it, carried over)
+  const std::vector<int>& guess() const { return shifted_; }
+  bool lastRelaxed() const { return relaxed_; }
+  const QpSolver::Stats& solverStats() const { return solver_.stats(); }
   int nJerk() const { return m_.N; }
 
  private:
@@ -58,8 +62,9 @@ class TranslationQp {
   static constexpr double kSoftLinear = 1e4, kSoftQuadratic = 1e6;  // per metre outside
   static constexpr double kLeastFootstepWeight = 1e-6;
   void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, Terminal terminal);
-  void supportRows(int row0, const ConvexPolygon& poly, double yaw, const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
-                   double px0, double py0, int col, const TranslationInput& in, int m);
+  void supportRows(int row0, int basis, const ConvexPolygon& poly, double yaw,
+                   const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u, double px0, double py0,
+                   int col, const TranslationInput& in);
 
   const WalkerParams& p_;
   const JerkIntegration& m_;
@@ -81,7 +86,15 @@ class TranslationQp {
   QpSolver solver_;
   QpResult res_;
   std::vector<int> warm_, shifted_;
+  struct GaitMemory {  // the final active set of a QP, with the preview pattern it had
+    int64_t sample = -1;
+    int mA = 0;
+    std::vector<int> pattern, active;
+  };
+  std::vector<GaitMemory> history_;  // one per sample of a gait period, by sample mod period
+  std::vector<int> pattern_;
   int prev_m_ = 0, prev_mA_ = 0;
+  bool relaxed_ = false;
   int64_t prev_sample_ = -1, prev_step_ = 0;
 };
 
