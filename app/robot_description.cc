@@ -57,8 +57,8 @@ YAML::Node readRoot(const std::string& p) {
     throw walker::RobotModelError(p + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw walker::RobotModelError(p + ":1: expected a mapping with urdf, trunk, feet, postures");
-  static const std::vector<std::string> kSections = {"urdf",    "trunk", "camera",  "feet",
-                                                     "postures", "servo", "contact", "stabilizer", "walker"};
+  static const std::vector<std::string> kSections = {"urdf",    "packages", "trunk",   "camera",     "feet",
+                                                     "postures", "servo",    "contact", "stabilizer", "walker"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (std::find(kSections.begin(), kSections.end(), k) != kSections.end()) continue;
@@ -194,6 +194,20 @@ static RobotDescription loadRobotYaml(const std::string& given) {
   const YAML::Node root = readRoot(r.path);
   r.urdf_path = (path.parent_path() / root["urdf"].as<std::string>()).string();
   r.model = walker::RobotModel::fromUrdfFile(r.urdf_path);
+  r.physics = physicsFor(r.model.mass());  // what the servo: and contact: sections do not say
+  r.physics.collision.urdf_path = r.urdf_path;
+  if (const YAML::Node pk = root["packages"]) {  // package://NAME/... folders, relative to this file
+    if (!pk.IsMap()) throw walker::RobotModelError(at(r.path, pk) + "packages: expected a map of NAME: folder");
+    for (const auto& kv : pk) {
+      const std::string name = kv.first.as<std::string>();
+      if (!kv.second.IsScalar())
+        throw walker::RobotModelError(at(r.path, kv.second) + "packages." + name + ": expected a folder");
+      const fs::path dir = path.parent_path() / kv.second.as<std::string>();
+      if (!fs::is_directory(dir))
+        throw walker::RobotModelError(at(r.path, kv.second) + "packages." + name + ": no folder " + dir.string());
+      r.physics.collision.packages[name] = dir.string();
+    }
+  }
   r.trunk = root["trunk"].as<std::string>();
   r.trunk_index = namedLink(r, root["trunk"], "trunk", r.trunk);
   if (root["camera"]) {
@@ -201,6 +215,13 @@ static RobotDescription loadRobotYaml(const std::string& given) {
     namedLink(r, root["camera"], "camera", r.camera);
   }
   readFeet(root["feet"], r);
+  for (int f = 0; f < 2; ++f) r.physics.collision.soles[f] = {r.feet[f].length, r.feet[f].width, r.feet[f].center};
+  try {  // every collision mesh read now, so that a bad one is bad input, named
+    const int feet[2] = {r.feet[0].link_index, r.feet[1].link_index};
+    r.collisions = physics::collisionShapes(r.model, r.physics.collision, feet);
+  } catch (const physics::MeshError& e) {
+    throw walker::RobotModelError(r.path + ": " + e.what());
+  }
   if (const YAML::Node s = root["servo"]) readServo(s, r);
   if (const YAML::Node s = root["contact"]) readContact(s, r);
   if (const YAML::Node s = root["stabilizer"]) readStabilizer(s, r);

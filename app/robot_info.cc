@@ -61,6 +61,14 @@ int robotInfo(const std::string& path, bool describe) {
                 f == 0 ? "left" : "right", s.link.c_str(), s.length, s.width, s.center.x(), s.center.y(),
                 s.center.z(), c.x(), c.y());
   }
+  std::printf("\ncollides with the ground as (links not named: nothing):\n");
+  for (size_t l = 0; l < r.collisions.size(); ++l)
+    if (!r.collisions[l].empty())
+      std::printf("  %-20s %s\n", m.links()[l].name.c_str(), physics::describe(r.collisions[l]).c_str());
+  for (const auto& j : m.joints())
+    if (!j.mimic_of.empty())
+      std::printf("mimic joint %s: follows %s in the URDF; held at %.4g (not actuated)\n", j.name.c_str(),
+                  j.mimic_of.c_str(), j.mimic_offset);
   std::printf("\n%-20s %-10s %9s %9s %8s %8s %9s\n", "joint", "type", "lower", "upper", "effort", "vel", "half-sit");
   for (int k = 0; k < m.nq(); ++k) {
     const auto& j = m.qJoint(k);

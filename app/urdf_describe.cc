@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "sim/robot_description.h"
+
 namespace walksim {
 namespace {
 
@@ -73,11 +75,14 @@ std::string describeTree(const RobotModel& m) {
                          : j.type == RobotJoint::Type::Prismatic  ? "prismatic"
                                                                   : "fixed";
       joint = " <- " + j.name + " (" + type +
-              (j.type == RobotJoint::Type::Fixed ? ")"
-                                                 : ", axis " + num(j.axis.x()) + " " + num(j.axis.y()) + " " + num(j.axis.z()) + ")");
+              (!j.mimic_of.empty()                ? ": mimics " + j.mimic_of + ", held at " + num(j.mimic_offset) + ")"
+               : j.type == RobotJoint::Type::Fixed ? ")"
+                                                   : ", axis " + num(j.axis.x()) + " " + num(j.axis.y()) + " " + num(j.axis.z()) + ")");
     }
     std::string collides;
-    for (const auto& g : l.collisions) collides += (collides.empty() ? "" : " + ") + std::string(kindName(g.kind));
+    for (const auto& g : l.collisions)
+      collides += (collides.empty() ? "" : " + ") +
+                  (g.kind == Geometry::Kind::Mesh ? "the convex hull of " + g.mesh : std::string(kindName(g.kind)));
     if (collides.empty()) collides = "nothing";
     out << std::string(2 * depth[k], ' ') << l.name << ": " << num(l.mass) << " kg, collides as " << collides << joint
         << "\n";
@@ -147,11 +152,14 @@ std::string guessDescription(const RobotModel& m, const std::string& urdf_file_n
     out << "    " << kj.name << ": " << num(qk) << "\n";
     out << "    " << m.joints()[pitch[2]].name << ": " << num(-world / 2 * sign(pitch[2])) << "\n";
   }
-  // servo gains: our humanoid's (58.65 kg) scaled by the mass
-  const double s = m.mass() / 58.65;
-  out << "servo: {kp_leg: " << num(15000 * s) << ", kd_leg: " << num(60 * s) << ", kp_other: " << num(300 * s)
-      << ", kd_other: " << num(6 * s) << ", motor_damping: 0.2}   # our humanoid's, the gains scaled by the mass ("
-      << num(m.mass()) << " kg)\n";
+  // servo and contact: what a description without them gets (walksim::physicsFor)
+  const physics::PhysicsParams ph = walksim::physicsFor(m.mass());
+  out << "# servo and contact: without these sections a description gets the same, our humanoid's\n"
+      << "# scaled by the mass (" << num(m.mass()) << " kg); edit them here\n";
+  out << "servo: {kp_leg: " << num(ph.kp_leg) << ", kd_leg: " << num(ph.kd_leg) << ", kp_other: " << num(ph.kp_other)
+      << ", kd_other: " << num(ph.kd_other) << ", motor_damping: " << num(ph.motor_damping) << "}\n";
+  out << "contact: {friction: " << num(ph.friction) << ", stiffness: " << num(ph.contact_stiffness)
+      << ", damping: " << num(ph.contact_damping) << ", spinning_friction: " << num(ph.spinning_friction) << "}\n";
   return out.str();
 }
 

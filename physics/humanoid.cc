@@ -8,6 +8,7 @@
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
@@ -109,19 +110,29 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   // sliding velocity, which lets a sole slip sideways and spin)
   W.world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 
-  // collision shapes, in each link's CoM frame
+  // collision shapes (physics/collision_shapes.h), in each link's CoM frame
+  shapes_ = physics::collisionShapes(m, p.collision, feet);
   for (int k = 0; k <= nl; ++k) {
-    if (links[k].collisions.empty()) continue;
+    if (shapes_[k].empty()) continue;
     auto compound = std::make_unique<btCompoundShape>();
     Eigen::Isometry3d com_inv = Eigen::Isometry3d::Identity();
     com_inv.translation() = -links[k].com;
-    for (const auto& g : links[k].collisions) {
+    for (const CollisionShape& g : shapes_[k]) {
       std::unique_ptr<btCollisionShape> s;
-      if (g.kind == walker::Geometry::Kind::Box) s = std::make_unique<btBoxShape>(bt(g.size / 2));
-      else if (g.kind == walker::Geometry::Kind::Sphere) s = std::make_unique<btSphereShape>(g.radius);
-      else if (g.kind == walker::Geometry::Kind::Cylinder)
-        s = std::make_unique<btCylinderShapeZ>(btVector3(g.radius, g.radius, g.length / 2));
-      else continue;  // meshes collide as nothing
+      switch (g.kind) {
+        case CollisionShape::Kind::Box: s = std::make_unique<btBoxShape>(bt(g.size / 2)); break;
+        case CollisionShape::Kind::Sphere: s = std::make_unique<btSphereShape>(g.size.x()); break;
+        case CollisionShape::Kind::Cylinder:
+          s = std::make_unique<btCylinderShapeZ>(btVector3(g.size.x(), g.size.y(), g.size.z() / 2));
+          break;
+        case CollisionShape::Kind::ConvexHull: {
+          auto hull = std::make_unique<btConvexHullShape>();
+          for (const Eigen::Vector3d& v : g.points) hull->addPoint(bt(v), false);
+          hull->recalcLocalAabb();
+          s = std::move(hull);
+          break;
+        }
+      }
       s->setMargin(0.001);
       compound->addChildShape(btT(com_inv * g.origin), s.get());
       W.shapes.push_back(std::move(s));
@@ -167,6 +178,36 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
         if (l == j.child) leg[k] = true;
     kp_[k] = leg[k] ? p.kp_leg : p.kp_other;
     kd_[k] = leg[k] ? p.kd_leg : p.kd_other;
+  }
+  // The explicit PD of a joint off the legs is stable at dt only for a load heavy enough:
+  // kd dt / I and kp dt^2 / I below 1/2, I being the inertia of everything beyond the joint
+  // about its axis (a 0.2 kg finger has 1e-5 kg m^2: kd at most 0.005). The default gains are
+  // capped there joint by joint; the legs have the implicit damping (motor_damping), and a
+  // description's per-joint gains are taken as given.
+  {
+    walker::RobotData d(m);
+    walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), q0, d);
+    const auto beyond = [&](int l, int root) {  // link l is root or a descendant of it
+      for (int u = l; u >= 0; u = u > 0 ? m.joints()[links[u].parent_joint].parent : -1)
+        if (u == root) return true;
+      return false;
+    };
+    for (int k = 0; k < nq; ++k) {
+      if (leg[k]) continue;
+      const walker::RobotJoint& j = m.qJoint(k);
+      const Eigen::Vector3d a = d.axis[links[j.child].parent_joint], o = d.pose[j.child].translation();
+      double I = 0.0;  // about the axis; for a slider, the mass it carries
+      for (int l = j.child; l < static_cast<int>(links.size()); ++l) {
+        if (!beyond(l, j.child)) continue;
+        const Eigen::Matrix3d& R = d.pose[l].linear();
+        const Eigen::Vector3d r = d.pose[l] * links[l].com - o;
+        I += j.type == walker::RobotJoint::Type::Prismatic
+                 ? links[l].mass
+                 : a.dot(R * links[l].inertia * R.transpose() * a) + links[l].mass * r.cross(a).squaredNorm();
+      }
+      kd_[k] = std::min(kd_[k], 0.5 * I / p.dt);
+      kp_[k] = std::min(kp_[k], 0.5 * I / (p.dt * p.dt));
+    }
   }
   for (const auto& g : p.joint_gains) {
     kp_[g.q] = g.kp;

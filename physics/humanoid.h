@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "physics/collision_shapes.h"
+
 #include "walker/robot_model.h"
 
 class btMultiBody;
@@ -28,7 +30,8 @@ struct PhysicsParams {
   double kp_leg = 8000.0;       // servo stiffness of the joints between the base and a foot [Nm/rad]
   double kd_leg = 60.0;         // their damping [Nms/rad]
   double kp_other = 300.0;      // arms, head, ... [Nm/rad]
-  double kd_other = 6.0;
+  double kd_other = 6.0;        // both capped, joint by joint, to what the joint's load can take
+                                // at dt (see Humanoid): a light hand or finger gets less
   int solver_iterations = 30;   // contact solver iterations per step
   // implicit damping: a velocity motor per leg joint, solved with the contacts, removes this
   // fraction of the velocity error each step (0: off; the explicit kd then applies alone;
@@ -47,6 +50,7 @@ struct PhysicsParams {
     double kp, kd;
   };
   std::vector<JointGain> joint_gains;
+  CollisionSetup collision;  // meshes and soles (physics/collision_shapes.h)
 };
 
 struct ContactPoint {
@@ -99,6 +103,11 @@ class Humanoid {
   // Its velocity: the model's CoM Jacobian times the measured generalised velocity (computed
   // once per step, on first use).
   const Eigen::Vector3d& comVelocity();
+  // What each link collides as (model order), as built.
+  const std::vector<std::vector<CollisionShape>>& collisionShapes() const { return shapes_; }
+  // The servo gains in use, per q (after the caps for light loads and the overrides).
+  const Eigen::VectorXd& kp() const { return kp_; }
+  const Eigen::VectorXd& kd() const { return kd_; }
   // Whole-body CoM from Bullet's own link poses and masses.
   Eigen::Vector3d bulletCom() const;
   double bulletMass() const;
@@ -114,6 +123,7 @@ class Humanoid {
   std::unique_ptr<Impl> w_impl_;
   btMultiBody* mb_ = nullptr;
   Eigen::VectorXd q_, dq_, qref_, dqref_, tauff_, tau_, kp_, kd_;
+  std::vector<std::vector<CollisionShape>> shapes_;
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
   FootSensor feet_[2];

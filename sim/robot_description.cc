@@ -30,6 +30,21 @@ bool hipYawRange(const RobotDescription& robot, const walker::RobotData& d, int 
 
 }  // namespace
 
+physics::PhysicsParams physicsFor(double mass) {
+  const double s = mass / 58.65;
+  physics::PhysicsParams p;
+  p.kp_leg = 15000 * s;
+  p.kd_leg = 60 * s;
+  p.kp_other = 300 * s;
+  p.kd_other = 6 * s;
+  p.motor_damping = 0.2;
+  p.friction = 1.0;
+  p.contact_stiffness = 2.0e6 * s;  // the same sinking (about 0.1 mm standing) whatever the mass
+  p.contact_damping = 2.0e4 * s;
+  p.spinning_friction = 0.01;
+  return p;
+}
+
 walker::StartPose startPose(const RobotDescription& robot) {
   walker::RobotData d(robot.model);
   walker::forwardKinematics(robot.model, robot.half_sitting_base, robot.half_sitting, d);
@@ -127,9 +142,15 @@ nlohmann::json describe(const RobotDescription& robot, double com_height) {
     joints.push_back({{"name", jt.name}, {"lower", jt.lower}, {"upper", jt.upper}, {"effort", jt.effort},
                       {"velocity", jt.velocity}, {"half_sitting", robot.half_sitting[k]}});
   }
+  nlohmann::json collides = nlohmann::json::object(), mimic = nlohmann::json::array();
+  for (size_t l = 0; l < robot.collisions.size(); ++l)
+    if (!robot.collisions[l].empty()) collides[robot.model.links()[l].name] = physics::describe(robot.collisions[l]);
+  for (const auto& j : robot.model.joints())
+    if (!j.mimic_of.empty()) mimic.push_back({{"name", j.name}, {"mimics", j.mimic_of}, {"held_at", j.mimic_offset}});
   return {{"name", robot.model.name()}, {"description", robot.path}, {"urdf", robot.urdf_path},
           {"mass", robot.model.mass()}, {"dof", robot.model.nq()}, {"com_height", com_height},
-          {"trunk", robot.trunk}, {"feet", {robot.feet[0].link, robot.feet[1].link}}, {"joints", joints}};
+          {"trunk", robot.trunk}, {"feet", {robot.feet[0].link, robot.feet[1].link}}, {"joints", joints},
+          {"collides_as", collides}, {"mimic_joints", mimic}};
 }
 
 }  // namespace walksim

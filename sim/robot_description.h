@@ -37,6 +37,7 @@ struct RobotDescription {
   Eigen::VectorXd half_sitting;  // q of the "half_sitting" posture
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
   physics::PhysicsParams physics;          // servo and contacts; the physics' defaults where the description is silent
+  std::vector<std::vector<physics::CollisionShape>> collisions;  // what each link collides as, per link
   walker::DcmStabilizerParams stabilizer;  // its gains suit this robot and servo
 
   std::array<int, 2> footLinks() const { return {feet[0].link_index, feet[1].link_index}; }
@@ -52,6 +53,12 @@ struct RobotDescription {
     return s;
   }
 };
+
+// The servo and contact a description gets where it says nothing: our humanoid's (58.65 kg),
+// the gains and the contact stiffness and damping scaled by the robot's mass, with implicit
+// damping on the legs (the gains off the legs are capped further, joint by joint, by the
+// physics to what each joint's load can take).
+physics::PhysicsParams physicsFor(double mass);
 
 // Where the robot stands in half-sitting, as the walker starts from it: its CoM and its soles.
 walker::StartPose startPose(const RobotDescription& robot);

@@ -141,6 +141,20 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
       default:
         throw RobotModelError(where + ": unsupported joint type (expected revolute, continuous, prismatic or fixed)");
     }
+    if (j.type != RobotJoint::Type::Fixed && uj->mimic) {
+      // a mimic joint (a finger following another) is held, not actuated: fixed at its value
+      // for the master at zero, so that it neither counts as a degree of freedom nor needs a servo
+      Eigen::Vector3d a(uj->axis.x, uj->axis.y, uj->axis.z);
+      if (!(a.norm() > 0)) throw RobotModelError(where + ": zero axis");
+      j.mimic_of = uj->mimic->joint_name;
+      j.mimic_offset = uj->mimic->offset;
+      if (j.type == RobotJoint::Type::Prismatic)
+        j.origin.translation() += j.origin.linear() * (a.normalized() * j.mimic_offset);
+      else
+        j.origin.linear() = j.origin.linear() * Eigen::AngleAxisd(j.mimic_offset, a.normalized()).toRotationMatrix();
+      j.axis = a.normalized();
+      j.type = RobotJoint::Type::Fixed;
+    }
     if (j.type != RobotJoint::Type::Fixed) {
       Eigen::Vector3d a(uj->axis.x, uj->axis.y, uj->axis.z);
       if (!(a.norm() > 0)) throw RobotModelError(where + ": zero axis");
@@ -159,6 +173,9 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
     m.links_[j.child].parent_joint = static_cast<int>(m.joints_.size());
     m.joints_.push_back(j);
   }
+  for (const RobotJoint& j : m.joints_)
+    if (!j.mimic_of.empty() && m.jointIndex(j.mimic_of) < 0)
+      throw RobotModelError(src + ": joint '" + j.name + "': mimics '" + j.mimic_of + "', which is no joint");
   m.qjoint_.assign(m.nq_, -1);
   for (size_t k = 0; k < m.joints_.size(); ++k)
     if (m.joints_[k].q >= 0) m.qjoint_[m.joints_[k].q] = static_cast<int>(k);

@@ -47,6 +47,10 @@ struct RobotJoint {
   Eigen::Vector3d axis{1, 0, 0};  // unit, in the child frame
   double lower = -1e300, upper = 1e300, effort = 0, velocity = 0;
   int q = -1;  // index in q; -1 for a fixed joint
+  // A URDF <mimic> joint: not actuated, held where it is with its master at zero (offset,
+  // folded into `origin`; its type is then Fixed). The master's name, or empty.
+  std::string mimic_of;
+  double mimic_offset = 0.0;
 };
 
 class RobotModel {

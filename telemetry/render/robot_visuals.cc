@@ -1,98 +1,34 @@
-#include <cstdlib>
-#include <filesystem>
-#include <sstream>
-
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
+#include "physics/mesh.h"
 #include "telemetry/render/gl_context.h"
 #include "telemetry/render/scene.h"
 
 namespace telemetry {
-namespace {
 
-namespace fs = std::filesystem;
-
-// The folder of package NAME: on ROS_PACKAGE_PATH, else a folder NAME (or one whose
-// package.xml names it) at or above the URDF's.
-std::string packageDir(const std::string& name, const std::string& urdf_path) {
-  if (const char* rpp = std::getenv("ROS_PACKAGE_PATH")) {
-    std::stringstream ss(rpp);
-    for (std::string dir; std::getline(ss, dir, ':');)
-      if (!dir.empty() && fs::is_directory(fs::path(dir) / name)) return (fs::path(dir) / name).string();
+std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path, const physics::PackageDirs& packages) {
+  try {
+    return physics::resolveMeshPath(uri, urdf_path, packages);
+  } catch (const physics::MeshError& e) {
+    throw RenderError(e.what());
   }
-  for (fs::path d = fs::absolute(urdf_path).parent_path(); !d.empty(); d = d.parent_path()) {
-    if (d.filename() == name) return d.string();
-    if (fs::is_directory(d / name)) return (d / name).string();
-    if (d == d.parent_path()) break;
-  }
-  return "";
-}
-
-void collect(const aiScene* s, const aiNode* node, const aiMatrix4x4& parent, MeshData& out) {
-  const aiMatrix4x4 T = parent * node->mTransformation;
-  aiMatrix3x3 R(T);
-  R.Inverse().Transpose();
-  for (unsigned k = 0; k < node->mNumMeshes; ++k) {
-    const aiMesh* m = s->mMeshes[node->mMeshes[k]];
-    for (unsigned f = 0; f < m->mNumFaces; ++f) {
-      const aiFace& face = m->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      for (unsigned i = 0; i < 3; ++i) {
-        const unsigned v = face.mIndices[i];
-        const aiVector3D p = T * m->mVertices[v];
-        aiVector3D n = m->mNormals ? R * m->mNormals[v] : aiVector3D(0, 0, 1);
-        n.Normalize();
-        out.vertices.insert(out.vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
-      }
-    }
-  }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(s, node->mChildren[c], T, out);
-}
-
-}  // namespace
-
-std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path) {
-  const std::string pkg = "package://", file = "file://";
-  if (uri.rfind(pkg, 0) == 0) {
-    const std::string rest = uri.substr(pkg.size());
-    const auto slash = rest.find('/');
-    const std::string name = rest.substr(0, slash);
-    const std::string dir = packageDir(name, urdf_path);
-    if (dir.empty())
-      throw RenderError(urdf_path + ": mesh " + uri + ": no package '" + name +
-                        "' on ROS_PACKAGE_PATH nor a folder of that name above the URDF");
-    return (fs::path(dir) / (slash == std::string::npos ? "" : rest.substr(slash + 1))).string();
-  }
-  const std::string path = uri.rfind(file, 0) == 0 ? uri.substr(file.size()) : uri;
-  if (fs::path(path).is_absolute()) return path;
-  return (fs::path(urdf_path).parent_path() / path).string();
 }
 
 MeshData loadMesh(const std::string& path) {
-  Assimp::Importer importer;
-  // normals smoothed across edges under 30 degrees only: a machined part keeps its edges
-  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 30.0f);
-  // COLLADA files carry their unit and up axis: assimp applies them to the root transform
-  const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
-                                                 aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (!s || !s->mRootNode) throw RenderError(path + ": cannot read the mesh: " + importer.GetErrorString());
-  MeshData out;
-  collect(s, s->mRootNode, aiMatrix4x4(), out);
-  if (out.vertices.empty()) throw RenderError(path + ": the mesh has no triangles");
-  return out;
+  try {
+    return MeshData{physics::loadMesh(path).vertices};
+  } catch (const physics::MeshError& e) {
+    throw RenderError(e.what());
+  }
 }
 
-RobotVisuals::RobotVisuals(const walker::RobotModel& model, const std::string& urdf_path, SceneRenderer& scene)
+RobotVisuals::RobotVisuals(const walker::RobotModel& model, const std::string& urdf_path, SceneRenderer& scene,
+                           const physics::PackageDirs& packages)
     : m_(model) {
   std::map<std::string, int> loaded;  // one upload per file
   for (const auto& link : m_.links())
     for (const auto& g : link.visuals) {
       int shape = -1;
       if (g.kind == walker::Geometry::Kind::Mesh) {
-        const std::string path = resolveMeshPath(g.mesh, urdf_path);
+        const std::string path = resolveMeshPath(g.mesh, urdf_path, packages);
         auto it = loaded.find(path);
         if (it == loaded.end()) it = loaded.emplace(path, scene.addMesh(loadMesh(path))).first;
         shape = it->second;

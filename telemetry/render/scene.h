@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "physics/mesh.h"
 #include "telemetry/render/camera.h"
 #include "walker/robot_model.h"
 
@@ -68,7 +69,8 @@ class SceneRenderer {
 class RobotVisuals {
  public:
   // urdf_path: for mesh file names relative to the URDF and package:// URIs.
-  RobotVisuals(const walker::RobotModel& model, const std::string& urdf_path, SceneRenderer& scene);
+  RobotVisuals(const walker::RobotModel& model, const std::string& urdf_path, SceneRenderer& scene,
+               const physics::PackageDirs& packages = {});
   void items(const std::vector<Eigen::Isometry3d>& pose, std::vector<SceneItem>& out) const;
 
  private:
@@ -79,8 +81,8 @@ class RobotVisuals {
 // Loads a mesh file (STL, DAE, OBJ, ... through assimp) as triangles in its own frame, in
 // metres. Throws RenderError naming the file.
 MeshData loadMesh(const std::string& path);
-// A URDF mesh file name as a path: package://NAME/rest through ROS_PACKAGE_PATH or a folder
-// NAME above the URDF; file:// and relative names against the URDF's folder.
-std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path);
+// A URDF mesh file name as a path (physics::resolveMeshPath); throws RenderError.
+std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path,
+                            const physics::PackageDirs& packages = {});
 
 }  // namespace telemetry
