@@ -11,7 +11,7 @@ namespace {
 
 int bareUrdf(const std::string& path, bool describe) {
   const walker::RobotModel m = walker::RobotModel::fromUrdfFile(path);
-  const std::string guess = guessDescription(m, std::filesystem::path(path).filename().string());
+  const std::string guess = guessDescription(m, path);
   if (describe) {
     std::fputs(guess.c_str(), stdout);
     return 0;

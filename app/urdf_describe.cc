@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
+#include "physics/mesh.h"
 #include "sim/robot_description.h"
 
 namespace walksim {
@@ -90,7 +92,31 @@ std::string describeTree(const RobotModel& m) {
   return out.str();
 }
 
-std::string guessDescription(const RobotModel& m, const std::string& urdf_file_name) {
+namespace {
+// The bottom face of a mesh's bounding box (scaled) in the link frame, as a box geometry; false
+// if the mesh cannot be read.
+bool meshBox(const Geometry& g, const std::string& urdf_path, Geometry& box) {
+  try {
+    const physics::TriangleMesh mesh = physics::loadMesh(physics::resolveMeshPath(g.mesh, urdf_path));
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (size_t v = 0; v + 2 < mesh.vertices.size(); v += 6) {
+      const Eigen::Vector3d p = Eigen::Vector3d(mesh.vertices[v], mesh.vertices[v + 1], mesh.vertices[v + 2]).cwiseProduct(g.scale);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    box = g;
+    box.kind = Geometry::Kind::Box;
+    box.size = hi - lo;
+    box.origin = g.origin * Eigen::Translation3d((lo + hi) / 2);
+    return true;
+  } catch (const physics::MeshError&) {
+    return false;
+  }
+}
+}  // namespace
+
+std::string guessDescription(const RobotModel& m, const std::string& urdf_path) {
+  const std::string urdf_file_name = std::filesystem::path(urdf_path).filename().string();
   walker::RobotData d(m);
   walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(m.nq()), d);
   // the feet: the lowest leaf link on each side of the root
@@ -114,6 +140,10 @@ std::string guessDescription(const RobotModel& m, const std::string& urdf_file_n
     for (const auto* gs : {&l.collisions, &l.visuals})
       for (const auto& g : *gs)
         if (!box && g.kind == Geometry::Kind::Box) box = &g;
+    Geometry from_mesh;  // else the bounding box of its mesh
+    for (const auto* gs : {&l.collisions, &l.visuals})
+      for (const auto& g : *gs)
+        if (!box && g.kind == Geometry::Kind::Mesh && meshBox(g, urdf_path, from_mesh)) box = &from_mesh;
     double length = 0.2, width = 0.1;
     Eigen::Vector3d centre = d.pose[foot[f]].inverse() * Eigen::Vector3d(d.pose[foot[f]].translation().x(),
                                                                           d.pose[foot[f]].translation().y(), low[f]);
@@ -124,7 +154,9 @@ std::string guessDescription(const RobotModel& m, const std::string& urdf_file_n
     }
     out << "  " << (f == 0 ? "left:  " : "right: ") << "{link: " << l.name << ", sole_length: " << num(length)
         << ", sole_width: " << num(width) << ", sole_center: [" << num(centre.x()) << ", " << num(centre.y()) << ", "
-        << num(centre.z()) << "]}" << (box ? "" : "   # no box on this link: measure the sole") << "\n";
+        << num(centre.z()) << "]}" << (box ? (box == &from_mesh ? "   # the bottom of its mesh's bounding box" : "")
+                : "   # no box or mesh on this link: measure the sole")
+        << "\n";
   }
   // half-sitting: the pitch joints above each sole, from the ankle up
   out << "postures:\n  half_sitting:   # knees bent, sole and trunk level (joints not named are 0)\n";

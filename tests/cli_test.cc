@@ -514,6 +514,93 @@ TEST_F(Cli, ABareUrdfIsDescribedAndItsStarterDescriptionStandsAndWalks) {
             0);
 }
 
+TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
+  // walksim_meshbot as such robots are published: package:// meshes found through its
+  // package.xml (DAE visuals, STL collision, no primitive), mimic fingers on light hands, soles
+  // 0.20 x 0.08 m, and a description with neither servo: nor contact:. Every session in physics:
+  // no fall, landings within 2 cm, the measured CoP inside the stance sole on 98% of the
+  // single-support ticks.
+  const std::string robot = kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml";
+  const std::string yaml = slurp(robot);
+  EXPECT_EQ(yaml.find("servo:"), std::string::npos);
+  EXPECT_EQ(yaml.find("contact:"), std::string::npos);
+  for (const auto& e : std::filesystem::directory_iterator(kSrc + "/assets/sessions")) {
+    const std::string name = e.path().stem().string();
+    const auto out = dir / name;
+    EXPECT_EQ(run("run " + e.path().string() + " --robot " + robot + " --no-plots --trace-rate 1000 --out " + out.string()), 0)
+        << name;
+    const auto j = nlohmann::json::parse(slurp(out / "run.json"));
+    EXPECT_EQ(j["summary"]["fallen"], false) << name;
+    EXPECT_NEAR(j["summary"]["sim_time_s"].get<double>(), j["session"]["duration"].get<double>(), 1e-9) << name;
+    const Acceptance a = measure(out);
+    EXPECT_LT(a.worst_landing, 0.02) << name;
+    EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
+    // single ticks of contact chatter put the measured CoP up to 26 cm off (push sideways), 1.5
+    // to 9 cm elsewhere: recorded, not yet asserted to 1 cm as for our humanoid
+    RecordProperty("worst_cop_outside_m_" + name, std::to_string(a.cop_outside));
+    if (name != "stand") continue;
+    // what it collides as and which joints only follow, in run.json
+    const auto& r = j["robot"];
+    EXPECT_EQ(r["dof"], 22);
+    EXPECT_EQ(r["collides_as"]["l_foot"], "sole box 0.2 x 0.08 from the robot description");
+    EXPECT_EQ(r["collides_as"]["pelvis"].get<std::string>().rfind("convex hull of package://walksim_meshbot/meshes/", 0), 0u)
+        << r["collides_as"];
+    EXPECT_EQ(r["collides_as"]["l_finger2"].get<std::string>().find("(8 vertices)") != std::string::npos, true);
+    EXPECT_EQ(r["mimic_joints"].size(), 2u);
+    EXPECT_EQ(r["mimic_joints"][0]["mimics"], "l_finger1_joint");
+  }
+}
+
+TEST_F(Cli, PackageUrisResolveThroughPackageXmlOrThePackagesMapElseAClearError) {
+  // the package copied under another folder name: its package.xml still names it
+  fs::create_directories(dir);
+  fs::copy(kSrc + "/assets/robots/walksim_meshbot", dir / "renamed", fs::copy_options::recursive);
+  const std::string desc = (dir / "renamed" / "walksim_meshbot.yaml").string();
+  auto [rc, out] = walksim_test::runCapturing("robot-info " + desc, true);
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("convex hull of package://walksim_meshbot/meshes/box_0p14x0p26x0p12.stl (8 vertices)"), std::string::npos) << out;
+  // without the package.xml nothing names it: exit 2, naming the description, link and URI
+  fs::remove(dir / "renamed" / "package.xml");
+  std::tie(rc, out) = walksim_test::runCapturing("robot-info " + desc);
+  EXPECT_EQ(rc, 2) << out;
+  for (const char* want : {"walksim_meshbot.yaml", "link 'pelvis'", "package://walksim_meshbot/meshes/box_0p14x0p26x0p12.stl",
+                           "no package 'walksim_meshbot'"})
+    EXPECT_NE(out.find(want), std::string::npos) << want << "\n" << out;
+  // the description's packages: map names the folder (relative to the description)
+  std::ofstream(desc, std::ios::app) << "packages: {walksim_meshbot: .}\n";
+  std::tie(rc, out) = walksim_test::runCapturing("robot-info " + desc, true);
+  EXPECT_EQ(rc, 0) << out;
+  std::ofstream(dir / "stand.yaml") << "duration: 3\nevents: []\n";
+  EXPECT_EQ(run("run " + (dir / "stand.yaml").string() + " --no-plots --robot " + desc + " --out " + (dir / "s").string()), 0);
+  // a map to a folder that is not there is the description's fault
+  std::string bad = slurp(desc);
+  bad.replace(bad.find("{walksim_meshbot: .}"), 20, "{walksim_meshbot: nowhere}");
+  std::ofstream(dir / "renamed" / "bad.yaml") << bad;
+  std::tie(rc, out) = walksim_test::runCapturing("robot-info " + (dir / "renamed" / "bad.yaml").string());
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_NE(out.find("packages.walksim_meshbot: no folder"), std::string::npos) << out;
+}
+
+TEST_F(Cli, TheMeshRobotsBareUrdfGetsAStarterThatStands) {
+  // robot-info --describe on the URDF in the package (no description beside it): the soles from
+  // the foot meshes' bounding boxes; unedited, it stands
+  fs::create_directories(dir);
+  fs::copy(kSrc + "/assets/robots/walksim_meshbot", dir / "walksim_meshbot", fs::copy_options::recursive);
+  fs::remove(dir / "walksim_meshbot" / "walksim_meshbot.yaml");
+  const fs::path urdf = dir / "walksim_meshbot" / "urdf" / "walksim_meshbot.urdf";
+  const fs::path yaml = dir / "walksim_meshbot" / "urdf" / "walksim_meshbot.yaml";
+  ASSERT_EQ(std::system((kBin + " robot-info " + urdf.string() + " --describe > " + yaml.string()).c_str()), 0);
+  const std::string guess = slurp(yaml);
+  EXPECT_NE(guess.find("{link: l_foot, sole_length: 0.2, sole_width: 0.08, sole_center: [0, 0, -0.105]}"), std::string::npos)
+      << guess;
+  std::ofstream(dir / "stand.yaml") << "duration: 5\nevents: []\n";
+  EXPECT_EQ(run("run " + (dir / "stand.yaml").string() + " --no-plots --robot " + yaml.string() + " --out " +
+                (dir / "s").string()),
+            0)
+      << guess;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "s" / "run.json"))["summary"]["fallen"], false);
+}
+
 TEST_F(Cli, NarrowSolesGetACopMarginThatFitsThemAndSaySo) {
   // soles 2 cm wide leave no room for the default 4 cm CoP margin: a quarter of the sole is used,
   // with a warning; a margin the robot's walker section sets too wide is the robot file's fault

@@ -136,5 +136,52 @@ TEST(Physics, APushMovesTheRobotAndContactsReportIt) {
   EXPECT_LT((walker::centerOfMass(m, d) - h.com()).norm(), 1e-12);
 }
 
+
+TEST(Physics, ServoGainsOffTheLegsAreCappedToWhatALightLoadTakes) {
+  // our humanoid: every gain as its description says (the caps change nothing there)
+  const Robot ours(kSrc + "/assets/robots/walksim_humanoid.yaml");
+  const Humanoid h(ours.r.model, ours.feet, ours.params, ours.r.half_sitting_base, ours.r.half_sitting);
+  for (int k = 0; k < ours.r.model.nq(); ++k) {
+    const bool leg = h.kp()[k] == ours.params.kp_leg;
+    EXPECT_EQ(h.kp()[k], leg ? ours.params.kp_leg : ours.params.kp_other) << ours.r.model.qJoint(k).name;
+    EXPECT_EQ(h.kd()[k], leg ? ours.params.kd_leg : ours.params.kd_other) << ours.r.model.qJoint(k).name;
+  }
+  // the mesh robot's 50 g finger (1.4e-5 + 0.05 * 0.025^2 kg m^2 about its axis): kd and kp
+  // at half of I / dt and I / dt^2
+  const Robot mb(kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml");
+  const Humanoid m(mb.r.model, mb.feet, mb.params, mb.r.half_sitting_base, mb.r.half_sitting);
+  const int q = mb.r.model.joints()[mb.r.model.jointIndex("l_finger1_joint")].q;
+  ASSERT_GE(q, 0);
+  const double I = 1.1e-5 + 0.05 * 0.025 * 0.025;
+  EXPECT_NEAR(m.kd()[q], 0.5 * I / mb.params.dt, 1e-9);
+  EXPECT_NEAR(m.kp()[q], 0.5 * I / (mb.params.dt * mb.params.dt), 1e-6);
+  EXPECT_LT(m.kd()[q], mb.params.kd_other / 100);
+  // the collision shapes as built: hulls of the STL boxes, the soles from the description
+  const auto& shapes = m.collisionShapes();
+  const int pelvis = mb.r.model.linkIndex("pelvis");
+  ASSERT_EQ(shapes[pelvis].size(), 1u);
+  EXPECT_EQ(shapes[pelvis][0].kind, CollisionShape::Kind::ConvexHull);
+  ASSERT_EQ(shapes[pelvis][0].points.size(), 8u);
+  for (const Eigen::Vector3d& v : shapes[pelvis][0].points)
+    EXPECT_TRUE(v.cwiseAbs().isApprox(Eigen::Vector3d(0.07, 0.13, 0.06), 1e-6)) << v.transpose();  // its corners
+  const auto& sole = shapes[mb.feet[0]];
+  ASSERT_EQ(sole.size(), 1u);
+  EXPECT_EQ(sole[0].kind, CollisionShape::Kind::Box);
+  EXPECT_TRUE(sole[0].size.isApprox(Eigen::Vector3d(0.20, 0.08, kSoleThickness)));
+  EXPECT_NEAR(sole[0].origin.translation().z() - sole[0].size.z() / 2, -0.105, 1e-12);  // its bottom on the sole
+}
+
+TEST(Physics, TheMeshRobotStandsThirtySecondsOnItsHullsAndSoles) {
+  const Robot mb(kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml");
+  Humanoid h(mb.r.model, mb.feet, mb.params, mb.r.half_sitting_base, mb.r.half_sitting);
+  h.setTargets(mb.r.half_sitting, Eigen::VectorXd::Zero(mb.r.model.nq()));
+  const Eigen::Vector3d c0 = h.com();
+  for (int n = 0; n < 30000; ++n) h.step();
+  EXPECT_LT((h.com() - c0).norm(), 0.01);
+  EXPECT_NEAR(h.normalForce(), mb.r.model.mass() * 9.81, 0.02 * mb.r.model.mass() * 9.81);
+  EXPECT_GT(h.foot(0).force.z(), 0.3 * mb.r.model.mass() * 9.81);
+  EXPECT_GT(h.foot(1).force.z(), 0.3 * mb.r.model.mass() * 9.81);
+}
+
 }  // namespace
 }  // namespace physics

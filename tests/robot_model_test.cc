@@ -74,6 +74,33 @@ TEST(RobotModel, LoadsOurHumanoid) {
   EXPECT_TRUE(d.pose[r.feet[0].link_index].linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
 }
 
+TEST(RobotModel, AMimicJointIsHeldAtItsOffsetAndNotActuated) {
+  const RobotModel m = RobotModel::fromUrdfFile(std::string(WALKSIM_SOURCE_DIR) +
+                                                "/assets/robots/walksim_meshbot/urdf/walksim_meshbot.urdf");
+  EXPECT_EQ(m.nq(), 22);  // our humanoid's 16, two wrists and two first fingers
+  const RobotJoint& f2 = m.joints()[m.jointIndex("l_finger2_joint")];
+  EXPECT_EQ(f2.type, RobotJoint::Type::Fixed);
+  EXPECT_EQ(f2.q, -1);
+  EXPECT_EQ(f2.mimic_of, "l_finger1_joint");
+  EXPECT_DOUBLE_EQ(f2.mimic_offset, 0.1);
+  // its frame: turned by the offset about its axis (x) from the hand's, at every posture
+  RobotData d(m);
+  forwardKinematics(m, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(m.nq()), d);
+  const Eigen::Matrix3d rel = d.pose[m.linkIndex("l_hand")].linear().transpose() * d.pose[m.linkIndex("l_finger2")].linear();
+  EXPECT_TRUE(rel.isApprox(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()).toRotationMatrix(), 1e-12));
+  // a mimic of a joint that is not there is an error naming both
+  const std::string bad = R"(<robot name="b"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    <link name="c"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    <joint name="j" type="revolute"><parent link="a"/><child link="c"/><axis xyz="1 0 0"/><limit lower="0" upper="1" effort="1" velocity="1"/>
+    <mimic joint="ghost"/></joint></robot>)";
+  try {
+    RobotModel::fromUrdfString(bad, "bad.urdf");
+    FAIL() << "no error";
+  } catch (const RobotModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'j': mimics 'ghost', which is no joint"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotModel, JacobiansMatchFiniteDifferences) {
   for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml"}) {
     const walksim::RobotDescription r = walksim::loadRobot(path);

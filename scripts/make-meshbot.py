@@ -1,0 +1,189 @@
+#!/usr/bin/env python3
+"""Writes assets/robots/walksim_meshbot/, a robot as a user would bring one: a ROS-style package
+(package.xml) whose URDF names its meshes by package:// URIs -- COLLADA (.dae) visuals, STL
+collision meshes and no collision primitive at all -- with light hands whose fingers are
+<mimic> joints, and soles of 0.20 x 0.08 m. Its body is walksim_humanoid.urdf's, every box
+turned into a mesh file; the robot description beside it says only which links are the feet
+and the trunk and its half-sitting posture (no servo: section).
+
+Run from the source tree: python3 scripts/make-meshbot.py"""
+import os
+import re
+import struct
+
+SRC = "assets/robots/walksim_humanoid.urdf"
+PKG = "walksim_meshbot"
+OUT = os.path.join("assets/robots", PKG)
+
+
+def box_triangles(sx, sy, sz):
+    hx, hy, hz = sx / 2, sy / 2, sz / 2
+    c = [(x, y, z) for x in (-hx, hx) for y in (-hy, hy) for z in (-hz, hz)]
+    idx = lambda x, y, z: (x > 0) * 4 + (y > 0) * 2 + (z > 0)
+    faces = []  # two triangles per face, counter-clockwise seen from outside
+    for axis in range(3):
+        for sign in (-1, 1):
+            quad = []
+            for a in (-1, 1):
+                for b in (-1, 1):
+                    p = [0, 0, 0]
+                    p[axis] = sign
+                    p[(axis + 1) % 3] = a
+                    p[(axis + 2) % 3] = b * a  # walk the face's corners in order
+                    quad.append(idx(*(v > 0 for v in p)))
+            n = [0.0, 0.0, 0.0]
+            n[axis] = float(sign)
+            q = [quad[0], quad[1], quad[3], quad[2]]
+            t1, t2 = (q[0], q[1], q[2]), (q[0], q[2], q[3])
+            for t in (t1, t2):
+                a, b, cc = (c[i] for i in t)
+                cross = [(b[1] - a[1]) * (cc[2] - a[2]) - (b[2] - a[2]) * (cc[1] - a[1]),
+                         (b[2] - a[2]) * (cc[0] - a[0]) - (b[0] - a[0]) * (cc[2] - a[2]),
+                         (b[0] - a[0]) * (cc[1] - a[1]) - (b[1] - a[1]) * (cc[0] - a[0])]
+                if sum(x * y for x, y in zip(cross, n)) < 0:
+                    t = (t[0], t[2], t[1])
+                faces.append((n, [c[i] for i in t]))
+    return faces
+
+
+def write_stl(path, size):
+    faces = box_triangles(*size)
+    with open(path, "wb") as f:
+        f.write(b"walksim_meshbot box".ljust(80, b" "))
+        f.write(struct.pack("<I", len(faces)))
+        for n, tri in faces:
+            f.write(struct.pack("<3f", *n))
+            for v in tri:
+                f.write(struct.pack("<3f", *v))
+            f.write(b"\0\0")
+
+
+def write_dae(path, size):
+    faces = box_triangles(*size)
+    pos = " ".join("%.6g %.6g %.6g" % v for _, tri in faces for v in tri)
+    nor = " ".join("%.6g %.6g %.6g" % tuple(n) for n, tri in faces for _ in tri)
+    nv = 3 * len(faces)
+    p = " ".join("%d %d" % (i, i) for i in range(nv))
+    with open(path, "w") as f:
+        f.write(f"""<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="box" name="box"><mesh>
+      <source id="box-pos"><float_array id="box-pos-a" count="{3 * nv}">{pos}</float_array>
+        <technique_common><accessor source="#box-pos-a" count="{nv}" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+      <source id="box-nor"><float_array id="box-nor-a" count="{3 * nv}">{nor}</float_array>
+        <technique_common><accessor source="#box-nor-a" count="{nv}" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+      <vertices id="box-v"><input semantic="POSITION" source="#box-pos"/></vertices>
+      <triangles count="{len(faces)}"><input semantic="VERTEX" source="#box-v" offset="0"/>
+        <input semantic="NORMAL" source="#box-nor" offset="1"/><p>{p}</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes><visual_scene id="scene"><node id="box-node">
+    <instance_geometry url="#box"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+""")
+
+
+def mesh_name(size):
+    return "box_" + "x".join(("%g" % s).replace(".", "p") for s in size)
+
+
+def main():
+    urdf = open(SRC).read()
+    os.makedirs(os.path.join(OUT, "meshes"), exist_ok=True)
+    os.makedirs(os.path.join(OUT, "urdf"), exist_ok=True)
+    sizes = set()
+
+    def to_mesh(m, ext):
+        size = tuple(float(v) for v in m.group(1).split())
+        sizes.add(size)
+        return f'<mesh filename="package://{PKG}/meshes/{mesh_name(size)}.{ext}"/>'
+
+    out = []
+    for part in re.split(r"(<visual>.*?</visual>|<collision>.*?</collision>)", urdf, flags=re.S):
+        if part.startswith("<visual>"):
+            part = re.sub(r'<box size="([^"]+)"/>', lambda m: to_mesh(m, "dae"), part)
+        elif part.startswith("<collision>"):
+            part = re.sub(r'<box size="([^"]+)"/>', lambda m: to_mesh(m, "stl"), part)
+        out.append(part)
+    urdf = "".join(out).replace('name="walksim_humanoid"', f'name="{PKG}"')
+    # narrower feet: 0.20 x 0.08 soles, the foot meshes to match
+    urdf = urdf.replace("box_0p22x0p14x0p03", "box_0p2x0p08x0p03")
+    sizes.discard((0.22, 0.14, 0.03))
+    sizes.add((0.2, 0.08, 0.03))
+    # light hands on the forearms, each with two fingers that mimic the first finger joint
+    hands = []
+    for side, sign in (("l", 1), ("r", -1)):
+        for s in ((0.05, 0.08, 0.08), (0.02, 0.015, 0.05)):
+            sizes.add(s)
+        hands.append(f"""  <link name="{side}_hand">
+    <inertial><origin xyz="0 0 -0.04"/><mass value="0.3"/><inertia ixx="3.2e-4" ixy="0" ixz="0" iyy="2.2e-4" iyz="0" izz="2.2e-4"/></inertial>
+    <visual><origin xyz="0 0 -0.04" rpy="0 0 0"/><geometry><mesh filename="package://{PKG}/meshes/{mesh_name((0.05, 0.08, 0.08))}.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.04" rpy="0 0 0"/><geometry><mesh filename="package://{PKG}/meshes/{mesh_name((0.05, 0.08, 0.08))}.stl"/></geometry></collision>
+  </link>
+  <joint name="{side}_wrist" type="revolute">
+    <parent link="{side}_forearm"/><child link="{side}_hand"/><origin xyz="0 0 -0.24" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-1.5" upper="1.5" effort="10" velocity="3"/>
+  </joint>
+""")
+        for k, y in enumerate((0.025, -0.025)):
+            hands.append(f"""  <link name="{side}_finger{k + 1}">
+    <inertial><origin xyz="0 0 -0.025"/><mass value="0.05"/><inertia ixx="1.1e-5" ixy="0" ixz="0" iyy="1.2e-5" iyz="0" izz="2.6e-6"/></inertial>
+    <visual><origin xyz="0 0 -0.025" rpy="0 0 0"/><geometry><mesh filename="package://{PKG}/meshes/{mesh_name((0.02, 0.015, 0.05))}.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
+    <collision><origin xyz="0 0 -0.025" rpy="0 0 0"/><geometry><mesh filename="package://{PKG}/meshes/{mesh_name((0.02, 0.015, 0.05))}.stl"/></geometry></collision>
+  </link>
+  <joint name="{side}_finger{k + 1}_joint" type="revolute">
+    <parent link="{side}_hand"/><child link="{side}_finger{k + 1}"/><origin xyz="0 {y} -0.08" rpy="0 0 0"/>
+    <axis xyz="1 0 0"/><limit lower="0" upper="1.2" effort="2" velocity="3"/>""" +
+                         (f"""
+    <mimic joint="{side}_finger1_joint" multiplier="1" offset="0.1"/>""" if k == 1 else "") + """
+  </joint>
+""")
+    urdf = urdf.replace("</robot>", "".join(hands) + "</robot>")
+    with open(os.path.join(OUT, "urdf", PKG + ".urdf"), "w") as f:
+        f.write("<?xml version=\"1.0\"?>\n<!-- written by scripts/make-meshbot.py from walksim_humanoid.urdf -->\n" +
+                urdf.split("?>", 1)[1].lstrip() if urdf.startswith("<?xml") else urdf)
+    for s in sorted(sizes):
+        write_stl(os.path.join(OUT, "meshes", mesh_name(s) + ".stl"), s)
+        write_dae(os.path.join(OUT, "meshes", mesh_name(s) + ".dae"), s)
+    with open(os.path.join(OUT, "package.xml"), "w") as f:
+        f.write(f"""<?xml version="1.0"?>
+<package format="3">
+  <name>{PKG}</name>
+  <version>1.0.0</version>
+  <description>A walksim test robot as published robots come: package:// meshes (DAE visuals, STL
+    collision), mimic finger joints, light hands, narrow soles.</description>
+  <maintainer email="walksim@example.org">walksim</maintainer>
+  <license>MIT</license>
+</package>
+""")
+    with open(os.path.join(OUT, PKG + ".yaml"), "w") as f:
+        f.write(f"""# {PKG}: which links play which part, and its half-sitting posture -- nothing else (the
+# servo and contact are the defaults for its mass; the meshes are found through package.xml).
+urdf: urdf/{PKG}.urdf
+trunk: torso
+camera: camera
+feet:
+  left:  {{link: l_foot, sole_length: 0.20, sole_width: 0.08, sole_center: [0, 0, -0.105]}}
+  right: {{link: r_foot, sole_length: 0.20, sole_width: 0.08, sole_center: [0, 0, -0.105]}}
+postures:
+  half_sitting:
+    l_hip_pitch: -0.4991
+    l_knee: 0.9038
+    l_ankle_pitch: -0.4047
+    r_hip_pitch: -0.4991
+    r_knee: 0.9038
+    r_ankle_pitch: -0.4047
+    l_shoulder_roll: 0.1
+    r_shoulder_roll: -0.1
+    l_elbow: -0.3
+    r_elbow: -0.3
+""")
+
+
+if __name__ == "__main__":
+    main()
