@@ -11,8 +11,12 @@ namespace {
 constexpr double kHipYawMargin = 0.03;  // [rad] kept from the hip yaw limits, for the IK
 
 // The limits of the vertical-axis joint nearest the trunk on foot f's chain (the hip yaw), as a
-// yaw of the foot about the world's z, from the kinematics in `d`; false if there is none.
-bool hipYawRange(const RobotDescription& robot, const walker::RobotData& d, int f, double& lo, double& hi) {
+// yaw of the foot about the world's z; false if there is none. Its axis is judged with every
+// joint at zero (standing straight), where a hip yaw placed after the hip pitch is vertical too
+// -- in half-sitting that one tilts with the pitch.
+bool hipYawRange(const RobotDescription& robot, int f, double& lo, double& hi) {
+  walker::RobotData d(robot.model);
+  walker::forwardKinematics(robot.model, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(robot.model.nq()), d);
   bool found = false;
   for (int l = robot.feet[f].link_index; robot.model.links()[l].parent_joint >= 0;) {
     const int ji = robot.model.links()[l].parent_joint;
@@ -117,7 +121,7 @@ std::vector<std::string> adaptToRobot(const RobotDescription& robot, walker::Wal
   double in = p.foot_trunk_angle_in, out = p.foot_trunk_angle_out;
   for (int f = 0; f < 2; ++f) {
     double lo, hi;  // the yaw the hip allows the foot, about the world's z
-    if (!hipYawRange(robot, d, f, lo, hi)) {
+    if (!hipYawRange(robot, f, lo, hi)) {
       std::snprintf(buf, sizeof buf,
                     "%s: no vertical-axis joint on the %s leg (its hip yaw): the feet's turn from the trunk, eq. (31), "
                     "keeps the defaults foot_trunk_angle_in %.3f and foot_trunk_angle_out %.3f rad",

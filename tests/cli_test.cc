@@ -601,6 +601,45 @@ TEST_F(Cli, TheMeshRobotsBareUrdfGetsAStarterThatStands) {
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "s" / "run.json"))["summary"]["fallen"], false);
 }
 
+TEST_F(Cli, AHipYawAfterTheHipPitchIsFoundForEquationThirtyOne) {
+  // our humanoid with the hip yaw and hip pitch joints' axes and limits swapped: the vertical
+  // axis now comes after the pitch, and in half-sitting (pitch -0.5 rad) it tilts by as much;
+  // it is still found (with every joint at zero it is vertical), and its limits bound (31)
+  fs::create_directories(dir);
+  std::string urdf = slurp(kSrc + "/assets/robots/walksim_humanoid.urdf");
+  for (const std::string side : {"l", "r"}) {
+    const auto block = [&](const std::string& joint) {
+      const size_t at = urdf.find("<joint name=\"" + side + "_hip_" + joint + "\"");
+      return std::make_pair(at, urdf.find("</joint>", at));
+    };
+    const auto element = [&](std::pair<size_t, size_t> b, const std::string& tag) {
+      const size_t at = urdf.find("<" + tag + " ", b.first);
+      return std::make_pair(at, urdf.find("/>", at) + 2 - at);
+    };
+    for (const std::string tag : {"axis", "limit"}) {
+      const auto y = element(block("yaw"), tag);
+      const std::string ytext = urdf.substr(y.first, y.second);
+      const auto p = element(block("pitch"), tag);
+      const std::string ptext = urdf.substr(p.first, p.second);
+      urdf.replace(p.first, p.second, ytext);  // the later one first: the earlier offsets hold
+      urdf.replace(y.first, y.second, ptext);
+    }
+  }
+  std::ofstream(dir / "yaw_after_pitch.urdf") << urdf;
+  std::string yaml = slurp(kSrc + "/assets/robots/walksim_humanoid.yaml");
+  yaml.replace(yaml.find("urdf: walksim_humanoid.urdf"), 27, "urdf: yaw_after_pitch.urdf");
+  for (const std::string side : {"l", "r"}) yaml.replace(yaml.find(side + "_hip_pitch: "), 12, side + "_hip_yaw: ");
+  std::ofstream(dir / "yaw_after_pitch.yaml") << yaml;
+  std::ofstream(dir / "stand.yaml") << "duration: 2\nevents: []\n";
+  const auto [rc, err] = walksim_test::runCapturing("run " + (dir / "stand.yaml").string() + " --no-plots --robot " +
+                                                    (dir / "yaw_after_pitch.yaml").string() + " --out " + (dir / "s").string());
+  EXPECT_EQ(rc, 0) << err;
+  EXPECT_EQ(err.find("no vertical-axis joint"), std::string::npos) << err;
+  const auto j = nlohmann::json::parse(slurp(dir / "s" / "run.json"));
+  EXPECT_NEAR(j["params"]["foot_trunk_angle_in"].get<double>(), 0.52 - 0.03, 1e-12);  // the yaw's -0.52, less the margin
+  EXPECT_EQ(j["summary"]["fallen"], false);
+}
+
 TEST_F(Cli, NarrowSolesGetACopMarginThatFitsThemAndSaySo) {
   // soles 2 cm wide leave no room for the default 4 cm CoP margin: a quarter of the sole is used,
   // with a warning; a margin the robot's walker section sets too wide is the robot file's fault
