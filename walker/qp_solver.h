@@ -8,8 +8,9 @@
 // recommends for MPC: it needs no feasible starting point, it detects infeasibility as a
 // status, and it is hot-started from a guessed active set (the previous solution's). The
 // active set is factorised in range-space form, W = L^-1 A_W' and W'W = Rs'Rs (Q = LL'),
-// updated as constraints enter and leave, never recomputed: an added constraint costs two
-// triangular solves, a dropped one a few k x k rotations; the Cholesky factor of Q is cached,
+// updated as constraints enter and leave, never recomputed: an added constraint costs its
+// L^-1 a (a triangular solve; none on the two-axis path) and two k x k triangular solves, a
+// dropped one a few k x k rotations; the Cholesky factor of Q is cached,
 // since the walker's Hessian cycles with the support phases. A Q that is only positive
 // semidefinite is handled by proximal point iterations on Q + mu I. Infeasibility is a status, never an exception or a NaN.
 //
