@@ -307,19 +307,6 @@ void QpSolver::dropFromFactor(int pos) {
   --k_;
 }
 
-// y and multipliers of min 1/2 |y - y0|^2 s.t. the active rows as equalities (W'y = bW):
-//   lambda = S^-1 (bW - W'y0),   y = y0 + W lambda.
-void QpSolver::solveSubproblem(const QpProblem& qp) {
-  const int n = n_, k = k_;
-  for (int j = 0; j < k; ++j) bW_[j] = rhsOf(qp, W_[j]);
-  lam_.head(k) = bW_.head(k);
-  lam_.head(k).noalias() -= Wm_.leftCols(k).transpose() * y0_.head(n);
-  Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().transpose().solveInPlace(lam_.head(k));
-  Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(lam_.head(k));
-  ys_.head(n) = y0_.head(n);
-  ys_.head(n).noalias() += Wm_.leftCols(k) * lam_.head(k);
-}
-
 // The active set in the caller's numbering; an equality-like row or bound is reported on the
 // side whose multiplier is non-negative.
 void QpSolver::exportActiveSet(QpResult& out) const {
@@ -353,7 +340,7 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
   Wm_.resize(n, n);
   Rs_.resize(n, n);
   dir_.resize(n); v_.resize(n); zt_.resize(n); r_.resize(n); a_.resize(n);
-  lam_.resize(n); bW_.resize(n); y_.resize(n); y0_.resize(n); ys_.resize(n);
+  lam_.resize(n); bW_.resize(n); y_.resize(n); y0_.resize(n);
   rownorm_.resize(total);
   slack_.resize(total);
   sp.rowNorms(rownorm_);
@@ -460,16 +447,27 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
     }
   }
   if (warmed) {
+    // the subproblem on the guess: lambda = S^-1 (bW - W'y0). The guessed row with the most
+    // negative multiplier is dropped and lambda recomputed until none is negative: an active
+    // set with non-negative multipliers is a start for the dual method. bW - W'y0 only loses
+    // the dropped row's entry, so only the two triangular solves are repeated.
+    const int k0 = k_;
+    for (int j = 0; j < k0; ++j) bW_[j] = rhsOf(qp, W_[j]);
+    bW_.head(k0).noalias() -= Wm_.leftCols(k0).transpose() * y0_.head(n);
     for (;;) {
-      solveSubproblem(qp);
+      lam_.head(k_) = bW_.head(k_);
+      Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(lam_.head(k_));
+      Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().solveInPlace(lam_.head(k_));
       int worst = -1;
       double most = 0.0;
       for (int j = 0; j < k_; ++j)
         if (!fixed_[W_[j]] && lam_[j] < most) { most = lam_[j]; worst = j; }
       if (worst < 0) break;
       dropFromFactor(worst);
+      for (int i = worst; i < k_; ++i) bW_[i] = bW_[i + 1];
     }
-    y_ = ys_.head(n);
+    y_ = y0_;
+    y_.noalias() += Wm_.leftCols(k_) * lam_.head(k_);
   }
 
   // the dual method: add the most violated constraint, dropping blocking ones on the way

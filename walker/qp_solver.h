@@ -129,7 +129,6 @@ class QpSolver {
   bool addToFactor(double rho2);
   void dropFromFactor(int pos);
 
-  void solveSubproblem(const QpProblem& qp);
   void exportActiveSet(QpResult& out) const;
 
   struct Factor {
@@ -162,7 +161,7 @@ class QpSolver {
   Eigen::MatrixXd Qreg_;
   Eigen::MatrixXd Wm_;   // n x n, first k columns: w = L^-1 a_j of the active constraints
   Eigen::MatrixXd Rs_;   // n x n, upper triangle of the first k columns: chol(W'W)
-  Eigen::VectorXd y_, y0_, dir_, v_, zt_, r_, a_, lam_, bW_, ys_;
+  Eigen::VectorXd y_, y0_, dir_, v_, zt_, r_, a_, lam_, bW_;
   Eigen::VectorXd rownorm_, slack_;
   std::vector<int> W_;   // active ids, in factor order
   std::vector<char> isActive_;  // 1: active (or its twin is), 2: accepted within rounding
