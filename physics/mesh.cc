@@ -1,5 +1,7 @@
 #include "physics/mesh.h"
 
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -84,16 +86,33 @@ std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path
   return (fs::path(urdf_path).parent_path() / path).string();
 }
 
+// Whether a COLLADA file says its up axis is y (Blender's export, for one).
+bool colladaYUp(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".dae") return false;
+  std::ifstream in(path);
+  std::string head(8192, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return head.find("<up_axis>Y_UP</up_axis>") != std::string::npos;
+}
+
 TriangleMesh loadMesh(const std::string& path) {
   Assimp::Importer importer;
   // normals smoothed across edges under 30 degrees only: a machined part keeps its edges
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 30.0f);
-  // COLLADA files carry their unit and up axis: assimp applies them to the root transform
+  // A COLLADA file's unit is applied (assimp scales the root). Its up axis is taken as URDF
+  // tools take it: Z_UP as authored in the link frame (assimp would turn it to its own y-up),
+  // Y_UP turned so that its y points up the link's z.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                                                  aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!s || !s->mRootNode) throw MeshError(path + ": cannot read the mesh: " + importer.GetErrorString());
   TriangleMesh out;
-  collect(s, s->mRootNode, aiMatrix4x4(), out);
+  aiMatrix4x4 up;  // identity; for Y_UP a quarter turn about x: (x, y, z) -> (x, -z, y)
+  if (colladaYUp(path)) aiMatrix4x4::RotationX(static_cast<float>(M_PI / 2), up);
+  collect(s, s->mRootNode, up, out);
   if (out.vertices.empty()) throw MeshError(path + ": the mesh has no triangles");
   return out;
 }

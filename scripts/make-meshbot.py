@@ -17,32 +17,23 @@ OUT = os.path.join("assets/robots", PKG)
 
 
 def box_triangles(sx, sy, sz):
-    hx, hy, hz = sx / 2, sy / 2, sz / 2
-    c = [(x, y, z) for x in (-hx, hx) for y in (-hy, hy) for z in (-hz, hz)]
-    idx = lambda x, y, z: (x > 0) * 4 + (y > 0) * 2 + (z > 0)
-    faces = []  # two triangles per face, counter-clockwise seen from outside
+    """The 12 triangles of a box centred on the origin, counter-clockwise seen from outside."""
+    half = (sx / 2, sy / 2, sz / 2)
+    faces = []
     for axis in range(3):
+        u, v = (axis + 1) % 3, (axis + 2) % 3
         for sign in (-1, 1):
-            quad = []
-            for a in (-1, 1):
-                for b in (-1, 1):
-                    p = [0, 0, 0]
-                    p[axis] = sign
-                    p[(axis + 1) % 3] = a
-                    p[(axis + 2) % 3] = b * a  # walk the face's corners in order
-                    quad.append(idx(*(v > 0 for v in p)))
+            corners = []
+            for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1)):  # around the face
+                p = [0.0, 0.0, 0.0]
+                p[axis], p[u], p[v] = sign * half[axis], a * half[u], b * half[v]
+                corners.append(tuple(p))
+            if sign < 0:
+                corners.reverse()  # (u, v, axis) is right-handed: reversed, the normal is -axis
             n = [0.0, 0.0, 0.0]
             n[axis] = float(sign)
-            q = [quad[0], quad[1], quad[3], quad[2]]
-            t1, t2 = (q[0], q[1], q[2]), (q[0], q[2], q[3])
-            for t in (t1, t2):
-                a, b, cc = (c[i] for i in t)
-                cross = [(b[1] - a[1]) * (cc[2] - a[2]) - (b[2] - a[2]) * (cc[1] - a[1]),
-                         (b[2] - a[2]) * (cc[0] - a[0]) - (b[0] - a[0]) * (cc[2] - a[2]),
-                         (b[0] - a[0]) * (cc[1] - a[1]) - (b[1] - a[1]) * (cc[0] - a[0])]
-                if sum(x * y for x, y in zip(cross, n)) < 0:
-                    t = (t[0], t[2], t[1])
-                faces.append((n, [c[i] for i in t]))
+            faces.append((n, [corners[0], corners[1], corners[2]]))
+            faces.append((n, [corners[0], corners[2], corners[3]]))
     return faces
 
 

@@ -1,11 +1,13 @@
 // The humanoid in Bullet against the model: the same kinematics and mass, and it stands.
 #include "physics/humanoid.h"
 
+#include <fstream>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "app/robot_description.h"
+#include "physics/mesh.h"
 
 namespace physics {
 namespace {
@@ -181,6 +183,39 @@ TEST(Physics, TheMeshRobotStandsThirtySecondsOnItsHullsAndSoles) {
   EXPECT_NEAR(h.normalForce(), mb.r.model.mass() * 9.81, 0.02 * mb.r.model.mass() * 9.81);
   EXPECT_GT(h.foot(0).force.z(), 0.3 * mb.r.model.mass() * 9.81);
   EXPECT_GT(h.foot(1).force.z(), 0.3 * mb.r.model.mass() * 9.81);
+}
+
+TEST(Physics, ColladaMeshesKeepTheirZUpAndAYUpOneIsTurnedUpright) {
+  // the mesh robot's thigh, 0.11 x 0.10 x 0.34 m: as authored (Z_UP), and the same file saying
+  // Y_UP, whose y then points up the link's z
+  const std::string dae = kSrc + "/assets/robots/walksim_meshbot/meshes/box_0p11x0p1x0p34.dae";
+  const auto extent = [](const TriangleMesh& m) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (size_t v = 0; v < m.vertices.size(); v += 6)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], static_cast<double>(m.vertices[v + k]));
+        hi[k] = std::max(hi[k], static_cast<double>(m.vertices[v + k]));
+      }
+    return Eigen::Vector3d(hi - lo);
+  };
+  const TriangleMesh z = loadMesh(dae);
+  EXPECT_EQ(z.vertices.size(), 12u * 3 * 6);
+  EXPECT_TRUE(extent(z).isApprox(Eigen::Vector3d(0.11, 0.10, 0.34), 1e-6)) << extent(z).transpose();
+  std::ifstream in(dae);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("Z_UP"), 4, "Y_UP");
+  const std::string y = ::testing::TempDir() + "/yup.dae";
+  std::ofstream(y) << text;
+  EXPECT_TRUE(extent(loadMesh(y)).isApprox(Eigen::Vector3d(0.11, 0.34, 0.10), 1e-6)) << extent(loadMesh(y)).transpose();
+  // its STL twin: every face's normal points out of the box
+  const TriangleMesh stl = loadMesh(kSrc + "/assets/robots/walksim_meshbot/meshes/box_0p11x0p1x0p34.stl");
+  ASSERT_EQ(stl.vertices.size(), 12u * 3 * 6);
+  for (size_t t = 0; t < stl.vertices.size(); t += 18) {
+    const Eigen::Vector3d a(stl.vertices[t], stl.vertices[t + 1], stl.vertices[t + 2]);
+    const Eigen::Vector3d b(stl.vertices[t + 6], stl.vertices[t + 7], stl.vertices[t + 8]);
+    const Eigen::Vector3d c(stl.vertices[t + 12], stl.vertices[t + 13], stl.vertices[t + 14]);
+    EXPECT_GT((b - a).cross(c - a).dot((a + b + c) / 3), 0.0) << "triangle " << t / 18;
+  }
 }
 
 }  // namespace
