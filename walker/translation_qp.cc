@@ -316,7 +316,6 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
     }
   }
   out.status = res_.status;
-  relaxed_ = out.relaxed;
   out.active = static_cast<int>(res_.active.size());
   warm_ = res_.active;
   if (res_.status == QpStatus::Optimal && !out.relaxed) {

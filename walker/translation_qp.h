@@ -52,7 +52,6 @@ class TranslationQp {
   const QpResult& result() const { return res_; }
   // the active set the last solve was hot-started from (the one before it, carried over)
   const std::vector<int>& guess() const { return shifted_; }
-  bool lastRelaxed() const { return relaxed_; }
   const QpSolver::Stats& solverStats() const { return solver_.stats(); }
   int nJerk() const { return m_.N; }
 
@@ -94,7 +93,6 @@ class TranslationQp {
   std::vector<GaitMemory> history_;  // one per sample of a gait period, by sample mod period
   std::vector<int> pattern_;
   int prev_m_ = 0, prev_mA_ = 0;
-  bool relaxed_ = false;
   int64_t prev_sample_ = -1, prev_step_ = 0;
 };
 
