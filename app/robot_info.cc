@@ -62,9 +62,9 @@ int robotInfo(const std::string& path, bool describe) {
                 s.center.z(), c.x(), c.y());
   }
   std::printf("\ncollides with the ground as (links not named: nothing):\n");
-  for (size_t l = 0; l < r.collisions.size(); ++l)
-    if (!r.collisions[l].empty())
-      std::printf("  %-20s %s\n", m.links()[l].name.c_str(), physics::describe(r.collisions[l]).c_str());
+  for (size_t l = 0; l < r.physics.shapes.size(); ++l)
+    if (!r.physics.shapes[l].empty())
+      std::printf("  %-20s %s\n", m.links()[l].name.c_str(), physics::describe(r.physics.shapes[l]).c_str());
   for (const auto& j : m.joints())
     if (!j.mimic_of.empty())
       std::printf("mimic joint %s: follows %s in the URDF; held at %.4g (not actuated)\n", j.name.c_str(),

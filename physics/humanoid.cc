@@ -111,7 +111,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   W.world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 
   // collision shapes (physics/collision_shapes.h), in each link's CoM frame
-  shapes_ = physics::collisionShapes(m, p.collision, feet);
+  shapes_ = p.shapes.empty() ? physics::collisionShapes(m, p.collision, feet) : p.shapes;
   for (int k = 0; k <= nl; ++k) {
     if (shapes_[k].empty()) continue;
     auto compound = std::make_unique<btCompoundShape>();

@@ -51,6 +51,9 @@ struct PhysicsParams {
   };
   std::vector<JointGain> joint_gains;
   CollisionSetup collision;  // meshes and soles (physics/collision_shapes.h)
+  // the shapes collisionShapes() makes of them, when made already (a robot description reads
+  // every mesh once, as it loads); empty: the physics makes them
+  std::vector<std::vector<CollisionShape>> shapes;
 };
 
 struct ContactPoint {

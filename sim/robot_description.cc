@@ -147,8 +147,8 @@ nlohmann::json describe(const RobotDescription& robot, double com_height) {
                       {"velocity", jt.velocity}, {"half_sitting", robot.half_sitting[k]}});
   }
   nlohmann::json collides = nlohmann::json::object(), mimic = nlohmann::json::array();
-  for (size_t l = 0; l < robot.collisions.size(); ++l)
-    if (!robot.collisions[l].empty()) collides[robot.model.links()[l].name] = physics::describe(robot.collisions[l]);
+  for (size_t l = 0; l < robot.physics.shapes.size(); ++l)
+    if (!robot.physics.shapes[l].empty()) collides[robot.model.links()[l].name] = physics::describe(robot.physics.shapes[l]);
   for (const auto& j : robot.model.joints())
     if (!j.mimic_of.empty()) mimic.push_back({{"name", j.name}, {"mimics", j.mimic_of}, {"held_at", j.mimic_offset}});
   return {{"name", robot.model.name()}, {"description", robot.path}, {"urdf", robot.urdf_path},

@@ -37,7 +37,6 @@ struct RobotDescription {
   Eigen::VectorXd half_sitting;  // q of the "half_sitting" posture
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
   physics::PhysicsParams physics;          // servo and contacts; the physics' defaults where the description is silent
-  std::vector<std::vector<physics::CollisionShape>> collisions;  // what each link collides as, per link
   walker::DcmStabilizerParams stabilizer;  // its gains suit this robot and servo
 
   std::array<int, 2> footLinks() const { return {feet[0].link_index, feet[1].link_index}; }
