@@ -19,6 +19,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodySolverConstraint.h>
 
 namespace physics {
 namespace {
@@ -38,6 +39,46 @@ Eigen::Isometry3d eigT(const btTransform& t) {
   return T;
 }
 
+// The implicit damping of a leg joint: a velocity motor whose row removes the fraction
+// `motor_damping` of the joint's velocity error each step. Hard, the rows of all the leg
+// joints are met exactly together with the contacts; that settles the load transfer at a
+// lift-off, but with both feet down the two legs close a chain through the ground, the rows
+// are redundant, and the solver trades impulses between them (the measured CoP jumps by
+// centimetres from one step to the next). Soft, each row becomes a damper with the same rate
+// on its own (impulse = the row's effective mass x kappa x the velocity error) whose
+// regularised rows have one solution: a row of effective inverse mass d gets compliance
+// r = d (1 - kappa) / kappa, i.e. 1/(d + r) = kappa / d and cfm (1 - kappa).
+class LegDamper : public btMultiBodyJointMotor {
+ public:
+  LegDamper(btMultiBody* mb, int link, double kappa, double max_impulse)
+      : btMultiBodyJointMotor(mb, link, 0.0, max_impulse), kappa_(kappa) {
+    setTarget(0.0, false);
+  }
+  // hard: the row aims at v + kappa (v_target - v); soft: at v_target, regularised below
+  void setTarget(double velocity, bool soft) {
+    soft_ = soft;
+    setVelocityTarget(velocity, soft ? 1.0 : kappa_);
+  }
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    const int first = rows.size();
+    btMultiBodyJointMotor::createConstraintRows(rows, data, info);
+    if (!soft_) return;
+    for (int i = first; i < rows.size(); ++i) {
+      btMultiBodySolverConstraint& c = rows[i];
+      if (c.m_jacDiagABInv > 0) {
+        c.m_jacDiagABInv *= kappa_;
+        c.m_rhs *= kappa_;
+        c.m_cfm = 1.0 - kappa_;
+      }
+    }
+  }
+
+ private:
+  double kappa_;
+  bool soft_ = false;
+};
+
 }  // namespace
 
 struct Humanoid::Impl {
@@ -52,7 +93,7 @@ struct Humanoid::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // by q index; null where the damping is explicit
+  std::vector<std::unique_ptr<LegDamper>> motors;  // by q index; null where the damping is explicit
 };
 
 Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const PhysicsParams& p,
@@ -221,8 +262,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     for (int k = 0; k < nq; ++k) {
       const walker::RobotJoint& j = m.qJoint(k);
       if (!leg[k]) continue;
-      W.motors[k] = std::make_unique<btMultiBodyJointMotor>(mb_, j.child - 1, 0.0, j.effort * p.dt);
-      W.motors[k]->setVelocityTarget(0.0, p.motor_damping);
+      W.motors[k] = std::make_unique<LegDamper>(mb_, j.child - 1, p.motor_damping, j.effort * p.dt);
       W.world.addMultiBodyConstraint(W.motors[k].get());
     }
   btAlignedObjectArray<btQuaternion> wq;
@@ -263,9 +303,9 @@ void Humanoid::step() {
   // damping is theirs, solved with the contacts
   for (int k = 0; k < m_.nq(); ++k) {
     const walker::RobotJoint& j = m_.qJoint(k);
-    btMultiBodyJointMotor* motor = w_impl_->motors[k].get();
+    LegDamper* motor = w_impl_->motors[k].get();
     double t = tauff_[k] + kp_[k] * (qref_[k] - q_[k]) + (motor ? 0.0 : kd_[k] * (dqref_[k] - dq_[k]));
-    if (motor) motor->setVelocityTarget(dqref_[k], p_.motor_damping);
+    if (motor) motor->setTarget(dqref_[k], standing_);
     if (j.effort > 0) t = std::clamp(t, -j.effort, j.effort);
     tau_[k] = t;
     mb_->addJointTorque(j.child - 1, t);

@@ -32,10 +32,12 @@ struct PhysicsParams {
   double kp_other = 300.0;      // arms, head, ... [Nm/rad]
   double kd_other = 6.0;        // both capped, joint by joint, to what the joint's load can take
                                 // at dt (see Humanoid): a light hand or finger gets less
-  int solver_iterations = 30;   // contact solver iterations per step
+  // contact solver iterations per step: 16 meet every acceptance figure of the shipped
+  // sessions (30 cost 20% more physics time for nothing the figures show)
+  int solver_iterations = 16;
   // implicit damping: a velocity motor per leg joint, solved with the contacts, removes this
   // fraction of the velocity error each step (0: off; the explicit kd then applies alone;
-  // the other joints always have the explicit kd)
+  // the other joints always have the explicit kd); solved soft while standing (setStanding)
   double motor_damping = 0.0;
   // compliant contact (a rubber sole): stiffness [N/m] and damping [Ns/m] of each contact
   // point; 0: Bullet's rigid contact
@@ -83,6 +85,11 @@ class Humanoid {
   void setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
   // The same with feed-forward torques added to the PD's (e.g. walker::StaticTorques).
   void setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau);
+  // Standing (both feet down and staying down): the leg joints' implicit damping (motor_damping)
+  // is solved soft, row by row, so that the two legs, closed through the ground, do not trade
+  // impulses from one step to the next (contact chatter); walking, it is solved hard, with the
+  // contacts (see LegDamper in humanoid.cc). Held until changed; false at the start.
+  void setStanding(bool standing) { standing_ = standing; }
   // A force at the CoM of `link`, world frame, for `duration` seconds from now.
   void push(int link, const Eigen::Vector3d& force, double duration);
   // One physics step: servo torques, pushes, Bullet, then the sensors.
@@ -142,6 +149,7 @@ class Humanoid {
   };
   std::vector<Push> pushes_;
   long steps_ = 0;
+  bool standing_ = false;
 };
 
 }  // namespace physics

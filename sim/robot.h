@@ -31,6 +31,8 @@ class SimulatedRobot {
   void setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau) {
     h_->setTargets(q, dq, tau);
   }
+  // Whether the robot stands (physics::Humanoid::setStanding), from the next step on.
+  void setStanding(bool standing) { h_->setStanding(standing); }
   // A force at the CoM of `link`, world frame, for `duration` seconds from the next step.
   void push(int link, const Eigen::Vector3d& force, double duration) { h_->push(link, force, duration); }
   // One physics step, then the measurement.

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace walksim {
 namespace {
@@ -64,6 +65,11 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
     const Measurement& m = robot_->measured();
     const ServoTargets& s = o_.drive_robot ? controller_->track(r, m.com, m.com_vel, p_.control_dt) : controller_->hold();
     robot_->setTargets(s.q, s.dq, s.tau);
+    // standing: a double support of unlimited length (walker/support_fsm.h), or the servo
+    // holding the half-sitting posture
+    const walker::SupportState& st = pg_->support();
+    robot_->setStanding(!o_.drive_robot || (st.phase == walker::SupportPhase::Double &&
+                                            st.end == std::numeric_limits<int64_t>::max()));
     const auto p0 = Clock::now();
     tick_.times.ik = us(k0, p0);
     if (n_ > 0) robot_->step();

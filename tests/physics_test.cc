@@ -55,9 +55,11 @@ struct StandResult {
   double com_drift = 0, cop_offset = 0, force_error = 0;
 };
 
-StandResult stand(const Robot& rb, double seconds) {
+// settle: steps before the figures count; standing: Humanoid::setStanding
+StandResult stand(const Robot& rb, double seconds, long settle = 3000, bool standing = false) {
   const auto& m = rb.r.model;
   Humanoid h(m, rb.feet, rb.params, rb.r.half_sitting_base, rb.r.half_sitting);
+  h.setStanding(standing);
   walker::RobotData d(m);
   walker::forwardKinematics(m, h.basePose(), h.q(), d);
   const Eigen::Vector3d c0 = walker::centerOfMass(m, d);  // drift counts from the very start
@@ -66,7 +68,7 @@ StandResult stand(const Robot& rb, double seconds) {
   for (long n = 1; n <= steps; ++n) {
     h.step();
     // the servo sags under the weight and the body sways on its ankles before it settles
-    if (n < 3000) continue;
+    if (n < settle) continue;
     walker::forwardKinematics(m, h.basePose(), h.q(), d);
     const Eigen::Vector3d c = walker::centerOfMass(m, d);
     s.com_drift = std::max(s.com_drift, (c - c0).norm());
@@ -88,12 +90,17 @@ TEST(Physics, OurHumanoidStandsThirtySecondsOnItsTorqueServo) {
 }
 
 TEST(Physics, OurHumanoidStandsThirtySecondsWithItsWalkingServo) {
-  // The description's servo adds implicit damping (motors solved with the contacts); it keeps
-  // a small ripple in the contact forces (measured: 2.8% of the weight, CoP 7.6 mm off the CoM).
-  const StandResult s = stand(Robot(walksim::defaultRobotPath()), 30.0);
+  // The description's servo adds implicit damping on the legs, solved soft while standing
+  // (Humanoid::setStanding): no ripple in the contact forces (solved hard, as while walking,
+  // the two legs closed through the ground trade impulses: 2.8% of the weight, the CoP 7.6 mm
+  // off the CoM at 30 solver iterations, the robot bouncing at 16). The CoP under the CoM
+  // within 5 mm, with the walker's feed-forward: simulation_test.
+  const StandResult s = stand(Robot(walksim::defaultRobotPath()), 30.0, 3000, true);
   EXPECT_LT(s.com_drift, 0.005);
-  EXPECT_LT(s.cop_offset, 0.01);
-  EXPECT_LT(s.force_error, 0.04);
+  EXPECT_LT(s.cop_offset, 0.01);  // without the walker's feed-forward the body sways on its ankles
+  EXPECT_LT(s.force_error, 0.002);
+  RecordProperty("cop_offset_m", std::to_string(s.cop_offset));
+  RecordProperty("force_error", std::to_string(s.force_error));
 }
 
 TEST(Physics, AnotherBipedWithOtherNamesStands) {

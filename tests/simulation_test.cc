@@ -93,6 +93,39 @@ TEST(Simulation, InPhysicsTheRobotWalksOnThePlanAndLandsWhereItIsMeasured) {
   EXPECT_LT(sim.measured().com.y(), -0.02);
 }
 
+TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
+  // Standing from the start, and again once a walk has stopped, the measured CoP stays within
+  // 5 mm of the measured CoM's ground projection on every tick (from the first second; after
+  // a stop, from 1.5 s after the last landing): no contact chatter (physics::Humanoid::
+  // setStanding). Measured: 0.2-0.3 mm, against 6 cm before the legs' damping was solved soft.
+  for (const char* robot : {"walksim_humanoid", "walksim_meshbot"}) {
+    const RobotDescription r = loadRobot(robot == std::string("walksim_humanoid")
+                                             ? defaultRobotPath()
+                                             : std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml");
+    const walker::WalkerParams p = paramsFor(&r);
+    Simulation sim(&r, p);
+    double worst_standing = 0, worst_stopped = 0;
+    double last_landing = 0;
+    for (int64_t n = 0; n <= 9000; ++n) {
+      const double t = sim.nextTime();
+      // stand 2 s, walk forward 2 s, stop
+      const Tick& tick = sim.step(t >= 2.0 - 1e-9 && t < 4.0 - 1e-9 ? walker::VelocityCommand{0.2, 0.0, 0.0}
+                                                                     : walker::VelocityCommand{});
+      ASSERT_FALSE(sim.fallen()) << robot << " tick " << n;
+      if (tick.landed > 0) last_landing = tick.t;
+      const double off = (sim.measured().cop - sim.measured().com.head<2>()).norm();
+      if (tick.t >= 1.0 && tick.t < 2.0) worst_standing = std::max(worst_standing, off);
+      if (tick.t > 4.0 && tick.t >= last_landing + 1.5) worst_stopped = std::max(worst_stopped, off);
+    }
+    EXPECT_GT(last_landing, 4.0) << robot;
+    EXPECT_LT(last_landing, 7.0) << robot;  // it stopped, with time left to stand
+    EXPECT_LT(worst_standing, 0.005) << robot;
+    EXPECT_LT(worst_stopped, 0.005) << robot;
+    RecordProperty(std::string("worst_standing_m_") + robot, std::to_string(worst_standing));
+    RecordProperty(std::string("worst_stopped_m_") + robot, std::to_string(worst_stopped));
+  }
+}
+
 TEST(Simulation, APushActsFromItsTickAndAFallIsFlaggedOnce) {
   const walker::WalkerParams p = paramsFor(&humanoid());
   SimulationOptions hold;

@@ -132,7 +132,8 @@ TEST(GroundReaction, SharesTheWeightByWhereTheCopIs) {
 
 TEST(StaticTorques, AreWhatBulletsServoEndsUpApplyingAtRest) {
   // The robot standing on both soles in Bullet with the torque PD alone (no implicit damping,
-  // which would hold the joints by itself): once it has settled, each joint's PD torque is
+  // which would hold the joints by itself): once it has settled (3 s: the solver's contact
+  // impulses, warm-started from step to step, converge over the steps), each joint's PD torque is
   // the static torque of its posture with the CoP below the CoM, up to the few millimetres the
   // settled posture and its real CoP differ from the model's.
   Fixture fx;
@@ -147,7 +148,7 @@ TEST(StaticTorques, AreWhatBulletsServoEndsUpApplyingAtRest) {
   const auto links = fx.r.footLinks();
   physics::Humanoid h(fx.r.model, links.data(), pd, fx.r.half_sitting_base, fx.r.half_sitting);
   h.setTargets(fx.r.half_sitting, Eigen::VectorXd::Zero(fx.r.model.nq()));
-  for (int k = 0; k < 1000; ++k) h.step();
+  for (int k = 0; k < 3000; ++k) h.step();
   EXPECT_GT(tau.lpNorm<Eigen::Infinity>(), 30.0);  // the knees carry the robot
   for (int k = 0; k < fx.r.model.nq(); ++k)
     EXPECT_NEAR(h.torques()[k], tau[k], 1.5) << fx.r.model.qJoint(k).name;
