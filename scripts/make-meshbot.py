@@ -2,7 +2,7 @@
 """Writes assets/robots/walksim_meshbot/, a robot as a user would bring one: a ROS-style package
 (package.xml) whose URDF names its meshes by package:// URIs -- COLLADA (.dae) visuals, STL
 collision meshes and no collision primitive at all -- with light hands whose fingers are
-<mimic> joints, and soles of 0.20 x 0.08 m. Its body is walksim_humanoid.urdf's, every box
+<mimic> joints, soles of 0.20 x 0.08 m, and the hip yaw joint after the hip pitch. Its body is walksim_humanoid.urdf's, every box
 turned into a mesh file; the robot description beside it says only which links are the feet
 and the trunk and its half-sitting posture (no servo: section).
 
@@ -102,6 +102,25 @@ def main():
             part = re.sub(r'<box size="([^"]+)"/>', lambda m: to_mesh(m, "stl"), part)
         out.append(part)
     urdf = "".join(out).replace('name="walksim_humanoid"', f'name="{PKG}"')
+    # the hip yaw after the hip pitch, as on many published humanoids: the first hip joint
+    # (on the pelvis) becomes the pitch and the third (above the thigh) the yaw, names, axes
+    # and limits swapped, so that in half-sitting the yaw axis tilts with the pitch
+    for side in ("l", "r"):
+        blocks = {}
+        for j in ("yaw", "pitch"):
+            m = re.search(rf'<joint name="{side}_hip_{j}" type="revolute">.*?</joint>', urdf, flags=re.S)
+            blocks[j] = m.group(0)
+        swapped = {}
+        for a, b in (("yaw", "pitch"), ("pitch", "yaw")):
+            text = blocks[a].replace(f'name="{side}_hip_{a}"', f'name="{side}_hip_{b}"')
+            for tag in ("axis", "limit"):
+                mine = re.search(rf"<{tag} [^>]*/>", blocks[a]).group(0)
+                theirs = re.search(rf"<{tag} [^>]*/>", blocks[b]).group(0)
+                text = text.replace(mine, theirs)
+            swapped[a] = text
+        for j in ("yaw", "pitch"):
+            urdf = urdf.replace(blocks[j], swapped[j])
+        urdf = urdf.replace(f"{side}_hip_yaw_link", f"{side}_hip_pitch_link")
     # narrower feet: 0.20 x 0.08 soles, the foot meshes to match
     urdf = urdf.replace("box_0p22x0p14x0p03", "box_0p2x0p08x0p03")
     sizes.discard((0.22, 0.14, 0.03))
@@ -147,7 +166,7 @@ def main():
   <name>{PKG}</name>
   <version>1.0.0</version>
   <description>A walksim test robot as published robots come: package:// meshes (DAE visuals, STL
-    collision), mimic finger joints, light hands, narrow soles.</description>
+    collision), mimic finger joints, light hands, narrow soles, the hip yaw after the hip pitch.</description>
   <maintainer email="walksim@example.org">walksim</maintainer>
   <license>MIT</license>
 </package>

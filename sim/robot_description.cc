@@ -32,6 +32,20 @@ bool hipYawRange(const RobotDescription& robot, int f, double& lo, double& hi) {
   return found;
 }
 
+// The height above its sole, in half-sitting, of the first joint of leg f below the base (the
+// hip): the leg's reach, as the placement polygon scales with it. 0 when the leg has no joint.
+double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int f) {
+  int hip = -1;
+  for (int l = robot.feet[f].link_index; robot.model.links()[l].parent_joint >= 0;) {
+    const walker::RobotJoint& j = robot.model.joints()[robot.model.links()[l].parent_joint];
+    if (j.q >= 0) hip = j.child;
+    l = j.parent;
+  }
+  if (hip < 0) return 0.0;
+  const Eigen::Vector3d sole = d.pose[robot.feet[f].link_index] * robot.feet[f].center;
+  return d.pose[hip].translation().z() - sole.z();
+}
+
 }  // namespace
 
 physics::PhysicsParams physicsFor(double mass) {
@@ -115,6 +129,25 @@ std::vector<std::string> adaptToRobot(const RobotDescription& robot, walker::Wal
                   robot.path.c_str(), p.cop_margin, side, side / 4);
     warnings.push_back(buf);
     p.cop_margin = side / 4;
+  }
+  // the foot-placement polygon (Fig. 1): the default is our humanoid's, whose hips stand
+  // kOurHipHeight above its soles; a robot's is that scaled by its own hips' height (how far its
+  // legs reach), moved out where its hips are wider apart than the scaled inner edge
+  if (!set_by_config.count("placement_x") && !set_by_config.count("placement_y")) {
+    const double h = std::min(hipHeight(robot, d, 0), hipHeight(robot, d, 1));
+    if (h > 0) {
+      const double k = h / kOurHipHeight;
+      p.placement_x *= k;
+      p.placement_y *= k;
+      const double inner = -p.placement_y.maxCoeff();  // the nearest the swing foot lands sideways
+      if (p.feet_distance > inner) p.placement_y.array() -= p.feet_distance - inner;
+    } else {
+      std::snprintf(buf, sizeof buf,
+                    "%s: no joint between the base and a foot: the foot-placement polygon keeps its default (our "
+                    "humanoid's); set walker: {placement_x: [...], placement_y: [...]} in the robot description",
+                    robot.path.c_str());
+      warnings.push_back(buf);
+    }
   }
   // (31): a foot turns from the trunk no further than its hip's yaw joint allows, less a margin
   // for the IK (beyond it the sole's yaw target is out of reach and the swing leg jerks)

@@ -59,12 +59,16 @@ struct RobotDescription {
 // physics to what each joint's load can take).
 physics::PhysicsParams physicsFor(double mass);
 
+// The height of our humanoid's hip joints above its soles in half-sitting [m]: the leg the
+// default foot-placement polygon (walker::WalkerParams::placement_x/_y) was drawn for.
+inline constexpr double kOurHipHeight = 0.77605964528167581;
+
 // Where the robot stands in half-sitting, as the walker starts from it: its CoM and its soles.
 walker::StartPose startPose(const RobotDescription& robot);
 
-// The walker's parameters that describe the robot -- CoM height, feet distance, sole size, and
-// eq. (31)'s foot-trunk angles from the hip yaw joints' limits -- taken from it unless the
-// config set them (their names in `set_by_config`).
+// The walker's parameters that describe the robot -- CoM height, feet distance, sole size, the
+// foot-placement polygon scaled to its legs, and eq. (31)'s foot-trunk angles from the hip yaw
+// joints' limits -- taken from it unless the config set them (their names in `set_by_config`).
 // Returns a warning for each default it had to use instead of the robot's own value.
 std::vector<std::string> adaptToRobot(const RobotDescription& robot, walker::WalkerParams& p,
                                       const std::set<std::string>& set_by_config);

@@ -517,7 +517,8 @@ TEST_F(Cli, ABareUrdfIsDescribedAndItsStarterDescriptionStandsAndWalks) {
 TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
   // walksim_meshbot as such robots are published: package:// meshes found through its
   // package.xml (DAE visuals, STL collision, no primitive), mimic fingers on light hands, soles
-  // 0.20 x 0.08 m, and a description with neither servo: nor contact:. Every session in physics:
+  // 0.20 x 0.08 m, the hip yaw after the hip pitch, and a description with neither servo: nor
+  // contact:. Every session in physics:
   // no fall, landings within 2 cm, the measured CoP inside the stance sole on 98% of the
   // single-support ticks.
   const std::string robot = kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml";
@@ -535,8 +536,9 @@ TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
     const Acceptance a = measure(out);
     EXPECT_LT(a.worst_landing, 0.02) << name;
     EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
-    // single ticks of contact chatter put the measured CoP up to 26 cm off (push sideways), 1.5
-    // to 9 cm elsewhere: recorded, not yet asserted to 1 cm as for our humanoid
+    // not yet asserted to 1 cm as for our humanoid, recorded: the first ticks of a single
+    // support, where the foot lifting still carries 100-300 N on these narrow soles (3.5-7 cm
+    // off), and the swing foot striking the ground under the sideways push (23 cm)
     RecordProperty("worst_cop_outside_m_" + name, std::to_string(a.cop_outside));
     if (name != "stand") continue;
     // what it collides as and which joints only follow, in run.json
@@ -548,6 +550,11 @@ TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
     EXPECT_EQ(r["collides_as"]["l_finger2"].get<std::string>().find("(8 vertices)") != std::string::npos, true);
     EXPECT_EQ(r["mimic_joints"].size(), 2u);
     EXPECT_EQ(r["mimic_joints"][0]["mimics"], "l_finger1_joint");
+    // the hip yaw comes after the hip pitch (joints in chain order), and it is the one that
+    // bounds the feet's turn from the trunk, (31): its -0.52 rad less the margin
+    EXPECT_EQ(r["joints"][0]["name"], "l_hip_pitch");
+    EXPECT_EQ(r["joints"][2]["name"], "l_hip_yaw");
+    EXPECT_NEAR(j["params"]["foot_trunk_angle_in"].get<double>(), 0.52 - 0.03, 1e-12);
   }
 }
 

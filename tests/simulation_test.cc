@@ -126,6 +126,46 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   }
 }
 
+// The height above its sole, in half-sitting, of the topmost joint of leg f (the hip).
+double hipHeight(const RobotDescription& r, int f) {
+  walker::RobotData d(r.model);
+  walker::forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
+  int hip = -1;
+  for (int l = r.feet[f].link_index; r.model.links()[l].parent_joint >= 0;) {
+    const walker::RobotJoint& j = r.model.joints()[r.model.links()[l].parent_joint];
+    if (j.q >= 0) hip = j.child;
+    l = j.parent;
+  }
+  return d.pose[hip].translation().z() - (d.pose[r.feet[f].link_index] * r.feet[f].center).z();
+}
+
+TEST(RobotDescription, TheFootPlacementPolygonFollowsTheLegsAndTheHips) {
+  const walker::WalkerParams defaults;
+  // ours: the polygon drawn for its legs, kOurHipHeight above its soles
+  EXPECT_DOUBLE_EQ(hipHeight(humanoid(), 0), kOurHipHeight);
+  EXPECT_DOUBLE_EQ(hipHeight(humanoid(), 1), kOurHipHeight);
+  const walker::WalkerParams ours = paramsFor(&humanoid());
+  EXPECT_EQ(ours.placement_x, defaults.placement_x);
+  EXPECT_EQ(ours.placement_y, defaults.placement_y);
+  // a smaller biped (hips 0.52 m up, feet 0.14 m apart): the polygon scaled by its legs'
+  // reach, then moved out to its hips' width, so that no step lands nearer than it stands
+  const RobotDescription mini = loadRobot(std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/mini_biped.yaml");
+  const walker::WalkerParams p = paramsFor(&mini);
+  const double k = hipHeight(mini, 0) / kOurHipHeight;
+  EXPECT_LT(k, 0.9);
+  EXPECT_LT((p.placement_x - k * defaults.placement_x).norm(), 1e-12);
+  const double shift = p.feet_distance - k * -defaults.placement_y.maxCoeff();
+  EXPECT_GT(shift, 0.0);
+  EXPECT_LT((p.placement_y.array() - (k * defaults.placement_y.array() - shift)).matrix().norm(), 1e-12);
+  EXPECT_NEAR(-p.placement_y.maxCoeff(), p.feet_distance, 1e-12);
+  // set by a config or the robot description's walker: section, it is taken as given
+  walker::WalkerParams given;
+  given.placement_x *= 0.5;
+  adaptToRobot(mini, given, {"placement_x", "placement_y"});
+  EXPECT_EQ(given.placement_x, 0.5 * defaults.placement_x);
+  EXPECT_EQ(given.placement_y, defaults.placement_y);
+}
+
 TEST(Simulation, APushActsFromItsTickAndAFallIsFlaggedOnce) {
   const walker::WalkerParams p = paramsFor(&humanoid());
   SimulationOptions hold;

@@ -30,21 +30,21 @@
   <joint name="camera_joint" type="fixed">
     <parent link="head"/><child link="camera"/><origin xyz="0.085 0 0.12" rpy="0 0 0"/>
   </joint>
-  <link name="l_hip_yaw_link">
+  <link name="l_hip_pitch_link">
     <inertial><origin xyz="0 0 -0.03" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.000425" ixy="0" ixz="0" iyy="0.000425" iyz="0" izz="0.00049"/></inertial>
     <visual><origin xyz="0 0 -0.03" rpy="0 0 0"/><geometry><mesh filename="package://walksim_meshbot/meshes/box_0p07x0p07x0p06.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
   </link>
-  <joint name="l_hip_yaw" type="revolute">
-    <parent link="pelvis"/><child link="l_hip_yaw_link"/><origin xyz="0 0.1 -0.06" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/>
-    <limit lower="-0.52" upper="0.785" effort="80" velocity="4"/>
+  <joint name="l_hip_pitch" type="revolute">
+    <parent link="pelvis"/><child link="l_hip_pitch_link"/><origin xyz="0 0.1 -0.06" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-2" upper="0.7" effort="200" velocity="5"/>
   </joint>
   <link name="l_hip_roll_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.00049" ixy="0" ixz="0" iyy="0.00049" iyz="0" izz="0.00049"/></inertial>
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://walksim_meshbot/meshes/box_0p07x0p07x0p07.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
   </link>
   <joint name="l_hip_roll" type="revolute">
-    <parent link="l_hip_yaw_link"/><child link="l_hip_roll_link"/><origin xyz="0 0 -0.06" rpy="0 0 0"/>
+    <parent link="l_hip_pitch_link"/><child link="l_hip_roll_link"/><origin xyz="0 0 -0.06" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="-0.35" upper="0.6" effort="150" velocity="4"/>
   </joint>
@@ -53,10 +53,10 @@
     <visual><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><mesh filename="package://walksim_meshbot/meshes/box_0p11x0p1x0p34.dae"/></geometry><material name="left"><color rgba="0.35 0.55 0.85 1"/></material></visual>
     <collision><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><mesh filename="package://walksim_meshbot/meshes/box_0p11x0p1x0p34.stl"/></geometry></collision>
   </link>
-  <joint name="l_hip_pitch" type="revolute">
+  <joint name="l_hip_yaw" type="revolute">
     <parent link="l_hip_roll_link"/><child link="l_thigh"/><origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/>
-    <limit lower="-2" upper="0.7" effort="200" velocity="5"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-0.52" upper="0.785" effort="80" velocity="4"/>
   </joint>
   <link name="l_shank">
     <inertial><origin xyz="0 0 -0.17" rpy="0 0 0"/><mass value="3.5"/><inertia ixx="0.0360792" ixy="0" ixz="0" iyy="0.0360792" iyz="0" izz="0.004725"/></inertial>
@@ -116,21 +116,21 @@
     <axis xyz="0 1 0"/>
     <limit lower="-2.3" upper="0" effort="30" velocity="4"/>
   </joint>
-  <link name="r_hip_yaw_link">
+  <link name="r_hip_pitch_link">
     <inertial><origin xyz="0 0 -0.03" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.000425" ixy="0" ixz="0" iyy="0.000425" iyz="0" izz="0.00049"/></inertial>
     <visual><origin xyz="0 0 -0.03" rpy="0 0 0"/><geometry><mesh filename="package://walksim_meshbot/meshes/box_0p07x0p07x0p06.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
   </link>
-  <joint name="r_hip_yaw" type="revolute">
-    <parent link="pelvis"/><child link="r_hip_yaw_link"/><origin xyz="0 -0.1 -0.06" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/>
-    <limit lower="-0.785" upper="0.52" effort="80" velocity="4"/>
+  <joint name="r_hip_pitch" type="revolute">
+    <parent link="pelvis"/><child link="r_hip_pitch_link"/><origin xyz="0 -0.1 -0.06" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-2" upper="0.7" effort="200" velocity="5"/>
   </joint>
   <link name="r_hip_roll_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.00049" ixy="0" ixz="0" iyy="0.00049" iyz="0" izz="0.00049"/></inertial>
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://walksim_meshbot/meshes/box_0p07x0p07x0p07.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
   </link>
   <joint name="r_hip_roll" type="revolute">
-    <parent link="r_hip_yaw_link"/><child link="r_hip_roll_link"/><origin xyz="0 0 -0.06" rpy="0 0 0"/>
+    <parent link="r_hip_pitch_link"/><child link="r_hip_roll_link"/><origin xyz="0 0 -0.06" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="-0.6" upper="0.35" effort="150" velocity="4"/>
   </joint>
@@ -139,10 +139,10 @@
     <visual><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><mesh filename="package://walksim_meshbot/meshes/box_0p11x0p1x0p34.dae"/></geometry><material name="right"><color rgba="0.35 0.7 0.4 1"/></material></visual>
     <collision><origin xyz="0 0 -0.17" rpy="0 0 0"/><geometry><mesh filename="package://walksim_meshbot/meshes/box_0p11x0p1x0p34.stl"/></geometry></collision>
   </link>
-  <joint name="r_hip_pitch" type="revolute">
+  <joint name="r_hip_yaw" type="revolute">
     <parent link="r_hip_roll_link"/><child link="r_thigh"/><origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/>
-    <limit lower="-2" upper="0.7" effort="200" velocity="5"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-0.785" upper="0.52" effort="80" velocity="4"/>
   </joint>
   <link name="r_shank">
     <inertial><origin xyz="0 0 -0.17" rpy="0 0 0"/><mass value="3.5"/><inertia ixx="0.0360792" ixy="0" ixz="0" iyy="0.0360792" iyz="0" izz="0.004725"/></inertial>
