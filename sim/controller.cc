@@ -1,5 +1,7 @@
 #include "sim/controller.h"
 
+#include <algorithm>
+
 namespace walksim {
 
 WholeBodyController::WholeBodyController(const RobotDescription& robot, const walker::WalkerParams& params,
@@ -35,7 +37,16 @@ const ServoTargets& WholeBodyController::track(const walker::WalkingReference& r
   targets_.trunk = Eigen::AngleAxisd(r.trunk_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   for (int f = 0; f < 2; ++f) {
     targets_.sole[f].linear() = Eigen::AngleAxisd(r.foot[f].yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    targets_.sole[f].translation() = Eigen::Vector3d(r.foot[f].x, r.foot[f].y, r.foot[f].z);
+    // a sole that came off the ground before its swing starts (the double support's rocking)
+    // is held where it is until the swing rises past it: pulled back down to the plan's
+    // z = 0, it would strike the ground on the swing's first ticks and carry weight there
+    double z = r.foot[f].z;
+    if (in_contact_[f] && !r.foot[f].contact)
+      lift_hold_[f] = std::min(measured_sole_z_[f] - r.foot[f].z, kLiftOffHold);
+    if (r.foot[f].contact || !(z < lift_hold_[f])) lift_hold_[f] = 0.0;
+    z = std::max(z, lift_hold_[f]);
+    in_contact_[f] = r.foot[f].contact;
+    targets_.sole[f].translation() = Eigen::Vector3d(r.foot[f].x, r.foot[f].y, z);
   }
   ik_result_ = ik_->solve(targets_, ik_base_, ik_q_);
   out_.q = ik_q_;

@@ -23,6 +23,11 @@
 
 namespace walksim {
 
+// The most a sole's measured height at lift-off is held [m]: the rocking of a double support
+// lifts a sole by 0.1-0.3 mm; beyond that the sole's centre rises because the foot rolls on its
+// toe or heel while it still carries weight.
+inline constexpr double kLiftOffHold = 0.0005;
+
 struct ControllerOptions {
   bool stabilizer = true;     // the DCM stabiliser (when the robot description enables it)
   bool foot_feedback = true;  // the walker plans from the measured soles on the ground
@@ -44,6 +49,10 @@ class WholeBodyController {
   // Foot feedback, before the walker's tick n: at the first sample of a single support the
   // stance sole (landed a sample ago, now carrying the robot) is where `sole` measures it.
   void feedBack(walker::PatternGenerator& pg, int64_t n, const Eigen::Vector4d sole[2]) const;
+  // The soles' measured poses (x, y, z, yaw), before track(): for the lift-off hold.
+  void measureSoles(const Eigen::Vector4d sole[2]) {
+    for (int f = 0; f < 2; ++f) measured_sole_z_[f] = sole[f][2];
+  }
   // The reference of this tick becomes servo targets; com and com_vel: the measured CoM.
   const ServoTargets& track(const walker::WalkingReference& r, const Eigen::Vector3d& com,
                             const Eigen::Vector3d& com_vel, double dt);
@@ -71,6 +80,11 @@ class WholeBodyController {
   walker::IkTargets targets_;
   walker::IkResult ik_result_;
   ServoTargets out_;
+  // the lift-off hold: a sole off the ground when its swing starts keeps its measured height
+  // (up to kLiftOffHold) as its target until the swing trajectory rises past it
+  double measured_sole_z_[2] = {0, 0};
+  double lift_hold_[2] = {0, 0};
+  bool in_contact_[2] = {true, true};  // the plan's, at the last tick
 };
 
 }  // namespace walksim

@@ -63,6 +63,7 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
     // where it stands)
     const auto k0 = Clock::now();
     const Measurement& m = robot_->measured();
+    if (o_.drive_robot) controller_->measureSoles(m.sole);
     const ServoTargets& s = o_.drive_robot ? controller_->track(r, m.com, m.com_vel, p_.control_dt) : controller_->hold();
     robot_->setTargets(s.q, s.dq, s.tau);
     // standing: a double support of unlimited length (walker/support_fsm.h), or the servo

@@ -536,9 +536,10 @@ TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
     const Acceptance a = measure(out);
     EXPECT_LT(a.worst_landing, 0.02) << name;
     EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
-    // not yet asserted to 1 cm as for our humanoid, recorded: the first ticks of a single
-    // support, where the foot lifting still carries 100-300 N on these narrow soles (3.5-7 cm
-    // off), and the swing foot striking the ground under the sideways push (23 cm)
+    // not yet asserted to 1 cm as for our humanoid, recorded: within 1 cm on 9 of the 13
+    // sessions; single ticks at a lift-off, the foot lifting still carrying 70-90 N on these
+    // narrow soles (2.3-4.5 cm off), and the swing foot striking the ground under the sideways
+    // push (23 cm)
     RecordProperty("worst_cop_outside_m_" + name, std::to_string(a.cop_outside));
     if (name != "stand") continue;
     // what it collides as and which joints only follow, in run.json

@@ -2,6 +2,7 @@
 // the walker's reference says, the stabiliser moves the CoM target against the DCM error, the
 // feed-forward torques are the statics of the planned ground reaction, and the foot feedback
 // re-anchors the stance sole once per single support.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -22,6 +23,11 @@ struct Fixture : ::testing::Test {
     return p;
   }();
   static constexpr double dt = 0.001;
+  static ControllerOptions withoutStabilizer() {
+    ControllerOptions o;
+    o.stabilizer = false;
+    return o;
+  }
 
   // The model's CoM on the controller's last solution.
   Eigen::Vector3d solvedCom(const WholeBodyController& c) const {
@@ -34,9 +40,7 @@ struct Fixture : ::testing::Test {
 // Walks the walker forward open loop and checks every 10th tick of the first 2 s: the targets,
 // put into the model by forward kinematics, meet the reference.
 TEST_F(Fixture, TheTargetsPutTheModelWhereTheReferenceSays) {
-  ControllerOptions o;
-  o.stabilizer = false;
-  WholeBodyController c(robot, params, o);
+  WholeBodyController c(robot, params, withoutStabilizer());
   walker::PatternGenerator pg(params, startPose(robot));
   pg.setCommand({0.2, 0.0, 0.1});
   walker::RobotData d(robot.model);
@@ -60,6 +64,43 @@ TEST_F(Fixture, TheTargetsPutTheModelWhereTheReferenceSays) {
     }
   }
   EXPECT_GT(pg.footsteps().size(), 3u);  // it walked
+}
+
+TEST_F(Fixture, ASoleAlreadyOffTheGroundAtLiftOffIsHeldThereUntilTheSwingRisesPastIt) {
+  // Measured 0.3 mm above the ground when its swing starts, the swing sole's target stays at
+  // 0.3 mm (not pulled back down to the plan's z = 0) until the swing trajectory passes it,
+  // then follows the plan; measured 2 mm up (the foot rolling on its toe), the hold is 0.5 mm;
+  // the stance sole always follows the plan.
+  for (const double lifted : {0.0003, 0.002}) {
+    WholeBodyController c(robot, params, withoutStabilizer());
+    walker::PatternGenerator pg(params, startPose(robot));
+    pg.setCommand({0.2, 0.0, 0.0});
+    walker::RobotData d(robot.model);
+    int swing = -1, held = 0, followed = 0;
+    for (int n = 0; n <= 2000; ++n) {
+      const walker::WalkingReference& r = pg.tick();
+      Eigen::Vector4d sole[2];
+      for (int f = 0; f < 2; ++f) sole[f] = Eigen::Vector4d(r.foot[f].x, r.foot[f].y, r.foot[f].z + lifted, r.foot[f].yaw);
+      c.measureSoles(sole);
+      const ServoTargets& s = c.track(r, r.com, r.com_vel, dt);
+      if (swing < 0 && r.foot[0].contact != r.foot[1].contact) swing = r.foot[0].contact ? 1 : 0;
+      if (swing < 0) continue;
+      walker::forwardKinematics(robot.model, c.ikBase(), s.q, d);
+      const double stance_z = robot.sole(1 - swing, d).pose.translation().z(), z = robot.sole(swing, d).pose.translation().z();
+      EXPECT_NEAR(stance_z, r.foot[1 - swing].z, 1e-5) << n;
+      if (r.foot[swing].contact) break;  // the first swing has landed
+      const double hold = std::min(lifted, kLiftOffHold);
+      if (r.foot[swing].z < hold - 1e-9 && followed == 0) {
+        EXPECT_NEAR(z, hold, 1e-5) << n;
+        ++held;
+      } else {
+        EXPECT_NEAR(z, r.foot[swing].z, 1e-5) << n;
+        ++followed;
+      }
+    }
+    EXPECT_GT(held, 5) << lifted;
+    EXPECT_GT(followed, 100) << lifted;
+  }
 }
 
 TEST_F(Fixture, TheStabiliserMovesTheComTargetBackAgainstTheDcmError) {
