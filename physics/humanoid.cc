@@ -228,18 +228,17 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   {
     walker::RobotData d(m);
     walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), q0, d);
-    const auto beyond = [&](int l, int root) {  // link l is root or a descendant of it
-      for (int u = l; u >= 0; u = u > 0 ? m.joints()[links[u].parent_joint].parent : -1)
-        if (u == root) return true;
-      return false;
-    };
+    std::vector<char> beyond(links.size());  // the joint's child link and its descendants
     for (int k = 0; k < nq; ++k) {
       if (leg[k]) continue;
       const walker::RobotJoint& j = m.qJoint(k);
       const Eigen::Vector3d a = d.axis[links[j.child].parent_joint], o = d.pose[j.child].translation();
       double I = 0.0;  // about the axis; for a slider, the mass it carries
+      // links come after their parents (RobotModel's order): one pass marks the subtree
       for (int l = j.child; l < static_cast<int>(links.size()); ++l) {
-        if (!beyond(l, j.child)) continue;
+        const int up = m.joints()[links[l].parent_joint].parent;
+        beyond[l] = l == j.child || (up >= j.child && beyond[up]);
+        if (!beyond[l]) continue;
         const Eigen::Matrix3d& R = d.pose[l].linear();
         const Eigen::Vector3d r = d.pose[l] * links[l].com - o;
         I += j.type == walker::RobotJoint::Type::Prismatic

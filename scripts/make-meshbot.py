@@ -126,27 +126,30 @@ def main():
     sizes.discard((0.22, 0.14, 0.03))
     sizes.add((0.2, 0.08, 0.03))
     # light hands on the forearms, each with two fingers that mimic the first finger joint
-    hands = []
-    for side, sign in (("l", 1), ("r", -1)):
-        for s in ((0.05, 0.08, 0.08), (0.02, 0.015, 0.05)):
-            sizes.add(s)
-        hands.append(f"""  <link name="{side}_hand">
-    <inertial><origin xyz="0 0 -0.04"/><mass value="0.3"/><inertia ixx="3.2e-4" ixy="0" ixz="0" iyy="2.2e-4" iyz="0" izz="2.2e-4"/></inertial>
-    <visual><origin xyz="0 0 -0.04" rpy="0 0 0"/><geometry><mesh filename="package://{PKG}/meshes/{mesh_name((0.05, 0.08, 0.08))}.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.04" rpy="0 0 0"/><geometry><mesh filename="package://{PKG}/meshes/{mesh_name((0.05, 0.08, 0.08))}.stl"/></geometry></collision>
+    def mesh_link(name, mass, inertia, z, size):  # a box link drawn and colliding as its meshes
+        sizes.add(size)
+        origin = f'<origin xyz="0 0 {z}" rpy="0 0 0"/>'
+        mesh = f"package://{PKG}/meshes/{mesh_name(size)}"
+        ixx, iyy, izz = inertia
+        return f"""  <link name="{name}">
+    <inertial><origin xyz="0 0 {z}"/><mass value="{mass}"/><inertia ixx="{ixx}" ixy="0" ixz="0" iyy="{iyy}" iyz="0" izz="{izz}"/></inertial>
+    <visual>{origin}<geometry><mesh filename="{mesh}.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
+    <collision>{origin}<geometry><mesh filename="{mesh}.stl"/></geometry></collision>
   </link>
-  <joint name="{side}_wrist" type="revolute">
+"""
+
+    hands = []
+    for side in ("l", "r"):
+        hands.append(mesh_link(f"{side}_hand", "0.3", ("3.2e-4", "2.2e-4", "2.2e-4"), "-0.04", (0.05, 0.08, 0.08)))
+        hands.append(f"""  <joint name="{side}_wrist" type="revolute">
     <parent link="{side}_forearm"/><child link="{side}_hand"/><origin xyz="0 0 -0.24" rpy="0 0 0"/>
     <axis xyz="0 0 1"/><limit lower="-1.5" upper="1.5" effort="10" velocity="3"/>
   </joint>
 """)
         for k, y in enumerate((0.025, -0.025)):
-            hands.append(f"""  <link name="{side}_finger{k + 1}">
-    <inertial><origin xyz="0 0 -0.025"/><mass value="0.05"/><inertia ixx="1.1e-5" ixy="0" ixz="0" iyy="1.2e-5" iyz="0" izz="2.6e-6"/></inertial>
-    <visual><origin xyz="0 0 -0.025" rpy="0 0 0"/><geometry><mesh filename="package://{PKG}/meshes/{mesh_name((0.02, 0.015, 0.05))}.dae"/></geometry><material name="joint"><color rgba="0.25 0.25 0.3 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.025" rpy="0 0 0"/><geometry><mesh filename="package://{PKG}/meshes/{mesh_name((0.02, 0.015, 0.05))}.stl"/></geometry></collision>
-  </link>
-  <joint name="{side}_finger{k + 1}_joint" type="revolute">
+            hands.append(mesh_link(f"{side}_finger{k + 1}", "0.05", ("1.1e-5", "1.2e-5", "2.6e-6"), "-0.025",
+                                   (0.02, 0.015, 0.05)))
+            hands.append(f"""  <joint name="{side}_finger{k + 1}_joint" type="revolute">
     <parent link="{side}_hand"/><child link="{side}_finger{k + 1}"/><origin xyz="0 {y} -0.08" rpy="0 0 0"/>
     <axis xyz="1 0 0"/><limit lower="0" upper="1.2" effort="2" velocity="3"/>""" +
                          (f"""

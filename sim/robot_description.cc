@@ -32,8 +32,8 @@ bool hipYawRange(const RobotDescription& robot, int f, double& lo, double& hi) {
   return found;
 }
 
-// The height above its sole, in half-sitting, of the first joint of leg f below the base (the
-// hip): the leg's reach, as the placement polygon scales with it. 0 when the leg has no joint.
+}  // namespace
+
 double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int f) {
   int hip = -1;
   for (int l = robot.feet[f].link_index; robot.model.links()[l].parent_joint >= 0;) {
@@ -45,8 +45,6 @@ double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int 
   const Eigen::Vector3d sole = d.pose[robot.feet[f].link_index] * robot.feet[f].center;
   return d.pose[hip].translation().z() - sole.z();
 }
-
-}  // namespace
 
 physics::PhysicsParams physicsFor(double mass) {
   const double s = mass / 58.65;

@@ -59,6 +59,10 @@ struct RobotDescription {
 // physics to what each joint's load can take).
 physics::PhysicsParams physicsFor(double mass);
 
+// The height above its sole of the first joint of leg f below the base (the hip), in the
+// kinematics `d` (half-sitting): how far the leg reaches. 0 when the leg has no joint.
+double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int f);
+
 // The height of our humanoid's hip joints above its soles in half-sitting [m]: the leg the
 // default foot-placement polygon (walker::WalkerParams::placement_x/_y) was drawn for.
 inline constexpr double kOurHipHeight = 0.77605964528167581;

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 namespace walksim {
 namespace {
@@ -66,11 +65,8 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
     if (o_.drive_robot) controller_->measureSoles(m.sole);
     const ServoTargets& s = o_.drive_robot ? controller_->track(r, m.com, m.com_vel, p_.control_dt) : controller_->hold();
     robot_->setTargets(s.q, s.dq, s.tau);
-    // standing: a double support of unlimited length (walker/support_fsm.h), or the servo
-    // holding the half-sitting posture
-    const walker::SupportState& st = pg_->support();
-    robot_->setStanding(!o_.drive_robot || (st.phase == walker::SupportPhase::Double &&
-                                            st.end == std::numeric_limits<int64_t>::max()));
+    // standing: the walker's (walker::SupportState::standing), or the servo holding half-sitting
+    robot_->setStanding(!o_.drive_robot || pg_->support().standing());
     const auto p0 = Clock::now();
     tick_.times.ik = us(k0, p0);
     if (n_ > 0) robot_->step();

@@ -126,17 +126,11 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   }
 }
 
-// The height above its sole, in half-sitting, of the topmost joint of leg f (the hip).
+// The height of leg f's hip above its sole in half-sitting.
 double hipHeight(const RobotDescription& r, int f) {
   walker::RobotData d(r.model);
   walker::forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
-  int hip = -1;
-  for (int l = r.feet[f].link_index; r.model.links()[l].parent_joint >= 0;) {
-    const walker::RobotJoint& j = r.model.joints()[r.model.links()[l].parent_joint];
-    if (j.q >= 0) hip = j.child;
-    l = j.parent;
-  }
-  return d.pose[hip].translation().z() - (d.pose[r.feet[f].link_index] * r.feet[f].center).z();
+  return walksim::hipHeight(r, d, f);
 }
 
 TEST(RobotDescription, TheFootPlacementPolygonFollowsTheLegsAndTheHips) {

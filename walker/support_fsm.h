@@ -27,6 +27,8 @@ struct SupportState {
   int64_t end = std::numeric_limits<int64_t>::max();        // sample at which it may change
   int steps_left = 0;                                       // steps still to make before stopping
   int64_t step_number = 0;                                  // foot switches so far (footsteps made)
+  // standing: a double support of unlimited length (no reference has come, or the robot stopped)
+  bool standing() const { return phase == SupportPhase::Double && end == std::numeric_limits<int64_t>::max(); }
 };
 
 class SupportFsm {
