@@ -163,11 +163,10 @@ std::string guessDescription(const RobotModel& m, const std::string& urdf_path) 
   const double knee = 0.6;
   for (int f = 0; f < 2; ++f) {
     std::vector<int> pitch;  // joint indices, ankle first
-    for (int l = foot[f]; m.links()[l].parent_joint >= 0 && pitch.size() < 3;) {
-      const RobotJoint& j = m.joints()[m.links()[l].parent_joint];
-      if (j.q >= 0 && j.type != RobotJoint::Type::Prismatic && std::abs(d.axis[m.links()[l].parent_joint].y()) > 0.9)
-        pitch.push_back(m.links()[l].parent_joint);
-      l = j.parent;
+    for (int l = foot[f]; m.parentLink(l) >= 0 && pitch.size() < 3; l = m.parentLink(l)) {
+      const int ji = m.links()[l].parent_joint;
+      const RobotJoint& j = m.joints()[ji];
+      if (j.q >= 0 && j.type != RobotJoint::Type::Prismatic && std::abs(d.axis[ji].y()) > 0.9) pitch.push_back(ji);
     }
     if (pitch.size() < 3) {
       out << "    # no ankle, knee and hip pitch found above " << m.links()[foot[f]].name << ": name the posture\n";

@@ -215,7 +215,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     const walker::RobotJoint& j = m.qJoint(k);
     mb_->setJointPos(j.child - 1, q0[k]);
     for (int f = 0; f < 2; ++f)
-      for (int l = feet[f]; l > 0; l = m.joints()[m.links()[l].parent_joint].parent)
+      for (int l = feet[f]; l > 0; l = m.parentLink(l))
         if (l == j.child) leg[k] = true;
     kp_[k] = leg[k] ? p.kp_leg : p.kp_other;
     kd_[k] = leg[k] ? p.kd_leg : p.kd_other;
@@ -236,7 +236,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
       double I = 0.0;  // about the axis; for a slider, the mass it carries
       // links come after their parents (RobotModel's order): one pass marks the subtree
       for (int l = j.child; l < static_cast<int>(links.size()); ++l) {
-        const int up = m.joints()[links[l].parent_joint].parent;
+        const int up = m.parentLink(l);
         beyond[l] = l == j.child || (up >= j.child && beyond[up]);
         if (!beyond[l]) continue;
         const Eigen::Matrix3d& R = d.pose[l].linear();

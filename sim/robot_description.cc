@@ -18,7 +18,7 @@ bool hipYawRange(const RobotDescription& robot, int f, double& lo, double& hi) {
   walker::RobotData d(robot.model);
   walker::forwardKinematics(robot.model, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(robot.model.nq()), d);
   bool found = false;
-  for (int l = robot.feet[f].link_index; robot.model.links()[l].parent_joint >= 0;) {
+  for (int l = robot.feet[f].link_index; robot.model.parentLink(l) >= 0; l = robot.model.parentLink(l)) {
     const int ji = robot.model.links()[l].parent_joint;
     const walker::RobotJoint& j = robot.model.joints()[ji];
     const double az = d.axis[ji].z();
@@ -27,7 +27,6 @@ bool hipYawRange(const RobotDescription& robot, int f, double& lo, double& hi) {
       hi = az > 0 ? j.upper : -j.lower;
       found = true;
     }
-    l = j.parent;
   }
   return found;
 }
@@ -36,11 +35,8 @@ bool hipYawRange(const RobotDescription& robot, int f, double& lo, double& hi) {
 
 double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int f) {
   int hip = -1;
-  for (int l = robot.feet[f].link_index; robot.model.links()[l].parent_joint >= 0;) {
-    const walker::RobotJoint& j = robot.model.joints()[robot.model.links()[l].parent_joint];
-    if (j.q >= 0) hip = j.child;
-    l = j.parent;
-  }
+  for (int l = robot.feet[f].link_index; robot.model.parentLink(l) >= 0; l = robot.model.parentLink(l))
+    if (robot.model.joints()[robot.model.links()[l].parent_joint].q >= 0) hip = l;
   if (hip < 0) return 0.0;
   const Eigen::Vector3d sole = d.pose[robot.feet[f].link_index] * robot.feet[f].center;
   return d.pose[hip].translation().z() - sole.z();

@@ -18,11 +18,8 @@ WholeBodyIk::WholeBodyIk(const RobotModel& m, int trunk, const int feet[2], cons
     feet_[f] = feet[f];
     sole_[f] = sole_center[f];
     // the joints on the chain from the base to this foot
-    for (int l = feet[f]; m.links()[l].parent_joint >= 0;) {
-      const RobotJoint& j = m.joints()[m.links()[l].parent_joint];
-      if (j.q >= 0) free_.push_back(j.q);
-      l = j.parent;
-    }
+    for (int l = feet[f]; m.parentLink(l) >= 0; l = m.parentLink(l))
+      if (const int q = m.joints()[m.links()[l].parent_joint].q; q >= 0) free_.push_back(q);
   }
   const int n = 6 + static_cast<int>(free_.size());
   J_.resize(18, n);

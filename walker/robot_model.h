@@ -69,6 +69,11 @@ class RobotModel {
   int jointIndex(const std::string& name) const;  // -1 if absent
   // The actuated joint of q entry k.
   const RobotJoint& qJoint(int k) const { return joints_[qjoint_[k]]; }
+  // The link a link hangs from (-1 for the root): walk it up to go from a foot to the base.
+  int parentLink(int link) const {
+    const int j = links_[link].parent_joint;
+    return j < 0 ? -1 : joints_[j].parent;
+  }
 
  private:
   std::string name_;
