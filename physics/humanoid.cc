@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
@@ -78,6 +81,10 @@ class LegDamper : public btMultiBodyJointMotor {
   double kappa_;
   bool soft_ = false;
 };
+
+// The largest rate dt M^-1 Kd (or dt^2 M^-1 Kp) the explicit servo off the legs may have: half of
+// what a step can take before it rings at half the step's rate
+constexpr double kMaxServoRate = 1.0;
 
 }  // namespace
 
@@ -247,6 +254,36 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
       }
       kd_[k] = std::min(kd_[k], 0.5 * I / p.dt);
       kp_[k] = std::min(kp_[k], 0.5 * I / (p.dt * p.dt));
+    }
+    // Joint by joint is not enough where light links hang in a chain: the elbow turns the
+    // light upper arm too, and the shoulder and elbow ring together at half the step's rate
+    // (a 0.6 m robot's arms did, and shook its feet by 20 N a step). Together, explicit gains
+    // are stable while the largest rate of dt M^-1 Kd (and dt^2 M^-1 Kp) over the joints off
+    // the legs stays below 2, M the floating robot's inertia matrix; past kMaxServoRate
+    // those gains are scaled down together until it does not.
+    std::vector<int> off;
+    for (int k = 0; k < nq; ++k)
+      if (!leg[k]) off.push_back(k);
+    if (!off.empty()) {
+      const Eigen::MatrixXd Mi = walker::massMatrix(m, d).inverse();
+      const int no = static_cast<int>(off.size());
+      Eigen::MatrixXd Mo(no, no);
+      for (int a = 0; a < no; ++a)
+        for (int b = 0; b < no; ++b) Mo(a, b) = Mi(6 + off[a], 6 + off[b]);
+      // the largest rate of h M^-1 K: that of the symmetric K^1/2 M^-1 K^1/2, times h
+      const auto rate = [&](const Eigen::VectorXd& gain, double h) {
+        Eigen::VectorXd s(no);
+        for (int a = 0; a < no; ++a) s[a] = std::sqrt(gain[off[a]]);
+        return h * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s.asDiagonal() * Mo * s.asDiagonal(),
+                                                                 Eigen::EigenvaluesOnly)
+                       .eigenvalues()
+                       .maxCoeff();
+      };
+      const double rd = rate(kd_, p.dt), rp = rate(kp_, p.dt * p.dt);
+      for (int k : off) {
+        if (rd > kMaxServoRate) kd_[k] *= kMaxServoRate / rd;
+        if (rp > kMaxServoRate) kp_[k] *= kMaxServoRate / rp;
+      }
     }
   }
   for (const auto& g : p.joint_gains) {

@@ -180,6 +180,34 @@ TEST(Physics, ServoGainsOffTheLegsAreCappedToWhatALightLoadTakes) {
   EXPECT_NEAR(sole[0].origin.translation().z() - sole[0].size.z() / 2, -0.105, 1e-12);  // its bottom on the sole
 }
 
+TEST(Physics, ASmallRobotsArmsDoNotRingAndItsFeetStayQuiet) {
+  // our humanoid at 0.4 x its lengths (tests/assets/small_biped.*): each arm joint's gains
+  // within what its own load takes, the shoulder and the elbow rang together at 500 Hz -- the
+  // light upper arm turns with the elbow -- and the feet's loads swapped by 20 N every step
+  // (the CoP 1.5 cm off a still CoM). The servo holds half-sitting, with no static torques.
+  const Robot sb(kSrc + "/tests/assets/small_biped.yaml");
+  Humanoid h(sb.r.model, sb.feet, sb.params, sb.r.half_sitting_base, sb.r.half_sitting);
+  const int elbow = sb.r.model.joints()[sb.r.model.jointIndex("l_elbow")].q;
+  ASSERT_GE(elbow, 0);
+  EXPECT_LT(h.kd()[elbow], 0.25 * sb.params.kd_other);  // the arms' damping scaled down together
+  h.setStanding(true);
+  h.setTargets(sb.r.half_sitting, Eigen::VectorXd::Zero(sb.r.model.nq()));
+  double worst = 0.0, swap = 0.0, last = 0.0;
+  for (int n = 0; n < 3000; ++n) {
+    h.step();
+    Eigen::Vector2d c;
+    if (n >= 1000 && h.cop(c)) {  // after the first second
+      worst = std::max(worst, (c - h.com().head<2>()).norm());
+      swap = std::max(swap, std::abs(h.foot(0).force.z() - last));
+    }
+    last = h.foot(0).force.z();
+  }
+  const double weight = sb.r.model.mass() * 9.81;
+  EXPECT_NEAR(h.normalForce(), weight, 0.02 * weight);
+  EXPECT_LT(worst, 0.005);         // the standing CoP under the CoM
+  EXPECT_LT(swap, 0.02 * weight);  // no load traded between the feet from one step to the next
+}
+
 TEST(Physics, TheMeshRobotStandsThirtySecondsOnItsHullsAndSoles) {
   const Robot mb(kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml");
   Humanoid h(mb.r.model, mb.feet, mb.params, mb.r.half_sitting_base, mb.r.half_sitting);

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <random>
 
+#include <Eigen/Cholesky>
+
 #include <gtest/gtest.h>
 
 #include "app/robot_description.h"
@@ -138,6 +140,42 @@ TEST(RobotModel, JacobiansMatchFiniteDifferences) {
         // angular: the rotation vector of Rp Rm' over 2h
         const Eigen::AngleAxisd aa(Rp * Rm.transpose());
         EXPECT_LT((aa.axis() * aa.angle() / (2 * h) - d.J.block<3, 1>(3, k)).norm(), 1e-6) << path << " col " << k;
+      }
+    }
+  }
+}
+
+TEST(RobotModel, MassMatrixIdentities) {
+  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/small_biped.yaml"}) {
+    const walksim::RobotDescription r = walksim::loadRobot(path);
+    const RobotModel& m = r.model;
+    RobotData d(m);
+    std::mt19937 rng(5);
+    for (int trial = 0; trial < 3; ++trial) {
+      forwardKinematics(m, randomBase(rng), randomQ(m, rng), d);
+      centerOfMass(m, d);
+      comJacobian(m, d);
+      const Eigen::MatrixXd J = d.Jcom;
+      const Eigen::MatrixXd M = massMatrix(m, d);
+      ASSERT_EQ(M.rows(), m.nv());
+      EXPECT_LT((M - M.transpose()).norm(), 1e-12 * M.norm()) << path;
+      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(M).info(), Eigen::Success) << path;
+      // the base's linear rows are the linear momentum: the mass times the CoM Jacobian
+      EXPECT_LT((M.topRows(3) - m.mass() * J).norm(), 1e-10 * m.mass()) << path;
+      // a joint's diagonal entry: everything beyond it, turned about its axis as one body
+      for (int k = 0; k < m.nq(); ++k) {
+        const RobotJoint& j = m.qJoint(k);
+        const Eigen::Vector3d a = d.axis[m.links()[j.child].parent_joint], o = d.pose[j.child].translation();
+        double I = 0.0;
+        for (int l = 0; l < static_cast<int>(m.links().size()); ++l) {
+          int u = l;
+          while (u > j.child) u = m.parentLink(u);
+          if (u != j.child) continue;
+          const RobotLink& L = m.links()[l];
+          const Eigen::Matrix3d& R = d.pose[l].linear();
+          I += a.dot(R * L.inertia * R.transpose() * a) + L.mass * (d.pose[l] * L.com - o).cross(a).squaredNorm();
+        }
+        EXPECT_NEAR(M(6 + k, 6 + k), I, 1e-10 * (1 + I)) << path << " " << j.name;
       }
     }
   }

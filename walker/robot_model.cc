@@ -256,4 +256,17 @@ void comJacobian(const RobotModel& m, RobotData& d) {
   }
 }
 
+Eigen::MatrixXd massMatrix(const RobotModel& m, RobotData& d) {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(m.nv(), m.nv());
+  for (size_t k = 0; k < m.links().size(); ++k) {
+    const RobotLink& l = m.links()[k];
+    if (l.mass <= 0.0) continue;
+    frameJacobian(m, d, static_cast<int>(k), l.com);
+    const Eigen::Matrix3d& R = d.pose[k].linear();
+    M.noalias() += l.mass * d.J.topRows<3>().transpose() * d.J.topRows<3>();
+    M.noalias() += d.J.bottomRows<3>().transpose() * (R * l.inertia * R.transpose()) * d.J.bottomRows<3>();
+  }
+  return M;
+}
+
 }  // namespace walker

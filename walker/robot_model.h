@@ -101,5 +101,9 @@ const Eigen::Vector3d& centerOfMass(const RobotModel& m, RobotData& d);
 void frameJacobian(const RobotModel& m, RobotData& d, int link, const Eigen::Vector3d& p_local);
 // d.Jcom: the CoM Jacobian (after FK and centerOfMass).
 void comJacobian(const RobotModel& m, RobotData& d);
+// The joint-space inertia matrix (nv x nv, the floating base's 6 first) in the posture of the
+// last forwardKinematics: the sum over links of m Jv'Jv + Jw' I_world Jw at each link's CoM
+// (d.J is overwritten). Not for the control loop: it allocates and costs nv^2 per link.
+Eigen::MatrixXd massMatrix(const RobotModel& m, RobotData& d);
 
 }  // namespace walker
