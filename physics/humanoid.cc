@@ -85,6 +85,23 @@ class LegDamper : public btMultiBodyJointMotor {
 // The largest rate dt M^-1 Kd (or dt^2 M^-1 Kp) the explicit servo off the legs may have: half of
 // what a step can take before it rings at half the step's rate
 constexpr double kMaxServoRate = 1.0;
+// The largest rate dt^2 M^-1 Kp of a leg (4 rings): our humanoid's legs are at 2.1
+constexpr double kMaxLegStiffnessRate = 2.5;
+
+// Scales `gain` over `joints` (q indices) down together until the largest rate of h M^-1 K there
+// is at most `most`; Mi is M^-1 (the floating base's 6 first). That rate is the largest
+// eigenvalue of the symmetric K^1/2 M^-1 K^1/2, times h.
+void capRate(const Eigen::MatrixXd& Mi, const std::vector<int>& joints, double h, double most, Eigen::VectorXd& gain) {
+  const int n = static_cast<int>(joints.size());
+  if (n == 0) return;
+  Eigen::MatrixXd S(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      S(a, b) = std::sqrt(gain[joints[a]] * gain[joints[b]]) * Mi(6 + joints[a], 6 + joints[b]);
+  const double rate = h * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  if (rate > most)
+    for (int k : joints) gain[k] *= most / rate;
+}
 
 }  // namespace
 
@@ -218,12 +235,16 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   kp_.resize(nq);
   kd_.resize(nq);
   std::vector<bool> leg(nq, false);  // on the chain from the base to a foot
+  std::vector<int> legs[2];          // the q indices of each foot's chain
   for (int k = 0; k < nq; ++k) {
     const walker::RobotJoint& j = m.qJoint(k);
     mb_->setJointPos(j.child - 1, q0[k]);
     for (int f = 0; f < 2; ++f)
       for (int l = feet[f]; l > 0; l = m.parentLink(l))
-        if (l == j.child) leg[k] = true;
+        if (l == j.child) {
+          leg[k] = true;
+          legs[f].push_back(k);
+        }
     kp_[k] = leg[k] ? p.kp_leg : p.kp_other;
     kd_[k] = leg[k] ? p.kd_leg : p.kd_other;
   }
@@ -264,27 +285,13 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     std::vector<int> off;
     for (int k = 0; k < nq; ++k)
       if (!leg[k]) off.push_back(k);
-    if (!off.empty()) {
-      const Eigen::MatrixXd Mi = walker::massMatrix(m, d).inverse();
-      const int no = static_cast<int>(off.size());
-      Eigen::MatrixXd Mo(no, no);
-      for (int a = 0; a < no; ++a)
-        for (int b = 0; b < no; ++b) Mo(a, b) = Mi(6 + off[a], 6 + off[b]);
-      // the largest rate of h M^-1 K: that of the symmetric K^1/2 M^-1 K^1/2, times h
-      const auto rate = [&](const Eigen::VectorXd& gain, double h) {
-        Eigen::VectorXd s(no);
-        for (int a = 0; a < no; ++a) s[a] = std::sqrt(gain[off[a]]);
-        return h * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s.asDiagonal() * Mo * s.asDiagonal(),
-                                                                 Eigen::EigenvaluesOnly)
-                       .eigenvalues()
-                       .maxCoeff();
-      };
-      const double rd = rate(kd_, p.dt), rp = rate(kp_, p.dt * p.dt);
-      for (int k : off) {
-        if (rd > kMaxServoRate) kd_[k] *= kMaxServoRate / rd;
-        if (rp > kMaxServoRate) kp_[k] *= kMaxServoRate / rp;
-      }
-    }
+    const Eigen::MatrixXd Mi = walker::massMatrix(m, d).inverse();
+    capRate(Mi, off, p.dt, kMaxServoRate, kd_);
+    capRate(Mi, off, p.dt * p.dt, kMaxServoRate, kp_);
+    // A leg's stiffness is explicit too (its damping is the implicit motors'): with its foot in
+    // the air, the light foot rings on the ankle past a rate of 4. Ours is at 2.1; a 0.6 m
+    // robot's was at 12, and its stance foot rang itself off the ground.
+    for (int f = 0; f < 2; ++f) capRate(Mi, legs[f], p.dt * p.dt, kMaxLegStiffnessRate, kp_);
   }
   for (const auto& g : p.joint_gains) {
     kp_[g.q] = g.kp;

@@ -190,6 +190,9 @@ TEST(Physics, ASmallRobotsArmsDoNotRingAndItsFeetStayQuiet) {
   const int elbow = sb.r.model.joints()[sb.r.model.jointIndex("l_elbow")].q;
   ASSERT_GE(elbow, 0);
   EXPECT_LT(h.kd()[elbow], 0.25 * sb.params.kd_other);  // the arms' damping scaled down together
+  // and each leg's stiffness (its ankle's light foot, in the air, rang at 12 times the rate ours has)
+  const int ankle = sb.r.model.joints()[sb.r.model.jointIndex("l_ankle_pitch")].q;
+  EXPECT_LT(h.kp()[ankle], 0.25 * sb.params.kp_leg);
   h.setStanding(true);
   h.setTargets(sb.r.half_sitting, Eigen::VectorXd::Zero(sb.r.model.nq()));
   double worst = 0.0, swap = 0.0, last = 0.0;

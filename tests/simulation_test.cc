@@ -98,10 +98,15 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   // 5 mm of the measured CoM's ground projection on every tick (from the first second; after
   // a stop, from 1.5 s after the last landing): no contact chatter (physics::Humanoid::
   // setStanding). Measured: 0.2-0.3 mm, against 6 cm before the legs' damping was solved soft.
-  for (const char* robot : {"walksim_humanoid", "walksim_meshbot"}) {
-    const RobotDescription r = loadRobot(robot == std::string("walksim_humanoid")
-                                             ? defaultRobotPath()
-                                             : std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml");
+  // The small robot (0.6 m, tests/assets/small_biped.*) too: before the servo's gains were
+  // capped by the rates of the robot's inertia matrix, its arms and its feet rang on their
+  // joints at 500 Hz, and it fell on its first step.
+  for (const char* robot : {"walksim_humanoid", "walksim_meshbot", "small_biped"}) {
+    const std::string name = robot;
+    const RobotDescription r = loadRobot(name == "walksim_humanoid" ? defaultRobotPath()
+                                         : name == "walksim_meshbot"
+                                             ? std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml"
+                                             : std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/small_biped.yaml");
     const walker::WalkerParams p = paramsFor(&r);
     Simulation sim(&r, p);
     double worst_standing = 0, worst_stopped = 0;
