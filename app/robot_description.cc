@@ -107,6 +107,13 @@ void readServo(const YAML::Node& s, RobotDescription& r) {
   if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "servo: expected a map of gains");
   for (const auto& kv : s) {
     const std::string k = kv.first.as<std::string>();
+    if (k == "walking_damping") {  // the legs' implicit damping while walking: hard or soft
+      const std::string v = kv.second.IsScalar() ? kv.second.as<std::string>() : "";
+      if (v != "hard" && v != "soft")
+        throw walker::RobotModelError(at(p, kv.second) + "servo.walking_damping: expected hard or soft");
+      r.physics.soft_walking_damping = v == "soft";
+      continue;
+    }
     if (k == "joints") {  // per-joint gains: {name: [kp, kd]}
       for (const auto& jv : kv.second) {
         const std::string jn = jv.first.as<std::string>();
@@ -126,7 +133,7 @@ void readServo(const YAML::Node& s, RobotDescription& r) {
     readNumber(p, "servo", kv.first, kv.second,
                {{"kp_leg", &sv.kp_leg}, {"kd_leg", &sv.kd_leg}, {"kp_other", &sv.kp_other},
                 {"kd_other", &sv.kd_other}, {"motor_damping", &sv.motor_damping}},
-               "joints");
+               "joints, walking_damping");
   }
 }
 

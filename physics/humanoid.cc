@@ -348,7 +348,7 @@ void Humanoid::step() {
     const walker::RobotJoint& j = m_.qJoint(k);
     LegDamper* motor = w_impl_->motors[k].get();
     double t = tauff_[k] + kp_[k] * (qref_[k] - q_[k]) + (motor ? 0.0 : kd_[k] * (dqref_[k] - dq_[k]));
-    if (motor) motor->setTarget(dqref_[k], standing_);
+    if (motor) motor->setTarget(dqref_[k], standing_ || p_.soft_walking_damping);
     if (j.effort > 0) t = std::clamp(t, -j.effort, j.effort);
     tau_[k] = t;
     mb_->addJointTorque(j.child - 1, t);

@@ -39,6 +39,10 @@ struct PhysicsParams {
   // fraction of the velocity error each step (0: off; the explicit kd then applies alone;
   // the other joints always have the explicit kd); solved soft while standing (setStanding)
   double motor_damping = 0.0;
+  // that damping solved soft while walking too, not only standing: a light robot's hard rows
+  // trade impulses through the ground in double support until its soles bounce off it (a
+  // 0.6 m robot falls within 7 steps with them, and walks every unpushed session without)
+  bool soft_walking_damping = false;
   // compliant contact (a rubber sole): stiffness [N/m] and damping [Ns/m] of each contact
   // point; 0: Bullet's rigid contact
   double contact_stiffness = 0.0;

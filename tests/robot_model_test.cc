@@ -302,6 +302,11 @@ TEST(RobotDescription, PerJointServoGains) {
   EXPECT_EQ(r.physics.joint_gains[0].kp, 900);
   EXPECT_EQ(r.physics.joint_gains[0].kd, 7);
   EXPECT_EQ(mb.error("servo: {joints: {elbow: [1, 1]}}\n"), mb.yaml() + ":6: servo.joints: no actuated joint 'elbow'");
+  // the legs' damping while walking: hard unless the description says soft
+  EXPECT_FALSE(r.physics.soft_walking_damping);
+  EXPECT_TRUE(mb.load("servo: {walking_damping: soft}\n").physics.soft_walking_damping);
+  EXPECT_FALSE(mb.load("servo: {walking_damping: hard}\n").physics.soft_walking_damping);
+  EXPECT_EQ(mb.error("servo: {walking_damping: mushy}\n"), mb.yaml() + ":6: servo.walking_damping: expected hard or soft");
 }
 
 TEST(RobotDescription, ContactParametersAndTheirErrors) {

@@ -131,6 +131,34 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   }
 }
 
+TEST(Simulation, ASmallRobotWithSoftWalkingDampingWalksForwardSidewaysAndTurning) {
+  // The 0.6 m robot (tests/assets/small_biped.*) with `servo: {walking_damping: soft}`: its
+  // legs' damping solved soft while walking too (hard, its soles bounce in double support and
+  // it falls within 7 steps). Forward at 0.2 m/s for 8 s, sideways, turning, 4 s each: no
+  // fall, every landing within 2 cm of its plan.
+  RobotDescription r = loadRobot(std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/small_biped.yaml");
+  r.physics.soft_walking_damping = true;
+  const walker::WalkerParams p = paramsFor(&r);
+  Simulation sim(&r, p);
+  int landings = 0;
+  for (int64_t n = 0; n <= 16000; ++n) {
+    const double t = sim.nextTime();
+    const walker::VelocityCommand c = t < 8.0 ? walker::VelocityCommand{0.2, 0.0, 0.0}
+                                      : t < 12.0 ? walker::VelocityCommand{0.0, 0.08, 0.0}
+                                                : walker::VelocityCommand{0.0, 0.0, 0.3};
+    const Tick& tick = sim.step(c);
+    ASSERT_FALSE(sim.fallen()) << "tick " << n;
+    for (size_t k = sim.walker().footsteps().size() - tick.landed; k < sim.walker().footsteps().size(); ++k) {
+      const walker::Footstep& planned = sim.walker().footsteps()[k];
+      const Eigen::Vector3d& m = sim.landings()[k];
+      EXPECT_LT(std::hypot(m.x() - planned.x, m.y() - planned.y), 0.02) << "step " << k;
+      ++landings;
+    }
+  }
+  EXPECT_GE(landings, 18);
+  EXPECT_GT(sim.measured().com.y(), 0.05);  // it went sideways
+}
+
 // The height of leg f's hip above its sole in half-sitting.
 double hipHeight(const RobotDescription& r, int f) {
   walker::RobotData d(r.model);
