@@ -29,6 +29,7 @@ struct Walk {
   double worst_cop_sample = -1.0;   // at sample instants, in the polygon the QP enforced
   double worst_cop_between = -1.0;  // at every tick, in the hull of the feet on the ground
   int solves = 0, failures = 0;
+  std::vector<int> iterations;  // of the translation QP, per sample
   int structured = 0, structurable = 0;  // solves on the two-axis path, of those that could be
   double worst_dense_gap = 0.0;          // |x - x of the dense path on the same QP|, relative
   std::vector<WalkerEvent> events;
@@ -51,6 +52,7 @@ Walk walk(const walksim::Session& s, const WalkerParams& p = {}) {
     w.worst_cop_between = std::max(w.worst_cop_between, r.copOutside(pg.copPolygons()));
     if (n % tps != 0) continue;
     ++w.solves;
+    w.iterations.push_back(pg.lastSample().iterations);
     const auto& res = pg.translation().result();
     if (res.status == QpStatus::Optimal) {
       const QpProblem& qp = pg.translation().problem();
@@ -109,6 +111,20 @@ TEST_P(EverySession, PaperConstraintsHoldAndEveryQpIsOptimal) {
   EXPECT_LT(w.worst_dense_gap, 1e-8) << "the two-axis and the dense path disagree";
   EXPECT_LT(w.worst_cop_sample, 1e-6) << "CoP outside its polygon at a sample instant";
   EXPECT_LT(w.worst_cop_between, 0.01) << "CoP more than 1 cm outside the feet between samples";
+  {
+    int most = 0, total = 0;
+    const int period = 2 * p.samplesPerStep();
+    for (size_t i = 0; i < w.iterations.size(); ++i) {
+      total += w.iterations[i];
+      if (static_cast<int>(i) >= period) most = std::max(most, w.iterations[i]);
+    }
+    // the hot start's guess (the last set shifted, or the one of a period ago) is good after
+    // command changes and steps too: once the first period is walked, no QP needs more than
+    // 16 iterations (they needed up to 29, the shifted set missing the rows of the samples
+    // entering the horizon and the periodic one following the old command), 2.5 on average
+    EXPECT_LE(most, 16) << "translation QP iterations after the first gait period";
+    EXPECT_LE(total, 2.5 * static_cast<double>(w.iterations.size())) << "translation QP iterations on average";
+  }
   for (const Tick& t : w.ticks) {
     ASSERT_TRUE(t.r.com.allFinite() && t.r.cop.allFinite());
     // orientation limits (30)-(31), checked at every tick with a small interpolation slack

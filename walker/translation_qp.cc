@@ -23,7 +23,7 @@ TranslationQp::TranslationQp(const WalkerParams& p, const JerkIntegration& m, co
   // reserved once, so that carrying them over never allocates
   const size_t most = static_cast<size_t>(4 * m.N + 1);
   warm_.reserve(most);
-  shifted_.reserve(most);
+  shifted_.reserve(2 * most);  // and the rows guessed for the samples that enter the horizon
   history_.resize(static_cast<size_t>(2 * p.samplesPerStep()));
   for (GaitMemory& g : history_) {
     g.pattern.reserve(static_cast<size_t>(m.N + 1));
@@ -245,6 +245,9 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   const int N = m_.N, m = pv.steps();
   // hot start: the last active set, CoP rows moved one sample earlier, placement rows one
   // footstep earlier when a step was taken in between
+  pattern_.resize(N + 1);
+  for (int j = 0; j <= N; ++j)
+    pattern_[j] = 4 * pv.column[j] + 2 * static_cast<int>(pv.state[j].foot) + static_cast<int>(pv.state[j].phase);
   shifted_.clear();
   const int ds = static_cast<int>(pv.sample - prev_sample_);
   const int dk = static_cast<int>(pv.state[0].step_number - prev_step_);
@@ -268,17 +271,26 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
       continue;  // bounds are rebuilt every sample
     }
     shifted_.push_back(2 * row + side);
+    // the samples that entered the horizon's end: the edges of the last sample before them,
+    // while they have the same support (the CoP stays on the same edge as the step goes on)
+    if (row < 4 * N && row >= 4 * (N - 1 - ds) && ds > 0)
+      for (int j = N - ds; j < N; ++j)
+        if (pattern_[j + 1] == pattern_[N - ds]) shifted_.push_back(2 * (row + 4 * (j - (N - 1 - ds))) + side);
   }
   // the gait is periodic: the QP one period (two steps) ago had the same preview pattern, and
   // its final active set is the better guess where the shifted one is worst -- right after a
   // step, when a new footstep enters the horizon and the binding CoP edges move. It is taken
-  // whenever that pattern is the same as now, else the shifted set
+  // when that pattern is the same as now (and see below), else the shifted set
   const int period = 2 * p_.samplesPerStep();
-  pattern_.resize(N + 1);
-  for (int j = 0; j <= N; ++j)
-    pattern_[j] = 4 * pv.column[j] + 2 * static_cast<int>(pv.state[j].foot) + static_cast<int>(pv.state[j].phase);
   GaitMemory& ago = history_[static_cast<size_t>(pv.sample % period)];
-  const bool periodic = ago.sample == pv.sample - period && ago.mA == qp_.mA() && ago.pattern == pattern_;
+  // Mid-step, a period-old set made for another reference (a command that changed since)
+  // is a worse guess than the last QP's own set: that one already follows the new command.
+  // At a step the last set names the old support's rows, and the periodic one is kept.
+  const Eigen::Vector3d reference(in.vref.x(), in.vref.y(), yaw.trunk[N] - yaw.trunk[0]);
+  const bool same_reference = (ago.reference - reference).cwiseAbs().maxCoeff() < kSameReference;
+  const bool new_support = dk != 0 || m != prev_m_;
+  const bool periodic = ago.sample == pv.sample - period && ago.mA == qp_.mA() && ago.pattern == pattern_ &&
+                        (same_reference || new_support);
   if (periodic) shifted_ = ago.active;
   solver_.solve(qp_, shifted_, res_);
   out.iterations = res_.iterations;
@@ -323,6 +335,7 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
     ago.mA = qp_.mA();
     ago.pattern = pattern_;
     ago.active = res_.active;
+    ago.reference = reference;
   } else {
     ago.sample = -1;
   }

@@ -60,6 +60,8 @@ class TranslationQp {
   enum class Terminal { Hard, Soft, None };
   static constexpr double kSoftLinear = 1e4, kSoftQuadratic = 1e6;  // per metre outside
   static constexpr double kLeastFootstepWeight = 1e-6;
+  // references (m/s, and rad of trunk turn over the horizon) this close are the same command
+  static constexpr double kSameReference = 0.01;
   void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, Terminal terminal);
   void supportRows(int row0, int basis, const ConvexPolygon& poly, double yaw,
                    const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u, double px0, double py0,
@@ -89,6 +91,7 @@ class TranslationQp {
     int64_t sample = -1;
     int mA = 0;
     std::vector<int> pattern, active;
+    Eigen::Vector3d reference{0, 0, 0};  // vref, and the trunk's turn over the horizon
   };
   std::vector<GaitMemory> history_;  // one per sample of a gait period, by sample mod period
   std::vector<int> pattern_;
