@@ -250,29 +250,17 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   }
   // The explicit PD of a joint off the legs is stable at dt only for a load heavy enough:
   // kd dt / I and kp dt^2 / I below 1/2, I being the inertia of everything beyond the joint
-  // about its axis (a 0.2 kg finger has 1e-5 kg m^2: kd at most 0.005). The default gains are
+  // about its axis (a 0.2 kg finger has 1e-5 kg m^2: kd at most 0.005) -- the joint's diagonal
+  // entry of the inertia matrix M (for a slider, the mass it carries). The default gains are
   // capped there joint by joint; the legs have the implicit damping (motor_damping), and a
   // description's per-joint gains are taken as given.
   {
     walker::RobotData d(m);
     walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), q0, d);
-    std::vector<char> beyond(links.size());  // the joint's child link and its descendants
+    const Eigen::MatrixXd M = walker::massMatrix(m, d);
     for (int k = 0; k < nq; ++k) {
       if (leg[k]) continue;
-      const walker::RobotJoint& j = m.qJoint(k);
-      const Eigen::Vector3d a = d.axis[links[j.child].parent_joint], o = d.pose[j.child].translation();
-      double I = 0.0;  // about the axis; for a slider, the mass it carries
-      // links come after their parents (RobotModel's order): one pass marks the subtree
-      for (int l = j.child; l < static_cast<int>(links.size()); ++l) {
-        const int up = m.parentLink(l);
-        beyond[l] = l == j.child || (up >= j.child && beyond[up]);
-        if (!beyond[l]) continue;
-        const Eigen::Matrix3d& R = d.pose[l].linear();
-        const Eigen::Vector3d r = d.pose[l] * links[l].com - o;
-        I += j.type == walker::RobotJoint::Type::Prismatic
-                 ? links[l].mass
-                 : a.dot(R * links[l].inertia * R.transpose() * a) + links[l].mass * r.cross(a).squaredNorm();
-      }
+      const double I = M(6 + k, 6 + k);
       kd_[k] = std::min(kd_[k], 0.5 * I / p.dt);
       kp_[k] = std::min(kp_[k], 0.5 * I / (p.dt * p.dt));
     }
@@ -285,7 +273,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     std::vector<int> off;
     for (int k = 0; k < nq; ++k)
       if (!leg[k]) off.push_back(k);
-    const Eigen::MatrixXd Mi = walker::massMatrix(m, d).inverse();
+    const Eigen::MatrixXd Mi = M.inverse();
     capRate(Mi, off, p.dt, kMaxServoRate, kd_);
     capRate(Mi, off, p.dt * p.dt, kMaxServoRate, kp_);
     // A leg's stiffness is explicit too (its damping is the implicit motors'): with its foot in

@@ -2,6 +2,7 @@
 // itself; in physics the robot walks on the plan, pushes act, a fall is flagged once, and two
 // runs are the same bit for bit.
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -101,12 +102,11 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   // The small robot (0.6 m, tests/assets/small_biped.*) too: before the servo's gains were
   // capped by the rates of the robot's inertia matrix, its arms and its feet rang on their
   // joints at 500 Hz, and it fell on its first step.
-  for (const char* robot : {"walksim_humanoid", "walksim_meshbot", "small_biped"}) {
-    const std::string name = robot;
-    const RobotDescription r = loadRobot(name == "walksim_humanoid" ? defaultRobotPath()
-                                         : name == "walksim_meshbot"
-                                             ? std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml"
-                                             : std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/small_biped.yaml");
+  const std::string src = WALKSIM_SOURCE_DIR;
+  for (const std::string& path : {defaultRobotPath(), src + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml",
+                                  src + "/tests/assets/small_biped.yaml"}) {
+    const std::string robot = std::filesystem::path(path).stem().string();
+    const RobotDescription r = loadRobot(path);
     const walker::WalkerParams p = paramsFor(&r);
     Simulation sim(&r, p);
     double worst_standing = 0, worst_stopped = 0;

@@ -251,6 +251,7 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   shifted_.clear();
   const int ds = static_cast<int>(pv.sample - prev_sample_);
   const int dk = static_cast<int>(pv.state[0].step_number - prev_step_);
+  const int last = N - ds;  // where the last sample of the previous horizon is now
   const int prev_ncop = 4 * N;
   const int prev_rows = prev_ncop + 5 * prev_m_;
   const int nterm = qp_.mA() - 4 * N - 5 * m;  // 4 with the terminal rows, else 0
@@ -271,11 +272,12 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
       continue;  // bounds are rebuilt every sample
     }
     shifted_.push_back(2 * row + side);
-    // the samples that entered the horizon's end: the edges of the last sample before them,
-    // while they have the same support (the CoP stays on the same edge as the step goes on)
-    if (row < 4 * N && row >= 4 * (N - 1 - ds) && ds > 0)
-      for (int j = N - ds; j < N; ++j)
-        if (pattern_[j + 1] == pattern_[N - ds]) shifted_.push_back(2 * (row + 4 * (j - (N - 1 - ds))) + side);
+    // the samples that entered the horizon's end (last + 1 .. N) get the edges of the old end,
+    // now sample `last`, while their support is the same (the CoP stays on its edge as the step
+    // goes on)
+    if (row >= 4 * (last - 1) && row < 4 * last)
+      for (int j = last + 1; j <= N; ++j)
+        if (pattern_[j] == pattern_[last]) shifted_.push_back(2 * (row + 4 * (j - last)) + side);
   }
   // the gait is periodic: the QP one period (two steps) ago had the same preview pattern, and
   // its final active set is the better guess where the shifted one is worst -- right after a
