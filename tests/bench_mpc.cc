@@ -2,8 +2,9 @@
 // solve) in steady walking at 0.2 m/s, straight and turning, for N = 16, 32, 64; and, as the floor, one dense
 // Cholesky factorisation and solve of the same unconstrained translation Hessian.
 // And the whole QP sequence of three shipped sessions (Fig. 3, Fig. 4 fast, Fig. 6), open loop,
-// each QP hot-started as the walker does: per-QP median and p99 of the translation QP solve,
-// of the whole MPC sample, and of a plain Cholesky solve of the same Hessian in the same run.
+// each QP hot-started as the walker does: median and p99 of the translation QP solve, of the
+// whole MPC sample, and of a plain Cholesky solve of the same Hessian in the same run.
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -77,10 +78,15 @@ void CholeskyFloor(benchmark::State& st) {
 }
 BENCHMARK(CholeskyFloor)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
 
+// Two summaries of the same timings. Per QP (the measure, robust to a loaded
+// machine): each QP of the session timed in every run, its median over the runs, then the
+// median and p99 of those medians over the session's QPs. Pooled: every solve of every run in
+// one distribution, the machine's own jitter (interrupts, another process) included.
 void SessionQps(benchmark::State& st, const char* session) {
   const walksim::Session s = walksim::loadSession(std::string(WALKSIM_SOURCE_DIR) + "/assets/sessions/" + session + ".yaml");
   const walker::WalkerParams p;
-  telemetry::TimingStats qp, mpc, llt_us, iters;  // exact below 8192 samples (30 runs of 201 QPs: 6030)
+  telemetry::TimingStats qp, mpc, llt_us, iters;  // pooled: exact below 8192 samples (30 runs of 201 QPs: 6030)
+  std::vector<std::vector<double>> by_qp[3];     // per QP index: its timings over the runs (qp, mpc, llt)
   for (auto _ : st) {
     walker::PatternGenerator pg(p);
     walksim::SessionPlayer player(s, p.control_dt);
@@ -88,25 +94,44 @@ void SessionQps(benchmark::State& st, const char* session) {
     const int tps = p.ticksPerSample();
     Eigen::LLT<Eigen::MatrixXd> llt;
     Eigen::VectorXd x;
+    size_t i = 0;
     for (int64_t n = 0; n <= ticks; ++n) {
       pg.setCommand(player.commandAt(n * p.control_dt));
       const auto t0 = std::chrono::steady_clock::now();
       pg.tick();
       const auto t1 = std::chrono::steady_clock::now();
       if (n % tps != 0) continue;
-      mpc.add(std::chrono::duration<double, std::micro>(t1 - t0).count());
-      qp.add(pg.lastQpMicroseconds());
-      iters.add(pg.lastSample().iterations);
       const walker::QpProblem& q = pg.translation().problem();
       const auto c0 = std::chrono::steady_clock::now();
       llt.compute(q.Q);
       x = llt.solve(-q.p);
       benchmark::DoNotOptimize(x.data());
-      llt_us.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
+      const double t[3] = {pg.lastQpMicroseconds(), std::chrono::duration<double, std::micro>(t1 - t0).count(),
+                           std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count()};
+      qp.add(t[0]);
+      mpc.add(t[1]);
+      llt_us.add(t[2]);
+      iters.add(pg.lastSample().iterations);
+      for (int k = 0; k < 3; ++k) {
+        if (by_qp[k].size() <= i) by_qp[k].emplace_back();
+        by_qp[k][i].push_back(t[k]);
+      }
+      ++i;
     }
   }
-  st.counters["qps"] = static_cast<double>(qp.count());
-  for (auto [name, stats] : {std::pair{"qp", &qp}, {"mpc", &mpc}, {"llt", &llt_us}, {"iters", &iters}}) {
+  st.counters["qps"] = static_cast<double>(by_qp[0].size());
+  const char* names[3] = {"qp", "mpc", "llt"};
+  for (int k = 0; k < 3; ++k) {
+    telemetry::TimingStats medians;
+    for (std::vector<double>& v : by_qp[k]) {
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+      medians.add(v[v.size() / 2]);
+    }
+    const nlohmann::json j = medians.json();
+    st.counters[std::string(names[k]) + "_median_us"] = j["median"].get<double>();
+    st.counters[std::string(names[k]) + "_p99_us"] = j["p99"].get<double>();
+  }
+  for (auto [name, stats] : {std::pair{"qp_pooled", &qp}, {"mpc_pooled", &mpc}, {"llt_pooled", &llt_us}, {"iters", &iters}}) {
     const nlohmann::json j = stats->json();
     const std::string unit = std::string(name) == "iters" ? "" : "_us";
     st.counters[std::string(name) + "_median" + unit] = j["median"].get<double>();

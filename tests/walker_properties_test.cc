@@ -175,6 +175,21 @@ TEST(WalkerBehaviour, TracksTwentyCentimetresPerSecondExactly) {
   EXPECT_GT(checked, 300);
 }
 
+TEST(WalkerBehaviour, TheFirstStepsFromRestNeedFewQpIterations) {
+  // The start of a walk, where the hot start has no gait period to look back on: the shifted
+  // guess carries over the first sample's CoP edge, which holds most of the right rows off
+  // (negative multipliers). Dropping the most negative one first cost 18-20 iterations at the
+  // first step (QPs 3-4) in every session that starts walking from rest; the freeing drop
+  // takes the wrong row out first.
+  for (const char* session : {"paper-fig3.yaml", "paper-fig4-slow.yaml", "paper-fig4-fast.yaml", "push-forward.yaml",
+                              "paper-fig6-turn-in-place.yaml"}) {
+    const Walk w = walk(walksim::loadSession(kSessions + session));
+    const int period = 2 * WalkerParams{}.samplesPerStep();
+    ASSERT_GT(static_cast<int>(w.iterations.size()), period);
+    for (int i = 1; i < period; ++i) EXPECT_LE(w.iterations[i], 11) << session << ": QP " << i;
+  }
+}
+
 TEST(WalkerBehaviour, SaturatesAnUnreachableSpeedSafely) {
   const Walk w = walk(walksim::loadSession(kSessions + "paper-fig4-fast.yaml"));
   const double v = (w.ticks[9000].r.com[0] - w.ticks[5000].r.com[0]) / 4.0;

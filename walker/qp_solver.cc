@@ -1,5 +1,6 @@
 #include "walker/qp_solver.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Jacobi>
@@ -307,6 +308,44 @@ void QpSolver::dropFromFactor(int pos) {
   --k_;
 }
 
+// The guessed row whose drop leaves the least negative multiplier mass: `worst` (the most
+// negative) unless one of the rows with the largest multipliers -- the likely wrong ones --
+// frees strictly more. Dropping row j from the equality-constrained subproblem moves the
+// others' multipliers to lambda_i - lambda_j s_i / s_j, s = S^-1 e_j = Rs^-1 Rs^-T e_j.
+int QpSolver::freeingDrop(int worst) {
+  const int k = k_;
+  const auto Rs = Rs_.topLeftCorner(k, k).triangularView<Eigen::Upper>();
+  const auto negativeMassWithout = [&](int j) {
+    auto s = v_.head(k);
+    s.setZero();
+    s[j] = 1.0;
+    Rs.transpose().solveInPlace(s);
+    Rs.solveInPlace(s);
+    const double f = lam_[j] / s[j];
+    double mass = 0.0;
+    for (int i = 0; i < k; ++i)
+      if (i != j && !fixed_[W_[i]]) mass += std::min(0.0, lam_[i] - f * s[i]);
+    return mass;
+  };
+  double best = negativeMassWithout(worst);
+  // the candidates: the kFreeingCandidates largest positive multipliers, largest first
+  std::array<int, kFreeingCandidates> cand;
+  for (int c = 0; c < kFreeingCandidates; ++c) {
+    cand[c] = -1;
+    for (int j = 0; j < k; ++j) {
+      if (fixed_[W_[j]] || !(lam_[j] > 0.0) || std::find(cand.begin(), cand.begin() + c, j) != cand.begin() + c) continue;
+      if (cand[c] < 0 || lam_[j] > lam_[cand[c]]) cand[c] = j;
+    }
+    if (cand[c] < 0) break;
+    const double mass = negativeMassWithout(cand[c]);
+    if (mass > best * (1.0 - 1e-9)) {  // strictly less negative mass than the best so far
+      best = mass;
+      worst = cand[c];
+    }
+  }
+  return worst;
+}
+
 // The active set in the caller's numbering; an equality-like row or bound is reported on the
 // side whose multiplier is non-negative.
 void QpSolver::exportActiveSet(QpResult& out) const {
@@ -414,24 +453,35 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
     warmIds_.push_back(id);
     ++kw;
   }
-  if (kw > 0) {
+  // A guess can be dependent (the walker's can hold more rows on one axis than that axis has
+  // variables): the block is then made again without the row whose pivot revealed it -- the
+  // first one, dependent on those before it -- a few times before the rows are entered one by one.
+  for (int attempt = 0; kw > 0 && !warmed; ++attempt) {
     auto Wn = Wm_.middleCols(k_, kw).topRows(n);
     auto X = Rs_.block(0, k_, k_, kw);
     auto S = Rs_.block(k_, k_, kw, kw);
     sp.block(warmIds_, Wn, X, S);
-    // S = Wn'Wn - X'X with X = Rs^-T W'Wn (its upper triangle), then S = U'U in place; a
-    // pivot that reveals a dependent guess refuses the block
+    // S = Wn'Wn - X'X with X = Rs^-T W'Wn (its upper triangle), then S = U'U in place
     if (k_ > 0) {
       Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(X);
       S.selfadjointView<Eigen::Upper>().rankUpdate(X.transpose(), -1.0);
     }
-    bool ok = Eigen::internal::llt_inplace<double, Eigen::Upper>::blocked(S) < 0;
-    for (int j = 0; j < kw && ok; ++j) ok = S(j, j) * S(j, j) > 1e-9 * Wn.col(j).squaredNorm();
-    if (ok) {
+    int bad = static_cast<int>(Eigen::internal::llt_inplace<double, Eigen::Upper>::blocked(S));  // -1: none
+    const int good = bad < 0 ? kw : bad;
+    for (int j = 0; j < good; ++j)
+      if (!(S(j, j) * S(j, j) > 1e-9 * Wn.col(j).squaredNorm())) {
+        bad = j;
+        break;
+      }
+    if (bad < 0) {
       S.triangularView<Eigen::StrictlyLower>().setZero();
       for (int id : warmIds_) W_.push_back(id);
       k_ += kw;
       warmed = true;
+    } else if (attempt < 3) {
+      isActive_[warmIds_[bad]] = 0;
+      warmIds_.erase(warmIds_.begin() + bad);
+      --kw;
     } else {
       // (nearly) dependent guesses: enter them one by one, skipping the dependent ones
       for (int id : warmIds_) isActive_[id] = 0;
@@ -444,13 +494,14 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
         isActive_[id] = 1;
         warmed = true;
       }
+      break;
     }
   }
   if (warmed) {
-    // the subproblem on the guess: lambda = S^-1 (bW - W'y0). The guessed row with the most
-    // negative multiplier is dropped and lambda recomputed until none is negative: an active
-    // set with non-negative multipliers is a start for the dual method. bW - W'y0 only loses
-    // the dropped row's entry, so only the two triangular solves are repeated.
+    // the subproblem on the guess: lambda = S^-1 (bW - W'y0). A guessed row with a negative
+    // multiplier is dropped and lambda recomputed until none is negative: an active set with
+    // non-negative multipliers is a start for the dual method. bW - W'y0 only loses the
+    // dropped row's entry, so only the two triangular solves are repeated.
     const int k0 = k_;
     for (int j = 0; j < k0; ++j) bW_[j] = rhsOf(qp, W_[j]);
     bW_.head(k0).noalias() -= Wm_.leftCols(k0).transpose() * y0_.head(n);
@@ -458,11 +509,20 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
       lam_.head(k_) = bW_.head(k_);
       Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(lam_.head(k_));
       Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().solveInPlace(lam_.head(k_));
-      int worst = -1;
+      int worst = -1, negatives = 0;
       double most = 0.0;
       for (int j = 0; j < k_; ++j)
-        if (!fixed_[W_[j]] && lam_[j] < most) { most = lam_[j]; worst = j; }
+        if (!fixed_[W_[j]] && lam_[j] < 0.0) {
+          ++negatives;
+          if (lam_[j] < most) { most = lam_[j]; worst = j; }
+        }
       if (worst < 0) break;
+      // A few negative multipliers are a few wrong rows: the most negative goes. Many (a third
+      // of the guess or more) are mostly right rows held off by one wrong row with a large
+      // positive multiplier -- at the start of a walk, the first sample's CoP edge carried over
+      // from the last plan; dropping the negative ones would drop right rows in a cascade, the
+      // dual method adding them back one by one. There the row whose drop frees the most goes.
+      if (3 * negatives >= k_) worst = freeingDrop(worst);
       dropFromFactor(worst);
       for (int i = worst; i < k_; ++i) bW_[i] = bW_[i + 1];
     }

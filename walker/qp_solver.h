@@ -6,7 +6,10 @@
 //
 // Dual active-set method of Goldfarb and Idnani (1983), the family the paper's reference [4]
 // recommends for MPC: it needs no feasible starting point, it detects infeasibility as a
-// status, and it is hot-started from a guessed active set (the previous solution's). The
+// status, and it is hot-started from a guessed active set (the previous solution's): the
+// guess enters as one block (a dependent row found by its pivot is left out), then guessed
+// rows with negative multipliers are dropped until none is negative, the start the dual
+// method needs. The
 // active set is factorised in range-space form, W = L^-1 A_W' and W'W = Rs'Rs (Q = LL'),
 // updated as constraints enter and leave, never recomputed: an added constraint costs its
 // L^-1 a (a triangular solve; none on the two-axis path) and two k x k triangular solves, a
@@ -128,6 +131,8 @@ class QpSolver {
   double direction(const Space& sp, int id, const Eigen::Ref<const Eigen::VectorXd>& w);
   bool addToFactor(double rho2);
   void dropFromFactor(int pos);
+  static constexpr int kFreeingCandidates = 4;
+  int freeingDrop(int worst);
 
   void exportActiveSet(QpResult& out) const;
 
