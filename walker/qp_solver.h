@@ -9,9 +9,9 @@
 // status, and it is hot-started from a guessed active set (the previous solution's): the
 // guess enters as one block (a dependent row found by its pivot is left out), then guessed
 // rows with negative multipliers are dropped until none is negative, the start the dual
-// method needs. The
-// active set is factorised in range-space form, W = L^-1 A_W' and W'W = Rs'Rs (Q = LL'),
-// updated as constraints enter and leave, never recomputed: an added constraint costs its
+// method needs. The active set is factorised in range-space form, W = L^-1 A_W' and
+// W'W = Rs'Rs (Q = LL'), updated as
+// constraints enter and leave, never recomputed: an added constraint costs its
 // L^-1 a (a triangular solve; none on the two-axis path) and two k x k triangular solves, a
 // dropped one a few k x k rotations; the Cholesky factor of Q is cached,
 // since the walker's Hessian cycles with the support phases. A Q that is only positive
