@@ -30,6 +30,7 @@ struct Walk {
   double worst_cop_between = -1.0;  // at every tick, in the hull of the feet on the ground
   int solves = 0, failures = 0;
   std::vector<int> iterations;  // of the translation QP, per sample
+  std::vector<bool> factor_hit;  // its Hessian's factor was cached, per sample
   int structured = 0, structurable = 0;  // solves on the two-axis path, of those that could be
   double worst_dense_gap = 0.0;          // |x - x of the dense path on the same QP|, relative
   std::vector<WalkerEvent> events;
@@ -53,6 +54,7 @@ Walk walk(const walksim::Session& s, const WalkerParams& p = {}) {
     if (n % tps != 0) continue;
     ++w.solves;
     w.iterations.push_back(pg.lastSample().iterations);
+    w.factor_hit.push_back(pg.translation().solverStats().factor_hit);
     const auto& res = pg.translation().result();
     if (res.status == QpStatus::Optimal) {
       const QpProblem& qp = pg.translation().problem();
@@ -187,6 +189,20 @@ TEST(WalkerBehaviour, TheFirstStepsFromRestNeedFewQpIterations) {
     const int period = 2 * WalkerParams{}.samplesPerStep();
     ASSERT_GT(static_cast<int>(w.iterations.size()), period);
     for (int i = 1; i < period; ++i) EXPECT_LE(w.iterations[i], 11) << session << ": QP " << i;
+  }
+}
+
+TEST(WalkerBehaviour, AFreshWalkerFindsTheFactorsOfStandingAndOfTheFirstStepsMadeAlready) {
+  // standing and a walk's first gait period go through the same support patterns whatever the
+  // command: the walker makes their factors when it is made (PatternGenerator::prepareStart),
+  // so that none of these QPs makes one in the control loop -- sessions that walk at once, and
+  // ones that stand first and start later
+  for (const char* session : {"paper-fig3.yaml", "paper-fig6-turn-in-place.yaml", "teleop-tour.yaml",
+                              "servo-approach.yaml", "stand.yaml"}) {
+    const Walk w = walk(walksim::loadSession(kSessions + session));
+    const int period = 2 * WalkerParams{}.samplesPerStep();
+    ASSERT_GT(static_cast<int>(w.factor_hit.size()), period);
+    for (int i = 0; i < period; ++i) EXPECT_TRUE(w.factor_hit[i]) << session << ": QP " << i;
   }
 }
 

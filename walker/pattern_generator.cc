@@ -55,6 +55,33 @@ PatternGenerator::PatternGenerator(const WalkerParams& p, const StartPose& start
     footsteps_.push_back(s);
   }
   prev_u_ = Eigen::VectorXd::Zero(2 * p.N);
+  prepareStart();
+}
+
+// Standing, and the support patterns a walk from rest goes through in its first gait period,
+// are the same for any command (the FSM's, from the first sample with a reference): their QP
+// factors are made now, so that the first steps find them cached instead of making each the first time
+// (4-10 us in the control loop). runMpc's inputs as far as the factor depends on them.
+void PatternGenerator::prepareStart() {
+  SupportState s = support_;
+  Preview pv;
+  OrientationPlan yaw;
+  yaw.trunk = yaw.trunk_rate = yaw.foot[0] = yaw.foot[1] = Eigen::VectorXd::Zero(p_.N + 1);
+  TranslationInput in;
+  in.support = ground_[static_cast<int>(s.foot)];
+  in.stopping = true;
+  pv.build(fsm_, s, 0, p_.N, false);  // standing, before any reference
+  tqp_.prepare(pv, yaw, in);
+  in.stopping = false;
+  const int period = 2 * p_.samplesPerStep();
+  for (int64_t i = 0; i < period; ++i) {
+    fsm_.advance(s, i, true);
+    pv.build(fsm_, s, i, p_.N, true);
+    const bool single = s.phase == SupportPhase::Single;
+    in.swing_lands_as_step1 = single && pv.steps() >= 1 && i + pv.step_begin[0] == s.end;
+    in.time_to_touchdown = single ? static_cast<double>(s.start + fsm_.swingSamples() - i) * p_.T : 0.0;
+    tqp_.prepare(pv, yaw, in);
+  }
 }
 
 void PatternGenerator::event(double t, std::string what) {

@@ -149,6 +149,7 @@ class PatternGenerator {
 
  private:
   void runMpc(int64_t i);
+  void prepareStart();
   void interpolate(int64_t n);
   FootPose stanceBeside(Foot stance) const;
   void event(double t, std::string what);

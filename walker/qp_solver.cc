@@ -676,6 +676,12 @@ QpStatus QpSolver::hotThenCold(Space& sp, const QpProblem& qp, const std::vector
   return st;
 }
 
+void QpSolver::prepare(const QpProblem& qp) {
+  const Stats last = stats_;  // the last solve's, unchanged
+  if (qp.structured()) axesFactorOf(qp);
+  stats_ = last;
+}
+
 void QpSolver::solve(const QpProblem& qp, const std::vector<int>& warm, QpResult& out) {
   stats_ = Stats{};
   if (qp.structured()) {

@@ -111,6 +111,9 @@ class QpSolver {
   // Solves qp; `warm` is a guessed active set (e.g. the previous result's `active`).
   // The result is written into `out` (reused storage, no allocation once sizes settle).
   void solve(const QpProblem& qp, const std::vector<int>& warm, QpResult& out);
+  // Makes and caches the factor a solve of qp would need (the two-axis path's), so that the
+  // first solve of a problem with this Hessian and structure finds it; solves nothing.
+  void prepare(const QpProblem& qp);
 
   const Options& options() const { return opt_; }
   const Stats& stats() const { return stats_; }

@@ -239,6 +239,11 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   }
 }
 
+void TranslationQp::prepare(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in) {
+  build(pv, yaw, in, p_.terminal_dcm ? Terminal::Hard : Terminal::None);
+  solver_.prepare(qp_);
+}
+
 void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
                           TranslationSolution& out) {
   build(pv, yaw, in, p_.terminal_dcm ? Terminal::Hard : Terminal::None);

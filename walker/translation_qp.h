@@ -47,6 +47,11 @@ class TranslationQp {
 
   void solve(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
              TranslationSolution& out);
+  // Builds the QP of this preview and caches its factor (QpSolver::prepare), solving nothing
+  // and leaving the hot start's memory as it is. The factor depends on the support pattern,
+  // whether the landing is frozen and whether the walk stops -- not on the state, the yaws or
+  // the command.
+  void prepare(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in);
 
   const QpProblem& problem() const { return qp_; }
   const QpResult& result() const { return res_; }
