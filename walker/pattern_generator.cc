@@ -15,6 +15,12 @@ const WalkerParams& validated(const WalkerParams& p) {
 }  // namespace
 
 namespace {
+// Whether the foot now in the air lands as footstep 1 of the preview: in single support, when
+// the first previewed footstep begins where the present support ends
+bool swingLandsAsStep1(const SupportState& now, const Preview& pv, int64_t i) {
+  return now.phase == SupportPhase::Single && pv.steps() >= 1 && i + pv.step_begin[0] == now.end;
+}
+
 StartPose sideBySide(const WalkerParams& p) {
   StartPose s;
   s.feet[0] = {0.0, p.feet_distance / 2.0, 0.0};
@@ -77,9 +83,9 @@ void PatternGenerator::prepareStart() {
   for (int64_t i = 0; i < period; ++i) {
     fsm_.advance(s, i, true);
     pv.build(fsm_, s, i, p_.N, true);
-    const bool single = s.phase == SupportPhase::Single;
-    in.swing_lands_as_step1 = single && pv.steps() >= 1 && i + pv.step_begin[0] == s.end;
-    in.time_to_touchdown = single ? static_cast<double>(s.start + fsm_.swingSamples() - i) * p_.T : 0.0;
+    in.swing_lands_as_step1 = swingLandsAsStep1(s, pv, i);
+    in.time_to_touchdown =
+        s.phase == SupportPhase::Single ? static_cast<double>(s.start + fsm_.swingSamples() - i) * p_.T : 0.0;
     tqp_.prepare(pv, yaw, in);
   }
 }
@@ -185,8 +191,7 @@ void PatternGenerator::runMpc(int64_t i) {
   const Eigen::Vector2d v = rot2(-trunk_[0]) * Eigen::Vector2d(c_[0][1], c_[1][1]);
   in.vref = Eigen::Vector2d(walk_.vx, walk_.vy) + mean_loop_.update(aim_, walk_, reference, v, p_.T, limits_);
   in.stopping = !reference;
-  const bool single = support_.phase == SupportPhase::Single;
-  in.swing_lands_as_step1 = single && preview_.steps() >= 1 && i + preview_.step_begin[0] == support_.end;
+  in.swing_lands_as_step1 = swingLandsAsStep1(support_, preview_, i);
   Eigen::Vector3d sx(target_.x(), 0, 0), sy(target_.y(), 0, 0);  // swing state now
   if (swinging_) {
     const double tq = (now - plan_tick_) * p_.control_dt;
