@@ -132,7 +132,10 @@ int runSession(const RunOptions& opt) {
   for (int64_t n = 0; n <= ticks && !sim.fallen() && !sim.diverged() && !(n > 0 && StopSignals::received()); ++n) {
     const double t = sim.nextTime();
     while (const SessionEvent* e = player.nextPush(t))  // pushes act on the physics only
-      if (in.robot) sim.push(pushLink(*e, *in.robot), Eigen::Vector3d(e->force[0], e->force[1], e->force[2]), e->push_duration);
+      if (in.robot)
+        sim.push(pushLink(*e, *in.robot),
+                 Eigen::Vector3d(e->force[0], e->force[1], e->force[2]) * (e->per_kg ? in.robot->model.mass() : 1.0),
+                 e->push_duration);
     out.sinks().onTick(sim, sim.step(player.commandAt(t)));
   }
   const int signal = StopSignals::received();

@@ -133,10 +133,16 @@ void readEvent(const std::string& path, const YAML::Node& e, double duration, co
     const YAML::Node push = e["push"];
     ev.kind = SessionEvent::Kind::Push;
     if (!push.IsMap()) fail(path, push, "push: expected {force: [fx, fy, fz], duration: s, link: name}");
-    onlyKeys(path, push, {"force", "duration", "link"}, "'push'");
-    const YAML::Node f = push["force"];
-    if (!f || !f.IsSequence() || f.size() != 3) fail(path, f ? f : push, "force: expected [fx, fy, fz] in newtons");
-    for (int k = 0; k < 3; ++k) ev.force[k] = number(path, f[k], "force");
+    onlyKeys(path, push, {"force", "force_per_kg", "duration", "link"}, "'push'");
+    // in newtons, or per kilogram of the robot (the same push for a 5 kg robot as for a 60 kg one)
+    ev.per_kg = static_cast<bool>(push["force_per_kg"]);
+    if (ev.per_kg && push["force"]) fail(path, push, "push: expected one of 'force' [N] or 'force_per_kg' [N/kg], not both");
+    const char* name = ev.per_kg ? "force_per_kg" : "force";
+    const YAML::Node f = push[name];
+    if (!f || !f.IsSequence() || f.size() != 3)
+      fail(path, f ? f : push, ev.per_kg ? "force_per_kg: expected [fx, fy, fz] in newtons per kilogram of the robot"
+                                         : "force: expected [fx, fy, fz] in newtons");
+    for (int k = 0; k < 3; ++k) ev.force[k] = number(path, f[k], name);
     if (!push["duration"]) fail(path, push, "push: missing 'duration' (seconds)");
     ev.push_duration = number(path, push["duration"], "duration");
     if (ev.push_duration <= 0) fail(path, push["duration"], "duration: expected a positive number of seconds");
@@ -217,7 +223,7 @@ nlohmann::json toJson(const Session& s) {
     } else if (e.kind == SessionEvent::Kind::Key) {
       x["key"] = e.key;
     } else {
-      x["push"] = {{"force", e.force}, {"duration", e.push_duration}, {"link", e.link}};
+      x["push"] = {{e.per_kg ? "force_per_kg" : "force", e.force}, {"duration", e.push_duration}, {"link", e.link}};
     }
     ev.push_back(x);
   }

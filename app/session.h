@@ -4,6 +4,7 @@
 //   events:
 //     - {t: 0.0, set: {vx: 0.25, vy: 0.0, wz: 0.0}}   # trunk-frame reference; omitted fields keep their value
 //     - {t: 6.0, push: {force: [0, 50, 0], duration: 0.1, link: trunk}}
+//     - {t: 6.0, push: {force_per_kg: [0, 0.8525, 0], duration: 0.1}}  # 50 N on 58.65 kg
 //     - {t: 17.0, stop: {}}                           # every reference back to zero
 //     - {t: 3.0, key: up}                             # a key press, as on the teleop keyboard
 //     - {t: 4.0, key: {name: j, hold: 0.5}}           # a key held: auto-repeated
@@ -31,7 +32,8 @@ struct SessionEvent {
   double t = 0.0;
   int line = 0;  // 1-based line in the session file
   std::optional<double> vx, vy, wz;  // Set
-  std::array<double, 3> force{0, 0, 0};  // Push [N], world frame
+  std::array<double, 3> force{0, 0, 0};  // Push [N], world frame; [N/kg] with per_kg
+  bool per_kg = false;                   // Push: given as force_per_kg, times the robot's mass
   double push_duration = 0.0;            // Push [s]
   std::string link;                      // Push: empty = the trunk
   std::string key;                       // Key: its name (a held key is one event per repeat)

@@ -160,7 +160,9 @@ std::string guessDescription(const RobotModel& m, const std::string& urdf_path) 
   }
   // half-sitting: the pitch joints above each sole, from the ankle up
   out << "postures:\n  half_sitting:   # knees bent, sole and trunk level (joints not named are 0)\n";
-  const double knee = 0.6;
+  // as deep as our humanoid's (0.9 rad): a straighter knee leaves the legs little reach at the
+  // CoM's fixed height (the stance knee straightens to its limit at the end of a step)
+  const double knee = 0.9;
   for (int f = 0; f < 2; ++f) {
     std::vector<int> pitch;  // joint indices, ankle first
     for (int l = foot[f]; m.parentLink(l) >= 0 && pitch.size() < 3; l = m.parentLink(l)) {

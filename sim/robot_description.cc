@@ -42,6 +42,19 @@ double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int 
   return d.pose[hip].translation().z() - sole.z();
 }
 
+double legReach(const RobotDescription& robot, const walker::RobotData& d, int f) {
+  const double h = hipHeight(robot, d, f);
+  if (h <= 0) return 0.0;
+  // the leg's length: from its hip to its sole with every joint at zero (the leg straight)
+  walker::RobotData z(robot.model);
+  walker::forwardKinematics(robot.model, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(robot.model.nq()), z);
+  int hip = -1;
+  for (int l = robot.feet[f].link_index; robot.model.parentLink(l) >= 0; l = robot.model.parentLink(l))
+    if (robot.model.joints()[robot.model.links()[l].parent_joint].q >= 0) hip = l;
+  const double length = (z.pose[hip].translation() - z.pose[robot.feet[f].link_index] * robot.feet[f].center).norm();
+  return std::sqrt(std::max(length * length - h * h, 0.0));
+}
+
 physics::PhysicsParams physicsFor(double mass) {
   const double s = mass / 58.65;
   physics::PhysicsParams p;
@@ -124,13 +137,19 @@ std::vector<std::string> adaptToRobot(const RobotDescription& robot, walker::Wal
     warnings.push_back(buf);
     p.cop_margin = side / 4;
   }
-  // the foot-placement polygon (Fig. 1): the default is our humanoid's, whose hips stand
-  // kOurHipHeight above its soles; a robot's is that scaled by its own hips' height (how far its
-  // legs reach), moved out where its hips are wider apart than the scaled inner edge
+  // the foot-placement polygon (Fig. 1): the default is our humanoid's, whose legs reach
+  // kOurLegReach from under its hips at their half-sitting height; a robot's is that scaled by its
+  // own legs' reach (a straighter knee leaves less of it), moved out where its hips are wider
+  // apart than the scaled inner edge
   if (!set_by_config.count("placement_x") && !set_by_config.count("placement_y")) {
+    const double reach = std::min(legReach(robot, d, 0), legReach(robot, d, 1));
     const double h = std::min(hipHeight(robot, d, 0), hipHeight(robot, d, 1));
+    if (h > 0 && reach < 0.1 * h)
+      throw walker::RobotModelError(robot.path + ": half_sitting leaves the legs no reach (the hips " +
+                                    std::to_string(h) + " m above the soles, " + std::to_string(reach) +
+                                    " m reach): bend the knees in postures.half_sitting");
     if (h > 0) {
-      const double k = h / kOurHipHeight;
+      const double k = reach / kOurLegReach;
       p.placement_x *= k;
       p.placement_y *= k;
       const double inner = -p.placement_y.maxCoeff();  // the nearest the swing foot lands sideways

@@ -63,9 +63,16 @@ physics::PhysicsParams physicsFor(double mass);
 // kinematics `d` (half-sitting): how far the leg reaches. 0 when the leg has no joint.
 double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int f);
 
-// The height of our humanoid's hip joints above its soles in half-sitting [m]: the leg the
-// default foot-placement polygon (walker::WalkerParams::placement_x/_y) was drawn for.
+// How far leg f reaches horizontally from under its hip, the hip kept at its half-sitting
+// height: sqrt(l^2 - h^2), l the leg's length (hip to sole, every joint at zero) and h its
+// hipHeight. 0 when the leg has no joint.
+double legReach(const RobotDescription& robot, const walker::RobotData& d, int f);
+
+// The height of our humanoid's hip joints above its soles in half-sitting [m], and how far its
+// legs reach from there: the legs the default foot-placement polygon
+// (walker::WalkerParams::placement_x/_y) was drawn for.
 inline constexpr double kOurHipHeight = 0.77605964528167581;
+inline constexpr double kOurLegReach = 0.33429990572131402;
 
 // Where the robot stands in half-sitting, as the walker starts from it: its CoM and its soles.
 walker::StartPose startPose(const RobotDescription& robot);

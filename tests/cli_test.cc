@@ -19,6 +19,7 @@
 
 #include "app/robot_description.h"
 #include "tests/cli_helpers.h"
+#include "walker/polygon.h"
 
 namespace {
 
@@ -182,7 +183,7 @@ TEST_F(Cli, StandingInPhysicsWritesTheMeasuredColumns) {
 }
 
 TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
-  // 50 N for 0.1 s on the trunk at mid single support, walking at 0.2 m/s: against the same
+  // 50 N (0.8525 N/kg) for 0.1 s on the trunk at mid single support, walking at 0.2 m/s: against the same
   // walk unpushed (the physics is deterministic), the measured CoP moves the push's way, and
   // the robot walks on and stops without falling.
   const std::pair<const char*, Eigen::Vector2d> pushes[] = {
@@ -212,7 +213,12 @@ TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
     EXPECT_GT(cop, 0.02) << name;
     const auto j = nlohmann::json::parse(slurp(out / "run.json"));
     EXPECT_EQ(j["summary"]["fallen"], false) << name;
-    EXPECT_EQ(j["session"]["events"][1]["push"]["force"].size(), 3u) << name;
+    // given per kilogram of the robot (the same push for a 5 kg robot), 50 N on our humanoid
+    const auto& per_kg = j["session"]["events"][1]["push"]["force_per_kg"];
+    ASSERT_EQ(per_kg.size(), 3u) << name;
+    const Eigen::Vector3d f(per_kg[0].get<double>(), per_kg[1].get<double>(), per_kg[2].get<double>());
+    EXPECT_NEAR((f * j["robot"]["mass"].get<double>()).norm(), 50.0, 0.01) << name;
+    EXPECT_NEAR(f.head<2>().normalized().dot(dir2), 1.0, 1e-12) << name;
   }
 }
 
@@ -222,9 +228,11 @@ struct Acceptance {
   double worst_landing = 0, worst_landing_yaw = 0;  // [m], [rad]
   double cop_inside = 1.0;                          // fraction of single-support ticks
   double cop_outside = 0;                           // farthest the CoP went out of the stance sole [m]
+  double cop_outside_support = 0;  // farthest it went out of the soles in contact, every tick [m]
   double worst_ik_residual = 0;
   double worst_com = 0;                             // measured CoM off the planned one [m]
   int single_ticks = 0;
+  int airborne_ticks = 0;  // no sole carried a load: no CoP (the robot's reports its CoM's projection)
 };
 Acceptance measure(const fs::path& out) {
   const auto j = nlohmann::json::parse(slurp(out / "run.json"));
@@ -242,6 +250,21 @@ Acceptance measure(const fs::path& out) {
   for (size_t r = 1; r < tr.rows.size(); ++r) {
     a.worst_ik_residual = std::max(a.worst_ik_residual, tr.at(r, "ik_residual"));
     a.worst_com = std::max(a.worst_com, std::hypot(tr.at(r, "meas_com_x") - tr.at(r, "com_x"), tr.at(r, "meas_com_y") - tr.at(r, "com_y")));
+    // the soles that carry a load, as their measured rectangles
+    std::vector<Eigen::Vector2d> corners;
+    for (const std::string f : {"meas_lfoot_", "meas_rfoot_"}) {
+      if (tr.at(r, f == "meas_lfoot_" ? "lcontact_fz" : "rcontact_fz") < 1.0) continue;
+      for (const double sx : {-half_l, half_l})
+        for (const double sy : {-half_w, half_w})
+          corners.push_back(Eigen::Vector2d(tr.at(r, f + "x"), tr.at(r, f + "y")) +
+                            Eigen::Rotation2Dd(tr.at(r, f + "yaw")) * Eigen::Vector2d(sx, sy));
+    }
+    const Eigen::Vector2d cop(tr.at(r, "meas_cop_x"), tr.at(r, "meas_cop_y"));
+    if (corners.empty()) {
+      ++a.airborne_ticks;
+      continue;
+    }
+    a.cop_outside_support = std::max(a.cop_outside_support, walker::convexHull(corners).violation(cop));
     const std::string& phase = tr.rows[r][tr.col("phase")];
     if (phase != "left" && phase != "right") continue;
     const std::string f = phase == "left" ? "meas_lfoot_" : "meas_rfoot_";
@@ -498,7 +521,7 @@ TEST_F(Cli, ABareUrdfIsDescribedAndItsStarterDescriptionStandsAndWalks) {
               0)
         << slurp(yaml);
   }
-  // the little biped's guess is its hand-written description's feet, soles and posture
+  // the little biped's guess is its hand-written description's feet and soles
   const walksim::RobotDescription guessed = walksim::loadRobot((dir / "mini_biped.yaml").string());
   const walksim::RobotDescription written = walksim::loadRobot(kSrc + "/tests/assets/mini_biped.yaml");
   for (int f = 0; f < 2; ++f) {
@@ -507,24 +530,24 @@ TEST_F(Cli, ABareUrdfIsDescribedAndItsStarterDescriptionStandsAndWalks) {
     EXPECT_DOUBLE_EQ(guessed.feet[f].width, written.feet[f].width);
     EXPECT_TRUE(guessed.feet[f].center.isApprox(written.feet[f].center)) << guessed.feet[f].center.transpose();
   }
-  EXPECT_TRUE(guessed.half_sitting.isApprox(written.half_sitting)) << guessed.half_sitting.transpose();
+  // the same joints bent the same ways, as deep as our humanoid's knees (0.9 rad, where the
+  // hand-written one has 0.6)
+  EXPECT_TRUE(guessed.half_sitting.isApprox(1.5 * written.half_sitting)) << guessed.half_sitting.transpose();
   // and our humanoid, from its bare URDF, walks Fig. 4 (slow) without a fall
   EXPECT_EQ(run("run " + kSrc + "/assets/sessions/paper-fig4-slow.yaml --no-plots --robot " +
                 (dir / "walksim_humanoid.yaml").string() + " --out " + (dir / "walk").string()),
             0);
 }
 
-TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
-  // walksim_meshbot as such robots are published: package:// meshes found through its
-  // package.xml (DAE visuals, STL collision, no primitive), mimic fingers on light hands, soles
-  // 0.20 x 0.08 m, the hip yaw after the hip pitch, and a description with neither servo: nor
-  // contact:. Every session in physics:
-  // no fall, landings within 2 cm, the measured CoP inside the stance sole on 98% of the
-  // single-support ticks.
-  const std::string robot = kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml";
+// Every shipped session in physics for a robot given by its description alone (neither servo:
+// nor contact:): no fall, the whole session, landings within 2 cm of their plan, the measured CoP
+// inside the stance sole on 98% of the single-support ticks, and never more than 1 cm outside
+// the soles that carry a load. Returns each session's run.json.
+std::map<std::string, nlohmann::json> walkEveryShippedSession(const fs::path& dir, const std::string& robot) {
   const std::string yaml = slurp(robot);
   EXPECT_EQ(yaml.find("servo:"), std::string::npos);
   EXPECT_EQ(yaml.find("contact:"), std::string::npos);
+  std::map<std::string, nlohmann::json> runs;
   for (const auto& e : std::filesystem::directory_iterator(kSrc + "/assets/sessions")) {
     const std::string name = e.path().stem().string();
     const auto out = dir / name;
@@ -536,11 +559,22 @@ TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
     const Acceptance a = measure(out);
     EXPECT_LT(a.worst_landing, 0.02) << name;
     EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
-    // not yet asserted to 1 cm as for our humanoid, recorded: within 1 cm on 9 of the 13
-    // sessions; single ticks at a lift-off, the foot lifting still carrying 70-90 N on these
-    // narrow soles (2.3-4.5 cm off), and the swing foot striking the ground under the sideways
-    // push (23 cm)
-    RecordProperty("worst_cop_outside_m_" + name, std::to_string(a.cop_outside));
+    EXPECT_LT(a.cop_outside_support, 0.01) << name;
+    EXPECT_LT(a.airborne_ticks, 20) << name;  // single ticks of contact chatter at a landing, not a hop
+    testing::Test::RecordProperty("worst_cop_outside_m_" + name, std::to_string(a.cop_outside));
+    runs[name] = j;
+  }
+  return runs;
+}
+
+TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
+  // walksim_meshbot as such robots are published: package:// meshes found through its
+  // package.xml (DAE visuals, STL collision, no primitive), mimic fingers on light hands, soles
+  // 0.20 x 0.08 m, the hip yaw after the hip pitch, and a description with neither servo: nor
+  // contact:. Its CoP leaves the stance sole only under the sideways push, when the swing foot
+  // strikes the ground early (by 23 cm: the CoP between both soles, each carrying a load).
+  const std::string robot = kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml";
+  for (const auto& [name, j] : walkEveryShippedSession(dir, robot)) {
     if (name != "stand") continue;
     // what it collides as and which joints only follow, in run.json
     const auto& r = j["robot"];
@@ -557,6 +591,50 @@ TEST_F(Cli, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
     EXPECT_EQ(r["joints"][2]["name"], "l_hip_yaw");
     EXPECT_NEAR(j["params"]["foot_trunk_angle_in"].get<double>(), 0.52 - 0.03, 1e-12);
   }
+}
+
+TEST_F(Cli, ASmallRobotOfOtherProportionsWithOnlyItsDescriptionWalksEveryShippedSession) {
+  // walksim_small: 0.6 m and 5.3 kg (NAO-sized), legs shorter for its size than ours, longer
+  // and wider feet, wider hips, a bigger head; its description the unedited starter's feet,
+  // soles and half-sitting. The pushes are per kilogram (4.5 N on it). Measured at 1 kHz, its
+  // CoP leaves the stance sole on single ticks where the swing foot grazes the ground (up to
+  // 9 cm on Fig. 3, between the soles), recorded, not asserted.
+  const std::string robot = kSrc + "/assets/robots/walksim_small.yaml";
+  for (const auto& [name, j] : walkEveryShippedSession(dir, robot)) {
+    EXPECT_LT(j["robot"]["com_height"].get<double>(), 0.35) << name;  // ours: 0.81 m
+    EXPECT_NEAR(j["robot"]["mass"].get<double>(), 5.3, 0.1) << name;
+  }
+}
+
+TEST_F(Cli, TheSmallRobotsBareUrdfGetsItsDescriptionAsTheStarter) {
+  // robot-info --describe on its bare URDF: the feet, soles and half-sitting of the shipped
+  // description, and the servo and contact a description without them gets; unedited, it
+  // stands the 30 s of the stand session
+  fs::create_directories(dir);
+  fs::copy_file(kSrc + "/assets/robots/walksim_small.urdf", dir / "walksim_small.urdf");
+  const fs::path yaml = dir / "walksim_small.yaml";
+  ASSERT_EQ(std::system((kBin + " robot-info " + (dir / "walksim_small.urdf").string() + " --describe > " + yaml.string()).c_str()), 0);
+  const walksim::RobotDescription guessed = walksim::loadRobot(yaml.string());
+  const walksim::RobotDescription shipped = walksim::loadRobot(kSrc + "/assets/robots/walksim_small.yaml");
+  for (int f = 0; f < 2; ++f) {
+    EXPECT_EQ(guessed.feet[f].link, shipped.feet[f].link);
+    EXPECT_EQ(guessed.feet[f].length, shipped.feet[f].length);
+    EXPECT_EQ(guessed.feet[f].width, shipped.feet[f].width);
+    EXPECT_EQ(guessed.feet[f].center, shipped.feet[f].center);
+  }
+  EXPECT_EQ(guessed.half_sitting, shipped.half_sitting);
+  // the same numbers, as the starter writes them (5 digits)
+  EXPECT_NEAR(guessed.physics.kp_leg / shipped.physics.kp_leg, 1.0, 1e-4);
+  EXPECT_NEAR(guessed.physics.kd_other / shipped.physics.kd_other, 1.0, 1e-4);
+  EXPECT_EQ(guessed.physics.motor_damping, shipped.physics.motor_damping);
+  EXPECT_NEAR(guessed.physics.contact_stiffness / shipped.physics.contact_stiffness, 1.0, 1e-4);
+  EXPECT_EQ(run("run " + kSrc + "/assets/sessions/stand.yaml --no-plots --robot " + yaml.string() + " --out " +
+                (dir / "s").string()),
+            0)
+      << slurp(yaml);
+  const auto j = nlohmann::json::parse(slurp(dir / "s" / "run.json"));
+  EXPECT_EQ(j["summary"]["fallen"], false);
+  EXPECT_EQ(j["summary"]["sim_time_s"], 30.0);
 }
 
 TEST_F(Cli, PackageUrisResolveThroughPackageXmlOrThePackagesMapElseAClearError) {

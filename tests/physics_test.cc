@@ -181,11 +181,11 @@ TEST(Physics, ServoGainsOffTheLegsAreCappedToWhatALightLoadTakes) {
 }
 
 TEST(Physics, ASmallRobotsArmsDoNotRingAndItsFeetStayQuiet) {
-  // our humanoid at 0.4 x its lengths (tests/assets/small_biped.*): each arm joint's gains
+  // a 0.6 m robot (assets/robots/walksim_small.*): before each arm joint's gains were capped
   // within what its own load takes, the shoulder and the elbow rang together at 500 Hz -- the
   // light upper arm turns with the elbow -- and the feet's loads swapped by 20 N every step
   // (the CoP 1.5 cm off a still CoM). The servo holds half-sitting, with no static torques.
-  const Robot sb(kSrc + "/tests/assets/small_biped.yaml");
+  const Robot sb(kSrc + "/assets/robots/walksim_small.yaml");
   Humanoid h(sb.r.model, sb.feet, sb.params, sb.r.half_sitting_base, sb.r.half_sitting);
   const int elbow = sb.r.model.joints()[sb.r.model.jointIndex("l_elbow")].q;
   ASSERT_GE(elbow, 0);
@@ -196,10 +196,10 @@ TEST(Physics, ASmallRobotsArmsDoNotRingAndItsFeetStayQuiet) {
   h.setStanding(true);
   h.setTargets(sb.r.half_sitting, Eigen::VectorXd::Zero(sb.r.model.nq()));
   double worst = 0.0, swap = 0.0, last = 0.0;
-  for (int n = 0; n < 3000; ++n) {
+  for (int n = 0; n < 4000; ++n) {
     h.step();
     Eigen::Vector2d c;
-    if (n >= 1000 && h.cop(c)) {  // after the first second
+    if (n >= 2000 && h.cop(c)) {  // after two seconds: with no static torques it sinks into the servo's sag first
       worst = std::max(worst, (c - h.com().head<2>()).norm());
       swap = std::max(swap, std::abs(h.foot(0).force.z() - last));
     }

@@ -146,7 +146,7 @@ TEST(RobotModel, JacobiansMatchFiniteDifferences) {
 }
 
 TEST(RobotModel, MassMatrixIdentities) {
-  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/small_biped.yaml"}) {
+  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/assets/robots/walksim_small.yaml"}) {
     const walksim::RobotDescription r = walksim::loadRobot(path);
     const RobotModel& m = r.model;
     RobotData d(m);

@@ -54,6 +54,26 @@ TEST(Session, ErrorsNameFileLineAndWhatWasExpected) {
   EXPECT_NE(sessionError("duration: [1\n").find("s.yaml:"), std::string::npos);
   EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, push: {force: [1, 2], duration: 0.1}}\n"),
             "s.yaml:3: force: expected [fx, fy, fz] in newtons");
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, push: {force_per_kg: [1], duration: 0.1}}\n"),
+            "s.yaml:3: force_per_kg: expected [fx, fy, fz] in newtons per kilogram of the robot");
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, push: {force: [1, 0, 0], force_per_kg: [1, 0, 0], duration: 0.1}}\n"),
+            "s.yaml:3: push: expected one of 'force' [N] or 'force_per_kg' [N/kg], not both");
+  EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, push: {duration: 0.1}}\n"),
+            "s.yaml:3: force: expected [fx, fy, fz] in newtons");
+}
+
+TEST(Session, APushPerKilogramIsKeptAsSuchAndSaidSoInRunJson) {
+  const Session s = parseSession("duration: 5\nevents:\n  - {t: 1, push: {force_per_kg: [0, 0.8525, 0], duration: 0.1}}\n",
+                                 "p.yaml");
+  ASSERT_EQ(s.events.size(), 1u);
+  EXPECT_TRUE(s.events[0].per_kg);
+  EXPECT_EQ(s.events[0].force[1], 0.8525);
+  const nlohmann::json j = toJson(s);
+  EXPECT_EQ(j["events"][0]["push"]["force_per_kg"][1], 0.8525);
+  EXPECT_FALSE(j["events"][0]["push"].contains("force"));
+  EXPECT_FALSE(parseSession("duration: 5\nevents:\n  - {t: 1, push: {force: [0, 50, 0], duration: 0.1}}\n", "p.yaml")
+                   .events[0]
+                   .per_kg);
 }
 
 TEST(Session, MissingFileIsAClearError) {

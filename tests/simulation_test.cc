@@ -99,12 +99,12 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   // 5 mm of the measured CoM's ground projection on every tick (from the first second; after
   // a stop, from 1.5 s after the last landing): no contact chatter (physics::Humanoid::
   // setStanding). Measured: 0.2-0.3 mm, against 6 cm before the legs' damping was solved soft.
-  // The small robot (0.6 m, tests/assets/small_biped.*) too: before the servo's gains were
+  // The small robot (0.6 m, assets/robots/walksim_small.*) too: before the servo's gains were
   // capped by the rates of the robot's inertia matrix, its arms and its feet rang on their
   // joints at 500 Hz, and it fell on its first step.
   const std::string src = WALKSIM_SOURCE_DIR;
   for (const std::string& path : {defaultRobotPath(), src + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml",
-                                  src + "/tests/assets/small_biped.yaml"}) {
+                                  src + "/assets/robots/walksim_small.yaml"}) {
     const std::string robot = std::filesystem::path(path).stem().string();
     const RobotDescription r = loadRobot(path);
     const walker::WalkerParams p = paramsFor(&r);
@@ -131,46 +131,58 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   }
 }
 
-TEST(Simulation, ASmallRobotWithSoftWalkingDampingWalksForwardSidewaysAndTurning) {
-  // The 0.6 m robot (tests/assets/small_biped.*) with `servo: {walking_damping: soft}`: its
-  // legs' damping solved soft while walking too (hard, its soles bounce in double support and
-  // it falls within 7 steps). Forward at 0.2 m/s for 8 s, sideways, turning, 4 s each: no
-  // fall, every landing within 2 cm of its plan.
-  RobotDescription r = loadRobot(std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/small_biped.yaml");
-  r.physics.soft_walking_damping = true;
-  const walker::WalkerParams p = paramsFor(&r);
-  Simulation sim(&r, p);
-  int landings = 0;
-  for (int64_t n = 0; n <= 16000; ++n) {
-    const double t = sim.nextTime();
-    const walker::VelocityCommand c = t < 8.0 ? walker::VelocityCommand{0.2, 0.0, 0.0}
-                                      : t < 12.0 ? walker::VelocityCommand{0.0, 0.08, 0.0}
-                                                : walker::VelocityCommand{0.0, 0.0, 0.3};
-    const Tick& tick = sim.step(c);
-    ASSERT_FALSE(sim.fallen()) << "tick " << n;
-    for (size_t k = sim.walker().footsteps().size() - tick.landed; k < sim.walker().footsteps().size(); ++k) {
-      const walker::Footstep& planned = sim.walker().footsteps()[k];
-      const Eigen::Vector3d& m = sim.landings()[k];
-      EXPECT_LT(std::hypot(m.x() - planned.x, m.y() - planned.y), 0.02) << "step " << k;
-      ++landings;
+TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDamping) {
+  // The 0.6 m robot (assets/robots/walksim_small.*), its legs' damping hard while walking (the
+  // default) and soft (`servo: {walking_damping: soft}`). Forward at 0.2 m/s for 8 s,
+  // sideways, turning, 4 s each: no fall, every landing within 2 cm of its plan.
+  for (const bool soft : {false, true}) {
+    RobotDescription r = loadRobot(std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_small.yaml");
+    r.physics.soft_walking_damping = soft;
+    const walker::WalkerParams p = paramsFor(&r);
+    Simulation sim(&r, p);
+    int landings = 0;
+    for (int64_t n = 0; n <= 16000; ++n) {
+      const double t = sim.nextTime();
+      const walker::VelocityCommand c = t < 8.0 ? walker::VelocityCommand{0.2, 0.0, 0.0}
+                                        : t < 12.0 ? walker::VelocityCommand{0.0, 0.08, 0.0}
+                                                  : walker::VelocityCommand{0.0, 0.0, 0.3};
+      const Tick& tick = sim.step(c);
+      ASSERT_FALSE(sim.fallen()) << "soft " << soft << " tick " << n;
+      for (size_t k = sim.walker().footsteps().size() - tick.landed; k < sim.walker().footsteps().size(); ++k) {
+        const walker::Footstep& planned = sim.walker().footsteps()[k];
+        const Eigen::Vector3d& m = sim.landings()[k];
+        EXPECT_LT(std::hypot(m.x() - planned.x, m.y() - planned.y), 0.02) << "soft " << soft << " step " << k;
+        ++landings;
+      }
     }
+    EXPECT_GE(landings, 18) << "soft " << soft;
+    EXPECT_GT(sim.measured().com.y(), 0.05) << "soft " << soft;  // it went sideways
   }
-  EXPECT_GE(landings, 18);
-  EXPECT_GT(sim.measured().com.y(), 0.05);  // it went sideways
 }
 
-// The height of leg f's hip above its sole in half-sitting.
+// The height of leg f's hip above its sole in half-sitting, and how far it reaches from there.
 double hipHeight(const RobotDescription& r, int f) {
   walker::RobotData d(r.model);
   walker::forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
   return walksim::hipHeight(r, d, f);
 }
+double legReach(const RobotDescription& r, int f) {
+  walker::RobotData d(r.model);
+  walker::forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
+  return walksim::legReach(r, d, f);
+}
 
 TEST(RobotDescription, TheFootPlacementPolygonFollowsTheLegsAndTheHips) {
   const walker::WalkerParams defaults;
-  // ours: the polygon drawn for its legs, kOurHipHeight above its soles
-  EXPECT_DOUBLE_EQ(hipHeight(humanoid(), 0), kOurHipHeight);
-  EXPECT_DOUBLE_EQ(hipHeight(humanoid(), 1), kOurHipHeight);
+  // ours: the polygon drawn for its legs, kOurHipHeight above its soles, reaching kOurLegReach
+  for (int f = 0; f < 2; ++f) {
+    EXPECT_DOUBLE_EQ(hipHeight(humanoid(), f), kOurHipHeight);
+    EXPECT_DOUBLE_EQ(legReach(humanoid(), f), kOurLegReach);
+    // the identity: the leg's length (from the hip yaw joint to the sole with every joint at
+    // zero: 0.06 to the hip roll, thigh and shank 0.34 each, 0.105 from the ankle down) is the
+    // hypotenuse of the hip's height and the reach
+    EXPECT_NEAR(std::hypot(kOurHipHeight, kOurLegReach), 0.06 + 0.34 + 0.34 + 0.105, 1e-12);
+  }
   const walker::WalkerParams ours = paramsFor(&humanoid());
   EXPECT_EQ(ours.placement_x, defaults.placement_x);
   EXPECT_EQ(ours.placement_y, defaults.placement_y);
@@ -178,13 +190,35 @@ TEST(RobotDescription, TheFootPlacementPolygonFollowsTheLegsAndTheHips) {
   // reach, then moved out to its hips' width, so that no step lands nearer than it stands
   const RobotDescription mini = loadRobot(std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/mini_biped.yaml");
   const walker::WalkerParams p = paramsFor(&mini);
-  const double k = hipHeight(mini, 0) / kOurHipHeight;
+  const double k = legReach(mini, 0) / kOurLegReach;
   EXPECT_LT(k, 0.9);
   EXPECT_LT((p.placement_x - k * defaults.placement_x).norm(), 1e-12);
   const double shift = p.feet_distance - k * -defaults.placement_y.maxCoeff();
   EXPECT_GT(shift, 0.0);
   EXPECT_LT((p.placement_y.array() - (k * defaults.placement_y.array() - shift)).matrix().norm(), 1e-12);
   EXPECT_NEAR(-p.placement_y.maxCoeff(), p.feet_distance, 1e-12);
+  // the same legs straighter in half-sitting reach less, and get a smaller polygon: our
+  // humanoid with its knees bent 0.6 rad instead of 0.9 (its hips 3.9 cm higher: 0.67 of the reach)
+  const auto q = [](const RobotDescription& r, const char* joint) { return r.model.joints()[r.model.jointIndex(joint)].q; };
+  RobotDescription straighter = humanoid();
+  for (const char* j : {"l_knee", "r_knee"}) straighter.half_sitting[q(straighter, j)] = 0.6;
+  for (const char* j : {"l_hip_pitch", "r_hip_pitch", "l_ankle_pitch", "r_ankle_pitch"})
+    straighter.half_sitting[q(straighter, j)] = -0.3;
+  EXPECT_GT(hipHeight(straighter, 0), kOurHipHeight + 0.03);
+  const walker::WalkerParams ps = paramsFor(&straighter);
+  EXPECT_LT(ps.placement_x.maxCoeff(), 0.75 * defaults.placement_x.maxCoeff());
+  EXPECT_NEAR(ps.placement_x.maxCoeff(), legReach(straighter, 0) / kOurLegReach * defaults.placement_x.maxCoeff(), 1e-12);
+  // legs straight in half-sitting reach nowhere: the robot description's fault, named
+  RobotDescription straight = humanoid();
+  for (const char* j : {"l_knee", "r_knee", "l_hip_pitch", "r_hip_pitch", "l_ankle_pitch", "r_ankle_pitch"})
+    straight.half_sitting[q(straight, j)] = 0.0;
+  walker::WalkerParams any;
+  try {
+    adaptToRobot(straight, any, {});
+    ADD_FAILURE() << "straight legs accepted";
+  } catch (const walker::RobotModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("half_sitting leaves the legs no reach"), std::string::npos) << e.what();
+  }
   // set by a config or the robot description's walker: section, it is taken as given
   walker::WalkerParams given;
   given.placement_x *= 0.5;
