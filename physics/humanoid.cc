@@ -1,5 +1,6 @@
 #include "physics/humanoid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -62,18 +63,76 @@ class LegDamper : public btMultiBodyJointMotor {
     soft_ = soft;
     setVelocityTarget(velocity, soft ? 1.0 : kappa_);
   }
+  // The row Bullet's btMultiBodyJointMotor makes (3.24: fillMultiBodyConstraint with the
+  // motor's rhs), but for one pass less. A joint motor names the same multibody on both sides,
+  // with the joint's unit Jacobian on side A and zeros on side B; Bullet runs an
+  // articulated-body pass for each side to find the rows' response, and the one for B's zeros
+  // is zeros: here it is written so. A fifth of Bullet's row setup, the same row.
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
-    const int first = rows.size();
-    btMultiBodyJointMotor::createConstraintRows(rows, data, info);
-    if (!soft_) return;
-    for (int i = first; i < rows.size(); ++i) {
-      btMultiBodySolverConstraint& c = rows[i];
-      if (c.m_jacDiagABInv > 0) {
-        c.m_jacDiagABInv *= kappa_;
-        c.m_rhs *= kappa_;
-        c.m_cfm = 1.0 - kappa_;
-      }
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    if (m_numDofsFinalized != m_jacSizeBoth || m_maxAppliedImpulse == 0) return;
+    btMultiBody* mb = m_bodyA;
+    const int n = mb->getNumDofs() + 6;
+    const double q = mb->getJointPosMultiDof(m_linkA)[0], v = mb->getJointVelMultiDof(m_linkA)[0];
+    const double target = std::clamp(
+        m_kp * (m_erp * (m_desiredPosition - q) / info.m_timeStep) + v + m_kd * (m_desiredVelocity - v), -m_rhsClamp,
+        m_rhsClamp);
+    btMultiBodySolverConstraint& c = rows.expandNonInitializing();
+    c.m_multiBodyA = c.m_multiBodyB = mb;
+    c.m_linkA = m_linkA;
+    c.m_linkB = m_linkB;
+    if (mb->getCompanionId() < 0) {
+      mb->setCompanionId(data.m_deltaVelocities.size());
+      data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
+    }
+    c.m_deltaVelAindex = c.m_deltaVelBindex = mb->getCompanionId();
+    // side A: the joint's Jacobian and the robot's response to a unit impulse on it
+    c.m_jacAindex = data.m_jacobians.size();
+    data.m_jacobians.resize(c.m_jacAindex + n);
+    data.m_deltaVelocitiesUnitImpulse.resize(c.m_jacAindex + n);
+    const btScalar* ja = jacobianA(0);
+    for (int i = 0; i < n; ++i) data.m_jacobians[c.m_jacAindex + i] = ja[i];
+    mb->calcAccelerationDeltasMultiDof(&data.m_jacobians[c.m_jacAindex], &data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex],
+                                       data.scratch_r, data.scratch_v);
+    // side B: zeros, and so its response (resize fills with zeros)
+    c.m_jacBindex = data.m_jacobians.size();
+    data.m_jacobians.resize(c.m_jacBindex + n);
+    data.m_deltaVelocitiesUnitImpulse.resize(c.m_jacBindex + n);
+    double d = 0, rel_vel = 0;
+    for (int i = 0; i < n; ++i) {
+      d += data.m_jacobians[c.m_jacAindex + i] * data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex + i];
+      rel_vel += mb->getVelocityVector()[i] * data.m_jacobians[c.m_jacAindex + i];
+    }
+    c.m_jacDiagABInv = d > SIMD_EPSILON ? 1.0 / d : 0.0;
+    c.m_friction = 0;
+    c.m_appliedImpulse = 0;
+    c.m_appliedPushImpulse = 0;
+    c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
+    c.m_rhsPenetration = 0;
+    c.m_cfm = 0;
+    c.m_lowerLimit = -m_maxAppliedImpulse;
+    c.m_upperLimit = m_maxAppliedImpulse;
+    c.m_orgConstraint = this;
+    c.m_orgDofIndex = 0;
+    // the impulse acts as a torque (or force) about the joint's axis on the link, its reaction on the parent
+    const btMultibodyLink& link = mb->getLink(m_linkA);
+    const btQuaternion R = link.m_cachedWorldTransform.getRotation();
+    c.m_contactNormal1.setZero();
+    c.m_contactNormal2.setZero();
+    c.m_relpos1CrossNormal.setZero();
+    c.m_relpos2CrossNormal.setZero();
+    if (link.m_jointType == btMultibodyLink::ePrismatic) {
+      c.m_contactNormal1 = quatRotate(R, link.m_axes[0].m_bottomVec);
+      c.m_contactNormal2 = -c.m_contactNormal1;
+    } else {
+      c.m_relpos1CrossNormal = quatRotate(R, link.m_axes[0].m_topVec);
+      c.m_relpos2CrossNormal = -c.m_relpos1CrossNormal;
+    }
+    if (soft_ && c.m_jacDiagABInv > 0) {
+      c.m_jacDiagABInv *= kappa_;
+      c.m_rhs *= kappa_;
+      c.m_cfm = 1.0 - kappa_;
     }
   }
 
