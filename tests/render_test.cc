@@ -199,6 +199,31 @@ TEST(FrameRenderer, TheComMarkerIsWhereTheCameraProjectsTheCom) {
   EXPECT_NE(away, cv::Vec3b(c[0], c[1], c[2]));
 }
 
+TEST(FrameRenderer, EveryCameraFramesARobotAtItsSize) {
+  // a robot whose CoM is 0.3 m up is seen from 0.3 / 0.81 of the distance ours is, at the same angle
+  for (const char* camera : {"follow", "side", "top"}) {
+    Eigen::Vector3d eye[2], focus[2];
+    for (int k = 0; k < 2; ++k) {
+      ViewOptions o;
+      o.width = 320;
+      o.height = 180;
+      o.camera = camera;
+      FrameRenderer r(o, nullptr, 0.22, 0.14);
+      FrameState f;
+      f.com = Eigen::Vector3d(0.3, -0.1, k == 0 ? 0.81 : 0.3);
+      f.foot[0] = {0.3, 0.0, 0.0, 0.0, true};
+      f.foot[1] = {0.3, -0.2, 0.0, 0.0, true};
+      FrameHistory h;
+      h.add(f);
+      cv::Mat img;
+      r.draw(f, h, {}, img);
+      eye[k] = r.camera().pose.translation();
+      focus[k] = Eigen::Vector3d(0.3, -0.1, 0.0);
+    }
+    EXPECT_NEAR((eye[1] - focus[1]).norm() / (eye[0] - focus[0]).norm(), 0.3 / 0.81, 0.02) << camera;
+  }
+}
+
 TEST(Video, ReadsBackWithItsFramesSizeAndDurationAndReRendersToTheLiveFrames) {
   const fs::path dir = tempDir("video");
   const fs::path session = dir / "walk.yaml";

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "telemetry/render/frame_renderer.h"
 
 #include <chrono>
@@ -49,7 +50,10 @@ FrameRenderer::~FrameRenderer() = default;
 void FrameRenderer::placeCamera(const FrameState& f) {
   const Eigen::Vector2d c = f.measured ? f.meas_com.head<2>() : f.com.head<2>();
   const double yaw = f.measured ? f.meas_trunk_yaw : f.trunk_yaw;
-  const Eigen::Vector3d focus(c.x(), c.y(), 0.7);
+  // the cameras frame the robot at its size: drawn for our humanoid (CoM 0.81 m up), placed
+  // in proportion for another (the 0.6 m robot's CoM is 0.30 m up)
+  const double k = f.com.z() > 0 ? std::clamp(f.com.z() / 0.81, 0.25, 4.0) : 1.0;
+  const Eigen::Vector3d focus(c.x(), c.y(), 0.7 * k);
   if (last_t_ < 0 || f.t <= last_t_) {
     target_ = focus;
     heading_ = yaw;
@@ -61,12 +65,12 @@ void FrameRenderer::placeCamera(const FrameState& f) {
   last_t_ = f.t;
   const Eigen::Matrix3d R = Eigen::AngleAxisd(heading_, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   if (o_.camera == "follow") {
-    cam_.pose = lookAt(target_ + R * Eigen::Vector3d(1.9, -2.7, 0.6), target_ - Eigen::Vector3d(0, 0, 0.2));
+    cam_.pose = lookAt(target_ + k * (R * Eigen::Vector3d(1.9, -2.7, 0.6)), target_ - k * Eigen::Vector3d(0, 0, 0.2));
   } else if (o_.camera == "side") {
-    cam_.pose = lookAt(target_ + Eigen::Vector3d(0, -3.8, 0.0), target_);
+    cam_.pose = lookAt(target_ + k * Eigen::Vector3d(0, -3.8, 0.0), target_);
   } else if (o_.camera == "top") {
     const Eigen::Vector3d ground(target_.x(), target_.y(), 0.0);
-    cam_.pose = lookAt(ground + Eigen::Vector3d(0, 0, 6.0), ground, Eigen::Vector3d::UnitX());
+    cam_.pose = lookAt(ground + k * Eigen::Vector3d(0, 0, 6.0), ground, Eigen::Vector3d::UnitX());
   } else {  // the head camera: its link's x forward and z up, as an optical frame
     const Eigen::Isometry3d T = data_->pose[robot_->model.linkIndex(robot_->camera)];
     Eigen::Matrix3d optical;
