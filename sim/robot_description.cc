@@ -31,15 +31,22 @@ bool hipYawRange(const RobotDescription& robot, int f, double& lo, double& hi) {
   return found;
 }
 
-}  // namespace
-
-double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int f) {
+// The link below leg f's first joint from the base (the hip), -1 when the leg has no joint.
+int hipLink(const RobotDescription& robot, int f) {
   int hip = -1;
   for (int l = robot.feet[f].link_index; robot.model.parentLink(l) >= 0; l = robot.model.parentLink(l))
     if (robot.model.joints()[robot.model.links()[l].parent_joint].q >= 0) hip = l;
-  if (hip < 0) return 0.0;
-  const Eigen::Vector3d sole = d.pose[robot.feet[f].link_index] * robot.feet[f].center;
-  return d.pose[hip].translation().z() - sole.z();
+  return hip;
+}
+// The sole's centre in the world, in the kinematics d.
+Eigen::Vector3d soleIn(const RobotDescription& robot, const walker::RobotData& d, int f) {
+  return d.pose[robot.feet[f].link_index] * robot.feet[f].center;
+}
+}  // namespace
+
+double hipHeight(const RobotDescription& robot, const walker::RobotData& d, int f) {
+  const int hip = hipLink(robot, f);
+  return hip < 0 ? 0.0 : d.pose[hip].translation().z() - soleIn(robot, d, f).z();
 }
 
 double legReach(const RobotDescription& robot, const walker::RobotData& d, int f) {
@@ -48,10 +55,7 @@ double legReach(const RobotDescription& robot, const walker::RobotData& d, int f
   // the leg's length: from its hip to its sole with every joint at zero (the leg straight)
   walker::RobotData z(robot.model);
   walker::forwardKinematics(robot.model, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(robot.model.nq()), z);
-  int hip = -1;
-  for (int l = robot.feet[f].link_index; robot.model.parentLink(l) >= 0; l = robot.model.parentLink(l))
-    if (robot.model.joints()[robot.model.links()[l].parent_joint].q >= 0) hip = l;
-  const double length = (z.pose[hip].translation() - z.pose[robot.feet[f].link_index] * robot.feet[f].center).norm();
+  const double length = (z.pose[hipLink(robot, f)].translation() - soleIn(robot, z, f)).norm();
   return std::sqrt(std::max(length * length - h * h, 0.0));
 }
 

@@ -224,6 +224,11 @@ TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
 
 // The walking acceptance, measured on one run: landings against their plan, and the measured
 // CoP against the stance sole over the ticks the plan has in single support.
+// `walksim robot-info URDF --describe > YAML`: the starter description of a bare URDF; the exit status.
+int describeTo(const fs::path& urdf, const fs::path& yaml) {
+  return std::system((kBin + " robot-info " + urdf.string() + " --describe > " + yaml.string()).c_str());
+}
+
 struct Acceptance {
   double worst_landing = 0, worst_landing_yaw = 0;  // [m], [rad]
   double cop_inside = 1.0;                          // fraction of single-support ticks
@@ -514,7 +519,7 @@ TEST_F(Cli, ABareUrdfIsDescribedAndItsStarterDescriptionStandsAndWalks) {
   std::ofstream(dir / "stand.yaml") << "duration: 3\nevents: []\n";
   for (const std::string name : {"mini_biped", "walksim_humanoid"}) {
     const fs::path yaml = dir / (name + ".yaml");
-    ASSERT_EQ(std::system((kBin + " robot-info " + (dir / (name + ".urdf")).string() + " --describe > " + yaml.string()).c_str()), 0);
+    ASSERT_EQ(describeTo(dir / (name + ".urdf"), yaml), 0);
     // unedited, it stands
     ASSERT_EQ(run("run " + (dir / "stand.yaml").string() + " --no-plots --robot " + yaml.string() + " --out " +
                   (dir / ("stand-" + name)).string()),
@@ -613,7 +618,7 @@ TEST_F(Cli, TheSmallRobotsBareUrdfGetsItsDescriptionAsTheStarter) {
   fs::create_directories(dir);
   fs::copy_file(kSrc + "/assets/robots/walksim_small.urdf", dir / "walksim_small.urdf");
   const fs::path yaml = dir / "walksim_small.yaml";
-  ASSERT_EQ(std::system((kBin + " robot-info " + (dir / "walksim_small.urdf").string() + " --describe > " + yaml.string()).c_str()), 0);
+  ASSERT_EQ(describeTo(dir / "walksim_small.urdf", yaml), 0);
   const walksim::RobotDescription guessed = walksim::loadRobot(yaml.string());
   const walksim::RobotDescription shipped = walksim::loadRobot(kSrc + "/assets/robots/walksim_small.yaml");
   for (int f = 0; f < 2; ++f) {
@@ -675,7 +680,7 @@ TEST_F(Cli, TheMeshRobotsBareUrdfGetsAStarterThatStands) {
   fs::remove(dir / "walksim_meshbot" / "walksim_meshbot.yaml");
   const fs::path urdf = dir / "walksim_meshbot" / "urdf" / "walksim_meshbot.urdf";
   const fs::path yaml = dir / "walksim_meshbot" / "urdf" / "walksim_meshbot.yaml";
-  ASSERT_EQ(std::system((kBin + " robot-info " + urdf.string() + " --describe > " + yaml.string()).c_str()), 0);
+  ASSERT_EQ(describeTo(urdf, yaml), 0);
   const std::string guess = slurp(yaml);
   EXPECT_NE(guess.find("{link: l_foot, sole_length: 0.2, sole_width: 0.08, sole_center: [0, 0, -0.105]}"), std::string::npos)
       << guess;

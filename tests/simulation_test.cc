@@ -161,16 +161,13 @@ TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDampi
 }
 
 // The height of leg f's hip above its sole in half-sitting, and how far it reaches from there.
-double hipHeight(const RobotDescription& r, int f) {
+walker::RobotData halfSitting(const RobotDescription& r) {
   walker::RobotData d(r.model);
   walker::forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
-  return walksim::hipHeight(r, d, f);
+  return d;
 }
-double legReach(const RobotDescription& r, int f) {
-  walker::RobotData d(r.model);
-  walker::forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
-  return walksim::legReach(r, d, f);
-}
+double hipHeight(const RobotDescription& r, int f) { return walksim::hipHeight(r, halfSitting(r), f); }
+double legReach(const RobotDescription& r, int f) { return walksim::legReach(r, halfSitting(r), f); }
 
 TEST(RobotDescription, TheFootPlacementPolygonFollowsTheLegsAndTheHips) {
   const walker::WalkerParams defaults;

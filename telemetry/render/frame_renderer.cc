@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "telemetry/render/frame_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -50,9 +50,10 @@ FrameRenderer::~FrameRenderer() = default;
 void FrameRenderer::placeCamera(const FrameState& f) {
   const Eigen::Vector2d c = f.measured ? f.meas_com.head<2>() : f.com.head<2>();
   const double yaw = f.measured ? f.meas_trunk_yaw : f.trunk_yaw;
-  // the cameras frame the robot at its size: drawn for our humanoid (CoM 0.81 m up), placed
-  // in proportion for another (the 0.6 m robot's CoM is 0.30 m up)
-  const double k = f.com.z() > 0 ? std::clamp(f.com.z() / 0.81, 0.25, 4.0) : 1.0;
+  // the cameras frame the robot at its size: drawn for our humanoid (CoM kDrawnForComHeight
+  // up), placed in proportion for another (the 0.6 m robot's CoM is 0.30 m up)
+  constexpr double kDrawnForComHeight = 0.81;
+  const double k = f.com.z() > 0 ? std::clamp(f.com.z() / kDrawnForComHeight, 0.25, 4.0) : 1.0;
   const Eigen::Vector3d focus(c.x(), c.y(), 0.7 * k);
   if (last_t_ < 0 || f.t <= last_t_) {
     target_ = focus;
