@@ -1,6 +1,7 @@
 #include "telemetry/video.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -98,6 +99,11 @@ VideoRecorder::VideoRecorder(const VideoOptions& o, const walksim::RobotDescript
   std::sort(o_.snapshots.begin(), o_.snapshots.end());
   if (!o_.snapshots.empty()) checkWritable((std::filesystem::path(o_.snapshot_dir) / "snapshot.png").string(), "--snapshot");
   if (o_.path.empty()) return;
+  // an MP4 by name: anything else (`--video --no-plots` takes the flag for the file) would fail
+  // below as if the encoder were missing
+  std::string ext = std::filesystem::path(o_.path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".mp4") throw std::invalid_argument("--video " + o_.path + ": expected a file name ending in .mp4");
   checkWritable(o_.path, "--video");
   writer_ = std::make_unique<AsyncVideoWriter>(o_.path, o_.fps, cv::Size(o_.view.width, o_.view.height));
 }

@@ -270,6 +270,10 @@ TEST(Video, BadOptionsAndAnUnwritableFileFailBeforeTheRun) {
   EXPECT_EQ(run("run " + s + " --video " + (dir / "v.mp4").string() + " --video-size 1280by720"), 2);
   EXPECT_EQ(run("run " + s + " --video " + (dir / "v.mp4").string() + " --camera drone"), 2);
   EXPECT_EQ(run("run " + s + " --video " + (dir / "v.mp4").string() + " --fps 0"), 2);
+  // not an MP4 by name (here the next flag taken for the file): a clear error, not a missing encoder
+  const auto [rc, err] = walksim_test::runCapturing("run " + s + " --video --no-plots");
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(err.find("--video --no-plots: expected a file name ending in .mp4"), std::string::npos) << err;
   EXPECT_EQ(run("run " + s + " --snapshot 99"), 2);  // after the session's end
   EXPECT_EQ(run("render " + dir.string()), 2);        // not a run's folder
   fs::remove_all(dir);
