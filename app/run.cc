@@ -1,6 +1,12 @@
 #include "app/run.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -117,7 +123,7 @@ SimulationOptions simulationOptions(const RunOptions& opt) {
 int runSession(const RunOptions& opt) {
   const auto started = Outputs::Clock::now();
   const RunInputs in = readInputs(opt);
-  makeOutputFolder(in.out);
+  const OutputFolder folder = makeOutputFolder(in.out);
   Simulation sim(in.robot.get(), in.params, simulationOptions(opt));
   const int64_t ticks = std::llround(in.session.duration / in.params.control_dt);
   OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
@@ -144,12 +150,27 @@ int runSession(const RunOptions& opt) {
   return exitCode(sim, signal);
 }
 
-void makeOutputFolder(const std::filesystem::path& dir) {
+OutputFolder makeOutputFolder(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw std::invalid_argument("--out " + dir.string() + ": cannot make that folder (" +
                                 (ec ? ec.message() : std::string("a file is in the way")) + ")");
+  // one writer at a time: two runs into one folder would leave one's run.json beside the
+  // other's trace. The lock is on the folder itself (nothing is left in it) and goes with the
+  // process, however it ends.
+  OutputFolder f;
+  f.fd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (f.fd < 0)
+    throw std::invalid_argument("--out " + dir.string() + ": cannot open that folder (" + std::strerror(errno) + ")");
+  if (flock(f.fd, LOCK_EX | LOCK_NB) != 0)
+    throw std::invalid_argument("--out " + dir.string() +
+                                ": another walksim is writing into that folder now: give another --out, or wait for it");
+  return f;
+}
+
+OutputFolder::~OutputFolder() {
+  if (fd >= 0) close(fd);
 }
 
 int exitCode(const Simulation& sim, int signal) {

@@ -62,8 +62,17 @@ SimulationOptions simulationOptions(const RunOptions& opt);
 // for bad input.
 int runSession(const RunOptions& opt);
 
-// The output folder, made if need be; std::invalid_argument naming it when it cannot be.
-void makeOutputFolder(const std::filesystem::path& dir);
+// The output folder, made if need be and locked for this process while the returned object
+// lives; std::invalid_argument naming it when it cannot be made, or another process holds it.
+struct OutputFolder {
+  int fd = -1;
+  OutputFolder() = default;
+  OutputFolder(OutputFolder&& o) noexcept : fd(o.fd) { o.fd = -1; }
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+  ~OutputFolder();
+};
+OutputFolder makeOutputFolder(const std::filesystem::path& dir);
 
 // The exit code of a run that ended this way (signal: StopSignals::received()).
 int exitCode(const Simulation& sim, int signal);

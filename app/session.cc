@@ -11,6 +11,11 @@
 namespace walksim {
 namespace {
 
+// the simulation's fixed control period: nothing in a session acts more often
+constexpr double kControlTick = 0.001;
+// bounds what a session expands to (held keys), far beyond any scripted or recorded one
+constexpr size_t kMaxSessionEvents = 1000000;
+
 [[noreturn]] void fail(const std::string& path, const YAML::Node& n, const std::string& msg) {
   const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
   throw SessionError(path + ":" + std::to_string(line) + ": " + msg);
@@ -64,6 +69,9 @@ TeleopParams readTeleop(const std::string& path, const YAML::Node& n) {
       *dst = number(path, n[name], name);
       if (!(*dst > 0)) fail(path, n[name], std::string(name) + ": expected a positive number");
     }
+  // a key repeated faster than the control loop runs is pressed no more often than once a tick
+  if (n["repeat"] && p.repeat < kControlTick)
+    fail(path, n["repeat"], "repeat: expected at least one control tick (0.001 s), got " + n["repeat"].Scalar());
   return p;
 }
 
@@ -89,9 +97,12 @@ void readKey(const std::string& path, const YAML::Node& k, const SessionEvent& a
     fail(path, k, "key: '" + ev.key + "' is not a key of the " + keys.params().keys +
                       " layout (arrows up, down, left, right, space, or the layout's letters)");
   const double repeat = keys.params().repeat;
-  for (int r = 0; r == 0 || r * repeat < hold - 1e-9; ++r) {
+  for (int64_t r = 0; r == 0 || r * repeat < hold - 1e-9; ++r) {
     ev.t = at.t + r * repeat;
     if (ev.t > duration + 1e-9) break;
+    if (out.size() >= kMaxSessionEvents)
+      fail(path, k, "key: holding it makes the session longer than " + std::to_string(kMaxSessionEvents) +
+                        " events (a shorter hold or a longer teleop repeat)");
     out.push_back(ev);
   }
 }
@@ -148,6 +159,8 @@ void readEvent(const std::string& path, const YAML::Node& e, double duration, co
     if (ev.push_duration <= 0) fail(path, push["duration"], "duration: expected a positive number of seconds");
     if (push["link"]) ev.link = push["link"].as<std::string>();
   }
+  if (out.size() >= kMaxSessionEvents)
+    fail(path, e, "event: a session of at most " + std::to_string(kMaxSessionEvents) + " events was expected");
   out.push_back(ev);
 }
 

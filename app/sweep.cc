@@ -2,12 +2,14 @@
 
 #include <fcntl.h>
 #include <sched.h>
+#include <sys/prctl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -273,20 +275,41 @@ class Preparer {
   std::map<std::string, StepTimes> step_times_;
 };
 
+// The run as a child process that dies with the sweep: a SIGKILLed sweep leaves no orphan
+// running (PR_SET_PDEATHSIG; SIGTERM, so that it still ends at a tick boundary, files whole).
 pid_t spawn(const PreparedRun& p) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
   const std::string log = (p.dir / "log.txt").string();
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   std::vector<char*> argv;
   for (const auto& a : p.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + p.argv[0] + ": " + std::strerror(rc));
+  const pid_t parent = getpid();
+  int ready[2];  // the child's exec error, if any, comes back through it (close-on-exec)
+  if (pipe2(ready, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(ready[0]);
+    close(ready[1]);
+    throw std::runtime_error(std::string("cannot start a run: ") + std::strerror(errno));
+  }
+  if (pid == 0) {  // only async-signal-safe calls from here to exec
+    close(ready[0]);
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(kExitInterrupted + SIGTERM);  // the sweep died before the line above
+    const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int in = open("/dev/null", O_RDONLY | O_CLOEXEC);
+    if (out >= 0 && in >= 0 && dup2(in, 0) >= 0 && dup2(out, 1) >= 0 && dup2(out, 2) >= 0) execv(argv[0], argv.data());
+    const int err = errno;
+    (void)!write(ready[1], &err, sizeof err);
+    _exit(127);
+  }
+  close(ready[1]);
+  int err = 0;
+  const bool failed = read(ready[0], &err, sizeof err) == static_cast<ssize_t>(sizeof err);
+  close(ready[0]);
+  if (failed) {
+    waitpid(pid, nullptr, 0);
+    throw std::runtime_error("cannot start " + p.argv[0] + ": " + std::strerror(err));
+  }
   return pid;
 }
 

@@ -73,7 +73,7 @@ int runTeleop(TeleopOptions opt) {
   const int64_t every = traceEvery(opt.run.trace_rate, setup.params.control_dt);
   const std::filesystem::path dir = opt.run.out_dir.empty() ? std::filesystem::path("out/teleop") : std::filesystem::path(opt.run.out_dir);
   RawTerminal term;  // before any output: no terminal, nothing written
-  makeOutputFolder(dir);
+  const OutputFolder folder = makeOutputFolder(dir);
   Simulation sim(setup.robot.get(), setup.params, simulationOptions(opt.run));
   OutputOptions oo{dir, "teleop", every, opt.run.plots, opt.run.video, opt.run.dump_qp, false, 0.0};
   Session none;

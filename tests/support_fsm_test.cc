@@ -74,6 +74,50 @@ TEST(SupportFsm, StopsInDoubleSupportAfterSlStepsAndRestarts) {
   }
 }
 
+// The last step of a stop: the reference removed, sl steps made; returns the sample at which
+// its swing foot lands (the last sample before it is single support in the air).
+int64_t toTheLastStepOfAStop(FsmRun& r) {
+  r.to(20, true);
+  r.to(r.s.end + 1, false);
+  while (r.s.steps_left > 0) r.to(r.s.end + 1, false);
+  EXPECT_EQ(r.s.phase, SupportPhase::Single);
+  return r.s.start + r.fsm.swingSamples();
+}
+
+TEST(SupportFsm, AReferenceBackAfterTheLastStepOfAStopLandedRestartsAsFromStanding) {
+  // from the landing to the end of the step the CoM is on its way to the feet's middle: the
+  // walk restarts with ds_to_ss_delay of double support, the stance foot of the stop staying down
+  for (int after = 0; after <= 1; ++after) {
+    FsmRun r;
+    const int64_t landing = toTheLastStepOfAStop(r);
+    const Foot stance = r.s.foot;
+    r.to(landing + after, false);
+    const int64_t back = r.i;
+    r.to(back + 1, true);
+    EXPECT_EQ(r.s.phase, SupportPhase::Double) << after;
+    EXPECT_EQ(r.s.end, back + r.p.dsToSsSamples()) << after;
+    r.to(back + r.p.dsToSsSamples(), true);
+    EXPECT_EQ(r.s.phase, SupportPhase::Double) << after;
+    r.to(back + r.p.dsToSsSamples() + 1, true);
+    EXPECT_EQ(r.s.phase, SupportPhase::Single) << after;
+    EXPECT_EQ(r.s.foot, stance) << after;
+    EXPECT_EQ(r.s.steps_left, r.p.sl) << after;
+  }
+}
+
+TEST(SupportFsm, AReferenceBackWhileTheLastStepOfAStopIsInTheAirWalksOn) {
+  FsmRun r;
+  const int64_t landing = toTheLastStepOfAStop(r);
+  const Foot stance = r.s.foot;
+  const int64_t end = r.s.end;
+  r.to(landing - 1, false);
+  r.to(end + 1, true);  // back one sample before the landing, and held: the next step follows at once
+  EXPECT_EQ(r.s.phase, SupportPhase::Single);
+  EXPECT_EQ(r.s.start, end);
+  EXPECT_NE(r.s.foot, stance);
+  EXPECT_EQ(r.s.steps_left, r.p.sl);
+}
+
 TEST(SupportFsm, AReferenceThatComesAndGoesDoesNotStartWalking) {
   FsmRun r;
   r.to(10, false);

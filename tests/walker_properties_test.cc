@@ -26,6 +26,7 @@ struct Walk {
   std::vector<Tick> ticks;
   std::vector<Footstep> steps;
   double worst_kkt = 0.0;
+  double worst_kkt_relative = 0.0;  // relative to the multipliers' size (KktResiduals::worstRelative)
   double worst_cop_sample = -1.0;   // at sample instants, in the polygon the QP enforced
   double worst_cop_between = -1.0;  // at every tick, in the hull of the feet on the ground
   int solves = 0, failures = 0;
@@ -58,7 +59,9 @@ Walk walk(const walksim::Session& s, const WalkerParams& p = {}) {
     const auto& res = pg.translation().result();
     if (res.status == QpStatus::Optimal) {
       const QpProblem& qp = pg.translation().problem();
-      w.worst_kkt = std::max(w.worst_kkt, test::kkt(qp, res).worst());
+      const test::KktResiduals k = test::kkt(qp, res);
+      w.worst_kkt = std::max(w.worst_kkt, k.worst());
+      w.worst_kkt_relative = std::max(w.worst_kkt_relative, k.worstRelative());
       w.structurable += qp.structured();
       w.structured += pg.translation().solverStats().structured;
       QpProblem plain = qp;  // the same QP, solved without the structure and cold
@@ -420,6 +423,36 @@ TEST(WalkerBehaviour, WithoutCopCentringEveryQpIsStillSolved) {
   EXPECT_EQ(w.solves, 201);
   EXPECT_LT(w.worst_kkt, 1e-8);
   EXPECT_EQ(w.steps.size(), walk(s).steps.size());  // as many steps as with centring
+}
+
+TEST(WalkerBehaviour, ARestartAroundTheLastLandingOfAStopIsPlannedWithoutFailure) {
+  // walk, stop, and a new command from 0.3 s before to 0.2 s after the stop's last landing:
+  // every translation QP solved (KKT), none relaxed, the CoP in its polygon
+  int cases = 0;
+  for (const char* walk_cmd : {"vx: 0.3", "vy: -0.1", "wz: 0.5", "vx: -0.15, wz: 0.3"})
+    for (const char* again : {"vx: 0.01", "vx: 0.3", "vy: 0.1", "wz: -0.5", "vx: -0.15, wz: -0.4"}) {
+      const std::string head = std::string("duration: 3.0\nevents:\n  - {t: 0.0, set: {") + walk_cmd +
+                               "}}\n  - {t: 2.0, stop: {}}\n";
+      const Walk stopped = walk(walksim::parseSession("duration: 6.0\nevents:\n  - {t: 0.0, set: {" +
+                                                          std::string(walk_cmd) + "}}\n  - {t: 2.0, stop: {}}\n",
+                                                      "stop.yaml"));
+      const double last = stopped.steps.back().t_touchdown;
+      for (int ms = -300; ms <= 200; ms += 50) {
+        char ev[160];
+        std::snprintf(ev, sizeof ev, "  - {t: %.3f, set: {%s}}\n", last + ms * 1e-3, again);
+        std::string text = head + ev;
+        text.replace(text.find("3.0"), 3, "8.0");
+        const Walk w = walk(walksim::parseSession(text, "restart.yaml"));
+        SCOPED_TRACE(testing::Message() << walk_cmd << ", stop, " << again << " " << ms << " ms after the last landing");
+        EXPECT_EQ(w.failures, 0);
+        EXPECT_LT(w.worst_kkt_relative, 1e-7);  // rounding; a wrong active set is 1e-3 or more
+        EXPECT_LT(w.worst_cop_sample, 1e-6);
+        for (const auto& e : w.events) ADD_FAILURE() << e.t << ": " << e.what;
+        EXPECT_GT(w.steps.size(), stopped.steps.size()) << "it walks again";
+        ++cases;
+      }
+    }
+  EXPECT_EQ(cases, 4 * 5 * 11);
 }
 
 TEST(WalkerBehaviour, AStopSettlesBetweenTheFeetWithinOneAndAHalfSeconds) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -82,11 +83,21 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
   RobotModel m;
   m.name_ = u->getName();
   std::map<std::string, int> index;
+  // a tree: no link is the child of two joints (urdfdom accepts a diamond or an inner cycle,
+  // and the walk below would list a link twice or never end)
+  std::map<std::string, std::string> parent_of;  // child link -> the joint it hangs from
+  for (const auto& [name, j] : u->joints_)
+    if (const auto [it, fresh] = parent_of.emplace(j->child_link_name, name); !fresh)
+      throw RobotModelError(src + ": link '" + j->child_link_name + "' is the child of two joints ('" + it->second +
+                            "' and '" + name + "'): a URDF must be a tree, every link hanging from one joint");
   // parents before children, each limb's chain together: depth-first from the root
   std::vector<urdf::LinkConstSharedPtr> order, stack{u->getRoot()};
+  std::set<const urdf::Link*> visited;
   while (!stack.empty()) {
     const urdf::LinkConstSharedPtr l = stack.back();
     stack.pop_back();
+    if (!visited.insert(l.get()).second)
+      throw RobotModelError(src + ": link '" + l->name + "' is reached twice from the root: a URDF must be a tree");
     order.push_back(l);
     for (auto c = l->child_links.rbegin(); c != l->child_links.rend(); ++c) stack.push_back(*c);
   }

@@ -7,7 +7,9 @@
 // both feet down after the swing foot lands). Standing is a double support of unlimited
 // length; when a reference arrives it ends `ds_to_ss_delay` later. Once the references
 // vanish, `sl` more steps are made and the last swing foot lands beside the stance foot:
-// the robot stops in double support with its feet side by side.
+// the robot stops in double support with its feet side by side. A reference that comes back
+// only once that last step has landed restarts the walk as from standing (ds_to_ss_delay of
+// double support first).
 #include <cstdint>
 #include <limits>
 
@@ -27,6 +29,8 @@ struct SupportState {
   int64_t end = std::numeric_limits<int64_t>::max();        // sample at which it may change
   int steps_left = 0;                                       // steps still to make before stopping
   int64_t step_number = 0;                                  // foot switches so far (footsteps made)
+  // a reference came back while the last step of a stop was in the air: it walks on
+  bool resumed = false;
   // standing: a double support of unlimited length (no reference has come, or the robot stopped)
   bool standing() const { return phase == SupportPhase::Double && end == std::numeric_limits<int64_t>::max(); }
 };
