@@ -97,12 +97,14 @@ void readKey(const std::string& path, const YAML::Node& k, const SessionEvent& a
     fail(path, k, "key: '" + ev.key + "' is not a key of the " + keys.params().keys +
                       " layout (arrows up, down, left, right, space, or the layout's letters)");
   const double repeat = keys.params().repeat;
+  // the presses it makes, counted before any is made
+  const double presses = std::floor((std::min(hold, duration - at.t) + 1e-9) / repeat) + 1;
+  if (static_cast<double>(out.size()) + presses > kMaxSessionEvents)
+    fail(path, k, "key: holding it makes the session longer than " + std::to_string(kMaxSessionEvents) +
+                      " events (a shorter hold or a longer teleop repeat)");
   for (int64_t r = 0; r == 0 || r * repeat < hold - 1e-9; ++r) {
     ev.t = at.t + r * repeat;
     if (ev.t > duration + 1e-9) break;
-    if (out.size() >= kMaxSessionEvents)
-      fail(path, k, "key: holding it makes the session longer than " + std::to_string(kMaxSessionEvents) +
-                        " events (a shorter hold or a longer teleop repeat)");
     out.push_back(ev);
   }
 }

@@ -1,5 +1,7 @@
 #pragma once
 // Running the walksim binary from a test, as a user runs it.
+#include <fcntl.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -7,8 +9,11 @@
 #include <string>
 #include <utility>
 
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <vector>
 
 namespace walksim_test {
 
@@ -38,6 +43,39 @@ inline std::filesystem::path tempDir(const std::string& name) {
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
+}
+
+// walksim ARGS started in the background, its output discarded; its pid (-1 if it did not start).
+inline pid_t start(const std::vector<std::string>& args) {
+  std::vector<std::string> all{kBin};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, kBin.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+// The processes now alive (not zombies) whose command line contains `text`.
+inline std::vector<pid_t> processesWith(const std::string& text) {
+  std::vector<pid_t> found;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream cmd(e.path() / "cmdline"), stat(e.path() / "stat");
+    std::string line((std::istreambuf_iterator<char>(cmd)), std::istreambuf_iterator<char>());
+    std::string st((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const auto paren = st.rfind(')');
+    const bool zombie = paren != std::string::npos && paren + 2 < st.size() && st[paren + 2] == 'Z';
+    if (!zombie && line.find(text) != std::string::npos) found.push_back(std::stoi(name));
+  }
+  return found;
 }
 
 }  // namespace walksim_test

@@ -483,6 +483,27 @@ TEST_F(Cli, ASignalEndsTheRunAtATickBoundaryWithWholeFiles) {
   }
 }
 
+TEST_F(Cli, TwoRunsIntoOneFolderAtOnceTheSecondIsRefused) {
+  const fs::path out = dir / "shared";
+  fs::create_directories(dir);
+  std::ofstream(dir / "long.yaml") << "duration: 600\nevents:\n  - {t: 0, set: {vx: 0.1}}\n";
+  const pid_t first = walksim_test::start({"run", (dir / "long.yaml").string(), "--no-physics", "--no-plots", "--out", out.string()});
+  ASSERT_GT(first, 0);
+  for (int k = 0; k < 500 && !fs::exists(out / "trace.csv"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(out / "trace.csv"));
+  const auto [rc, err] = walksim_test::runCapturing("run " + kSrc + "/assets/sessions/stand.yaml --no-physics --out " + out.string());
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(err.find("--out " + out.string() + ": another walksim is writing into that folder now"), std::string::npos) << err;
+  kill(first, SIGTERM);
+  int status = 0;
+  waitpid(first, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_NE(slurp(out / "run.json").find("\"long\""), std::string::npos) << "run.json is the first run's";
+  // once it is done, the folder is free again
+  EXPECT_EQ(run("run " + kSrc + "/assets/sessions/stand.yaml --no-physics --no-plots --out " + out.string()), 0);
+}
+
 TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   fs::create_directories(dir / "out");

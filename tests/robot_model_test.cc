@@ -240,6 +240,19 @@ TEST(RobotModel, BadInputNamesTheFileAndTheElement) {
                        "iyy='1' iyz='0' izz='3'/></inertial></link></robot>")
                 .find("bad.urdf: link 'a': inertia violates the triangle inequality"),
             std::string::npos);
+  // not a tree: a diamond (d hangs from b and from c) and an inner cycle (b -> c -> b)
+  const auto fixed = [](const char* name, const char* parent, const char* child) {
+    return std::string("<joint name='") + name + "' type='fixed'><parent link='" + parent + "'/><child link='" + child +
+           "'/></joint>";
+  };
+  EXPECT_EQ(modelError("<robot name='x'>" + link("a") + link("b") + link("c") + link("d") + fixed("ab", "a", "b") +
+                       fixed("ac", "a", "c") + fixed("bd", "b", "d") + fixed("cd", "c", "d") + "</robot>"),
+            "bad.urdf: link 'd' is the child of two joints ('bd' and 'cd'): a URDF must be a tree, every link hanging "
+            "from one joint");
+  EXPECT_EQ(modelError("<robot name='x'>" + link("a") + link("b") + link("c") + fixed("ab", "a", "b") +
+                       fixed("bc", "b", "c") + fixed("cb", "c", "b") + "</robot>"),
+            "bad.urdf: link 'b' is the child of two joints ('ab' and 'cb'): a URDF must be a tree, every link hanging "
+            "from one joint");
   EXPECT_EQ(modelError("<robot name='x'>" + link("a") + link("b") +
                        "<joint name='j' type='floating'><parent link='a'/><child link='b'/></joint></robot>"),
             "bad.urdf: joint 'j': unsupported joint type (expected revolute, continuous, prismatic or fixed)");

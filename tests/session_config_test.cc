@@ -116,6 +116,11 @@ TEST(Session, KeyEventAndTeleopErrors) {
   EXPECT_EQ(sessionError("duration: 3\nevents:\n  - {t: 1, key: {name: up, hold: -1}}\n"),
             "s.yaml:3: hold: expected seconds >= 0");
   EXPECT_EQ(sessionError("duration: 3\nteleop: {accel_linear: 0}\n"), "s.yaml:2: accel_linear: expected a positive number");
+  // a key pressed more often than the control loop runs, or held into millions of presses
+  EXPECT_EQ(sessionError("duration: 3\nteleop: {repeat: 1e-9}\n"),
+            "s.yaml:2: repeat: expected at least one control tick (0.001 s), got 1e-9");
+  EXPECT_EQ(sessionError("duration: 1e6\nteleop: {repeat: 0.001}\nevents:\n  - {t: 1, key: {name: up, hold: 1e5}}\n"),
+            "s.yaml:4: key: holding it makes the session longer than 1000000 events (a shorter hold or a longer teleop repeat)");
 }
 
 TEST(Config, ErrorsNameFileLineAndField) {

@@ -289,6 +289,34 @@ TEST(Sweep, AnInterruptedSweepResumesWithoutRepeatingAFinishedRun) {
   for (const auto& [id, f] : whole) EXPECT_EQ(untimed(after.at(id)), untimed(f)) << "run " << id;
 }
 
+TEST(Sweep, ASweepKilledOutrightTakesItsRunsWithIt) {
+  // SIGKILL leaves the sweep no chance to stop its runs: they die with it all the same
+  const auto dir = walksim_test::tempDir("sweep-kill9");
+  const fs::path out = dir / "out", spec = dir / "long.yaml";
+  // runs of a minute each in physics (several seconds of wall time): an orphan would outlive the wait below
+  std::ofstream(spec) << "session: " << kSrc << "/assets/sessions/paper-fig4-slow.yaml\n"
+                      << "fixed: {session.duration: 60}\naxes:\n  - {name: session.events.0.set.vx, values: [0.1, 0.2]}\n";
+  const pid_t pid = walksim_test::start({"sweep", spec.string(), "--jobs", "2", "--quiet", "--out", out.string()});
+  ASSERT_GT(pid, 0);
+  const std::string runs = (out / "runs").string();
+  bool running = false;
+  for (int k = 0; k < 600 && !running; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    running = walksim_test::processesWith(runs).size() >= 2;  // the sweep names runs/ in no argument
+  }
+  ASSERT_TRUE(running) << "no run started";
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  std::vector<pid_t> left;
+  for (int k = 0; k < 100; ++k) {  // each ends at its next tick
+    left = walksim_test::processesWith(runs);
+    if (left.empty()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_TRUE(left.empty()) << left.size() << " run(s) still running after the sweep was killed";
+  for (pid_t p : left) kill(p, SIGKILL);
+}
+
 TEST(Sweep, TasksByIndexMergedByCollectGiveTheLocalSweepsResults) {
   const auto dir = walksim_test::tempDir("sweep-tasks");
   write(dir / "spec.yaml", "session: " + kFig4 +
