@@ -19,10 +19,27 @@ TEST(ReferenceLimits, AreWhatTheStepTimingThePlacementPolygonAndTheFeetAngleAllo
   EXPECT_NEAR(l.vx_backward, 0.28 / 0.8, 1e-12);
   EXPECT_NEAR(l.vy, (0.4 - 0.2) / 1.6, 1e-12);    // a wide step out, a narrow one in
   EXPECT_NEAR(l.wz, 0.35 / 0.8, 1e-12);           // feet_angle_max per step
+  const VelocityCommand c = l.clamp({1e308, -0.05, -7.0});  // each axis alone
+  EXPECT_EQ(c.vx, l.vx_forward);
+  EXPECT_EQ(c.vy, -0.05);
+  EXPECT_EQ(c.wz, -l.wz);
+  // all at once: in units of each limit inside the unit ball, along the clamped command
   const VelocityCommand s = l.saturate({1e308, -0.05, -7.0});
-  EXPECT_EQ(s.vx, l.vx_forward);
-  EXPECT_EQ(s.vy, -0.05);
-  EXPECT_EQ(s.wz, -l.wz);
+  const double r = std::sqrt(1.0 + 0.4 * 0.4 + 1.0);
+  EXPECT_NEAR(s.vx, l.vx_forward / r, 1e-15);
+  EXPECT_NEAR(s.vy, -0.05 / r, 1e-15);
+  EXPECT_NEAR(s.wz, -l.wz / r, 1e-15);
+  const VelocityCommand back = l.saturate({-1.0, 0.0, 1.0});  // the command that threw the robot
+  EXPECT_NEAR(back.vx, -l.vx_backward / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(back.wz, l.wz / std::sqrt(2.0), 1e-15);
+  // inside the ball: as given, bit for bit
+  for (const VelocityCommand& in : {VelocityCommand{0.25, 0.0, -0.15708}, VelocityCommand{0.35, 0.0, 0.0},
+                                    VelocityCommand{0.0, -0.125, 0.0}, VelocityCommand{-0.2, 0.05, 0.3}}) {
+    const VelocityCommand out = l.saturate(in);
+    EXPECT_EQ(out.vx, in.vx);
+    EXPECT_EQ(out.vy, in.vy);
+    EXPECT_EQ(out.wz, in.wz);
+  }
 }
 
 TEST(ReferenceLimits, TheWalkingReferenceRampsToTheSaturatedCommandAtItsAccelerations) {
@@ -60,8 +77,10 @@ TEST(ReferenceLimits, TheWalkingReferenceRampsToTheSaturatedCommandAtItsAccelera
   EXPECT_EQ(w.vx, a.vx);  // held for 5 s: reached
   EXPECT_EQ(w.vy, a.vy);
   EXPECT_EQ(w.wz, a.wz);
-  EXPECT_EQ(a.vx, l.vx_forward);
-  EXPECT_EQ(a.vy, -l.vy);
+  const VelocityCommand held = l.saturate({0.9, -0.9, 0.9});
+  EXPECT_EQ(a.vx, held.vx);
+  EXPECT_EQ(a.vy, held.vy);
+  EXPECT_NEAR(std::pow(a.vx / l.vx_forward, 2) + std::pow(a.vy / l.vy, 2) + std::pow(a.wz / l.wz, 2), 1.0, 1e-12);
 }
 
 TEST(ReferenceLimits, ARampThroughZeroIsNoStop) {

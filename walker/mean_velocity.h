@@ -46,7 +46,9 @@ class MeanVelocityLoop {
       mean /= static_cast<double>(v_.size());
       const Eigen::Vector2d wanted = correction_ + T * gain_.cwiseProduct(Eigen::Vector2d(aim.vx, aim.vy) - mean);
       correction_ = wanted.cwiseMax(-max_).cwiseMin(max_);
-      const VelocityCommand planned = limits.saturate({walk.vx + correction_.x(), walk.vy + correction_.y(), walk.wz});
+      // within each axis's limit: the correction makes up for the QP's shortfall, so that the
+      // mean is the saturated command -- which alone is kept inside the limits' ball
+      const VelocityCommand planned = limits.clamp({walk.vx + correction_.x(), walk.vy + correction_.y(), walk.wz});
       correction_ = {planned.vx - walk.vx, planned.vy - walk.vy};
       limited_ = (correction_ - wanted).cwiseAbs().maxCoeff() > 1e-12;  // (not rounding)
     }

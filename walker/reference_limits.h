@@ -35,8 +35,22 @@ struct ReferenceLimits {
     l.yaw_accel = p.ref_yaw_accel;
     return l;
   }
-  VelocityCommand saturate(const VelocityCommand& c) const {
+  // Each axis within its own limit.
+  VelocityCommand clamp(const VelocityCommand& c) const {
     return {std::clamp(c.vx, -vx_backward, vx_forward), std::clamp(c.vy, -vy, vy), std::clamp(c.wz, -wz, wz)};
+  }
+  // What the walker walks at for command c.
+  VelocityCommand saturate(const VelocityCommand& c) const {
+    VelocityCommand s = clamp(c);
+    // Each axis's limit is reachable alone, not all of them at once: a turn leaves less of the
+    // polygon to the step, whose feet are turned against the trunk and each other, and a step
+    // both forward and out reaches past the polygon's corner (full backward while turning at
+    // full rate stretched the trailing leg to its knee limit at lift-off and threw the robot).
+    // In units of each axis's limit the command is kept inside the unit ball, scaled down
+    // along its own direction.
+    const double r = std::sqrt(sq(unit(s.vx, vx_backward, vx_forward)) + sq(unit(s.vy, vy, vy)) + sq(unit(s.wz, wz, wz)));
+    if (r > 1.0) s = {s.vx / r, s.vy / r, s.wz / r};
+    return s;
   }
   // `from` moved towards `to` over dt at most as fast as accel and yaw_accel allow; (vx, vy)
   // along the straight line between them, so that a diagonal command keeps its direction.
@@ -53,6 +67,11 @@ struct ReferenceLimits {
     if (yaw_accel > 0 && std::abs(to.wz - from.wz) > most * kRound) r.wz = from.wz + std::copysign(most, to.wz - from.wz);
     return r;
   }
+
+ private:
+  static double sq(double v) { return v * v; }
+  // v as a fraction of its limit that way (0 where that limit is 0: the clamp made v 0)
+  static double unit(double v, double back, double ahead) { return v > 0 ? v / ahead : v < 0 ? -v / back : 0.0; }
 };
 
 }  // namespace walker
