@@ -86,7 +86,7 @@ int runTeleop(TeleopOptions opt) {
   KeyTeleop keys(opt.keys);
   std::vector<Press> presses;
   const double dt = setup.params.control_dt;
-  term.print("walksim teleop: " + keys.help());
+  term.message("walksim teleop: " + keys.help());
   auto next_status = Clock::now();
   bool behind = false;
   for (int64_t n = 0;; ++n) {
@@ -94,7 +94,7 @@ int runTeleop(TeleopOptions opt) {
     bool quit = RawTerminal::quitRequested() || t > opt.max_duration;
     for (const std::string& k : term.keys()) {
       if (k == "escape" || k == "ctrl-c") quit = true;
-      else if (k == "h") term.print("\r\033[K" + keys.help());
+      else if (k == "h") term.message(keys.help());
       else if (keys.knows(k)) {
         keys.press(k);
         presses.push_back({t, k});
@@ -108,13 +108,12 @@ int runTeleop(TeleopOptions opt) {
     const auto now = Clock::now();
     behind = now > due + std::chrono::milliseconds(100);
     if (now >= next_status) {
-      term.print("\r" + statusLine(sim, behind, std::chrono::duration<double>(now - started).count()) + "\033[K");
+      term.status(statusLine(sim, behind, std::chrono::duration<double>(now - started).count()));
       next_status = now + std::chrono::milliseconds(100);
     }
     if (now < due) std::this_thread::sleep_until(due);
   }
-  term.print("\r" + statusLine(sim, false, std::chrono::duration<double>(Clock::now() - started).count()) +
-             "\033[K\r\n");
+  term.status(statusLine(sim, false, std::chrono::duration<double>(Clock::now() - started).count()), true);
   out.end(sim);
   if (!opt.record.empty()) writeRecord(opt.record, opt.keys, sim.last().t, presses);
   return exitCode(sim, 0);  // a signal is one way of quitting a teleop session

@@ -4,6 +4,8 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <stdexcept>
 
 #include <fcntl.h>
@@ -15,6 +17,10 @@ RawTerminal::RawTerminal() {
   if (!isatty(STDIN_FILENO) || tcgetattr(STDIN_FILENO, &saved_) != 0)
     throw std::invalid_argument("teleop: standard input is not a terminal (run walksim teleop in one, or script the "
                                 "keys as a session's key events and use walksim run)");
+  const char* term = std::getenv("TERM");
+  out_ = !isatty(STDOUT_FILENO) ? Output::Plain
+         : (!term || !*term || std::string(term) == "dumb") ? Output::Dumb
+                                                            : Output::Ansi;
   termios raw = saved_;
   raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO | ISIG | IEXTEN);
   raw.c_iflag &= ~static_cast<tcflag_t>(IXON | ICRNL);
@@ -27,9 +33,36 @@ RawTerminal::~RawTerminal() { tcsetattr(STDIN_FILENO, TCSANOW, &saved_); }
 
 bool RawTerminal::quitRequested() { return StopSignals::received() != 0; }
 
-void RawTerminal::print(const std::string& s) {
+void RawTerminal::write(const std::string& s) {
   std::fputs(s.c_str(), stdout);
   std::fflush(stdout);
+}
+
+void RawTerminal::message(const std::string& text) {
+  std::string lines;
+  for (const char c : text)
+    if (c == '\n') lines += out_ == Output::Plain ? "\n" : "\r\n";
+    else if (c != '\r') lines += c;
+  if (!lines.empty() && lines.back() != '\n') lines += out_ == Output::Plain ? "\n" : "\r\n";
+  if (out_ == Output::Ansi && shown_ > 0) lines = "\r\033[K" + lines;
+  if (out_ == Output::Dumb && shown_ > 0) lines = "\r" + std::string(shown_, ' ') + "\r" + lines;
+  shown_ = 0;
+  write(lines);
+}
+
+void RawTerminal::status(const std::string& line, bool last) {
+  switch (out_) {
+    case Output::Ansi:
+      write("\r" + line + "\033[K" + (last ? "\r\n" : ""));
+      break;
+    case Output::Dumb:
+      write("\r" + line + std::string(shown_ > line.size() ? shown_ - line.size() : 0, ' ') + (last ? "\r\n" : ""));
+      break;
+    case Output::Plain:
+      if (last) write(line + "\n");
+      break;
+  }
+  shown_ = last ? 0 : line.size();
 }
 
 std::vector<std::string> RawTerminal::keys() {

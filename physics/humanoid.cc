@@ -385,7 +385,13 @@ void Humanoid::setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, c
 }
 
 void Humanoid::push(int link, const Eigen::Vector3d& force, double duration) {
-  pushes_.push_back({link, force, steps_ + std::lround(duration / p_.dt)});
+  // the impulse as asked, force x duration: whole steps at the force, then the step the push
+  // ends in at the fraction of it the push covers (a push shorter than a step acts on one
+  // step, scaled; rounding to whole steps dropped it, or made 1.5 ms 2)
+  const double steps = duration / p_.dt;
+  const long whole = static_cast<long>(std::floor(steps + 1e-9));
+  const double rest = steps - static_cast<double>(whole);
+  pushes_.push_back({link, force, steps_ + whole, rest > 1e-9 ? rest : 0.0});
 }
 
 void Humanoid::step() {
@@ -401,9 +407,10 @@ void Humanoid::step() {
     mb_->addJointTorque(j.child - 1, t);
   }
   for (const Push& ps : pushes_)
-    if (steps_ < ps.until) {
-      if (ps.link == 0) mb_->addBaseForce(bt(ps.force));
-      else mb_->addLinkForce(ps.link - 1, bt(ps.force));
+    if (steps_ < ps.until || (steps_ == ps.until && ps.last_fraction > 0)) {
+      const Eigen::Vector3d f = steps_ < ps.until ? ps.force : Eigen::Vector3d(ps.force * ps.last_fraction);
+      if (ps.link == 0) mb_->addBaseForce(bt(f));
+      else mb_->addLinkForce(ps.link - 1, bt(f));
     }
   w_impl_->world.stepSimulation(p_.dt, 0);  // maxSubSteps = 0: exactly one step of dt
   ++steps_;

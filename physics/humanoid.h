@@ -149,7 +149,8 @@ class Humanoid {
   struct Push {
     int link;
     Eigen::Vector3d force;
-    long until;
+    long until;            // whole steps at the force before this one
+    double last_fraction;  // of the force on step `until` (the push's end within it)
   };
   std::vector<Push> pushes_;
   long steps_ = 0;

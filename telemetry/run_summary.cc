@@ -35,6 +35,9 @@ void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tic
     const walker::MpcSample& s = sim.walker().lastSample();
     failures_ += s.status != walker::QpStatus::Optimal;
     saturated_ += s.saturated;
+    short_ += s.short_x || s.short_y;
+    short_x_ += s.short_x;
+    short_y_ += s.short_y;
     iters_max_ = std::max(iters_max_, s.iterations);
   }
   max_violation_ = std::max(max_violation_, tick.cop_outside);
@@ -78,6 +81,9 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
                    {"qp", {{"solves", qp_.count()}, {"failures", failures_}, {"iters_max", iters_max_},
                            {"solve_us", qp_.json()}}},
                    {"saturated_samples", saturated_},
+                   // MPC samples at which the mean velocity over whole gait periods fell short of
+                   // the (saturated) command, in all and by axis
+                   {"short_of_command_samples", {{"any", short_}, {"vx", short_x_}, {"vy", short_y_}}},
                    {"mpc_step_us", mpc_.json()},
                    {"tick_us", tick},
                    {"max_cop_violation_m", std::max(0.0, max_violation_)}};
@@ -117,6 +123,15 @@ void RunSummary::print(const std::string& name, const std::string& out_dir) cons
     std::printf(", IK %.1f us, physics %.1f us", tu["ik"]["mean"].get<double>(), tu["physics"]["mean"].get<double>());
   std::printf(", telemetry %.1f us\n", tu["telemetry"]["mean"].get<double>());
   if (s.contains("video")) printVideo(s["video"]);
+  const auto& sh = s["short_of_command_samples"];
+  if (const int n = sh["any"].get<int>(); n > 0) {
+    const int x = sh["vx"].get<int>(), y = sh["vy"].get<int>();
+    const std::string axes = x > 0 && y > 0 ? "vx and vy" : x > 0 ? "vx" : "vy";
+    std::fprintf(stderr,
+                 "walksim: warning: the command was beyond what the walker makes on average for %.1f s (%s short over "
+                 "whole gait periods; run.json's summary.short_of_command_samples)\n",
+                 n * (j_.contains("params") ? j_["params"].value("T", 0.1) : 0.1), axes.c_str());
+  }
 }
 
 void printVideo(const nlohmann::json& v) {

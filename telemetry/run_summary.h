@@ -30,7 +30,8 @@ class RunSummary : public walksim::Sink {
   // The run was stopped by this signal (SIGINT, SIGTERM) at a tick boundary.
   void interrupted(const std::string& signal) { interrupted_ = signal; }
   const nlohmann::json& json() const { return j_; }
-  // The two summary lines on stdout: what ran, and the mean time per tick of each part.
+  // The two summary lines on stdout: what ran, and the mean time per tick of each part; on
+  // stderr a warning when the walker fell short of the command on average.
   void print(const std::string& name, const std::string& out_dir) const;
 
  private:
@@ -39,6 +40,7 @@ class RunSummary : public walksim::Sink {
   Clock::time_point started_;
   TimingStats walker_, ik_, physics_, telemetry_, qp_, mpc_;  // [us] per tick; qp_, mpc_ per sample
   int failures_ = 0, iters_max_ = 0, saturated_ = 0;
+  int short_ = 0, short_x_ = 0, short_y_ = 0;  // samples whose command was not reached on average
   double max_violation_ = 0.0;
   std::string interrupted_;
 };

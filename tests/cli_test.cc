@@ -238,6 +238,8 @@ struct Acceptance {
   double worst_com = 0;                             // measured CoM off the planned one [m]
   int single_ticks = 0;
   int airborne_ticks = 0;  // no sole carried a load: no CoP (the robot's reports its CoM's projection)
+  int longest_airborne = 0;  // the most such ticks in a row (a hop, where it is more than a few)
+  int landings = 0;
 };
 Acceptance measure(const fs::path& out) {
   const auto j = nlohmann::json::parse(slurp(out / "run.json"));
@@ -250,8 +252,9 @@ Acceptance measure(const fs::path& out) {
     a.worst_landing_yaw =
         std::max(a.worst_landing_yaw, std::abs(std::remainder(std::stod(steps[k][9]) - std::stod(steps[k][6]), 2 * M_PI)));
   }
+  a.landings = static_cast<int>(steps.size()) - 3;
   const Trace tr(out / "trace.csv");
-  int inside = 0;
+  int inside = 0, in_air = 0;
   for (size_t r = 1; r < tr.rows.size(); ++r) {
     a.worst_ik_residual = std::max(a.worst_ik_residual, tr.at(r, "ik_residual"));
     a.worst_com = std::max(a.worst_com, std::hypot(tr.at(r, "meas_com_x") - tr.at(r, "com_x"), tr.at(r, "meas_com_y") - tr.at(r, "com_y")));
@@ -267,8 +270,10 @@ Acceptance measure(const fs::path& out) {
     const Eigen::Vector2d cop(tr.at(r, "meas_cop_x"), tr.at(r, "meas_cop_y"));
     if (corners.empty()) {
       ++a.airborne_ticks;
+      a.longest_airborne = std::max(a.longest_airborne, ++in_air);
       continue;
     }
+    in_air = 0;
     a.cop_outside_support = std::max(a.cop_outside_support, walker::convexHull(corners).violation(cop));
     const std::string& phase = tr.rows[r][tr.col("phase")];
     if (phase != "left" && phase != "right") continue;
@@ -504,6 +509,29 @@ TEST_F(Cli, TwoRunsIntoOneFolderAtOnceTheSecondIsRefused) {
   EXPECT_EQ(run("run " + kSrc + "/assets/sessions/stand.yaml --no-physics --no-plots --out " + out.string()), 0);
 }
 
+TEST_F(Cli, ACommandTheWalkerMakesShortOnAverageIsSaidSo) {
+  // within each axis's limit and inside their ball, yet beyond what whole gait periods make: the
+  // mean-velocity loop runs out of room on both axes -- counted, and warned of
+  fs::create_directories(dir);
+  std::ofstream(dir / "short.yaml") << "duration: 12\nevents:\n  - {t: 0, set: {vx: 0.15, vy: -0.1, wz: -0.15}}\n";
+  std::ofstream(dir / "fine.yaml") << "duration: 12\nevents:\n  - {t: 0, set: {vx: 0.1}}\n";
+  const auto [rc, err] = walksim_test::runCapturing("run " + (dir / "short.yaml").string() + " --no-physics --no-plots --out " +
+                                                    (dir / "short").string());
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(err.find("walksim: warning: the command was beyond what the walker makes on average for"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("vx and vy short"), std::string::npos) << err;
+  const auto s = nlohmann::json::parse(slurp(dir / "short" / "run.json"))["summary"];
+  EXPECT_EQ(s["saturated_samples"], 0);  // not beyond the limits
+  EXPECT_GT(s["short_of_command_samples"]["vy"].get<int>(), 50);
+  EXPECT_GE(s["short_of_command_samples"]["any"].get<int>(), s["short_of_command_samples"]["vy"].get<int>());
+  const auto [rc2, err2] = walksim_test::runCapturing("run " + (dir / "fine.yaml").string() + " --no-physics --no-plots --out " +
+                                                      (dir / "fine").string());
+  EXPECT_EQ(rc2, 0);
+  EXPECT_EQ(err2.find("warning"), std::string::npos) << err2;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "fine" / "run.json"))["summary"]["short_of_command_samples"]["any"], 0);
+}
+
 TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   fs::create_directories(dir / "out");
@@ -586,7 +614,10 @@ std::map<std::string, nlohmann::json> walkEveryShippedSession(const fs::path& di
     EXPECT_LT(a.worst_landing, 0.02) << name;
     EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
     EXPECT_LT(a.cop_outside_support, 0.01) << name;
-    EXPECT_LT(a.airborne_ticks, 20) << name;  // single ticks of contact chatter at a landing, not a hop
+    // ticks of contact chatter at a landing, not a hop (tens of milliseconds in the air); the
+    // most, measured: the small robot's Fig. 5, 33 ticks over 14 landings, 11 in a row once
+    EXPECT_LE(a.airborne_ticks, std::max(3 * a.landings, 20)) << name;
+    EXPECT_LE(a.longest_airborne, 15) << name;
     testing::Test::RecordProperty("worst_cop_outside_m_" + name, std::to_string(a.cop_outside));
     runs[name] = j;
   }

@@ -3,10 +3,12 @@
 // runs are the same bit for bit.
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include <gtest/gtest.h>
 
 #include "app/robot_description.h"
+#include "app/run.h"
 #include "sim/simulation.h"
 
 namespace walksim {
@@ -160,6 +162,48 @@ TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDampi
   }
 }
 
+// Every combination of saturated commands -- vx, vy and wz each at -max, 0 or +max, far beyond
+// the walker's limits (ReferenceLimits::saturate) -- held for 10 s, for every shipped robot in
+// physics: no fall, and the IK reaching its targets (full backward turning at full rate once
+// stretched the trailing knee to its limit at lift-off: the IK missed by 68 mm and it fell).
+class EverySaturatedCommand : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EverySaturatedCommand, WalksWithoutAFall) {
+  RunOptions o;  // the robot and the walker's parameters as `walksim run --robot` reads them
+  o.robot_path = std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/" + GetParam();
+  const WalkerSetup setup = readWalkerSetup(o);
+  const RobotDescription& r = *setup.robot;
+  const walker::WalkerParams& p = setup.params;
+  int combos = 0;
+  for (int vx = -1; vx <= 1; ++vx)
+    for (int vy = -1; vy <= 1; ++vy)
+      for (int wz = -1; wz <= 1; ++wz) {
+        if (vx == 0 && vy == 0 && wz == 0) continue;
+        SCOPED_TRACE(testing::Message() << "vx " << vx << " vy " << vy << " wz " << wz << " times its limit, or more");
+        Simulation sim(&r, p);
+        double worst_ik = 0;
+        for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
+          sim.step({2.0 * vx, 2.0 * vy, 3.0 * wz});
+          if (sim.controller()) worst_ik = std::max(worst_ik, sim.controller()->ikResult().residual);
+        }
+        EXPECT_FALSE(sim.fallen()) << "fell at " << sim.fallTime() << " s";
+        EXPECT_EQ(sim.walker().qpFailures(), 0);
+        EXPECT_LT(worst_ik, 0.005) << "IK residual";
+        EXPECT_GT(sim.walker().footsteps().size(), 12u) << "it walked";
+        ++combos;
+      }
+  EXPECT_EQ(combos, 26);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedRobots, EverySaturatedCommand,
+                         ::testing::Values("walksim_humanoid.yaml", "walksim_meshbot/walksim_meshbot.yaml",
+                                           "walksim_small.yaml"),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           std::string n = i.param.substr(i.param.rfind('/') + 1);
+                           n = n.substr(0, n.find('.'));
+                           return n;
+                         });
+
 // The height of leg f's hip above its sole in half-sitting, and how far it reaches from there.
 walker::RobotData halfSitting(const RobotDescription& r) {
   walker::RobotData d(r.model);
@@ -251,6 +295,36 @@ TEST(Simulation, APushActsFromItsTickAndAFallIsFlaggedOnce) {
   EXPECT_TRUE(pushed.fallen());
   EXPECT_DOUBLE_EQ(pushed.fallTime(), fall_tick * p.control_dt);
   EXPECT_GT(fall_tick, 200);
+}
+
+TEST(Simulation, APushGivesTheImpulseAskedForEvenWhenItIsNotAWholeNumberOfTicks) {
+  // force x duration, as asked: a push shorter than a tick acts on one tick scaled (it was
+  // dropped), and one of 1.5 ticks is the force for a tick and half of it for the next (it was
+  // two whole ticks). Each is the same, to rounding, as the same impulse given in whole ticks.
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  const int trunk = humanoid().trunk_index;
+  const Eigen::Vector3d f(300, 0, 0);
+  const auto trunkAfter = [&](const std::function<void(Simulation&, int64_t)>& pushes) {
+    Simulation sim(&humanoid(), p);
+    for (int64_t n = 0; n <= 400; ++n) {
+      pushes(sim, n);
+      sim.step({});
+    }
+    return sim.measured().com;
+  };
+  const Eigen::Vector3d none = trunkAfter([](Simulation&, int64_t) {});
+  const Eigen::Vector3d short_push = trunkAfter([&](Simulation& s, int64_t n) { if (n == 100) s.push(trunk, f, 0.0004); });
+  const Eigen::Vector3d scaled = trunkAfter([&](Simulation& s, int64_t n) { if (n == 100) s.push(trunk, 0.4 * f, 0.001); });
+  EXPECT_GT((short_push - none).norm(), 1e-6);
+  EXPECT_LT((short_push - scaled).norm(), 1e-9);
+  const Eigen::Vector3d tick_and_half = trunkAfter([&](Simulation& s, int64_t n) { if (n == 100) s.push(trunk, f, 0.0015); });
+  const Eigen::Vector3d split = trunkAfter([&](Simulation& s, int64_t n) {
+    if (n == 100) s.push(trunk, f, 0.001);
+    if (n == 101) s.push(trunk, 0.5 * f, 0.001);
+  });
+  const Eigen::Vector3d two = trunkAfter([&](Simulation& s, int64_t n) { if (n == 100) s.push(trunk, f, 0.002); });
+  EXPECT_LT((tick_and_half - split).norm(), 1e-9);
+  EXPECT_GT((tick_and_half - two).norm(), 1e-6);
 }
 
 TEST(Simulation, TwoRunsAreTheSameBitForBit) {

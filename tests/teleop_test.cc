@@ -1,6 +1,7 @@
 // Driving by keyboard: the key mapping and the ramps, key events in sessions, and `walksim
 // teleop` in a real pseudo-terminal (tmux): the status line, the terminal restored after a
 // quit, SIGINT and SIGTERM, and a recorded session replaying to the identical trace.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -126,9 +127,11 @@ class TmuxTeleop : public ::testing::Test {
   // Starts walksim ARGS in a pane; after it ends the pane records its exit code and the
   // terminal's mode (stty) into files.
   // (env: a prefix such as "env DISPLAY=:70 ")
-  void start(const std::string& args, const std::string& env = "") {
-    const std::string inner = env + walksim_test::kBin + " " + args + "; echo $? > " + (dir / "rc").string() +
-                              "; stty -a > " + (dir / "stty").string() + "; sleep 30";
+  void start(const std::string& args, const std::string& env = "") { startCommand(env + walksim_test::kBin + " " + args); }
+  // The same for a whole command line (no single quotes in it).
+  void startCommand(const std::string& command) {
+    const std::string inner = command + "; echo $? > " + (dir / "rc").string() + "; stty -a > " + (dir / "stty").string() +
+                              "; sleep 30";
     ASSERT_EQ(std::system(("tmux new-session -d -s " + session + " -x 200 -y 24 '" + inner + "'").c_str()), 0);
   }
   void keys(const std::string& k) { std::system(("tmux send-keys -t " + session + " " + k).c_str()); }
@@ -190,6 +193,45 @@ TEST_F(TmuxTeleop, KeysDriveItTheStatusLineShowsItAndTheRecordReplaysToTheIdenti
   EXPECT_GT(live.size(), 1000u);
   EXPECT_EQ(live, slurp(dir / "replay" / "trace.csv"));
   EXPECT_EQ(slurp(dir / "live" / "footsteps.csv"), slurp(dir / "replay" / "footsteps.csv"));
+}
+
+TEST_F(TmuxTeleop, IntoAFileOrOnADumbTerminalTheStatusLineHasNoEscapeCodes) {
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  // standard output into a file: plain lines, the help and the final status line only
+  start("teleop --no-physics --no-plots --out " + (dir / "file").string() + " > " + (dir / "log.txt").string());
+  sleep(1.0);
+  keys("Up");
+  sleep(1.0);
+  keys("h");
+  sleep(0.3);
+  keys("Escape");
+  EXPECT_EQ(waitEnd(), 0);
+  const std::string log = bytes(dir / "log.txt");
+  EXPECT_EQ(log.find('\r'), std::string::npos) << log;
+  EXPECT_EQ(log.find('\033'), std::string::npos) << log;
+  EXPECT_EQ(log.rfind("walksim teleop: arrows", 0), 0u) << log;
+  EXPECT_NE(log.find("\nt "), std::string::npos) << "the final status line: " << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 9)
+      << "help (3 lines) twice, one status line and the run's two summary lines: " << log;
+  std::system(("tmux kill-session -t " + session + " > /dev/null 2>&1").c_str());
+  // TERM=dumb: the status line redrawn with a carriage return and spaces, never an escape code
+  fs::remove(dir / "stty");
+  fs::remove(dir / "rc");
+  if (std::system("which script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1) to record a terminal's bytes";
+  startCommand("env TERM=dumb script -qfec \"" + walksim_test::kBin + " teleop --no-physics --no-plots --out " +
+               (dir / "dumb").string() + "\" " + (dir / "typescript").string() + " > /dev/null");
+  sleep(1.5);
+  keys("Up");
+  sleep(1.0);
+  keys("Escape");
+  waitEnd();
+  const std::string tty = bytes(dir / "typescript");
+  EXPECT_NE(tty.find("ref vx +0.05"), std::string::npos) << tty;
+  EXPECT_NE(tty.find('\r'), std::string::npos);
+  EXPECT_EQ(tty.find("\033[K"), std::string::npos) << "an ANSI erase code on a dumb terminal";
 }
 
 TEST_F(TmuxTeleop, SigintAndSigtermEndItCleanlyWithTheTerminalRestored) {

@@ -34,7 +34,7 @@ class MeanVelocityLoop {
       aim_ = aim;
       correction_.setZero();
       steady_ = 0;
-      limited_ = false;
+      limited_x_ = limited_y_ = false;
     }
     if (gain_.isZero() || !walking) return correction_;
     v_[next_] = v;
@@ -46,18 +46,22 @@ class MeanVelocityLoop {
       mean /= static_cast<double>(v_.size());
       const Eigen::Vector2d wanted = correction_ + T * gain_.cwiseProduct(Eigen::Vector2d(aim.vx, aim.vy) - mean);
       correction_ = wanted.cwiseMax(-max_).cwiseMin(max_);
-      // within each axis's limit: the correction makes up for the QP's shortfall, so that the
-      // mean is the saturated command -- which alone is kept inside the limits' ball
-      const VelocityCommand planned = limits.clamp({walk.vx + correction_.x(), walk.vy + correction_.y(), walk.wz});
+      // within the walker's limits, as the command itself (ReferenceLimits::saturate): at their
+      // edge the mean may stay short, and limited() says so
+      const VelocityCommand planned = limits.saturate({walk.vx + correction_.x(), walk.vy + correction_.y(), walk.wz});
       correction_ = {planned.vx - walk.vx, planned.vy - walk.vy};
-      limited_ = (correction_ - wanted).cwiseAbs().maxCoeff() > 1e-12;  // (not rounding)
+      const Eigen::Vector2d cut = (correction_ - wanted).cwiseAbs();
+      limited_x_ = cut.x() > 1e-12;  // (not rounding)
+      limited_y_ = cut.y() > 1e-12;
     }
     return correction_;
   }
   const Eigen::Vector2d& correction() const { return correction_; }
   // The last update wanted more than `max` or the walker's limits allow: the command is at
   // the edge of what the walker can do, and its mean may stay short.
-  bool limited() const { return limited_; }
+  bool limited() const { return limited_x_ || limited_y_; }
+  bool limitedX() const { return limited_x_; }  // forward: vx
+  bool limitedY() const { return limited_y_; }  // sideways: vy
 
  private:
   std::vector<Eigen::Vector2d> v_;  // the last window's velocities, a ring
@@ -67,7 +71,7 @@ class MeanVelocityLoop {
   double max_;
   VelocityCommand aim_;
   Eigen::Vector2d correction_ = Eigen::Vector2d::Zero();
-  bool limited_ = false;
+  bool limited_x_ = false, limited_y_ = false;
 };
 
 }  // namespace walker

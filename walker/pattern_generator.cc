@@ -215,6 +215,8 @@ void PatternGenerator::runMpc(int64_t i) {
   stats_.yaw_relaxed = yaw_.relaxed;
   stats_.fallback = sol_.status != QpStatus::Optimal;
   stats_.saturated = saturated();
+  stats_.short_x = mean_loop_.limitedX();
+  stats_.short_y = mean_loop_.limitedY();
   stats_.walking = reference;
   const int N = p_.N;
   if (!stats_.fallback) {

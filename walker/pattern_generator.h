@@ -64,6 +64,9 @@ struct MpcSample {
   int yaw_iterations = 0, yaw_relaxed = 0;
   bool fallback = false;  // the translation QP failed and the previous plan was kept
   bool saturated = false; // the command was beyond referenceLimits() and planned for saturated
+  // the mean-velocity loop wanted more than its bound or the limits allow on vx / vy: the mean
+  // over whole gait periods falls short of the (saturated) command on that axis
+  bool short_x = false, short_y = false;
   bool walking = false;   // a reference to follow (the walking one or the command not zero): no stop
 };
 
