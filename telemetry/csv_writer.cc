@@ -10,10 +10,18 @@ void CsvWriter::open(const std::string& path, const std::vector<std::string>& co
   close();
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw std::runtime_error(path + ": cannot open for writing");
+  std::setvbuf(f_, nullptr, _IONBF, 0);  // pending_ is the buffer: whole rows only
   path_ = path;
   columns_ = columns.size();
-  for (size_t k = 0; k < columns.size(); ++k) std::fprintf(f_, "%s%s", k ? "," : "", columns[k].c_str());
-  std::fputc('\n', f_);
+  pending_.clear();
+  pending_.reserve(2 * kFlushAt);
+  for (size_t k = 0; k < columns.size(); ++k) {
+    if (k) put(",", 1);
+    put(columns[k].data(), columns[k].size());
+  }
+  put("\n", 1);
+  row_start_ = pending_.size();
+  flush();
   field_ = 0;
 }
 
@@ -25,24 +33,37 @@ void closeChecked(std::FILE*& f, const std::string& path) {
   if (failed || !closed) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
 }
 
-void CsvWriter::close() { closeChecked(f_, path_); }
+void CsvWriter::flush() {
+  if (!f_ || row_start_ == 0) return;
+  std::fwrite(pending_.data(), 1, row_start_, f_);  // a short write sets ferror: close() reports it
+  pending_.erase(0, row_start_);
+  row_start_ = 0;
+}
+
+void CsvWriter::close() {
+  row_start_ = pending_.size();  // (a row cut off by an exception is written as it is)
+  flush();
+  closeChecked(f_, path_);
+}
 
 void CsvWriter::sep() {
-  if (field_++) std::fputc(',', f_);
+  if (field_++) put(",", 1);
 }
 CsvWriter& CsvWriter::num(double v) {
   sep();
-  std::fprintf(f_, "%.17g", v);
+  char b[32];
+  put(b, static_cast<size_t>(std::snprintf(b, sizeof b, "%.17g", v)));
   return *this;
 }
 CsvWriter& CsvWriter::integer(long long v) {
   sep();
-  std::fprintf(f_, "%lld", v);
+  char b[32];
+  put(b, static_cast<size_t>(std::snprintf(b, sizeof b, "%lld", v)));
   return *this;
 }
 CsvWriter& CsvWriter::text(const char* s) {
   sep();
-  std::fputs(s, f_);
+  put(s, std::strlen(s));
   return *this;
 }
 CsvWriter& CsvWriter::empty() {
@@ -53,8 +74,10 @@ void CsvWriter::endRow() {
   if (field_ != columns_)
     throw std::logic_error(path_ + ": row has " + std::to_string(field_) + " fields, header " +
                            std::to_string(columns_));
-  std::fputc('\n', f_);
+  put("\n", 1);
   field_ = 0;
+  row_start_ = pending_.size();
+  if (row_start_ >= kFlushAt) flush();
 }
 
 }  // namespace telemetry

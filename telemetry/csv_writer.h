@@ -1,6 +1,8 @@
 #pragma once
 // A CSV file with a header row; numbers printed with %.17g so that they read back exactly
-// and two identical runs give byte-identical files.
+// and two identical runs give byte-identical files. Rows reach the file whole: they gather in
+// a buffer of whole rows, written in one go when it is full, at flush() and at close(), so that
+// a process killed outright (SIGKILL) leaves a file that ends at the end of a row.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -30,10 +32,16 @@ class CsvWriter {
   CsvWriter& text(const char* s);
   CsvWriter& empty();
   void endRow();
+  // Writes the rows so far to the file (footsteps as they land).
+  void flush();
 
  private:
+  static constexpr size_t kFlushAt = 64 * 1024;  // bytes of whole rows gathered before a write
   void sep();
+  void put(const char* s, size_t n) { pending_.append(s, n); }
   std::FILE* f_ = nullptr;
+  std::string pending_;  // whole rows, then the row being made (reserved: no allocation per row)
+  size_t row_start_ = 0;
   std::string path_;
   size_t columns_ = 0, field_ = 0;
 };

@@ -8,8 +8,16 @@ FootstepsSink::FootstepsSink(const std::string& path, const walksim::Simulation&
   csv_.open(path, cols);
 }
 
-void FootstepsSink::onEnd(const walksim::Simulation& sim) {
-  for (const auto& s : sim.walker().footsteps()) {
+// Each footstep as it lands (the initial stances at the first tick, when their soles are
+// measured), flushed: a run killed outright leaves the steps it made.
+void FootstepsSink::onTick(const walksim::Simulation& sim, const walksim::Tick&) {
+  if (written_ < sim.walker().footsteps().size()) writeUpTo(sim, sim.walker().footsteps().size());
+}
+
+void FootstepsSink::writeUpTo(const walksim::Simulation& sim, size_t end) {
+  const auto& steps = sim.walker().footsteps();
+  for (; written_ < end; ++written_) {
+    const walker::Footstep& s = steps[written_];
     csv_.integer(s.index).text(walker::name(s.foot).data());
     if (s.t_liftoff < 0) csv_.empty();
     else csv_.num(s.t_liftoff);
@@ -20,6 +28,11 @@ void FootstepsSink::onEnd(const walksim::Simulation& sim) {
     }
     csv_.endRow();
   }
+  csv_.flush();
+}
+
+void FootstepsSink::onEnd(const walksim::Simulation& sim) {
+  writeUpTo(sim, sim.walker().footsteps().size());
   csv_.close();
 }
 

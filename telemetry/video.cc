@@ -164,10 +164,8 @@ nlohmann::json VideoRecorder::finish() {
           {"frames_per_s", total > 0 ? 1000.0 * frames_ / total : 0.0}};
 }
 
-TimingsSink::TimingsSink(const std::string& path, Clock::time_point started) : path_(path), started_(started) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw std::runtime_error(path + ": cannot open for writing");
-  std::fputs("t,qp_us,realtime_factor\n", f_);
+TimingsSink::TimingsSink(const std::string& path, Clock::time_point started) : started_(started) {
+  csv_.open(path, {"t", "qp_us", "realtime_factor"});
 }
 
 void TimingsSink::onTick(const walksim::Simulation&, const walksim::Tick& tick) {
@@ -175,10 +173,10 @@ void TimingsSink::onTick(const walksim::Simulation&, const walksim::Tick& tick) 
   qp_us_ = tick.times.qp;
   const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
   rtf_ = wall > 0 ? tick.t / wall : 0.0;
-  std::fprintf(f_, "%.17g,%.17g,%.17g\n", tick.t, qp_us_, rtf_);
+  csv_.num(tick.t).num(qp_us_).num(rtf_).endRow();
 }
 
-void TimingsSink::onEnd(const walksim::Simulation&) { closeChecked(f_, path_); }
+void TimingsSink::onEnd(const walksim::Simulation&) { csv_.close(); }
 
 VideoSink::VideoSink(const VideoOptions& o, const walksim::Simulation& sim, int64_t every)
     : RowSink(every),

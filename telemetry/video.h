@@ -17,6 +17,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "sim/sink.h"
+#include "telemetry/csv_writer.h"
 #include "telemetry/render/frame_renderer.h"
 #include "telemetry/row_sink.h"
 #include "telemetry/sim_frames.h"
@@ -91,8 +92,7 @@ class TimingsSink : public walksim::Sink {
   double realtimeFactor() const { return rtf_; }
 
  private:
-  std::FILE* f_ = nullptr;
-  std::string path_;
+  CsvWriter csv_;
   std::chrono::steady_clock::time_point started_;
   double qp_us_ = NAN, rtf_ = NAN;
 };

@@ -532,6 +532,37 @@ TEST_F(Cli, ACommandTheWalkerMakesShortOnAverageIsSaidSo) {
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "fine" / "run.json"))["summary"]["short_of_command_samples"]["any"], 0);
 }
 
+TEST_F(Cli, AKilledRunLeavesWholeRowsAndTheStepsItMade) {
+  // SIGKILL gives no chance to close anything: what reached the files must still be whole rows
+  const fs::path out = dir / "killed";
+  fs::create_directories(dir);
+  std::ofstream(dir / "long.yaml") << "duration: 3000\nevents:\n  - {t: 0, set: {vx: 0.2}}\n";
+  const pid_t pid = walksim_test::start({"run", (dir / "long.yaml").string(), "--no-physics", "--no-plots", "--trace-rate", "1000",
+                                         "--out", out.string()});
+  ASSERT_GT(pid, 0);
+  auto lines = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::vector<std::string> l;
+    for (std::string s; std::getline(in, s);) l.push_back(s);
+    return l;
+  };
+  for (int k = 0; k < 1000 && lines(out / "footsteps.csv").size() < 12; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  const size_t steps = lines(out / "footsteps.csv").size();
+  EXPECT_GE(steps, 12u) << "the steps landed so far are in footsteps.csv";
+  for (const char* f : {"trace.csv", "footsteps.csv", "timings.csv"}) {
+    const std::string text = slurp(out / f);
+    ASSERT_FALSE(text.empty()) << f;
+    EXPECT_EQ(text.back(), '\n') << f << " ends mid-row";
+    const auto rows = lines(out / f);
+    const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
+    for (size_t r = 1; r < rows.size(); ++r) ASSERT_EQ(fields(rows[r]), fields(rows[0])) << f << " row " << r;
+  }
+  EXPECT_GT(lines(out / "trace.csv").size(), 1000u);
+}
+
 TEST_F(Cli, AWriteThatFailsIsAnErrorNamingTheFile) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   fs::create_directories(dir / "out");
