@@ -136,18 +136,33 @@ CLI::App* addDiff(CLI::App& app, walksim::DiffCommand& dc) {
   return diff;
 }
 
+// A whole number of at least `least`, said plainly (CLI11's own range message prints DBL_MAX).
+CLI::Validator atLeast(int least) {
+  return CLI::Validator(
+      [least](std::string& v) -> std::string {
+        try {
+          size_t used = 0;
+          const long n = std::stol(v, &used);
+          if (used == v.size() && n >= least) return {};
+        } catch (const std::exception&) {
+        }
+        return "expected a whole number of at least " + std::to_string(least) + ", got " + v;
+      },
+      "INT>=" + std::to_string(least));
+}
+
 CLI::App* addSweep(CLI::App& app, walksim::SweepOptions& so, std::string& collect) {
   CLI::App* sw = app.add_subcommand("sweep", "Run a parameter sweep: every run its own process, results.csv a row each");
   sw->add_option("spec", so.spec_path, "Sweep spec YAML (base session, robot, config, axes)")->check(CLI::ExistingFile);
-  sw->add_option("--jobs", so.jobs, "Runs at once (default: the cores available)")->check(CLI::PositiveNumber);
+  sw->add_option("--jobs", so.jobs, "Runs at once (default: the cores available)")->check(atLeast(1));
   sw->add_option("--out", so.out_dir, "Output folder (default: out/<spec name>/)");
   sw->add_flag("--resume", so.resume, "Go on with the sweep in --out, skipping the runs finished");
   sw->add_flag("--quiet", so.quiet, "No progress on stderr");
   sw->add_flag("--slurm", so.slurm, "Submit the sweep to Slurm as a job array and a dependent collect job");
   sw->add_option("--partition", so.partition, "Slurm: the partition to submit to");
-  sw->add_option("--array-max", so.array_max, "Slurm: at most this many tasks in the job array")->check(CLI::PositiveNumber);
-  sw->add_option("--task", so.task, "Run this task's share of the runs (index % K == I)")->check(CLI::NonNegativeNumber);
-  sw->add_option("--of", so.of, "The number of tasks K the runs are shared among")->check(CLI::PositiveNumber);
+  sw->add_option("--array-max", so.array_max, "Slurm: at most this many tasks in the job array")->check(atLeast(1));
+  sw->add_option("--task", so.task, "Run this task's share of the runs (index % K == I)")->check(atLeast(0));
+  sw->add_option("--of", so.of, "The number of tasks K the runs are shared among")->check(atLeast(1));
   sw->add_option("--collect", collect, "Merge a sweep's task results into DIR/results.csv")->check(CLI::ExistingDirectory);
   return sw;
 }
@@ -213,8 +228,15 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {  // --help is 0; any bad option is bad input
-    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // any bad option is bad input, said as walksim says it
+    std::fprintf(stderr, "walksim: %s\nRun with --help for more information.\n", e.what());
+    return 2;
   }
   if ((f.hold && f.drive) || (tf.hold && tf.drive)) {
     std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");

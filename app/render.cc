@@ -36,7 +36,11 @@ struct RunFiles {
   explicit RunFiles(const fs::path& dir)
       : run(readRunJson(dir)),
         trace(CsvTable::load((dir / "trace.csv").string())),
-        footsteps(CsvTable::load((dir / "footsteps.csv").string())) {}
+        footsteps(CsvTable::load((dir / "footsteps.csv").string())) {
+    // nothing to draw is no video: a 0-frame MP4 and exit 0 looked like one
+    if (trace.rows() == 0)
+      throw std::invalid_argument((dir / "trace.csv").string() + ": no rows after its header (expected a run's trace)");
+  }
   double param(const char* name) const { return run["params"][name].get<double>(); }
 };
 

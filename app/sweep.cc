@@ -480,6 +480,9 @@ OpenSweep openSweep(const SweepOptions& o) {
   w.m = manifestOf(w.spec, w.all);
   if (o.task < 0 && !o.resume && fs::exists(w.dir / "sweep.json"))
     throw std::invalid_argument(w.dir.string() + " holds a sweep already: --resume to go on with it, or a new --out");
+  if (o.task < 0 && o.resume && !fs::exists(w.dir / "sweep.json"))
+    throw std::invalid_argument("--resume: " + w.dir.string() + " holds no sweep to go on with (no sweep.json): give the "
+                                "folder of the interrupted sweep, or leave --resume out to start this one");
   settleManifest(w.dir, w.m);
   return w;
 }

@@ -95,7 +95,7 @@ double AsyncVideoWriter::close() {
 VideoRecorder::VideoRecorder(const VideoOptions& o, const walksim::RobotDescription* robot, double foot_length,
                              double foot_width)
     : o_(o), renderer_(o.view, robot, foot_length, foot_width) {
-  if (!(o_.fps > 0 && o_.fps <= 240)) throw std::invalid_argument("--fps: expected a rate from 0 to 240 frames per second");
+  if (!(o_.fps > 0 && o_.fps <= 240)) throw std::invalid_argument("--fps: expected a rate above 0 and at most 240 frames per second, got " + std::to_string(o_.fps));
   std::sort(o_.snapshots.begin(), o_.snapshots.end());
   if (!o_.snapshots.empty()) checkWritable((std::filesystem::path(o_.snapshot_dir) / "snapshot.png").string(), "--snapshot");
   if (o_.path.empty()) return;

@@ -276,6 +276,19 @@ TEST(Video, BadOptionsAndAnUnwritableFileFailBeforeTheRun) {
   EXPECT_NE(err.find("--video --no-plots: expected a file name ending in .mp4"), std::string::npos) << err;
   EXPECT_EQ(run("run " + s + " --snapshot 99"), 2);  // after the session's end
   EXPECT_EQ(run("render " + dir.string()), 2);        // not a run's folder
+  // a run's folder whose trace has its header only: nothing to draw, said so (it wrote a 0-frame MP4)
+  ASSERT_EQ(run("run " + s + " --no-plots"), 0);
+  {
+    std::ifstream in(dir / "out" / "trace.csv");
+    std::string header;
+    std::getline(in, header);
+    in.close();
+    std::ofstream(dir / "out" / "trace.csv") << header << "\n";
+  }
+  const auto [rc2, err2] = walksim_test::runCapturing("render " + (dir / "out").string());
+  EXPECT_EQ(rc2, 2);
+  EXPECT_NE(err2.find("trace.csv: no rows after its header"), std::string::npos) << err2;
+  EXPECT_FALSE(fs::exists(dir / "out" / "video.mp4"));
   fs::remove_all(dir);
 }
 

@@ -240,6 +240,17 @@ TEST(Sweep, ALocalSweepRunsEveryRunAsItWouldRunAlone) {
     EXPECT_EQ(slurp(alone / "trace.csv"), slurp(run / "trace.csv")) << "run " << id;
     EXPECT_EQ(slurp(alone / "footsteps.csv"), slurp(run / "footsteps.csv")) << "run " << id;
   }
+  // --resume into a folder that holds no sweep: refused, nothing run there
+  const fs::path empty = dir / "not-a-sweep";
+  fs::create_directories(empty);
+  const auto [rc0, err0] = walksim_test::runCapturing("sweep " + kSmall + " --resume --out " + empty.string());
+  EXPECT_EQ(rc0, 2);
+  EXPECT_NE(err0.find("--resume: " + empty.string() + " holds no sweep to go on with"), std::string::npos) << err0;
+  EXPECT_TRUE(fs::is_empty(empty));
+  // a bad number of jobs, said plainly
+  const auto [rc1, err1] = walksim_test::runCapturing("sweep " + kSmall + " --jobs -1 --out " + empty.string());
+  EXPECT_EQ(rc1, 2);
+  EXPECT_NE(err1.find("walksim: --jobs: expected a whole number of at least 1, got -1"), std::string::npos) << err1;
   // the same folder again: refused unless resumed, and then there is nothing left to run
   EXPECT_EQ(walksim_test::run("sweep " + kSmall + " --out " + (dir / "out").string()), 2);
   const auto [rc2, err2] = walksim_test::runCapturing("sweep " + kSmall + " --resume --out " + (dir / "out").string());
