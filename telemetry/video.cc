@@ -1,5 +1,7 @@
 #include "telemetry/video.h"
 
+#include <fstream>
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -81,6 +83,36 @@ void AsyncVideoWriter::run() {
   }
 }
 
+namespace {
+// Whether an MP4 is whole: its top-level boxes (size, type) tile the file exactly and one of
+// them is the index, 'moov'. FFmpeg writes the index last and says nothing through OpenCV when
+// it cannot (a full disk left a truncated file, "moov atom not found", and exit 0).
+bool wholeMp4(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const uint64_t size = static_cast<uint64_t>(in.tellg());
+  uint64_t at = 0;
+  bool moov = false;
+  while (at + 8 <= size) {
+    unsigned char h[16];
+    in.seekg(static_cast<std::streamoff>(at));
+    if (!in.read(reinterpret_cast<char*>(h), 8)) return false;
+    uint64_t box = (uint64_t{h[0]} << 24) | (uint64_t{h[1]} << 16) | (uint64_t{h[2]} << 8) | h[3];
+    if (box == 1) {  // a 64-bit size follows the type
+      if (!in.read(reinterpret_cast<char*>(h + 8), 8)) return false;
+      box = 0;
+      for (int k = 8; k < 16; ++k) box = box << 8 | h[k];
+    } else if (box == 0) {
+      box = size - at;  // to the end of the file
+    }
+    if (box < 8 || at + box > size) return false;
+    moov = moov || std::string(reinterpret_cast<char*>(h + 4), 4) == "moov";
+    at += box;
+  }
+  return at == size && moov;
+}
+}  // namespace
+
 double AsyncVideoWriter::close() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -145,6 +177,8 @@ nlohmann::json VideoRecorder::finish() {
     encode_ms_ = writer_->close();
     wait_ms_ += ms(t0, Clock::now());
     writer_.reset();
+    if (!wholeMp4(o_.path))
+      throw std::runtime_error(o_.path + ": the video could not be written whole (is the disk full?): it is no playable MP4");
   }
   const FrameTimes& t = renderer_.times();
   const double n = std::max(1, t.frames);
