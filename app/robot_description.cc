@@ -15,12 +15,16 @@ std::string at(const std::string& path, const YAML::Node& n) {
   return path + ":" + std::to_string(n.Mark().line + 1) + ": ";
 }
 
+// A number of the description: finite (no .nan or .inf is a robot's).
 double num(const std::string& path, const YAML::Node& n, const std::string& what) {
+  double v;
   try {
-    return n.as<double>();
+    v = n.as<double>();
   } catch (const YAML::Exception&) {
     throw walker::RobotModelError(at(path, n) + what + ": expected a number");
   }
+  if (!std::isfinite(v)) throw walker::RobotModelError(at(path, n) + what + ": expected a finite number, got " + n.Scalar());
+  return v;
 }
 
 // One entry of a section of named numbers: `section.key` sets *dst, which must be finite and
@@ -78,6 +82,9 @@ int namedLink(const RobotDescription& r, const YAML::Node& n, const std::string&
   return i;
 }
 
+// No humanoid stands on a sole longer than this [m]: a typo or a unit error (mm for m).
+constexpr double kLongestSole = 1.0;
+
 void readFeet(const YAML::Node& feet, RobotDescription& r) {
   const std::string& p = r.path;
   for (int f = 0; f < 2; ++f) {
@@ -94,6 +101,11 @@ void readFeet(const YAML::Node& feet, RobotDescription& r) {
     s.width = num(p, n["sole_width"], "sole_width");
     if (!(s.length > 0 && s.width > 0))
       throw walker::RobotModelError(at(p, n) + "feet." + side + ": sole dimensions must be positive");
+    if (s.length > kLongestSole || s.width > kLongestSole)
+      throw walker::RobotModelError(at(p, n) + "feet." + side + ": a sole of at most 1 m expected, got " + n["sole_length"].Scalar() + " x " + n["sole_width"].Scalar() + " m");
+    if (s.link_index == r.trunk_index)
+      throw walker::RobotModelError(at(p, n["link"]) + "feet." + side + ".link: '" + s.link +
+                                    "' is the trunk: a foot is a link of its own below it");
     if (const YAML::Node c = n["sole_center"]) {
       if (!c.IsSequence() || c.size() != 3)
         throw walker::RobotModelError(at(p, c) + "sole_center: expected [x, y, z] in the foot frame");

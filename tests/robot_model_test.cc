@@ -267,8 +267,9 @@ TEST(RobotModel, BadInputNamesTheFileAndTheElement) {
 TEST(RobotDescription, MissingFootLinkIsAnError) {
   const std::string dir = testing::TempDir() + "walksim_robot_desc";
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "/r.urdf") << "<robot name='x'>" << link("a") << "</robot>";
-  std::ofstream(dir + "/r.yaml") << "urdf: r.urdf\ntrunk: a\nfeet:\n  left: {link: a, sole_length: 0.2, sole_width: 0.1}\n"
+  std::ofstream(dir + "/r.urdf") << "<robot name='x'>" << link("a") << link("b")
+                                 << "<joint name='j' type='fixed'><parent link='a'/><child link='b'/></joint></robot>";
+  std::ofstream(dir + "/r.yaml") << "urdf: r.urdf\ntrunk: a\nfeet:\n  left: {link: b, sole_length: 0.2, sole_width: 0.1}\n"
                                     "  right: {link: toe, sole_length: 0.2, sole_width: 0.1}\n";
   try {
     walksim::loadRobot(dir + "/r.yaml");
@@ -334,6 +335,34 @@ TEST(RobotDescription, ContactParametersAndTheirErrors) {
             mb.yaml() + ":6: contact: unknown key 'stiffnes' (expected friction, stiffness, damping, spinning_friction)");
   EXPECT_EQ(mb.error("contact: {damping: -1}\n"), mb.yaml() + ":6: contact.damping: expected a finite number >= 0");
   EXPECT_EQ(mb.error("contact: [1, 2]\n"), mb.yaml() + ":6: contact: expected a map of numbers");
+}
+
+TEST(RobotDescription, AnImpossibleRobotIsRefusedNamingTheField) {
+  // each was run and reported as a fall (exit 3), or as a CoM "nan m above the soles"
+  const MiniBiped mb("walksim_robot_impossible");
+  const auto feetError = [&](const std::string& left) {
+    std::ofstream(mb.yaml()) << "urdf: m.urdf\ntrunk: hips\nfeet:\n  left: " << left
+                             << "\n  right: {link: right_sole_link, sole_length: 0.16, sole_width: 0.09}\n";
+    try {
+      walksim::loadRobot(mb.yaml());
+    } catch (const RobotModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(feetError("{link: left_sole_link, sole_length: .inf, sole_width: 0.09}"),
+            mb.yaml() + ":4: sole_length: expected a finite number, got .inf");
+  EXPECT_EQ(feetError("{link: left_sole_link, sole_length: 1e6, sole_width: 0.09}"),
+            mb.yaml() + ":4: feet.left: a sole of at most 1 m expected, got 1e6 x 0.09 m");
+  EXPECT_EQ(feetError("{link: hips, sole_length: 0.16, sole_width: 0.09}"),
+            mb.yaml() + ":4: feet.left.link: 'hips' is the trunk: a foot is a link of its own below it");
+  EXPECT_EQ(feetError("{link: left_sole_link, sole_length: 0.16, sole_width: 0.09, sole_center: [0, .nan, 0]}"),
+            mb.yaml() + ":4: sole_center: expected a finite number, got .nan");
+  EXPECT_EQ(mb.error("postures:\n  half_sitting: {left_knee_joint: .nan}\n"),
+            mb.yaml() + ":7: left_knee_joint: expected a finite number, got .nan");
+  EXPECT_EQ(modelError("<robot name='x'><link name='a'><inertial><mass value='nan'/><inertia ixx='1' ixy='0' ixz='0' "
+                       "iyy='1' iyz='0' izz='1'/></inertial></link></robot>"),
+            "bad.urdf: link 'a': mass must be positive, got 'nan'");
 }
 
 TEST(RobotDescription, PosturesAndTheirErrors) {

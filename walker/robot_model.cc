@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <cstdlib>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -64,6 +66,16 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, 
 
 }  // namespace
 
+namespace {
+// The text of link `name`'s <mass value=...> in the URDF's XML ("" if not found).
+std::string massText(const std::string& xml, const std::string& name) {
+  const std::regex link("<link\\s+name\\s*=\\s*[\"']" + std::regex_replace(name, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                        "[\"'][\\s\\S]*?<mass\\s+value\\s*=\\s*[\"']([^\"']*)[\"']");
+  std::smatch m;
+  return std::regex_search(xml, m, link) ? m[1].str() : std::string();
+}
+}  // namespace
+
 RobotModel RobotModel::fromUrdfFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw RobotModelError(path + ": cannot open the URDF file");
@@ -110,8 +122,12 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
     const std::string where = src + ": link '" + l->name + "'";
     if (l->inertial) {
       const auto& in = *l->inertial;
-      if (!(in.mass > 0) || !std::isfinite(in.mass))
-        throw RobotModelError(where + ": mass must be positive, got " + std::to_string(in.mass));
+      if (!(in.mass > 0) || !std::isfinite(in.mass)) {
+        const std::string text = massText(xml, l->name);  // as written: urdfdom reads 'nan' as 0
+        throw RobotModelError(where + ": mass must be positive, got " +
+                              (text.empty() || std::strtod(text.c_str(), nullptr) == in.mass ? std::to_string(in.mass)
+                                                                                              : "'" + text + "'"));
+      }
       const Eigen::Isometry3d o = toIso(in.origin);
       Eigen::Matrix3d I;
       I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
