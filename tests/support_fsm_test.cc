@@ -118,6 +118,17 @@ TEST(SupportFsm, AReferenceBackWhileTheLastStepOfAStopIsInTheAirWalksOn) {
   EXPECT_EQ(r.s.steps_left, r.p.sl);
 }
 
+TEST(SupportFsm, AReferenceGoneWithinTheStartsDoubleSupportStandsAndItsDelayCountsAfresh) {
+  FsmRun r;
+  r.to(10, false);
+  r.to(12, true);   // the start's double support would end at 14
+  r.to(13, false);  // gone at 12: standing again
+  EXPECT_TRUE(r.s.standing());
+  r.to(20, true);  // back at 13: the whole delay from there, not the old end
+  EXPECT_EQ(r.s.phase, SupportPhase::Single);
+  EXPECT_EQ(r.s.start, 13 + r.p.dsToSsSamples());
+}
+
 TEST(SupportFsm, AReferenceThatComesAndGoesDoesNotStartWalking) {
   FsmRun r;
   r.to(10, false);

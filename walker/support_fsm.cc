@@ -5,6 +5,11 @@ namespace walker {
 void SupportFsm::advance(SupportState& st, int64_t s, bool reference) const {
   // a reference arriving while standing ends the double support ds_to_ss_delay later
   if (reference && st.phase == SupportPhase::Double && st.end - s > ds_ss_) st.end = s + ds_ss_;
+  // a reference gone again before the standing double support ended: standing, and the delay
+  // counts afresh from the next one (the plans without it brought the CoM back between the
+  // feet; lifting a foot at the old end would have to throw it onto the other within a sample)
+  if (!reference && st.phase == SupportPhase::Double && st.steps_left == 0 && st.end > s)
+    st.end = std::numeric_limits<int64_t>::max();
   if (reference && st.phase == SupportPhase::Single && st.steps_left == 0 && !st.resumed) {
     if (s - st.start < step_ - ds_) {
       st.resumed = true;  // the swing foot is still in the air: the QP re-aims it and the walk goes on
