@@ -9,6 +9,8 @@
 
 #include "app/robot_description.h"
 #include "app/run.h"
+#include "app/session.h"
+#include "tests/wild_sessions.h"
 #include "sim/simulation.h"
 
 namespace walksim {
@@ -160,6 +162,27 @@ TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDampi
     EXPECT_GE(landings, 18) << "soft " << soft;
     EXPECT_GT(sim.measured().com.y(), 0.05) << "soft " << soft;  // it went sideways
   }
+}
+
+TEST(Simulation, FortyWildSessionsWalkInPhysicsWithoutAFallAndOnTheirIkTargets) {
+  // the wild sessions of the open-loop property test (tests/wild_sessions.h), the first 40, with
+  // our humanoid in physics: no fall, no QP failure, the IK on its targets within 1 mm
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  double worst_ik = 0;
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const Session s = parseSession(walksim_test::wildSession(seed), "wild.yaml");
+    Simulation sim(&humanoid(), p);
+    SessionPlayer player(s, p.control_dt);
+    const int64_t ticks = std::llround(s.duration / p.control_dt);
+    for (int64_t n = 0; n <= ticks && !sim.fallen(); ++n) {
+      sim.step(player.commandAt(sim.nextTime()));
+      worst_ik = std::max(worst_ik, sim.controller()->ikResult().residual);
+    }
+    EXPECT_FALSE(sim.fallen()) << "fell at " << sim.fallTime() << " s";
+    EXPECT_EQ(sim.walker().qpFailures(), 0);
+  }
+  EXPECT_LT(worst_ik, 0.001);  // measured: 1 um, the IK's tolerance
 }
 
 // Every combination of saturated commands -- vx, vy and wz each at -max, 0 or +max, far beyond

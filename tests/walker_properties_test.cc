@@ -11,6 +11,7 @@
 
 #include "app/session.h"
 #include "tests/kkt.h"
+#include "tests/wild_sessions.h"
 #include "walker/params_fields.h"
 #include "walker/pattern_generator.h"
 
@@ -463,36 +464,13 @@ TEST(WalkerBehaviour, ARestartAroundTheLastLandingOfAStopIsPlannedWithoutFailure
   EXPECT_EQ(cases, 4 * 5 * 11);
 }
 
-// A wild session, as a careless user writes or types one: 40 events 0.05 to 0.5 s apart --
-// commands far beyond the limits, stops, and key presses (held, repeated, opposite keys).
-std::string wildSession(uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), gap(0.05, 0.5);
-  const char* keys[] = {"up", "down", "left", "right", "space", "i", ",", "j", "l", "u", "o", "m", ".", "k", "J", "L"};
-  std::string text = "duration: 12\nevents:\n";
-  double t = 0;
-  for (int k = 0; k < 40 && t < 11.5; ++k, t += gap(rng)) {
-    char ev[160];
-    const int kind = static_cast<int>(rng() % 4);
-    if (kind == 0)
-      std::snprintf(ev, sizeof ev, "  - {t: %.3f, set: {vx: %.3f, vy: %.3f, wz: %.3f}}\n", t, 0.6 * u(rng), 0.3 * u(rng), 1.0 * u(rng));
-    else if (kind == 1)
-      std::snprintf(ev, sizeof ev, "  - {t: %.3f, stop: {}}\n", t);
-    else
-      std::snprintf(ev, sizeof ev, "  - {t: %.3f, key: {name: \"%s\", hold: %.2f}}\n", t, keys[rng() % 16],
-                    kind == 2 ? 0.0 : 0.5 * (1 + u(rng)));
-    text += ev;
-  }
-  return text;
-}
-
 TEST(WalkerBehaviour, TwoHundredWildSessionsArePlannedWithoutAFailure) {
   // every translation QP optimal (KKT) and unrelaxed, the CoP in its polygon: before the FSM
   // stood again when a reference vanished within the start's double support, 13 of the 200 had
   // relaxed or infeasible QPs (the walk began a sample after plans that had brought the CoM back)
   int failures = 0, relaxed = 0, equal_yaw_dropped = 0;
   for (uint64_t seed = 1; seed <= 200; ++seed) {
-    const Walk w = walk(walksim::parseSession(wildSession(seed), "wild-" + std::to_string(seed) + ".yaml"));
+    const Walk w = walk(walksim::parseSession(walksim_test::wildSession(seed), "wild-" + std::to_string(seed) + ".yaml"));
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     EXPECT_EQ(w.failures, 0);
     EXPECT_LT(w.worst_kkt_relative, 1e-7);
