@@ -185,6 +185,32 @@ TEST(Simulation, FortyWildSessionsWalkInPhysicsWithoutAFallAndOnTheirIkTargets) 
   EXPECT_LT(worst_ik, 0.001);  // measured: 1 um, the IK's tolerance
 }
 
+TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInfeasiblePlan) {
+  // two 150 N x 0.1 s pushes on the trunk 0.3 s apart while walking 0.2 m/s forward, each way,
+  // from three moments of the gait; and one forward while walking sideways to the right: no
+  // fall, and no translation QP relaxed or infeasible after them
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  int cases = 0;
+  const auto pushed = [&](const walker::VelocityCommand& walk, const Eigen::Vector3d& f, double t0, int times) {
+    SCOPED_TRACE(testing::Message() << "force " << f.transpose() << " from " << t0 << " s, " << times << " times");
+    Simulation sim(&humanoid(), p);
+    for (int64_t n = 0; n <= 8000 && !sim.fallen(); ++n) {
+      for (int k = 0; k < times; ++k)
+        if (n == std::llround((t0 + 0.3 * k) / p.control_dt)) sim.push(humanoid().trunk_index, f, 0.1);
+      sim.step(n < 6000 ? walk : walker::VelocityCommand{});
+    }
+    EXPECT_FALSE(sim.fallen()) << "fell at " << sim.fallTime() << " s";
+    EXPECT_EQ(sim.walker().qpFailures(), 0);
+    for (const auto& e : sim.walker().events()) ADD_FAILURE() << e.t << ": " << e.what;
+    ++cases;
+  };
+  for (const Eigen::Vector3d f : {Eigen::Vector3d(150, 0, 0), Eigen::Vector3d(-150, 0, 0), Eigen::Vector3d(0, 150, 0),
+                                  Eigen::Vector3d(0, -150, 0)})
+    for (double t0 : {3.1, 3.5, 3.9}) pushed({0.2, 0.0, 0.0}, f, t0, 2);
+  pushed({0.0, -0.1, 0.0}, Eigen::Vector3d(150, 0, 0), 3.1, 1);
+  EXPECT_EQ(cases, 13);
+}
+
 // Every combination of saturated commands -- vx, vy and wz each at -max, 0 or +max, far beyond
 // the walker's limits (ReferenceLimits::saturate) -- held for 10 s, for every shipped robot in
 // physics: no fall, and the IK reaching its targets (full backward turning at full rate once
