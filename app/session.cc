@@ -8,11 +8,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "walker/params.h"
+
 namespace walksim {
 namespace {
 
-// the simulation's fixed control period: nothing in a session acts more often
-constexpr double kControlTick = 0.001;
 // bounds what a session expands to (held keys), far beyond any scripted or recorded one
 constexpr size_t kMaxSessionEvents = 1000000;
 
@@ -70,7 +70,7 @@ TeleopParams readTeleop(const std::string& path, const YAML::Node& n) {
       if (!(*dst > 0)) fail(path, n[name], std::string(name) + ": expected a positive number");
     }
   // a key repeated faster than the control loop runs is pressed no more often than once a tick
-  if (n["repeat"] && p.repeat < kControlTick)
+  if (n["repeat"] && p.repeat < walker::WalkerParams{}.control_dt)
     fail(path, n["repeat"], "repeat: expected at least one control tick (0.001 s), got " + n["repeat"].Scalar());
   return p;
 }

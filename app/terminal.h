@@ -27,7 +27,6 @@ class RawTerminal {
   // with spaces only (TERM=dumb or unset), or -- output redirected to a file or a pipe -- as
   // plain lines, without a carriage return or an escape code.
   enum class Output { Ansi, Dumb, Plain };
-  Output output() const { return out_; }
   // A message on lines of its own (each ending "\r\n" as raw mode wants, "\n" in a file),
   // after clearing the status line.
   void message(const std::string& text);

@@ -20,9 +20,8 @@ void CsvWriter::open(const std::string& path, const std::vector<std::string>& co
     put(columns[k].data(), columns[k].size());
   }
   put("\n", 1);
-  row_start_ = pending_.size();
-  flush();
   field_ = 0;
+  flush();
 }
 
 void closeChecked(std::FILE*& f, const std::string& path) {
@@ -33,15 +32,22 @@ void closeChecked(std::FILE*& f, const std::string& path) {
   if (failed || !closed) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
 }
 
+CsvWriter::~CsvWriter() {
+  if (!f_) return;
+  if (field_ != 0) pending_.resize(pending_.rfind('\n') + 1);  // not the row cut off
+  std::fwrite(pending_.data(), 1, pending_.size(), f_);
+  std::fclose(f_);
+}
+
 void CsvWriter::flush() {
-  if (!f_ || row_start_ == 0) return;
-  std::fwrite(pending_.data(), 1, row_start_, f_);  // a short write sets ferror: close() reports it
-  pending_.erase(0, row_start_);
-  row_start_ = 0;
+  if (field_ != 0) throw std::logic_error(path_ + ": flush() within a row");
+  if (!f_ || pending_.empty()) return;
+  std::fwrite(pending_.data(), 1, pending_.size(), f_);  // a short write sets ferror: close() reports it
+  pending_.clear();
 }
 
 void CsvWriter::close() {
-  row_start_ = pending_.size();  // (a row cut off by an exception is written as it is)
+  field_ = 0;  // (a row cut off by an exception is written as it is)
   flush();
   closeChecked(f_, path_);
 }
@@ -76,8 +82,7 @@ void CsvWriter::endRow() {
                            std::to_string(columns_));
   put("\n", 1);
   field_ = 0;
-  row_start_ = pending_.size();
-  if (row_start_ >= kFlushAt) flush();
+  if (pending_.size() >= kFlushAt) flush();
 }
 
 }  // namespace telemetry

@@ -18,9 +18,8 @@ class CsvWriter {
   CsvWriter() = default;
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
-  ~CsvWriter() {
-    if (f_) std::fclose(f_);  // (an unwinding run: its error is already on its way)
-  }
+  // An unwinding run (its error already on its way): the whole rows gathered still reach the file.
+  ~CsvWriter();
 
   // Throws std::runtime_error naming the file when it cannot be opened.
   void open(const std::string& path, const std::vector<std::string>& columns);
@@ -32,7 +31,7 @@ class CsvWriter {
   CsvWriter& text(const char* s);
   CsvWriter& empty();
   void endRow();
-  // Writes the rows so far to the file (footsteps as they land).
+  // Writes the rows so far to the file (footsteps as they land); between rows only.
   void flush();
 
  private:
@@ -41,7 +40,6 @@ class CsvWriter {
   void put(const char* s, size_t n) { pending_.append(s, n); }
   std::FILE* f_ = nullptr;
   std::string pending_;  // whole rows, then the row being made (reserved: no allocation per row)
-  size_t row_start_ = 0;
   std::string path_;
   size_t columns_ = 0, field_ = 0;
 };

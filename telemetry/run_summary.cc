@@ -48,6 +48,7 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
   const double sim_time = sim.last().t;  // less than the session's after a fall
   const walker::PatternGenerator& pg = sim.walker();
   const bool physics = sim.physics();
+  T_ = sim.params().T;
   j_["mode"] = physics ? (sim.drivesRobot() ? "physics_ik" : "physics") : "open_loop";
   if (sim.drivesRobot()) {  // which of the switchable loops ran
     const walksim::WholeBodyController& c = *sim.controller();
@@ -130,7 +131,7 @@ void RunSummary::print(const std::string& name, const std::string& out_dir) cons
     std::fprintf(stderr,
                  "walksim: warning: the command was beyond what the walker makes on average for %.1f s (%s short over "
                  "whole gait periods; run.json's summary.short_of_command_samples)\n",
-                 n * (j_.contains("params") ? j_["params"].value("T", 0.1) : 0.1), axes.c_str());
+                 n * T_, axes.c_str());
   }
 }
 

@@ -41,6 +41,7 @@ class RunSummary : public walksim::Sink {
   TimingStats walker_, ik_, physics_, telemetry_, qp_, mpc_;  // [us] per tick; qp_, mpc_ per sample
   int failures_ = 0, iters_max_ = 0, saturated_ = 0;
   int short_ = 0, short_x_ = 0, short_y_ = 0;  // samples whose command was not reached on average
+  double T_ = 0.0;                             // the MPC's sample period [s]
   double max_violation_ = 0.0;
   std::string interrupted_;
 };

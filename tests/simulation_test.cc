@@ -204,7 +204,7 @@ TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInf
     for (const auto& e : sim.walker().events()) ADD_FAILURE() << e.t << ": " << e.what;
     ++cases;
   };
-  for (const Eigen::Vector3d f : {Eigen::Vector3d(150, 0, 0), Eigen::Vector3d(-150, 0, 0), Eigen::Vector3d(0, 150, 0),
+  for (const Eigen::Vector3d& f : {Eigen::Vector3d(150, 0, 0), Eigen::Vector3d(-150, 0, 0), Eigen::Vector3d(0, 150, 0),
                                   Eigen::Vector3d(0, -150, 0)})
     for (double t0 : {3.1, 3.5, 3.9}) pushed({0.2, 0.0, 0.0}, f, t0, 2);
   pushed({0.0, -0.1, 0.0}, Eigen::Vector3d(150, 0, 0), 3.1, 1);

@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <map>
 #include <regex>
-#include <set>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -64,9 +63,6 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, 
   return out;
 }
 
-}  // namespace
-
-namespace {
 // The text of link `name`'s <mass value=...> in the URDF's XML ("" if not found).
 std::string massText(const std::string& xml, const std::string& name) {
   const std::regex link("<link\\s+name\\s*=\\s*[\"']" + std::regex_replace(name, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
@@ -104,12 +100,9 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
                             "' and '" + name + "'): a URDF must be a tree, every link hanging from one joint");
   // parents before children, each limb's chain together: depth-first from the root
   std::vector<urdf::LinkConstSharedPtr> order, stack{u->getRoot()};
-  std::set<const urdf::Link*> visited;
   while (!stack.empty()) {
     const urdf::LinkConstSharedPtr l = stack.back();
     stack.pop_back();
-    if (!visited.insert(l.get()).second)
-      throw RobotModelError(src + ": link '" + l->name + "' is reached twice from the root: a URDF must be a tree");
     order.push_back(l);
     for (auto c = l->child_links.rbegin(); c != l->child_links.rend(); ++c) stack.push_back(*c);
   }

@@ -5,11 +5,10 @@ namespace walker {
 void SupportFsm::advance(SupportState& st, int64_t s, bool reference) const {
   // a reference arriving while standing ends the double support ds_to_ss_delay later
   if (reference && st.phase == SupportPhase::Double && st.end - s > ds_ss_) st.end = s + ds_ss_;
-  // a reference gone again before the standing double support ended: standing, and the delay
-  // counts afresh from the next one (the plans without it brought the CoM back between the
-  // feet; lifting a foot at the old end would have to throw it onto the other within a sample)
-  if (!reference && st.phase == SupportPhase::Double && st.steps_left == 0 && st.end > s)
-    st.end = std::numeric_limits<int64_t>::max();
+  // without a reference a double support stands, and the delay counts afresh from the next one
+  // (a reference gone before the old end: the plans without it brought the CoM back between the
+  // feet, and lifting a foot then would have to throw it onto the other within a sample)
+  if (!reference && st.phase == SupportPhase::Double) st.end = std::numeric_limits<int64_t>::max();
   if (reference && st.phase == SupportPhase::Single && st.steps_left == 0 && !st.resumed) {
     if (s - st.start < step_ - ds_) {
       st.resumed = true;  // the swing foot is still in the air: the QP re-aims it and the walk goes on
@@ -31,11 +30,8 @@ void SupportFsm::advance(SupportState& st, int64_t s, bool reference) const {
     st.start = s;
     st.end = std::numeric_limits<int64_t>::max();
   } else if (st.phase == SupportPhase::Double) {
-    // DS -> SS: the foot beside the stance foot lifts
-    if (!reference && st.steps_left == 0) {  // the reference came and went: keep standing
-      st.end = std::numeric_limits<int64_t>::max();
-      return;
-    }
+    // DS -> SS (with a reference: without one the double support has no end): the foot
+    // beside the stance foot lifts
     st.phase = SupportPhase::Single;
     st.start = s;
     st.end = s + step_;
