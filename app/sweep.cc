@@ -193,22 +193,74 @@ class Preparer {
  public:
   Preparer(const SweepSpec& s, const fs::path& out) : s_(s), out_(out), exe_(selfExe()), by_step_(timedByStep(s)) {}
 
-  // Writes the run's inputs and checks them as `walksim run` would (bad input: exit 2 before
-  // anything runs, naming the run and its axis values).
+  // The run's inputs, checked as `walksim run` would check them (bad input: exit 2 before
+  // anything runs, naming the run and its axis values). Nothing is written into its folder but,
+  // for a run refused, its inputs (the message names them): a sweep's folders are written as
+  // its runs start (prepare), not a hundred thousand before the first.
+  void check(const std::vector<SweepRun>& runs) {
+    struct Scratch {  // gone however the checks end
+      fs::path dir;
+      ~Scratch() {
+        std::error_code ignored;
+        fs::remove_all(dir, ignored);
+      }
+    } gone{scratch_};
+    for (const auto& r : runs) inputs(r, false);
+  }
+
+  // The run's inputs written into its folder, and its command.
   PreparedRun prepare(const SweepRun& r) {
+    PreparedRun p = inputs(r, true);
+    std::string cmd;
+    for (const auto& a : p.argv) cmd += (cmd.empty() ? "" : " ") + quote(a);
+    writeFile(p.dir / "command.sh", "#!/bin/sh\n# this run alone\nexec " + cmd + "\n");
+    return p;
+  }
+
+  std::string describe(const SweepRun& r) const {
+    std::string d;
+    for (size_t i = 0; i < s_.axes.size(); ++i) d += (i ? ", " : "") + s_.axes[i].name + " = " + r.values[i];
+    return d;
+  }
+
+ private:
+  PreparedRun inputs(const SweepRun& r, bool write) {
     PreparedRun p{r, out_ / "runs" / r.id, {}, ""};
-    fs::create_directories(p.dir);
     RunFiles f;
     std::string session_path;
+    const auto put = [&p](const std::string& name, const std::string& text) {
+      if (text.empty()) return;
+      fs::create_directories(p.dir);
+      writeFile(p.dir / name, text);
+    };
     try {
       const RunFiles plain = unpushedFiles(s_, r);
-      if (!plain.config_yaml.empty()) writeFile(p.dir / "config.yaml", plain.config_yaml);
-      if (!plain.robot_yaml.empty()) writeFile(p.dir / "robot.yaml", plain.robot_yaml);
       // the walker's setup, checked once for each distinct config and robot (it loads the URDF)
       const std::string setup_key = plain.config_yaml + '\0' + plain.robot_yaml;
       auto setup = setups_.find(setup_key);
-      if (setup == setups_.end())
-        setup = setups_.emplace(setup_key, readWalkerSetup(runOptions(s_, p.dir, s_.session_path, plain)).params).first;
+      if (write) {
+        put("config.yaml", plain.config_yaml);
+        put("robot.yaml", plain.robot_yaml);
+      }
+      if (setup == setups_.end()) {
+        // read from a scratch folder; from the run's own when refused, the message naming its files
+        const auto read = [&](const fs::path& dir) { return readWalkerSetup(runOptions(s_, dir, s_.session_path, plain)); };
+        walker::WalkerParams params;
+        try {
+          if (!write) {
+            fs::create_directories(scratch_);
+            if (!plain.config_yaml.empty()) writeFile(scratch_ / "config.yaml", plain.config_yaml);
+            if (!plain.robot_yaml.empty()) writeFile(scratch_ / "robot.yaml", plain.robot_yaml);
+          }
+          params = read(write ? p.dir : scratch_).params;
+        } catch (const std::exception&) {
+          if (write) throw;
+          put("config.yaml", plain.config_yaml);
+          put("robot.yaml", plain.robot_yaml);
+          params = read(p.dir).params;  // throws as the scratch did, naming the run's files
+        }
+        setup = setups_.emplace(setup_key, params).first;
+      }
       const StepTimes* times = nullptr;
       if (by_step_) {
         const std::string key = plain.session_yaml + '\0' + plain.config_yaml + '\0' + plain.robot_yaml;
@@ -224,9 +276,19 @@ class Preparer {
       session_path = s_.session_path;
       if (!f.session_yaml.empty()) {
         session_path = (p.dir / fs::path(s_.session_path).filename()).string();
-        writeFile(session_path, f.session_yaml);
+        if (write) put(fs::path(session_path).filename().string(), f.session_yaml);
+        try {
+          parseSession(f.session_yaml, session_path);
+        } catch (const std::exception&) {
+          put(fs::path(session_path).filename().string(), f.session_yaml);  // the file the message names
+          put("config.yaml", plain.config_yaml);
+          put("robot.yaml", plain.robot_yaml);
+          throw;
+        }
+      } else if (checked_session_.empty()) {
+        loadSession(session_path);
+        checked_session_ = session_path;
       }
-      loadSession(session_path);
     } catch (const SweepError&) {
       throw;
     } catch (const std::exception& e) {
@@ -246,19 +308,9 @@ class Preparer {
     if (!s_.stabilizer) p.argv.push_back("--no-stabilizer");
     if (!s_.foot_feedback) p.argv.push_back("--no-foot-feedback");
     if (!s_.feedforward) p.argv.push_back("--no-feedforward");
-    std::string cmd;
-    for (const auto& a : p.argv) cmd += (cmd.empty() ? "" : " ") + quote(a);
-    writeFile(p.dir / "command.sh", "#!/bin/sh\n# this run alone\nexec " + cmd + "\n");
     return p;
   }
 
-  std::string describe(const SweepRun& r) const {
-    std::string d;
-    for (size_t i = 0; i < s_.axes.size(); ++i) d += (i ? ", " : "") + s_.axes[i].name + " = " + r.values[i];
-    return d;
-  }
-
- private:
   // whether the push is timed by a footstep (push.step, unless push.time comes after it)
   static bool timedByStep(const SweepSpec& s) {
     bool by_step = false;
@@ -268,11 +320,12 @@ class Preparer {
   }
 
   const SweepSpec& s_;
-  fs::path out_;
+  fs::path out_, scratch_ = out_ / ".check";  // scratch_: the setups checked there
   std::string exe_;
   bool by_step_;
   std::map<std::string, walker::WalkerParams> setups_;  // by config and robot text
   std::map<std::string, StepTimes> step_times_;
+  std::string checked_session_;  // the spec's own session, when no run rewrites it
 };
 
 // The run as a child process that dies with the sweep: a SIGKILLed sweep leaves no orphan
@@ -508,8 +561,7 @@ int runSweep(const SweepOptions& o) {
 
   // every run's inputs, checked before the first starts
   Preparer prep(spec, dir);
-  std::vector<PreparedRun> prepared;
-  for (const auto& r : todo) prepared.push_back(prep.prepare(r));
+  prep.check(todo);
 
   if (!fs::exists(results) || fs::file_size(results) == 0) writeFile(results, join(m.header) + "\n");
   else sortResults(results, m, done);  // drops a row cut off by a kill
@@ -519,16 +571,17 @@ int runSweep(const SweepOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : coresAvailable();
   const StopSignals signals;
   Progress progress(mine, done.size(), tally(done, m), o.quiet);
-  std::map<pid_t, const PreparedRun*> running;
+  std::map<pid_t, PreparedRun> running;
   size_t next = 0;
   std::vector<std::string> errors;
   int signal = 0;
-  while ((next < prepared.size() && !signal) || !running.empty()) {
+  while ((next < todo.size() && !signal) || !running.empty()) {
     if (!signal && (signal = StopSignals::received()))
       for (const auto& [pid, p] : running) kill(pid, signal);  // each ends at a tick boundary, its files whole
-    while (!signal && next < prepared.size() && static_cast<int>(running.size()) < jobs) {
-      const PreparedRun& p = prepared[next++];
-      running.emplace(spawn(p), &p);
+    while (!signal && next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      PreparedRun p = prep.prepare(todo[next++]);  // its folder written as it starts
+      const pid_t pid = spawn(p);
+      running.emplace(pid, std::move(p));
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -538,7 +591,7 @@ int runSweep(const SweepOptions& o) {
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
-    const PreparedRun& p = *it->second;
+    const PreparedRun p = std::move(it->second);
     running.erase(it);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (code == kExitInterrupted + SIGINT || code == kExitInterrupted + SIGTERM) continue;  // not finished: run again
@@ -625,7 +678,7 @@ int submitSweep(const SweepOptions& o) {
   const fs::path& dir = w.dir;
   {  // every run's inputs checked here, before anything is queued
     Preparer prep(spec, dir);
-    for (const auto& r : all) prep.prepare(r);
+    prep.check(all);  // each task writes its runs' folders as they start
   }
   const int tasks = static_cast<int>(std::min<size_t>(all.size(), o.array_max > 0 ? o.array_max : 1000));
   fs::create_directories(dir / "slurm");

@@ -364,7 +364,8 @@ SweepSpec parseSweepSpec(const std::string& text, const std::string& path) {
         if (f.first.as<std::string>() != "count" && f.first.as<std::string>() != "seed")
           fail(path, f.first, "sample: unknown key '" + f.first.as<std::string>() + "' (expected count, seed)");
       const double c = number(path, v["count"], "sample count");
-      if (!(c >= 1 && c <= 1e6 && c == std::floor(c))) fail(path, v["count"], "sample count: expected 1 to 1000000");
+      if (!(c >= 1 && c <= kMaxSweepRuns && c == std::floor(c)))
+        fail(path, v["count"], "sample count: expected 1 to " + std::to_string(kMaxSweepRuns) + " (the most runs a sweep holds)");
       s.samples = static_cast<int>(c);
       if (v["seed"]) {
         const double seed = number(path, v["seed"], "sample seed");
@@ -403,6 +404,24 @@ SweepSpec parseSweepSpec(const std::string& text, const std::string& path) {
     if (!timed) fail(path, p ? p : root, "push: expected its time (push.time) or its footstep (push.step, with push.phase)");
   }
   if (!s.physics && s.push.used) fail(path, root, "push: pushes act on the physics only (physics: false)");
+  if (s.samples == 0) {
+    size_t total = 1;
+    for (const auto& a : s.axes) {
+      total *= a.values.size();
+      if (total > kMaxSweepRuns)
+        throw SweepError(path + ":" + std::to_string(a.line) + ": more than " + std::to_string(kMaxSweepRuns) +
+                         " runs in the grid, the most a sweep holds: fewer values, sample it (sample: {count: N}), "
+                         "or split it into sweeps");
+    }
+  }
+  if (!s.physics) {  // open loop the walker plans for its config alone: a robot would change nothing
+    const std::string why = ": the robot acts in physics only (physics: false plans from the config alone)";
+    if (root["robot"]) fail(path, root["robot"], "robot" + why);
+    for (const auto& a : s.axes)
+      if (a.name.rfind("robot.", 0) == 0) throw SweepError(path + ":" + std::to_string(a.line) + ": axis " + a.name + why);
+    for (const auto& [name, value] : s.fixed)
+      if (name.rfind("robot.", 0) == 0) fail(path, root["fixed"], "fixed " + name + why);
+  }
   return s;
 }
 
@@ -412,10 +431,7 @@ std::vector<SweepRun> sweepRuns(const SweepSpec& s) {
   if (s.samples > 0) {
     total = s.samples;
   } else {
-    for (const auto& a : s.axes) {
-      total *= a.values.size();
-      if (total > 1000000) throw SweepError(s.path + ": more than 1000000 runs in the grid");
-    }
+    for (const auto& a : s.axes) total *= a.values.size();  // at most kMaxSweepRuns (parseSweepSpec)
   }
   const int width = std::min<int>(12, std::max<int>(4, std::to_string(total - 1).size()));
   uint64_t rng = s.seed;

@@ -73,6 +73,9 @@ struct SweepRun {
 
 SweepSpec loadSweepSpec(const std::string& path);
 SweepSpec parseSweepSpec(const std::string& text, const std::string& path);
+// The most runs one sweep holds (its sweep.json lists them all, its results.csv a row each).
+constexpr size_t kMaxSweepRuns = 100000;
+
 // Every run, in a fixed order (the grid with the last axis fastest, or the samples drawn).
 std::vector<SweepRun> sweepRuns(const SweepSpec& s);
 

@@ -76,6 +76,16 @@ TEST(SweepSpec, BadSpecsAreRefusedNamingTheLineAndTheField) {
       {"axes:\n  - {name: walker.alpha, values: [1]}\n", "1:", "missing 'session'"},
       {head + "session2: x\n", "2:", "unknown key"},
       {"session: nowhere.yaml\naxes: []\n", "1:", "no file"},
+      // the cap: 1000 x 1000 runs, or a million samples
+      {head + "axes:\n  - {name: walker.alpha, from: 1, to: 1000, step: 1}\n  - {name: walker.beta, from: 1, to: 1000, step: 1}\n",
+       "4:", "more than 100000 runs in the grid"},
+      {head + "sample: {count: 1000000}\naxes:\n  - {name: walker.alpha, from: 1, to: 2}\n", "2:", "expected 1 to 100000"},
+      // a robot open loop changes nothing
+      {head + "physics: false\naxes:\n  - {name: robot.servos.kp_leg, values: [1]}\n", "4:", "the robot acts in physics only"},
+      {head + "physics: false\nrobot: ../../assets/robots/walksim_humanoid.yaml\naxes:\n  - {name: walker.alpha, values: [1]}\n",
+       "3:", "the robot acts in physics only"},
+      {head + "physics: false\nfixed: {robot.servos.kp_leg: 1}\naxes:\n  - {name: walker.alpha, values: [1]}\n", "3:",
+       "fixed robot.servos.kp_leg: the robot acts in physics only"},
   };
   for (const auto& c : cases) {
     const std::string e = specError(c.text);
@@ -326,6 +336,39 @@ TEST(Sweep, ASweepKilledOutrightTakesItsRunsWithIt) {
   }
   EXPECT_TRUE(left.empty()) << left.size() << " run(s) still running after the sweep was killed";
   for (pid_t p : left) kill(p, SIGKILL);
+}
+
+TEST(Sweep, ARunsFolderIsWrittenAsItStartsNotBefore) {
+  // 2000 runs, every one checked before the first starts (the last is refused), none of their
+  // folders written but the refused one's; then as they start, one at a time (--jobs 1)
+  const auto dir = walksim_test::tempDir("sweep-lazy");
+  const std::string axes = "\nphysics: false\nfixed: {session.duration: 1}\naxes:\n  - {name: walker.beta, values: [";
+  std::string values;
+  for (int i = 1; i <= 2000; ++i) values += (i > 1 ? ", " : "") + std::to_string(i);
+  write(dir / "bad.yaml", "session: " + kFig4 + axes + values + ", -1]}\n");
+  const auto [rc, err] = walksim_test::runCapturing("sweep " + (dir / "bad.yaml").string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(rc, 2) << err;
+  EXPECT_NE(err.find("run 2000 (walker.beta = -1)"), std::string::npos) << err;
+  EXPECT_NE(err.find((dir / "bad" / "runs" / "2000" / "config.yaml").string()), std::string::npos) << err;
+  ASSERT_TRUE(fs::exists(dir / "bad" / "runs" / "2000" / "config.yaml")) << "the file the message names";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "bad" / "runs"), fs::directory_iterator()), 1);
+  EXPECT_FALSE(fs::exists(dir / "bad" / ".check"));
+
+  write(dir / "spec.yaml", "session: " + kFig4 + axes + values + "]}\n");
+  const fs::path out = dir / "out";
+  const pid_t pid = walksim_test::start({"sweep", (dir / "spec.yaml").string(), "--jobs", "1", "--quiet", "--out", out.string()});
+  ASSERT_GT(pid, 0);
+  for (int k = 0; k < 3000 && !fs::exists(out / "runs" / "0000" / "run.json"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(fs::exists(out / "runs" / "0000" / "run.json")) << "the first run did not finish";
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 143);
+  const auto folders = std::distance(fs::directory_iterator(out / "runs"), fs::directory_iterator());
+  EXPECT_GE(folders, 1);
+  EXPECT_LE(folders, 40) << "folders of runs not started were written";
+  EXPECT_FALSE(fs::exists(out / ".check"));
 }
 
 TEST(Sweep, TasksByIndexMergedByCollectGiveTheLocalSweepsResults) {
