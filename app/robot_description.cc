@@ -235,9 +235,10 @@ static RobotDescription loadRobotYaml(const std::string& given) {
   }
   readFeet(root["feet"], r);
   for (int f = 0; f < 2; ++f) r.physics.collision.soles[f] = {r.feet[f].length, r.feet[f].width, r.feet[f].center};
-  try {  // every collision mesh read now, so that a bad one is bad input, named
+  try {  // every collision and visual mesh read now, so that a bad one is bad input, named
     const int feet[2] = {r.feet[0].link_index, r.feet[1].link_index};
     r.physics.shapes = physics::collisionShapes(r.model, r.physics.collision, feet);
+    physics::checkVisualMeshes(r.model, r.physics.collision);
   } catch (const physics::MeshError& e) {
     throw walker::RobotModelError(r.path + ": " + e.what());
   }

@@ -38,6 +38,10 @@ constexpr double kSoleThickness = 0.03;  // of the sole box above the sole recta
 // MeshError naming the URDF, the link and the mesh when a collision mesh cannot be read.
 std::vector<std::vector<CollisionShape>> collisionShapes(const walker::RobotModel& m, const CollisionSetup& s,
                                                          const int feet[2]);
+// Reads every visual mesh of the URDF once (the renderer draws them), so that a missing or
+// unreadable one is bad input at load, not a failure of --video. Throws MeshError naming the
+// URDF, the link and the mesh.
+void checkVisualMeshes(const walker::RobotModel& m, const CollisionSetup& s);
 // "box 0.22 x 0.14 x 0.03, sphere r 0.05", or "nothing".
 std::string describe(const std::vector<CollisionShape>& shapes);
 

@@ -30,6 +30,7 @@ TraceFrames::TraceFrames(const CsvTable& c, const walker::RobotModel* model) : c
   for (int k = 0; k < 3; ++k) ref[k] = col(std::string("ref_") + (k < 2 ? std::string("v") + xyz[k] : "wz"));
   if (c.has("walk_vx"))  // older traces have none: their walk is their ref
     for (int k = 0; k < 3; ++k) walk[k] = col(std::string("walk_") + (k < 2 ? std::string("v") + xyz[k] : "wz"));
+  if (c.has("short_vx")) short_v[0] = col("short_vx"), short_v[1] = col("short_vy");  // older traces: none
   for (int k = 0; k < 3; ++k) com[k] = col(std::string("com_") + xyz[k]);
   for (int k = 0; k < 2; ++k) {
     com_v[k] = col(std::string("com_v") + xyz[k]);
@@ -59,6 +60,8 @@ void TraceFrames::read(size_t r, FrameState& f) const {
   f.phase = c.text(r, k.phase);
   f.ref = {n(k.ref[0]), n(k.ref[1]), n(k.ref[2])};
   f.walk = k.walk[0] >= 0 ? Eigen::Vector3d(n(k.walk[0]), n(k.walk[1]), n(k.walk[2])) : f.ref;
+  f.short_x = k.short_v[0] >= 0 && n(k.short_v[0]) != 0;
+  f.short_y = k.short_v[1] >= 0 && n(k.short_v[1]) != 0;
   f.com = {n(k.com[0]), n(k.com[1]), n(k.com[2])};
   f.com_vel = {n(k.com_v[0]), n(k.com_v[1])};
   f.cop = {n(k.cop[0]), n(k.cop[1])};

@@ -20,7 +20,7 @@ class TraceFrames {
 
  private:
   const CsvTable& c_;
-  int t, phase, ref[3], walk[3] = {-1, -1, -1}, com[3], com_v[2], cop[2], yaw, foot[2][4], contact[2], iters, status;
+  int t, phase, ref[3], walk[3] = {-1, -1, -1}, short_v[2] = {-1, -1}, com[3], com_v[2], cop[2], yaw, foot[2][4], contact[2], iters, status;
   int next[2][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}};
   bool measured;
   int meas_com[3], meas_cop[2], meas_v[2], meas_yaw, fallen, base[7];

@@ -13,6 +13,8 @@ void frameOf(const walksim::Simulation& sim, FrameState& f) {
   f.ref = {cmd.vx, cmd.vy, cmd.wz};
   const walker::VelocityCommand w = sim.walker().plannedCommand();
   f.walk = {w.vx, w.vy, w.wz};
+  f.short_x = s.short_x;
+  f.short_y = s.short_y;
   f.com = r.com;
   f.com_vel = r.com_vel.head<2>();
   f.cop = r.cop;

@@ -24,6 +24,8 @@ const std::vector<std::string> kPreviewColumns = {"next1_foot", "next1_x", "next
                                                   "next2_foot", "next2_x", "next2_y", "next2_yaw"};
 // the reference the MPC planned for: ref_* saturated to what the walker can do
 const std::vector<std::string> kWalkingColumns = {"walk_vx", "walk_vy", "walk_wz"};
+// 1: the mean velocity over whole gait periods falls short of the saturated command on that axis
+const std::vector<std::string> kShortColumns = {"short_vx", "short_vy"};
 
 }  // namespace
 
@@ -36,6 +38,7 @@ std::vector<std::string> TraceSink::columns(const walksim::Simulation& sim) {
   }
   c.insert(c.end(), kPreviewColumns.begin(), kPreviewColumns.end());
   c.insert(c.end(), kWalkingColumns.begin(), kWalkingColumns.end());
+  c.insert(c.end(), kShortColumns.begin(), kShortColumns.end());
   return c;
 }
 
@@ -81,6 +84,7 @@ void TraceSink::onRow(const walksim::Simulation& sim) {
   }
   const walker::VelocityCommand walk = sim.walker().plannedCommand();
   w.num(walk.vx).num(walk.vy).num(walk.wz);
+  w.integer(s.short_x).integer(s.short_y);
   w.endRow();
 }
 

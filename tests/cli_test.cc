@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "telemetry/qp_dump.h"
+#include "telemetry/trace_reader.h"
 #include "tests/kkt.h"
 
 #include "app/robot_description.h"
@@ -525,11 +526,23 @@ TEST_F(Cli, ACommandTheWalkerMakesShortOnAverageIsSaidSo) {
   EXPECT_EQ(s["saturated_samples"], 0);  // not beyond the limits
   EXPECT_GT(s["short_of_command_samples"]["vy"].get<int>(), 50);
   EXPECT_GE(s["short_of_command_samples"]["any"].get<int>(), s["short_of_command_samples"]["vy"].get<int>());
+  // and the trace says when, by axis (the HUD draws it): on every row of the samples counted, a
+  // sample's flag held until the next (--trace-rate 10: a row a sample)
+  const auto shortRows = [&](const fs::path& run_dir, const std::string& column) {
+    const auto t = telemetry::CsvTable::load((run_dir / "trace.csv").string());
+    int n = 0;
+    for (size_t r = 0; r < t.rows(); ++r) n += t.number(r, t.column(column)) != 0;
+    return n;
+  };
+  ASSERT_EQ(run("run " + (dir / "short.yaml").string() + " --no-physics --no-plots --trace-rate 10 --out " + (dir / "short10").string()), 0);
+  EXPECT_NEAR(shortRows(dir / "short10", "short_vy"), s["short_of_command_samples"]["vy"].get<int>(), 1);
+  EXPECT_NEAR(shortRows(dir / "short10", "short_vx"), s["short_of_command_samples"]["vx"].get<int>(), 1);
   const auto [rc2, err2] = walksim_test::runCapturing("run " + (dir / "fine.yaml").string() + " --no-physics --no-plots --out " +
                                                       (dir / "fine").string());
   EXPECT_EQ(rc2, 0);
   EXPECT_EQ(err2.find("warning"), std::string::npos) << err2;
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "fine" / "run.json"))["summary"]["short_of_command_samples"]["any"], 0);
+  EXPECT_EQ(shortRows(dir / "fine", "short_vx") + shortRows(dir / "fine", "short_vy"), 0);
 }
 
 TEST_F(Cli, AKilledRunLeavesWholeRowsAndTheStepsItMade) {
@@ -753,6 +766,33 @@ TEST_F(Cli, PackageUrisResolveThroughPackageXmlOrThePackagesMapElseAClearError) 
   std::tie(rc, out) = walksim_test::runCapturing("robot-info " + (dir / "renamed" / "bad.yaml").string());
   EXPECT_EQ(rc, 2) << out;
   EXPECT_NE(out.find("packages.walksim_meshbot: no folder"), std::string::npos) << out;
+}
+
+TEST_F(Cli, AVisualMeshThatCannotBeReadIsRefusedAtLoadNamingTheLink) {
+  // the renderer draws the visual meshes: a garbage or missing one is bad input for run and
+  // robot-info (exit 2, naming the link and the mesh), not a failure of --video alone
+  fs::create_directories(dir);
+  fs::copy(kSrc + "/assets/robots/walksim_meshbot", dir / "mb", fs::copy_options::recursive);
+  const std::string desc = (dir / "mb" / "walksim_meshbot.yaml").string();
+  std::ofstream(dir / "stand.yaml") << "duration: 1\nevents: []\n";
+  const std::string run_cmd = "run " + (dir / "stand.yaml").string() + " --no-plots --robot " + desc + " --out ";
+  std::ofstream(dir / "mb" / "meshes" / "box_0p16x0p14x0p2.dae", std::ios::trunc) << "not a mesh\n";  // head's visual
+  for (const std::string& cmd : {"robot-info " + desc, run_cmd + (dir / "garbage").string()}) {
+    const auto [rc, out] = walksim_test::runCapturing(cmd);
+    EXPECT_EQ(rc, 2) << cmd << "\n" << out;
+    for (const char* want : {"walksim_meshbot.urdf", "link 'head'", "visual mesh package://walksim_meshbot/meshes/box_0p16x0p14x0p2.dae",
+                             "cannot read the mesh"})
+      EXPECT_NE(out.find(want), std::string::npos) << want << "\n" << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "garbage" / "trace.csv"));
+  fs::copy_file(kSrc + "/assets/robots/walksim_meshbot/meshes/box_0p16x0p14x0p2.dae", dir / "mb" / "meshes" / "box_0p16x0p14x0p2.dae",
+                fs::copy_options::overwrite_existing);
+  fs::remove(dir / "mb" / "meshes" / "box_0p03x0p03x0p03.dae");  // the camera's visual, gone
+  const auto [rc, out] = walksim_test::runCapturing(run_cmd + (dir / "missing").string());
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_NE(out.find("link 'camera': visual mesh package://walksim_meshbot/meshes/box_0p03x0p03x0p03.dae"), std::string::npos) << out;
+  fs::copy_file(kSrc + "/assets/robots/walksim_meshbot/meshes/box_0p03x0p03x0p03.dae", dir / "mb" / "meshes" / "box_0p03x0p03x0p03.dae");
+  EXPECT_EQ(run(run_cmd + (dir / "whole").string()), 0);
 }
 
 TEST_F(Cli, TheMeshRobotsBareUrdfGetsAStarterThatStands) {

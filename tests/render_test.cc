@@ -199,6 +199,27 @@ TEST(FrameRenderer, TheComMarkerIsWhereTheCameraProjectsTheCom) {
   EXPECT_NE(away, cv::Vec3b(c[0], c[1], c[2]));
 }
 
+TEST(Hud, ACommandShortOnAverageIsSaidInAmberOnItsAxes) {
+  // the HUD's velocity line turns amber and names the axes short of the command; white otherwise
+  const auto amber = [](const FrameState& f) {  // the amber pixels' bounding box
+    cv::Mat img(720, 1280, CV_8UC3, cv::Scalar(90, 90, 90));
+    drawHud(img, f);
+    cv::Mat mask;
+    cv::inRange(img, cv::Scalar(0, 120, 180), cv::Scalar(140, 230, 255), mask);  // BGR
+    return cv::boundingRect(mask);
+  };
+  FrameState f;
+  const cv::Rect none = amber(f);
+  f.short_y = true;
+  const cv::Rect vy = amber(f);
+  f.short_x = true;
+  const cv::Rect both = amber(f);
+  EXPECT_EQ(none.area(), 0);
+  EXPECT_GT(vy.width, 300) << "the whole line";
+  EXPECT_LT(vy.height, 40) << "one line";
+  EXPECT_GT(both.br().x, vy.br().x + 20) << "'short: vx vy' is longer than 'short: vy'";
+}
+
 TEST(FrameRenderer, EveryCameraFramesARobotAtItsSize) {
   // a robot whose CoM is 0.3 m up is seen from 0.3 / 0.81 of the distance ours is, at the same angle
   for (const char* camera : {"follow", "side", "top"}) {

@@ -58,10 +58,12 @@ TEST(TraceSink, RowsOnTheTraceTicksAndTheLastOneOnce) {
     }
     const auto rows = readCsv(dir / "trace.csv");
     ASSERT_EQ(rows[0], TraceSink::columns(sim));
-    // the walker's columns, the next two previewed steps, the command as the MPC took it
-    EXPECT_EQ(rows[0].size(), 31u + 8u + 3u);
+    // the walker's columns, the next two previewed steps, the command as the MPC took it, and
+    // whether it is short of it on average
+    EXPECT_EQ(rows[0].size(), 31u + 8u + 3u + 2u);
     EXPECT_EQ(rows[0][31], "next1_foot");
     EXPECT_EQ(rows[0][39], "walk_vx");
+    EXPECT_EQ(rows[0][42], "short_vx");
     std::vector<double> t;
     for (size_t k = 1; k < rows.size(); ++k) {
       ASSERT_EQ(rows[k].size(), rows[0].size());
@@ -82,11 +84,12 @@ TEST(TraceSink, InPhysicsTheMeasuredColumnsAndEveryJointFollow) {
   walksim::adaptToRobot(robot, p, {});
   walksim::Simulation sim(&robot, p);
   const auto c = TraceSink::columns(sim);
-  EXPECT_EQ(c.size(), 31u + 29u + static_cast<size_t>(robot.model.nq()) + 8u + 3u);
+  EXPECT_EQ(c.size(), 31u + 29u + static_cast<size_t>(robot.model.nq()) + 8u + 3u + 2u);
   EXPECT_EQ(c[31], "meas_com_x");
-  EXPECT_EQ(c[c.size() - 12], "q_" + robot.model.qJoint(robot.model.nq() - 1).name);
-  EXPECT_EQ(c[c.size() - 4], "next2_yaw");
-  EXPECT_EQ(c.back(), "walk_wz");
+  EXPECT_EQ(c[c.size() - 14], "q_" + robot.model.qJoint(robot.model.nq() - 1).name);
+  EXPECT_EQ(c[c.size() - 6], "next2_yaw");
+  EXPECT_EQ(c[c.size() - 3], "walk_wz");
+  EXPECT_EQ(c.back(), "short_vy");
   const auto dir = tempDir("trace-physics");
   {
     TraceSink trace((dir / "trace.csv").string(), sim, 1);

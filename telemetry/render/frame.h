@@ -29,6 +29,7 @@ struct FrameState {
   std::string phase = "double";                       // the feet on the ground: double, left, right
   Eigen::Vector3d ref{0, 0, 0};                       // vx, vy (trunk frame), wz
   Eigen::Vector3d walk{0, 0, 0};                      // the reference as the MPC followed it (ramped)
+  bool short_x = false, short_y = false;              // the command not reached on average on vx / vy
   Eigen::Vector3d com{0, 0, 0};                       // planned
   Eigen::Vector2d com_vel{0, 0}, cop{0, 0};           // planned, world frame
   double trunk_yaw = 0;

@@ -110,12 +110,14 @@ void drawHud(cv::Mat& img, const FrameState& f) {
   const char* support = f.phase == "double" ? "double support" : f.phase == "left" ? "left support" : "right support";
   std::snprintf(line[0], sizeof line[0], "t %6.2f s   %s", f.t, support);
   std::snprintf(line[1], sizeof line[1], "ref   vx %+.2f  vy %+.2f m/s  wz %+.2f rad/s", f.ref.x(), f.ref.y(), f.ref.z());
+  // the command not reached on average over whole gait periods (the walker's limits): said so
+  const char* short_of = f.short_x && f.short_y ? "   short: vx vy" : f.short_x ? "   short: vx" : f.short_y ? "   short: vy" : "";
   if (f.measured) {  // in the measured trunk's heading frame, like the reference
     const Eigen::Vector2d v = walker::rot2(f.meas_trunk_yaw).transpose() * f.meas_com_vel;
-    std::snprintf(line[2], sizeof line[2], "meas  vx %+.2f  vy %+.2f m/s", v.x(), v.y());
+    std::snprintf(line[2], sizeof line[2], "meas  vx %+.2f  vy %+.2f m/s%s", v.x(), v.y(), short_of);
   } else {
     const Eigen::Vector2d v = walker::rot2(f.trunk_yaw).transpose() * f.com_vel;
-    std::snprintf(line[2], sizeof line[2], "plan  vx %+.2f  vy %+.2f m/s", v.x(), v.y());
+    std::snprintf(line[2], sizeof line[2], "plan  vx %+.2f  vy %+.2f m/s%s", v.x(), v.y(), short_of);
   }
   if (std::isnan(f.qp_us))
     std::snprintf(line[3], sizeof line[3], "QP %d iterations, %s", f.qp_iters, f.qp_status.c_str());
@@ -126,7 +128,8 @@ void drawHud(cv::Mat& img, const FrameState& f) {
   const double scale = std::max(0.45, img.rows / 1300.0);
   const int dy = static_cast<int>(30 * scale / 0.55);
   panel(img, cv::Rect(10, 10, static_cast<int>(470 * scale / 0.55), dy * 5 + 14), cv::Scalar(30, 30, 30), 0.55);
-  for (int k = 0; k < 5; ++k) text(img, line[k], cv::Point(20, 10 + dy * (k + 1)), scale, cv::Scalar(255, 255, 255));
+  const cv::Scalar white(255, 255, 255), amber(60, 190, 255);  // BGR
+  for (int k = 0; k < 5; ++k) text(img, line[k], cv::Point(20, 10 + dy * (k + 1)), scale, k == 2 && *short_of ? amber : white);
   if (f.fallen) {
     const int h = img.rows / 9;
     panel(img, cv::Rect(0, img.rows / 2 - h / 2, img.cols, h), cv::Scalar(30, 30, 200), 0.7);
