@@ -228,7 +228,7 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
       W.limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(mb_, j.child - 1, j.lower, j.upper));
       W.world.addMultiBodyConstraint(W.limits.back().get());
     }
-  W.world.setGravity(btVector3(0, 0, -kGravity));
+  W.world.setGravity(btVector3(0, 0, -p.gravity));
   W.world.getSolverInfo().m_numIterations = p.solver_iterations;
   // Coulomb friction in both tangent directions (Bullet's default has one, along the
   // sliding velocity, which lets a sole slip sideways and spin)

@@ -13,6 +13,7 @@
 #include "physics/collision_shapes.h"
 
 #include "walker/robot_model.h"
+#include "walker/types.h"
 
 class btMultiBody;
 class btMultiBodyDynamicsWorld;
@@ -21,10 +22,8 @@ namespace physics {
 
 // The servo is an explicit torque PD: its gains must suit the robot (a light robot's light
 // links go unstable under a heavy robot's damping), so the robot description may set them.
-// Bullet's gravity, along -z [m/s^2]
-inline constexpr double kGravity = 9.81;
-
 struct PhysicsParams {
+  double gravity = walker::kStandardGravity;  // along -z [m/s^2]; a run's is WalkerParams::g
   double dt = 0.001;            // physics step [s]
   double friction = 1.0;        // ground and sole friction coefficient
   double kp_leg = 8000.0;       // servo stiffness of the joints between the base and a foot [Nm/rad]

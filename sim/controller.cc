@@ -6,7 +6,7 @@ namespace walksim {
 
 WholeBodyController::WholeBodyController(const RobotDescription& robot, const walker::WalkerParams& params,
                                          const ControllerOptions& o)
-    : r_(robot), o_(o), statics_(robot.model, physics::kGravity) {
+    : r_(robot), o_(o), g_(params.g), statics_(robot.model, params.g) {
   const auto feet = r_.footLinks();
   const auto soles = r_.soleCenters();
   ik_ = std::make_unique<walker::WholeBodyIk>(r_.model, r_.trunk_index, feet.data(), soles.data());
@@ -66,7 +66,7 @@ const ServoTargets& WholeBodyController::track(const walker::WalkingReference& r
     contact[f] = r.foot[f].contact;
   }
   walker::ContactForce cf[2];
-  const int nc = walker::groundReaction(r_.model.mass(), physics::kGravity, r.com_acc, r.cop, soles, contact, cf);
+  const int nc = walker::groundReaction(r_.model.mass(), g_, r.com_acc, r.cop, soles, contact, cf);
   out_.tau = statics_.compute(target, cf, nc);
   return out_;
 }

@@ -71,6 +71,7 @@ class WholeBodyController {
  private:
   const RobotDescription& r_;
   const ControllerOptions o_;
+  const double g_;  // WalkerParams::g
   std::unique_ptr<walker::WholeBodyIk> ik_;
   std::unique_ptr<walker::DcmStabilizer> stabilizer_;  // null: switched off
   walker::StaticTorques statics_;

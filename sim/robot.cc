@@ -5,9 +5,11 @@
 
 namespace walksim {
 
-SimulatedRobot::SimulatedRobot(const RobotDescription& robot) : r_(robot) {
+SimulatedRobot::SimulatedRobot(const RobotDescription& robot, double gravity) : r_(robot) {
   const auto feet = r_.footLinks();
-  h_ = std::make_unique<physics::Humanoid>(r_.model, feet.data(), r_.physics, r_.half_sitting_base, r_.half_sitting);
+  physics::PhysicsParams p = r_.physics;
+  p.gravity = gravity;
+  h_ = std::make_unique<physics::Humanoid>(r_.model, feet.data(), p, r_.half_sitting_base, r_.half_sitting);
   walker::RobotData d(r_.model);
   walker::forwardKinematics(r_.model, r_.half_sitting_base, r_.half_sitting, d);
   nominal_height_ = d.pose[r_.trunk_index].translation().z();

@@ -24,8 +24,9 @@ struct Measurement {
 
 class SimulatedRobot {
  public:
-  // The robot stands in half-sitting, soles flat on the ground. The description must outlive it.
-  explicit SimulatedRobot(const RobotDescription& robot);
+  // The robot stands in half-sitting, soles flat on the ground, under `gravity` (the walker's g,
+  // so that the plan and the physics agree). The description must outlive it.
+  SimulatedRobot(const RobotDescription& robot, double gravity);
 
   // Servo targets, held until changed (tau: feed-forward torques, one per q entry).
   void setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau) {

@@ -25,7 +25,7 @@ bool Simulation::finite(const walker::WalkingReference& r) const {
 Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams& params, const SimulationOptions& o)
     : p_(params), o_(o) {
   if (robot) {
-    robot_ = std::make_unique<SimulatedRobot>(*robot);
+    robot_ = std::make_unique<SimulatedRobot>(*robot, p_.g);
     controller_ = std::make_unique<WholeBodyController>(*robot, p_, o_.control);
     // the walker starts from the simulated robot's stance
     pg_ = std::make_unique<walker::PatternGenerator>(p_, startPose(*robot));

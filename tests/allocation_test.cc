@@ -71,7 +71,7 @@ TEST(Allocation, TheRobotsSideOfATickNeverAllocates) {
   const auto feet = r.footLinks();
   const auto soles = r.soleCenters();
   WholeBodyIk ik(r.model, r.trunk_index, feet.data(), soles.data());
-  StaticTorques statics(r.model, physics::kGravity);
+  StaticTorques statics(r.model, walker::kStandardGravity);
   RobotData d(r.model);
   physics::Humanoid h(r.model, feet.data(), r.physics, r.half_sitting_base, r.half_sitting);
   forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
@@ -93,7 +93,7 @@ TEST(Allocation, TheRobotsSideOfATickNeverAllocates) {
     forwardKinematics(r.model, base, q, d);
     SoleOnGround s[2] = {r.sole(0, d), r.sole(1, d)};
     ContactForce c[2];
-    const int nc = groundReaction(r.model.mass(), physics::kGravity, Eigen::Vector3d::Zero(), t.com.head<2>(), s, both, c);
+    const int nc = groundReaction(r.model.mass(), walker::kStandardGravity, Eigen::Vector3d::Zero(), t.com.head<2>(), s, both, c);
     h.setTargets(q, dq, statics.compute(d, c, nc));
     h.step();
     if (n >= 1000) during += g_allocations - before;

@@ -12,7 +12,7 @@ namespace {
 
 TEST(DcmStabilizer, OnThePlanItDoesNothingAheadOfItItPullsBackClamped) {
   DcmStabilizerParams p;  // gain 0.6, clamp 5 cm
-  DcmStabilizer on(p, 0.81), ahead(p, 0.81), far(p, 0.81);
+  DcmStabilizer on(p, 0.81, 9.81), ahead(p, 0.81, 9.81), far(p, 0.81, 9.81);
   const double dt = 0.001, omega = std::sqrt(9.81 / 0.81);
   const Eigen::Vector2d c(0.1, 0.02), v(0.2, -0.05);
   Eigen::Vector2d d_on, d_ahead, d_far;
@@ -31,7 +31,7 @@ TEST(DcmStabilizer, OnThePlanItDoesNothingAheadOfItItPullsBackClamped) {
 
 TEST(DcmStabilizer, OneTickOfContactChatterInTheVelocityIsFiltered) {
   DcmStabilizerParams p;
-  DcmStabilizer s(p, 0.81);
+  DcmStabilizer s(p, 0.81, 9.81);
   const Eigen::Vector2d z(0, 0);
   const Eigen::Vector2d d = s.offset(z, Eigen::Vector2d(1.0, 0), z, z, 0.001);  // a 1 m/s spike
   // through the low-pass: dt / (tau + dt) of it, about 9%

@@ -125,7 +125,7 @@ TEST_F(Fixture, TheFeedForwardIsTheStaticsOfThePlannedGroundReaction) {
   WholeBodyController ff(robot, params, {false, true, true}), pd(robot, params, {false, true, false});
   walker::PatternGenerator pg(params, startPose(robot));
   pg.setCommand({0.2, 0.0, 0.0});
-  walker::StaticTorques statics(robot.model, physics::kGravity);
+  walker::StaticTorques statics(robot.model, walker::kStandardGravity);
   int single = 0;
   for (int n = 0; n <= 1500; ++n) {
     const walker::WalkingReference& r = pg.tick();
@@ -138,7 +138,7 @@ TEST_F(Fixture, TheFeedForwardIsTheStaticsOfThePlannedGroundReaction) {
     walker::SoleOnGround soles[2] = {robot.sole(0, ff.ikData()), robot.sole(1, ff.ikData())};
     const bool contact[2] = {r.foot[0].contact, r.foot[1].contact};
     walker::ContactForce cf[2];
-    const int nc = walker::groundReaction(robot.model.mass(), physics::kGravity, r.com_acc, r.cop, soles, contact, cf);
+    const int nc = walker::groundReaction(robot.model.mass(), walker::kStandardGravity, r.com_acc, r.cop, soles, contact, cf);
     EXPECT_EQ(nc, contact[0] + contact[1]);
     single += nc == 1;
     EXPECT_LT((a.tau - statics.compute(ff.ikData(), cf, nc)).norm(), 1e-9) << n;

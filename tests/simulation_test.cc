@@ -135,6 +135,23 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   }
 }
 
+TEST(Simulation, ThePlanAndThePhysicsHaveOneGravityTheWalkersG) {
+  // g: 8 m/s^2 (a config's walker.g): the ground carries the robot's weight under that gravity,
+  // not 9.81's, standing and walking forward for 4 s without a fall
+  walker::WalkerParams p = paramsFor(&humanoid());
+  p.g = 8.0;
+  Simulation sim(&humanoid(), p);
+  const double weight = humanoid().model.mass() * p.g;
+  double standing = 0;
+  for (int64_t n = 0; n < 6000; ++n) {
+    sim.step(n < 1000 ? walker::VelocityCommand{} : walker::VelocityCommand{0.2, 0.0, 0.0});
+    if (n >= 500 && n < 1000) standing += sim.robot()->humanoid().normalForce() / 500;
+    ASSERT_FALSE(sim.fallen()) << n;
+  }
+  EXPECT_NEAR(standing, weight, 0.01 * weight);
+  EXPECT_GT(sim.measured().com.x(), 0.4);  // it walked
+}
+
 TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDamping) {
   // The 0.6 m robot (assets/robots/walksim_small.*), its legs' damping hard while walking (the
   // default) and soft (`servo: {walking_damping: soft}`). Forward at 0.2 m/s for 8 s,

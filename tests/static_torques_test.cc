@@ -141,7 +141,7 @@ TEST(StaticTorques, AreWhatBulletsServoEndsUpApplyingAtRest) {
   const Eigen::Vector3d com = fx.standing(s);
   const bool both[2] = {true, true};
   ContactForce c[2];
-  groundReaction(fx.r.model.mass(), physics::kGravity, Eigen::Vector3d::Zero(), com.head<2>(), s, both, c);
+  groundReaction(fx.r.model.mass(), walker::kStandardGravity, Eigen::Vector3d::Zero(), com.head<2>(), s, both, c);
   const Eigen::VectorXd tau = fx.statics.compute(fx.d, c, 2);
   physics::PhysicsParams pd = fx.r.physics;
   pd.motor_damping = 0;

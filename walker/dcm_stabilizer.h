@@ -21,7 +21,7 @@ struct DcmStabilizerParams {
 
 class DcmStabilizer {
  public:
-  DcmStabilizer(const DcmStabilizerParams& p, double com_height, double gravity = 9.81)
+  DcmStabilizer(const DcmStabilizerParams& p, double com_height, double gravity)
       : p_(p), omega_(std::sqrt(gravity / com_height)) {}
 
   // Offset of the CoM target (xy) from the measured CoM and velocity and the planned ones.

@@ -22,7 +22,7 @@ struct WalkerParams {
 
   // model (constant-height LIPM, eq. 7-12)
   double com_height = 0.814;  // CoM height above the ground [m]
-  double g = 9.81;            // gravity [m/s^2]
+  double g = kStandardGravity;  // gravity [m/s^2]: the physics' too
 
   // translation QP weights, eq. (15)
   double alpha = 1.0;     // instantaneous velocity tracking

@@ -20,7 +20,7 @@ struct ContactForce {
 
 class StaticTorques {
  public:
-  explicit StaticTorques(const RobotModel& m, double g = 9.81);
+  StaticTorques(const RobotModel& m, double g);
   // d: the kinematics of the configuration (forwardKinematics). One torque per q entry,
   // the torque the joint's motor applies to its child link. Allocates nothing.
   const Eigen::VectorXd& compute(const RobotData& d, const ContactForce* contacts, int n);

@@ -8,6 +8,10 @@
 
 namespace walker {
 
+// Standard gravity [m/s^2]: WalkerParams::g's default, the one value of gravity a run has (the
+// plan's LIPM, the static torques, the stabiliser and the physics all take WalkerParams::g).
+inline constexpr double kStandardGravity = 9.81;
+
 enum class Foot : int { Left = 0, Right = 1 };
 inline Foot other(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
 inline std::string_view name(Foot f) { return f == Foot::Left ? "left" : "right"; }
