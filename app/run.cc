@@ -19,6 +19,7 @@
 #include "app/robot_description.h"
 #include "app/outputs.h"
 #include "app/signals.h"
+#include "sim/driver.h"
 #include "sim/simulation.h"
 
 namespace walksim {
@@ -48,11 +49,6 @@ int64_t traceEvery(double rate, double control_dt) {
 
 namespace {
 
-// The link a push acts on: the one it names, or the trunk.
-int pushLink(const SessionEvent& e, const RobotDescription& robot) {
-  return e.link.empty() ? robot.trunk_index : robot.model.linkIndex(e.link);
-}
-
 RunInputs readInputs(const RunOptions& opt) {
   RunInputs in;
   in.session = loadSession(opt.session_path);
@@ -62,7 +58,7 @@ RunInputs readInputs(const RunOptions& opt) {
   in.warnings = setup.warnings;
   if (in.robot)
     for (const auto& e : in.session.events)
-      if (e.kind == SessionEvent::Kind::Push && pushLink(e, *in.robot) < 0)
+      if (e.kind == SessionEvent::Kind::Push && !e.link.empty() && in.robot->model.linkIndex(e.link) < 0)
         throw SessionError(in.session.path + ":" + std::to_string(e.line) + ": push: no link '" + e.link +
                            "' in the robot " + in.robot->model.name());
   in.every = traceEvery(opt.trace_rate, in.params.control_dt);
@@ -131,19 +127,14 @@ int runSession(const RunOptions& opt) {
   for (const auto& w : in.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
   Outputs out(oo, sim, {{"session", toJson(in.session)}, {"params", toJson(in.params)}, {"warnings", in.warnings}}, started);
 
-  // the loop: the session's commands and pushes, one tick at a time, until its end, a fall, a
-  // non-finite state or a stop signal
+  // the session's commands and pushes, one tick at a time, until its end, a fall, a non-finite
+  // state or a stop signal
   const StopSignals signals;
   SessionPlayer player(in.session, in.params.control_dt);
-  for (int64_t n = 0; n <= ticks && !sim.fallen() && !sim.diverged() && !(n > 0 && StopSignals::received()); ++n) {
-    const double t = sim.nextTime();
-    while (const SessionEvent* e = player.nextPush(t))  // pushes act on the physics only
-      if (in.robot)
-        sim.push(pushLink(*e, *in.robot),
-                 Eigen::Vector3d(e->force[0], e->force[1], e->force[2]) * (e->per_kg ? in.robot->model.mass() : 1.0),
-                 e->push_duration);
-    out.sinks().onTick(sim, sim.step(player.commandAt(t)));
-  }
+  DriveOptions d;
+  d.last_tick = ticks;
+  d.stop = [] { return StopSignals::received() != 0; };
+  drive(sim, player, out.sinks(), d);
   const int signal = StopSignals::received();
   if (signal) out.summary().interrupted(signal == SIGINT ? "SIGINT" : "SIGTERM");
   out.end(sim);

@@ -54,7 +54,7 @@ TeleopParams readTeleop(const std::string& path, const YAML::Node& n) {
   if (!n.IsMap()) fail(path, n, "teleop: expected a mapping like {keys: ros, step_vx: 0.05}");
   onlyKeys(path, n,
            {"keys", "step_vx", "step_vy", "step_wz", "max_vx", "max_vy", "max_wz", "accel_linear", "accel_angular",
-            "repeat"},
+            "repeat", "push_impulse", "push_duration"},
            "'teleop'");
   if (n["keys"]) {
     p.keys = n["keys"].as<std::string>();
@@ -63,7 +63,8 @@ TeleopParams readTeleop(const std::string& path, const YAML::Node& n) {
   const std::pair<const char*, double*> fields[] = {
       {"step_vx", &p.step_vx}, {"step_vy", &p.step_vy}, {"step_wz", &p.step_wz}, {"max_vx", &p.max_vx},
       {"max_vy", &p.max_vy},   {"max_wz", &p.max_wz},   {"accel_linear", &p.accel_linear},
-      {"accel_angular", &p.accel_angular}, {"repeat", &p.repeat}};
+      {"accel_angular", &p.accel_angular}, {"repeat", &p.repeat}, {"push_impulse", &p.push_impulse},
+      {"push_duration", &p.push_duration}};
   for (const auto& [name, dst] : fields)
     if (n[name]) {
       *dst = number(path, n[name], name);
@@ -217,6 +218,20 @@ const walker::VelocityCommand& SessionPlayer::commandAt(double t) {
   return keys_.step(dt_);
 }
 
+void SessionPlayer::next(double t, const Simulation& sim, TickCommand& out) {
+  (void)sim;
+  while (const SessionEvent* e = nextPush(t)) {
+    PushCommand p;
+    p.link = e->link;
+    p.force = Eigen::Vector3d(e->force[0], e->force[1], e->force[2]);
+    p.per_kg = e->per_kg;
+    p.duration = e->push_duration;
+    out.pushes.push_back(p);
+  }
+  out.velocity = commandAt(t);
+  for (PushCommand p; keys_.takePush(p);) out.pushes.push_back(p);
+}
+
 const SessionEvent* SessionPlayer::nextPush(double t) {
   for (; next_push_ < s_.events.size() && s_.events[next_push_].t <= t + 1e-9; ++next_push_)
     if (s_.events[next_push_].kind == SessionEvent::Kind::Push) return &s_.events[next_push_++];
@@ -246,7 +261,8 @@ nlohmann::json toJson(const Session& s) {
   const nlohmann::json teleop = {{"keys", k.keys}, {"step_vx", k.step_vx}, {"step_vy", k.step_vy},
                                  {"step_wz", k.step_wz}, {"max_vx", k.max_vx}, {"max_vy", k.max_vy},
                                  {"max_wz", k.max_wz}, {"accel_linear", k.accel_linear},
-                                 {"accel_angular", k.accel_angular}, {"repeat", k.repeat}};
+                                 {"accel_angular", k.accel_angular}, {"repeat", k.repeat},
+                                 {"push_impulse", k.push_impulse}, {"push_duration", k.push_duration}};
   return {{"name", s.name}, {"path", s.path}, {"duration", s.duration}, {"events", ev}, {"teleop", teleop}};
 }
 

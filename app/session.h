@@ -49,9 +49,12 @@ struct Session {
 
 // Plays a session's velocity events forward in time, one control tick (dt) per call: `set` and
 // `stop` take effect at once, key presses step a target the command ramps towards.
-class SessionPlayer {
+class SessionPlayer : public CommandSource {
  public:
   SessionPlayer(const Session& s, double dt) : s_(s), dt_(dt), keys_(s.teleop) {}
+  // The command source of drive(): the reference in force, the pushes due (push events and
+  // push keys).
+  void next(double t, const Simulation& sim, TickCommand& out) override;
   // The reference in force at time t (call once per tick, t increasing).
   const walker::VelocityCommand& commandAt(double t);
   // The next push due by time t, each once; null when none is (t must not decrease).

@@ -29,6 +29,7 @@
 #include "app/session.h"
 #include "app/signals.h"
 #include "app/sweep_spec.h"
+#include "sim/driver.h"
 #include "sim/simulation.h"
 #include "telemetry/trace_reader.h"
 
@@ -168,8 +169,12 @@ using StepTimes = std::vector<std::pair<double, double>>;
 StepTimes stepTimes(const Session& s, const walker::WalkerParams& p) {
   Simulation sim(nullptr, p);
   SessionPlayer player(s, p.control_dt);
-  const int64_t ticks = std::llround(s.duration / p.control_dt);
-  for (int64_t n = 0; n <= ticks && !sim.diverged(); ++n) sim.step(player.commandAt(sim.nextTime()));
+  struct : Sink {
+    void onTick(const Simulation&, const Tick&) override {}
+  } none;
+  DriveOptions d;
+  d.last_tick = std::llround(s.duration / p.control_dt);
+  drive(sim, player, none, d);
   StepTimes t(sim.walker().footsteps().size());
   for (const auto& f : sim.walker().footsteps()) t[f.index] = {f.t_liftoff, f.t_touchdown};
   return t;

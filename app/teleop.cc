@@ -10,6 +10,7 @@
 #include "app/config.h"
 #include "app/outputs.h"
 #include "app/terminal.h"
+#include "sim/driver.h"
 #include "telemetry/live_window.h"
 
 namespace walksim {
@@ -34,8 +35,10 @@ void writeRecord(const std::string& path, const TeleopParams& k, double duration
                 "teleop: {keys: %s, step_vx: %.17g, step_vy: %.17g, step_wz: %.17g, max_vx: %.17g, max_vy: %.17g, ",
                 k.keys.c_str(), k.step_vx, k.step_vy, k.step_wz, k.max_vx, k.max_vy);
   f << buf;
-  std::snprintf(buf, sizeof buf, "max_wz: %.17g, accel_linear: %.17g, accel_angular: %.17g, repeat: %.17g}\n", k.max_wz,
-                k.accel_linear, k.accel_angular, k.repeat);
+  std::snprintf(buf, sizeof buf,
+                "max_wz: %.17g, accel_linear: %.17g, accel_angular: %.17g, repeat: %.17g, push_impulse: %.17g, "
+                "push_duration: %.17g}\n",
+                k.max_wz, k.accel_linear, k.accel_angular, k.repeat, k.push_impulse, k.push_duration);
   f << buf << "events:\n";
   for (const Press& p : presses) {
     std::snprintf(buf, sizeof buf, "  - {t: %.17g, key: \"%s\"}\n", p.t, p.key == "\"" ? "\\\"" : p.key.c_str());
@@ -43,6 +46,39 @@ void writeRecord(const std::string& path, const TeleopParams& k, double duration
   }
   if (!f) throw std::runtime_error(path + ": cannot write the recorded session");
 }
+
+// The keyboard as a command source: each tick the keys typed since the last (recorded, for the
+// replay), the ramped command, and a push key's push; Esc, Ctrl-C, a signal or the session's
+// longest duration end it.
+class KeyboardSource : public CommandSource {
+ public:
+  KeyboardSource(RawTerminal& term, const TeleopParams& p, double dt, double max_duration)
+      : term_(term), keys_(p), dt_(dt), max_duration_(max_duration) {}
+  void next(double t, const Simulation& sim, TickCommand& out) override {
+    (void)sim;
+    quit_ = RawTerminal::quitRequested() || t > max_duration_;
+    for (const std::string& k : term_.keys()) {
+      if (k == "escape" || k == "ctrl-c") quit_ = true;
+      else if (k == "h") term_.message(keys_.help());
+      else if (keys_.knows(k)) {
+        keys_.press(k);
+        presses_.push_back({t, k});
+      }
+    }
+    out.velocity = keys_.step(dt_);
+    for (PushCommand p; keys_.takePush(p);) out.pushes.push_back(p);
+  }
+  bool done() const override { return quit_; }
+  std::string help() const { return keys_.help(); }
+  const std::vector<Press>& presses() const { return presses_; }
+
+ private:
+  RawTerminal& term_;
+  KeyTeleop keys_;
+  const double dt_, max_duration_;
+  bool quit_ = false;
+  std::vector<Press> presses_;
+};
 
 std::string statusLine(const Simulation& sim, bool behind, double wall) {
   const walker::VelocityCommand& c = sim.command();
@@ -83,39 +119,21 @@ int runTeleop(TeleopOptions opt) {
   std::unique_ptr<telemetry::LiveWindowSink> live;
   if (opt.live) out.sinks().add(*(live = std::make_unique<telemetry::LiveWindowSink>(opt.run.video.view, opt.run.video.fps, sim, every)));
 
-  KeyTeleop keys(opt.keys);
-  std::vector<Press> presses;
-  const double dt = setup.params.control_dt;
+  KeyboardSource keys(term, opt.keys, setup.params.control_dt, opt.max_duration);
   term.message("walksim teleop: " + keys.help());
   auto next_status = Clock::now();
-  bool behind = false;
-  for (int64_t n = 0;; ++n) {
-    const double t = n * dt;
-    bool quit = RawTerminal::quitRequested() || t > opt.max_duration;
-    for (const std::string& k : term.keys()) {
-      if (k == "escape" || k == "ctrl-c") quit = true;
-      else if (k == "h") term.message(keys.help());
-      else if (keys.knows(k)) {
-        keys.press(k);
-        presses.push_back({t, k});
-      }
-    }
-    if (quit && n > 0) break;
-    out.sinks().onTick(sim, sim.step(keys.step(dt)));
-    if (sim.fallen() || sim.diverged()) break;
-    // paced to real time: wait for the tick's wall time, or say it cannot keep up
-    const auto due = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((n + 1) * dt));
+  DriveOptions d;
+  d.real_time = true;
+  d.after_tick = [&](const Simulation& s, bool behind) {
     const auto now = Clock::now();
-    behind = now > due + std::chrono::milliseconds(100);
-    if (now >= next_status) {
-      term.status(statusLine(sim, behind, std::chrono::duration<double>(now - started).count()));
-      next_status = now + std::chrono::milliseconds(100);
-    }
-    if (now < due) std::this_thread::sleep_until(due);
-  }
+    if (now < next_status) return;
+    term.status(statusLine(s, behind, std::chrono::duration<double>(now - started).count()));
+    next_status = now + std::chrono::milliseconds(100);
+  };
+  drive(sim, keys, out.sinks(), d);
   term.status(statusLine(sim, false, std::chrono::duration<double>(Clock::now() - started).count()), true);
   out.end(sim);
-  if (!opt.record.empty()) writeRecord(opt.record, opt.keys, sim.last().t, presses);
+  if (!opt.record.empty()) writeRecord(opt.record, opt.keys, sim.last().t, keys.presses());
   return exitCode(sim, 0);  // a signal is one way of quitting a teleop session
 }
 

@@ -6,6 +6,7 @@ add_library(sim STATIC
   controller.cc
   simulation.cc
   teleop.cc
+  driver.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC walker physics nlohmann_json::nlohmann_json)

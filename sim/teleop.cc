@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace walksim {
 namespace {
@@ -33,10 +34,15 @@ bool knownLayout(const std::string& keys) { return keys == "ros" || keys == "was
 
 KeyTeleop::KeyTeleop(const TeleopParams& p) : p_(p), step_{p.step_vx, p.step_vy, p.step_wz} {}
 
+// The push keys, the same in every layout: the direction each pushes the robot towards, in its
+// heading frame [degrees counterclockwise from forward], laid out as a numeric keypad's arrows.
+int pushDirection(char c) { return c == '8' ? 0 : c == '4' ? 90 : c == '2' ? 180 : c == '6' ? 270 : -1; }
+
 bool KeyTeleop::knows(std::string_view key) const {
   if (key == "up" || key == "down" || key == "left" || key == "right" || key == "space") return true;
   if (key.size() != 1) return false;
   const char c = key[0];
+  if (pushDirection(c) >= 0) return true;
   if (p_.keys == "wasd") return find(std::begin(kWasd), std::end(kWasd), c) != nullptr;
   return find(std::begin(kRos), std::end(kRos), c) != nullptr || std::string_view("kqzwxec").find(c) != std::string_view::npos;
 }
@@ -67,6 +73,10 @@ void KeyTeleop::press(std::string_view key) {
   }
   if (key.size() != 1) return;
   const char c = key[0];
+  if (pushDirection(c) >= 0) {
+    push_key_ = pushDirection(c);
+    return;
+  }
   const bool wasd = p_.keys == "wasd";
   const Motion* m = wasd ? find(std::begin(kWasd), std::end(kWasd), c) : find(std::begin(kRos), std::end(kRos), c);
   if (m) return add(m->vx, m->vy, m->wz);
@@ -92,8 +102,23 @@ const walker::VelocityCommand& KeyTeleop::step(double dt) {
   return cmd_;
 }
 
+bool KeyTeleop::takePush(PushCommand& out) {
+  if (push_key_ < 0) return false;
+  const double a = push_key_ * M_PI / 180.0, f = p_.push_impulse / p_.push_duration;
+  out = PushCommand{};
+  out.force = {f * std::cos(a), f * std::sin(a), 0.0};
+  out.heading_frame = true;
+  out.duration = p_.push_duration;
+  push_key_ = -1;
+  return true;
+}
+
 std::string KeyTeleop::help() const {
   std::string h = "arrows: forward / back / turn left / turn right    space: stop    Esc or Ctrl-C: quit    h: this help\r\n";
+  char push[160];
+  std::snprintf(push, sizeof push, "push (%.3g N s over %.3g s): 8 forward, 4 to the left, 2 backward, 6 to the right\r\n",
+                p_.push_impulse, p_.push_duration);
+  h += push;
   if (p_.keys == "wasd")
     h += "w s: forward / back    a d: turn left / right    q e: sideways left / right\r\n";
   else

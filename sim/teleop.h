@@ -8,10 +8,12 @@
 //               back while turning, shift (I < J L U O M >) sideways instead of turning,
 //               k stop, q/z all speeds 10% up/down, w/x linear only, e/c angular only
 //   wasd        w/s forward/back, a/d turn, q/e sideways left/right
-//   space stops (every layout).
+//   space stops (every layout); 8 4 2 6 push the robot (physics): forward, to its left,
+//   backward, to its right, in its heading frame, push_impulse over push_duration.
 #include <string>
 #include <string_view>
 
+#include "sim/driver.h"
 #include "walker/types.h"
 
 namespace walksim {
@@ -25,6 +27,8 @@ struct TeleopParams {
   double accel_linear = 0.5;         // the command's ramp [m/s^2]
   double accel_angular = 1.0;        // [rad/s^2]
   double repeat = 0.1;               // a held key's auto-repeat interval [s]
+  double push_impulse = 15.0;        // a push key's impulse [N s]
+  double push_duration = 0.1;        // over this long [s]
 };
 
 class KeyTeleop {
@@ -39,6 +43,8 @@ class KeyTeleop {
   void set(const walker::VelocityCommand& v);
   // The command after one control tick of ramping towards the target.
   const walker::VelocityCommand& step(double dt);
+  // The push a push key asked for since the last call, if one did (then true).
+  bool takePush(PushCommand& out);
 
   const walker::VelocityCommand& target() const { return target_; }
   const walker::VelocityCommand& command() const { return cmd_; }
@@ -52,6 +58,7 @@ class KeyTeleop {
   TeleopParams p_;
   double step_[3];  // the increments, after q/z w/x e/c scaling
   walker::VelocityCommand target_, cmd_;
+  int push_key_ = -1;  // the direction of a push asked and not taken [degrees], -1: none
 };
 
 // The layouts, for errors naming what is allowed.

@@ -11,22 +11,14 @@
 #include "app/run.h"
 #include "app/session.h"
 #include "tests/wild_sessions.h"
+#include "tests/sim_helpers.h"
 #include "sim/simulation.h"
 
 namespace walksim {
 namespace {
 
-const RobotDescription& humanoid() {
-  static const RobotDescription r = loadRobot(defaultRobotPath());
-  return r;
-}
-
-walker::WalkerParams paramsFor(const RobotDescription* robot) {
-  walker::WalkerParams p;
-  if (robot) adaptToRobot(*robot, p, {});
-  walker::validate(p);
-  return p;
-}
+using walksim_test::humanoid;
+using walksim_test::paramsFor;
 
 // Forward from 0.3 s, then sideways from 1.2 s.
 walker::VelocityCommand command(double t) {

@@ -17,6 +17,7 @@
 
 #include "app/session.h"
 #include "sim/teleop.h"
+#include "telemetry/trace_reader.h"
 #include "tests/cli_helpers.h"
 
 namespace walksim {
@@ -195,6 +196,32 @@ TEST_F(TmuxTeleop, KeysDriveItTheStatusLineShowsItAndTheRecordReplaysToTheIdenti
   EXPECT_EQ(slurp(dir / "live" / "footsteps.csv"), slurp(dir / "replay" / "footsteps.csv"));
 }
 
+TEST_F(TmuxTeleop, APushKeyPushesInPhysicsAndTheRecordReplaysIt) {
+  // in physics: forward, then 6 (a push to the robot's right) -- recorded as a key and replayed
+  // to the identical trace; the push is in it (the CoM's sideways speed)
+  start("teleop --no-plots --out " + (dir / "live").string() + " --record " + (dir / "rec.yaml").string());
+  sleep(1.0);
+  keys("Up");
+  sleep(1.5);
+  keys("6");
+  sleep(1.0);
+  keys("Escape");
+  EXPECT_EQ(waitEnd(), 0);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  EXPECT_NE(slurp(dir / "rec.yaml").find("key: \"6\""), std::string::npos) << slurp(dir / "rec.yaml");
+  ASSERT_EQ(walksim_test::run("run " + (dir / "rec.yaml").string() + " --no-plots --out " + (dir / "replay").string()), 0);
+  EXPECT_EQ(slurp(dir / "live" / "trace.csv"), slurp(dir / "replay" / "trace.csv"));
+  const auto t = telemetry::CsvTable::load((dir / "live" / "trace.csv").string());
+  double fastest_right = 0;
+  for (size_t r = 0; r < t.rows(); ++r) fastest_right = std::min(fastest_right, t.number(r, t.column("meas_com_vy")));
+  EXPECT_LT(fastest_right, -0.2) << "no push to the right";  // 15 N s on 58.65 kg: 0.26 m/s
+}
+
 TEST_F(TmuxTeleop, IntoAFileOrOnADumbTerminalTheStatusLineHasNoEscapeCodes) {
   auto bytes = [](const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -214,8 +241,8 @@ TEST_F(TmuxTeleop, IntoAFileOrOnADumbTerminalTheStatusLineHasNoEscapeCodes) {
   EXPECT_EQ(log.find('\033'), std::string::npos) << log;
   EXPECT_EQ(log.rfind("walksim teleop: arrows", 0), 0u) << log;
   EXPECT_NE(log.find("\nt "), std::string::npos) << "the final status line: " << log;
-  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 9)
-      << "help (3 lines) twice, one status line and the run's two summary lines: " << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 11)
+      << "help (4 lines) twice, one status line and the run's two summary lines: " << log;
   std::system(("tmux kill-session -t " + session + " > /dev/null 2>&1").c_str());
   // TERM=dumb: the status line redrawn with a carriage return and spaces, never an escape code
   fs::remove(dir / "stty");
