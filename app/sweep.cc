@@ -32,6 +32,7 @@
 #include "sim/driver.h"
 #include "sim/simulation.h"
 #include "telemetry/trace_reader.h"
+#include "telemetry/trace_schema.h"
 
 extern char** environ;
 
@@ -485,36 +486,31 @@ std::vector<std::string> runResults(const std::string& run_dir, int exit_code) {
   if (!fs::exists(d / "trace.csv")) return out;
   const auto tr = telemetry::CsvTable::load((d / "trace.csv").string());
   if (tr.rows() < 2) return out;
-  // the measured CoP against the stance sole in single support
-  if (physics) {
-    const double half_l = j["params"]["foot_length"].get<double>() / 2, half_w = j["params"]["foot_width"].get<double>() / 2;
-    const int phase = tr.column("phase"), cx = tr.column("meas_cop_x"), cy = tr.column("meas_cop_y");
-    int foot[2][3];
-    for (int f = 0; f < 2; ++f)
-      for (int k = 0; k < 3; ++k)
-        foot[f][k] = tr.column(std::string(f ? "meas_rfoot_" : "meas_lfoot_") + (k == 0 ? "x" : k == 1 ? "y" : "yaw"));
-    double worst = 0;
-    for (size_t r = 0; r < tr.rows(); ++r) {
-      const std::string& ph = tr.text(r, phase);
-      if (ph != "left" && ph != "right") continue;
-      const int f = ph == "right";
-      const Eigen::Vector2d p = Eigen::Rotation2Dd(-tr.number(r, foot[f][2])) *
-                                Eigen::Vector2d(tr.number(r, cx) - tr.number(r, foot[f][0]), tr.number(r, cy) - tr.number(r, foot[f][1]));
-      worst = std::max(worst, std::hypot(std::max(std::abs(p.x()) - half_l, 0.0), std::max(std::abs(p.y()) - half_w, 0.0)));
+  const telemetry::TraceRows rows(tr, nullptr);  // the trace's columns (telemetry/trace_schema.h)
+  telemetry::FrameState f;
+  const double half_l = physics ? j["params"]["foot_length"].get<double>() / 2 : 0;
+  const double half_w = physics ? j["params"]["foot_width"].get<double>() / 2 : 0;
+  double cop_worst = 0, t0 = 0;
+  Eigen::Vector2d ref(0, 0), p0(0, 0);
+  for (size_t r = 0; r < tr.rows(); ++r) {
+    rows.read(r, f);
+    // the measured CoP against the stance sole in single support
+    if (physics && (f.phase == "left" || f.phase == "right")) {
+      const Eigen::Vector4d& s = f.meas_sole[f.phase == "right"];
+      const Eigen::Vector2d p = Eigen::Rotation2Dd(-s[3]) * Eigen::Vector2d(f.meas_cop.x() - s[0], f.meas_cop.y() - s[1]);
+      cop_worst = std::max(cop_worst, std::hypot(std::max(std::abs(p.x()) - half_l, 0.0), std::max(std::abs(p.y()) - half_w, 0.0)));
     }
-    out[5] = num(worst);
+    // the mean of the reference planned for, world frame
+    ref += Eigen::Rotation2Dd(f.trunk_yaw) * Eigen::Vector2d(f.walk.x(), f.walk.y());
+    if (r == 0) t0 = f.t, p0 = (physics ? f.meas_com : f.com).head<2>();
   }
+  if (physics) out[5] = num(cop_worst);
   // the mean speed error: the CoM's mean velocity against the mean of the reference planned for
-  const int t = tr.column("t"), yaw = tr.column("trunk_yaw"), wx = tr.column("walk_vx"), wy = tr.column("walk_vy");
-  const int px = tr.column(physics ? "meas_com_x" : "com_x"), py = tr.column(physics ? "meas_com_y" : "com_y");
-  Eigen::Vector2d ref(0, 0);
-  for (size_t r = 0; r < tr.rows(); ++r)
-    ref += Eigen::Rotation2Dd(tr.number(r, yaw)) * Eigen::Vector2d(tr.number(r, wx), tr.number(r, wy));
   ref /= static_cast<double>(tr.rows());
-  const size_t last = tr.rows() - 1;
-  const double span = tr.number(last, t) - tr.number(0, t);
+  const double span = f.t - t0;
   if (span > 0) {
-    const Eigen::Vector2d v((tr.number(last, px) - tr.number(0, px)) / span, (tr.number(last, py) - tr.number(0, py)) / span);
+    const Eigen::Vector2d p1 = (physics ? f.meas_com : f.com).head<2>();
+    const Eigen::Vector2d v((p1.x() - p0.x()) / span, (p1.y() - p0.y()) / span);
     out[6] = num((v - ref).norm());
   }
   return out;

@@ -11,6 +11,7 @@ add_library(telemetry STATIC
   qp_dump.cc
   plots.cc
   heat_map.cc
+  trace_schema.cc
   trace_sink.cc
   footsteps_sink.cc
   plot_sink.cc

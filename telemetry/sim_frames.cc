@@ -1,6 +1,7 @@
 #include "telemetry/sim_frames.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace telemetry {
 
@@ -17,11 +18,16 @@ void frameOf(const walksim::Simulation& sim, FrameState& f) {
   f.short_y = s.short_y;
   f.com = r.com;
   f.com_vel = r.com_vel.head<2>();
+  f.com_acc = r.com_acc.head<2>();
   f.cop = r.cop;
   f.trunk_yaw = r.trunk_yaw;
+  f.trunk_rate = r.trunk_rate;
   for (int k = 0; k < 2; ++k) f.foot[k] = {r.foot[k].x, r.foot[k].y, r.foot[k].z, r.foot[k].yaw, r.foot[k].contact};
   f.qp_iters = s.iterations;
+  f.qp_active = s.active;
   f.qp_status = walker::toString(s.status);
+  f.yaw_qp_iters = s.yaw_iterations;
+  f.yaw_qp_status = walker::toString(s.yaw_status);
   const auto& steps = sim.walker().previewedSteps();
   const auto& feet = sim.walker().previewedFeet();
   f.next_count = static_cast<int>(std::min<size_t>({2, steps.size(), feet.size()}));
@@ -38,13 +44,23 @@ void frameOf(const walksim::Simulation& sim, FrameState& f) {
   f.meas_com = m.com;
   f.meas_cop = m.cop;
   f.meas_com_vel = m.com_vel.head<2>();
-  f.meas_trunk_yaw = walksim::yawOf(m.trunk.linear());
+  for (int k = 0; k < 2; ++k) {
+    f.contact_fz[k] = h.foot(k).force.z();
+    f.meas_sole[k] = m.sole[k];
+  }
+  // roll-pitch-yaw (Z-Y-X): yaw first, then pitch, then roll
+  const Eigen::Matrix3d& Rt = m.trunk.linear();
+  f.meas_trunk_roll = std::atan2(Rt(2, 1), Rt(2, 2));
+  f.meas_trunk_pitch = std::asin(std::clamp(-Rt(2, 0), -1.0, 1.0));
+  f.meas_trunk_yaw = walksim::yawOf(Rt);
+  f.ik_residual = sim.controller()->ikResult().residual;
   f.fallen = sim.fallen();
   // the base as the trace has it: position and unit quaternion
-  const Eigen::Quaterniond bq(h.basePose().linear());
+  f.base_q = Eigen::Quaterniond(h.basePose().linear());
+  f.base_pos = h.basePose().translation();
   f.base = Eigen::Isometry3d::Identity();
-  f.base.linear() = bq.toRotationMatrix();
-  f.base.translation() = h.basePose().translation();
+  f.base.linear() = f.base_q.toRotationMatrix();
+  f.base.translation() = f.base_pos;
   f.q = h.q();
 }
 

@@ -1,12 +1,13 @@
 #pragma once
 // trace.csv, the contract between the simulation, the plots, the video and the regression
 // tests: one row per trace tick (every `every`-th control tick, and the last one), header row,
-// SI units, %.17g; the columns are listed in README.md. Open loop it has the walker's columns;
-// in physics the measured robot's follow.
+// SI units, %.17g; the columns are those of telemetry/trace_schema.h (listed in README.md).
+// Open loop it has the walker's columns; in physics the measured robot's follow.
 #include <string>
 #include <vector>
 
 #include "telemetry/csv_writer.h"
+#include "telemetry/render/frame.h"
 #include "telemetry/row_sink.h"
 
 namespace telemetry {
@@ -23,6 +24,7 @@ class TraceSink : public RowSink {
   void onRow(const walksim::Simulation& sim) override;
   void onFinish(const walksim::Simulation&) override { csv_.close(); }
   CsvWriter csv_;
+  FrameState f_;  // the row's tick (telemetry/trace_schema.h: its columns)
 };
 
 }  // namespace telemetry

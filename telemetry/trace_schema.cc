@@ -1,0 +1,149 @@
+#include "telemetry/trace_schema.h"
+
+#include <type_traits>
+
+namespace telemetry {
+namespace {
+
+using G = TraceColumn::Group;
+
+// A number column (%.17g), an integer or flag column, a text column: FIELD is an lvalue
+// expression of the FrameState `f`.
+#define NUM(GROUP, NAME, UNIT, FIELD)                                                        \
+  TraceColumn {                                                                              \
+    GROUP, NAME, UNIT, [](const FrameState& f, CsvWriter& w) { w.num(f.FIELD); },            \
+        [](FrameState& f, const CsvTable& c, size_t r, int k) { f.FIELD = c.number(r, k); }  \
+  }
+#define INT(GROUP, NAME, FIELD)                                                                  \
+  TraceColumn {                                                                                  \
+    GROUP, NAME, "", [](const FrameState& f, CsvWriter& w) { w.integer(f.FIELD); },              \
+        [](FrameState& f, const CsvTable& c, size_t r, int k) {                                  \
+          f.FIELD = static_cast<std::remove_reference_t<decltype(f.FIELD)>>(c.number(r, k));      \
+        }                                                                                        \
+  }
+#define TEXT(GROUP, NAME, FIELD)                                                                   \
+  TraceColumn {                                                                                    \
+    GROUP, NAME, "", [](const FrameState& f, CsvWriter& w) { w.text(f.FIELD.c_str()); },           \
+        [](FrameState& f, const CsvTable& c, size_t r, int k) { f.FIELD = c.text(r, k); }          \
+  }
+// A previewed footstep's column (empty when fewer are previewed).
+#define NEXT(NAME, K, FIELD)                                                                          \
+  TraceColumn {                                                                                       \
+    G::Preview, NAME, "m", [](const FrameState& f, CsvWriter& w) { K < f.next_count ? (void)w.num(f.next[K].FIELD) : (void)w.empty(); }, \
+        [](FrameState& f, const CsvTable& c, size_t r, int k) { f.next[K].FIELD = c.number(r, k); }   \
+  }
+#define NEXT_FOOT(NAME, K)                                                                            \
+  TraceColumn {                                                                                       \
+    G::Preview, NAME, "",                                                                             \
+        [](const FrameState& f, CsvWriter& w) { K < f.next_count ? (void)w.text(f.next[K].left ? "left" : "right") : (void)w.empty(); }, \
+        [](FrameState& f, const CsvTable& c, size_t r, int k) {                                       \
+          const std::string& s = c.text(r, k);                                                        \
+          if (!s.empty() && f.next_count == K) f.next_count = K + 1;                                  \
+          f.next[K].left = s == "left";                                                               \
+        }                                                                                             \
+  }
+
+const std::vector<TraceColumn> kSchema = {
+    NUM(G::Walker, "t", "s", t), TEXT(G::Walker, "phase", phase),
+    // the velocity command as given [m/s, m/s, rad/s], trunk frame
+    NUM(G::Walker, "ref_vx", "m/s", ref.x()), NUM(G::Walker, "ref_vy", "m/s", ref.y()),
+    NUM(G::Walker, "ref_wz", "rad/s", ref.z()),
+    // the walker's plan, world frame
+    NUM(G::Walker, "com_x", "m", com.x()), NUM(G::Walker, "com_y", "m", com.y()), NUM(G::Walker, "com_z", "m", com.z()),
+    NUM(G::Walker, "com_vx", "m/s", com_vel.x()), NUM(G::Walker, "com_vy", "m/s", com_vel.y()),
+    NUM(G::Walker, "com_ax", "m/s^2", com_acc.x()), NUM(G::Walker, "com_ay", "m/s^2", com_acc.y()),
+    NUM(G::Walker, "trunk_yaw", "rad", trunk_yaw), NUM(G::Walker, "trunk_wz", "rad/s", trunk_rate),
+    NUM(G::Walker, "cop_x", "m", cop.x()), NUM(G::Walker, "cop_y", "m", cop.y()),
+    NUM(G::Walker, "lfoot_x", "m", foot[0].x), NUM(G::Walker, "lfoot_y", "m", foot[0].y),
+    NUM(G::Walker, "lfoot_z", "m", foot[0].z), NUM(G::Walker, "lfoot_yaw", "rad", foot[0].yaw),
+    NUM(G::Walker, "rfoot_x", "m", foot[1].x), NUM(G::Walker, "rfoot_y", "m", foot[1].y),
+    NUM(G::Walker, "rfoot_z", "m", foot[1].z), NUM(G::Walker, "rfoot_yaw", "rad", foot[1].yaw),
+    INT(G::Walker, "qp_iters", qp_iters), INT(G::Walker, "qp_active", qp_active), TEXT(G::Walker, "qp_status", qp_status),
+    INT(G::Walker, "yaw_qp_iters", yaw_qp_iters), TEXT(G::Walker, "yaw_qp_status", yaw_qp_status),
+    INT(G::Walker, "lcontact", foot[0].contact), INT(G::Walker, "rcontact", foot[1].contact),
+    // the measured robot (physics)
+    NUM(G::Measured, "meas_com_x", "m", meas_com.x()), NUM(G::Measured, "meas_com_y", "m", meas_com.y()),
+    NUM(G::Measured, "meas_com_z", "m", meas_com.z()), NUM(G::Measured, "meas_cop_x", "m", meas_cop.x()),
+    NUM(G::Measured, "meas_cop_y", "m", meas_cop.y()), NUM(G::Measured, "lcontact_fz", "N", contact_fz[0]),
+    NUM(G::Measured, "rcontact_fz", "N", contact_fz[1]), INT(G::Measured, "fallen", fallen),
+    NUM(G::Measured, "base_x", "m", base_pos.x()), NUM(G::Measured, "base_y", "m", base_pos.y()),
+    NUM(G::Measured, "base_z", "m", base_pos.z()), NUM(G::Measured, "base_qw", "", base_q.w()),
+    NUM(G::Measured, "base_qx", "", base_q.x()), NUM(G::Measured, "base_qy", "", base_q.y()),
+    NUM(G::Measured, "base_qz", "", base_q.z()), NUM(G::Measured, "meas_com_vx", "m/s", meas_com_vel.x()),
+    NUM(G::Measured, "meas_com_vy", "m/s", meas_com_vel.y()), NUM(G::Measured, "meas_trunk_roll", "rad", meas_trunk_roll),
+    NUM(G::Measured, "meas_trunk_pitch", "rad", meas_trunk_pitch), NUM(G::Measured, "meas_trunk_yaw", "rad", meas_trunk_yaw),
+    NUM(G::Measured, "meas_lfoot_x", "m", meas_sole[0][0]), NUM(G::Measured, "meas_lfoot_y", "m", meas_sole[0][1]),
+    NUM(G::Measured, "meas_lfoot_z", "m", meas_sole[0][2]), NUM(G::Measured, "meas_lfoot_yaw", "rad", meas_sole[0][3]),
+    NUM(G::Measured, "meas_rfoot_x", "m", meas_sole[1][0]), NUM(G::Measured, "meas_rfoot_y", "m", meas_sole[1][1]),
+    NUM(G::Measured, "meas_rfoot_z", "m", meas_sole[1][2]), NUM(G::Measured, "meas_rfoot_yaw", "rad", meas_sole[1][3]),
+    NUM(G::Measured, "ik_residual", "m", ik_residual),
+    // (the q_ columns here, physics)
+    NEXT_FOOT("next1_foot", 0), NEXT("next1_x", 0, x), NEXT("next1_y", 0, y), NEXT("next1_yaw", 0, yaw),
+    NEXT_FOOT("next2_foot", 1), NEXT("next2_x", 1, x), NEXT("next2_y", 1, y), NEXT("next2_yaw", 1, yaw),
+    // the reference the MPC planned for (the command saturated and ramped, plus the
+    // mean-velocity loop's correction), and whether the command is short of it on average
+    NUM(G::Walking, "walk_vx", "m/s", walk.x()), NUM(G::Walking, "walk_vy", "m/s", walk.y()),
+    NUM(G::Walking, "walk_wz", "rad/s", walk.z()), INT(G::Walking, "short_vx", short_x),
+    INT(G::Walking, "short_vy", short_y)};
+
+#undef NUM
+#undef INT
+#undef TEXT
+#undef NEXT
+#undef NEXT_FOOT
+
+}  // namespace
+
+const std::vector<TraceColumn>& traceSchema() { return kSchema; }
+
+std::vector<std::string> traceHeader(const walker::RobotModel* model) {
+  std::vector<std::string> h;
+  for (size_t i = 0; i < kSchema.size(); ++i) {
+    const TraceColumn& c = kSchema[i];
+    if (c.group == G::Measured && !model) continue;
+    h.push_back(c.name);
+    const bool last_measured = c.group == G::Measured && (i + 1 == kSchema.size() || kSchema[i + 1].group != G::Measured);
+    if (last_measured)
+      for (int k = 0; k < model->nq(); ++k) h.push_back("q_" + model->qJoint(k).name);
+  }
+  return h;
+}
+
+void writeTraceRow(const FrameState& f, CsvWriter& w) {
+  for (size_t i = 0; i < kSchema.size(); ++i) {
+    const TraceColumn& c = kSchema[i];
+    if (c.group == G::Measured && !f.measured) continue;
+    c.write(f, w);
+    if (c.group == G::Measured && (i + 1 == kSchema.size() || kSchema[i + 1].group != G::Measured))
+      for (int k = 0; k < f.q.size(); ++k) w.num(f.q[k]);
+  }
+  w.endRow();
+}
+
+TraceRows::TraceRows(const CsvTable& c, const walker::RobotModel* model) : c_(c) {
+  measured_ = c.has("meas_com_x");
+  walk_ = c.has("walk_vx");
+  for (const TraceColumn& col : kSchema) {
+    if (col.group == G::Measured && !measured_) continue;
+    const bool optional = col.group == G::Preview || col.group == G::Walking;
+    if (optional && !c.has(col.name)) continue;
+    cols_.emplace_back(&col, c.column(col.name));  // throws naming a missing one
+  }
+  if (measured_ && model)
+    for (int k = 0; k < model->nq(); ++k) q_.push_back(c.column("q_" + model->qJoint(k).name));
+}
+
+void TraceRows::read(size_t row, FrameState& f) const {
+  f.next_count = 0;
+  for (const auto& [col, k] : cols_) col->read(f, c_, row, k);
+  if (!walk_) f.walk = f.ref;  // older traces: their walk is their ref
+  f.measured = measured_;
+  if (!measured_) return;
+  f.base = Eigen::Isometry3d::Identity();
+  f.base.linear() = f.base_q.toRotationMatrix();
+  f.base.translation() = f.base_pos;
+  f.q.resize(static_cast<int>(q_.size()));
+  for (size_t j = 0; j < q_.size(); ++j) f.q[static_cast<int>(j)] = c_.number(row, q_[j]);
+}
+
+}  // namespace telemetry
