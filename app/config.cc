@@ -20,8 +20,8 @@ std::string at(const std::string& path, const YAML::Node& n) {
 
 }  // namespace
 
-static void applyConfigNode(const YAML::Node& root, const std::string& path, walker::WalkerParams& p,
-                            std::set<std::string>* keys) {
+void applyConfigNode(const YAML::Node& root, const std::string& path, walker::WalkerParams& p,
+                     std::set<std::string>* keys) {
   if (root.IsNull()) return;
   if (!root.IsMap()) throw ConfigError(at(path, root) + "expected a mapping of parameter names to values");
   std::map<std::string, int> seen;  // a parameter given twice is a mistake, not a choice
@@ -107,15 +107,6 @@ void applyConfig(const std::string& text, const std::string& path, walker::Walke
     applyConfigNode(root, path, p, keys);
   } catch (const YAML::Exception& e) {  // yaml-cpp's own, with the file and line
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-}
-
-void applyRobotWalkerSection(const std::string& robot_path, walker::WalkerParams& p, std::set<std::string>* keys) {
-  try {
-    const YAML::Node section = YAML::LoadFile(robot_path)["walker"];
-    if (section) applyConfigNode(section, robot_path, p, keys);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(robot_path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "walker/params.h"
 
@@ -24,8 +25,10 @@ struct ConfigError : std::runtime_error {
 void loadConfig(const std::string& path, walker::WalkerParams& p, std::set<std::string>* keys = nullptr);
 void applyConfig(const std::string& text, const std::string& path, walker::WalkerParams& p,
                  std::set<std::string>* keys = nullptr);
-// The same from the `walker:` section of a robot description (errors name that file and line).
-void applyRobotWalkerSection(const std::string& robot_path, walker::WalkerParams& p, std::set<std::string>* keys);
+// The same from a YAML mapping of parameters read already, e.g. a robot description's `walker:`
+// section (errors name `path` and the node's line).
+void applyConfigNode(const YAML::Node& node, const std::string& path, walker::WalkerParams& p,
+                     std::set<std::string>* keys);
 
 nlohmann::json toJson(const walker::WalkerParams& p);
 

@@ -94,26 +94,30 @@ void addVideoOptions(CLI::App* cmd, telemetry::VideoOptions& v, std::string& siz
 
 // Runs the chosen command; bad input becomes exit code 2 with the message naming where.
 int dispatch(const std::function<int()>& command) {
+  using namespace walksim;
   try {
     return command();
-  } catch (const walksim::SessionError& e) {
+  } catch (const SessionError& e) {
     std::fprintf(stderr, "walksim: session error: %s\n", e.what());
-    return 2;
-  } catch (const walksim::ConfigError& e) {
+    return kExitBadInput;
+  } catch (const ConfigError& e) {
     std::fprintf(stderr, "walksim: config error: %s\n", e.what());
-    return 2;
-  } catch (const walksim::SweepError& e) {
+    return kExitBadInput;
+  } catch (const SweepError& e) {
     std::fprintf(stderr, "walksim: sweep error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const walker::RobotModelError& e) {
     std::fprintf(stderr, "walksim: robot error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "walksim: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
+  } catch (const std::logic_error& e) {  // walker::InvariantError and the standard library's own
+    std::fprintf(stderr, "walksim: internal error (a bug; please report it with the command): %s\n", e.what());
+    return kExitInternal;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walksim: error: %s\n", e.what());
-    return 1;
+    return kExitError;
   }
 }
 
@@ -236,11 +240,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {  // any bad option is bad input, said as walksim says it
     std::fprintf(stderr, "walksim: %s\nRun with --help for more information.\n", e.what());
-    return 2;
+    return walksim::kExitBadInput;
   }
   if ((f.hold && f.drive) || (tf.hold && tf.drive)) {
     std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");
-    return 2;
+    return walksim::kExitBadInput;
   }
   if (info->parsed()) return dispatch([&] { return walksim::robotInfo(robot_path, describe); });
   if (sweep->parsed()) return dispatch([&] { return sweepCommand(so, collect); });

@@ -1,5 +1,7 @@
 #include "app/robot_description.h"
 
+#include "app/config.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -242,6 +244,7 @@ static RobotDescription loadRobotYaml(const std::string& given) {
   } catch (const physics::MeshError& e) {
     throw walker::RobotModelError(r.path + ": " + e.what());
   }
+  if (const YAML::Node s = root["walker"]) applyConfigNode(s, r.path, r.walker, &r.walker_keys);
   if (const YAML::Node s = root["servo"]) readServo(s, r);
   if (const YAML::Node s = root["contact"]) readContact(s, r);
   if (const YAML::Node s = root["stabilizer"]) readStabilizer(s, r);

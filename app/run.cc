@@ -86,7 +86,8 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
   std::set<std::string> keys, robot_keys;
   if (opt.physics) {
     w.robot = std::make_unique<RobotDescription>(loadRobot(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path));
-    applyRobotWalkerSection(w.robot->path, w.params, &robot_keys);
+    w.params = w.robot->walker;  // its walker: section on the defaults
+    robot_keys = w.robot->walker_keys;
   }
   if (!opt.config_path.empty()) loadConfig(opt.config_path, w.params, &keys);
   if (opt.physics) {

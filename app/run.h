@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/exit_codes.h"
 #include "app/robot_description.h"
 #include "app/session.h"
 #include "sim/simulation.h"
@@ -35,15 +36,6 @@ struct RunOptions {
   telemetry::VideoOptions video;  // path empty and no snapshots: no rendering
 };
 
-// Exit codes
-constexpr int kExitOk = 0;
-constexpr int kExitError = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitFell = 3;  // the robot fell: the run ended there
-constexpr int kExitDiverged = 4;  // a non-finite state in the walker or the robot: the run ended there
-constexpr int kExitWalkerFailed = 5;  // some translation QP had no solution (the run went on on the last plan)
-// SIGINT / SIGTERM: the run ended at a tick boundary, its files whole: 128 + the signal
-constexpr int kExitInterrupted = 128;
 
 // The walker's parameters and the robot (null: open loop): the defaults, then the robot
 // description's `walker:` section, then the config, then what adaptToRobot derives for any

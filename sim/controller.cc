@@ -19,13 +19,14 @@ WholeBodyController::WholeBodyController(const RobotDescription& robot, const wa
   out_.tau = Eigen::VectorXd::Zero(r_.model.nq());
 }
 
-void WholeBodyController::feedBack(walker::PatternGenerator& pg, int64_t n, const Eigen::Vector4d sole[2]) const {
-  if (!o_.foot_feedback) return;
+std::optional<WholeBodyController::FootFeedback> WholeBodyController::footFeedback(const walker::PatternGenerator& pg,
+                                                                                   int64_t n, const Eigen::Vector4d sole[2]) const {
+  if (!o_.foot_feedback) return std::nullopt;
   const int tps = pg.params().ticksPerSample();
   const walker::SupportState& sup = pg.support();
-  if (n % tps != 0 || sup.phase != walker::SupportPhase::Single || sup.start != n / tps - 1) return;
+  if (n % tps != 0 || sup.phase != walker::SupportPhase::Single || sup.start != n / tps - 1) return std::nullopt;
   const Eigen::Vector4d& so = sole[static_cast<int>(sup.foot)];
-  pg.setMeasuredFoot(sup.foot, {so[0], so[1], so[3]});
+  return FootFeedback{sup.foot, {so[0], so[1], so[3]}};
 }
 
 const ServoTargets& WholeBodyController::track(const walker::WalkingReference& r, const Eigen::Vector3d& com,

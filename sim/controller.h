@@ -11,6 +11,7 @@
 // alone and any front end (or a real robot) can use it.
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -46,9 +47,15 @@ class WholeBodyController {
   // params: the walker's (com_height for the stabiliser's omega). The description must outlive it.
   WholeBodyController(const RobotDescription& robot, const walker::WalkerParams& params, const ControllerOptions& o);
 
-  // Foot feedback, before the walker's tick n: at the first sample of a single support the
-  // stance sole (landed a sample ago, now carrying the robot) is where `sole` measures it.
-  void feedBack(walker::PatternGenerator& pg, int64_t n, const Eigen::Vector4d sole[2]) const;
+  // What the foot feedback hands the walker before its tick n: at the first sample of a single
+  // support, the stance foot (landed a sample ago, now carrying the robot) where `sole` measures
+  // it (x, y, yaw); at any other tick, or switched off, nothing. The walker is only read.
+  struct FootFeedback {
+    walker::Foot foot;
+    walker::FootPose measured;
+  };
+  std::optional<FootFeedback> footFeedback(const walker::PatternGenerator& pg, int64_t n,
+                                           const Eigen::Vector4d sole[2]) const;
   // The soles' measured poses (x, y, z, yaw), before track(): for the lift-off hold.
   void measureSoles(const Eigen::Vector4d sole[2]) {
     for (int f = 0; f < 2; ++f) measured_sole_z_[f] = sole[f][2];

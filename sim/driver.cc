@@ -3,6 +3,8 @@
 #include <chrono>
 #include <thread>
 
+#include "walker/check.h"
+
 namespace walksim {
 
 int pushLink(const PushCommand& p, const RobotDescription& robot) {
@@ -34,6 +36,7 @@ DriveEnd drive(Simulation& sim, CommandSource& source, Sink& sink, const DriveOp
   cmd.pushes.reserve(8);
   for (int64_t n = 0; n <= o.last_tick; ++n) {
     if (n > 0 && o.stop && o.stop()) return DriveEnd::Stopped;
+    WALKSIM_CHECK(sim.nextTick() == n, "drive() takes a simulation that has not stepped yet");
     cmd.pushes.clear();
     source.next(sim.nextTime(), sim, cmd);
     if (n > 0 && source.done()) return DriveEnd::Stopped;

@@ -38,6 +38,10 @@ struct RobotDescription {
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
   physics::PhysicsParams physics;          // servo and contacts; the physics' defaults where the description is silent
   walker::DcmStabilizerParams stabilizer;  // its gains suit this robot and servo
+  // the walker's parameters with the description's `walker:` section applied onto the
+  // defaults, and the keys it gave (a config file's values go on top)
+  walker::WalkerParams walker;
+  std::set<std::string> walker_keys;
 
   std::array<int, 2> footLinks() const { return {feet[0].link_index, feet[1].link_index}; }
   std::array<Eigen::Vector3d, 2> soleCenters() const { return {feet[0].center, feet[1].center}; }

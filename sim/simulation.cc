@@ -46,7 +46,8 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
   tick_.t = n_ * p_.control_dt;
   tick_.sample = n_ % p_.ticksPerSample() == 0;
   pg_->setCommand(cmd);
-  if (drivesRobot()) controller_->feedBack(*pg_, n_, robot_->measured().sole);
+  if (drivesRobot())
+    if (const auto fb = controller_->footFeedback(*pg_, n_, robot_->measured().sole)) pg_->setMeasuredFoot(fb->foot, fb->measured);
 
   // the walker: interpolation, and the MPC at a sample
   const auto t0 = Clock::now();

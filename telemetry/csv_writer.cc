@@ -4,6 +4,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "walker/check.h"
+
 namespace telemetry {
 
 void CsvWriter::open(const std::string& path, const std::vector<std::string>& columns) {
@@ -40,7 +42,7 @@ CsvWriter::~CsvWriter() {
 }
 
 void CsvWriter::flush() {
-  if (field_ != 0) throw std::logic_error(path_ + ": flush() within a row");
+  WALKSIM_CHECK(field_ == 0, path_ + ": flush() within a row");
   if (!f_ || pending_.empty()) return;
   std::fwrite(pending_.data(), 1, pending_.size(), f_);  // a short write sets ferror: close() reports it
   pending_.clear();
@@ -77,9 +79,8 @@ CsvWriter& CsvWriter::empty() {
   return *this;
 }
 void CsvWriter::endRow() {
-  if (field_ != columns_)
-    throw std::logic_error(path_ + ": row has " + std::to_string(field_) + " fields, header " +
-                           std::to_string(columns_));
+  WALKSIM_CHECK(field_ == columns_, path_ + ": a row of " + std::to_string(field_) + " fields under a header of " +
+                                        std::to_string(columns_));
   put("\n", 1);
   field_ = 0;
   if (pending_.size() >= kFlushAt) flush();

@@ -468,14 +468,17 @@ TEST_F(Cli, ASignalEndsTheRunAtATickBoundaryWithWholeFiles) {
   fs::create_directories(dir);
   for (const char* sig : {"INT", "TERM"}) {
     const fs::path out = dir / sig;
-    // a long run in the background, stopped after a second
-    std::system((kBin + " run " + kSrc + "/assets/sessions/stand.yaml --no-plots --out " + out.string() +
-                 " > /dev/null 2>&1 & echo $! > " + (dir / "pid").string()).c_str());
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-    const std::string pid = slurp(dir / "pid");
-    std::system(("kill -" + std::string(sig) + " " + pid).c_str());
-    for (int k = 0; k < 100 && std::system(("kill -0 " + pid + " 2> /dev/null").c_str()) == 0; ++k)
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // a long run, its own child (reaped here: no zombie to poll), stopped once its trace has rows
+    const pid_t pid = walksim_test::start({"run", kSrc + "/assets/sessions/stand.yaml", "--no-plots", "--out", out.string()});
+    ASSERT_GT(pid, 0);
+    const fs::path trace = out / "trace.csv";
+    for (int k = 0; k < 3000 && !(fs::exists(trace) && fs::file_size(trace) > 65536); ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    kill(pid, std::string(sig) == "INT" ? SIGINT : SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << sig;
+    EXPECT_EQ(WEXITSTATUS(status), std::string(sig) == "INT" ? 130 : 143);
     ASSERT_TRUE(fs::exists(out / "run.json")) << sig;
     const nlohmann::json j = nlohmann::json::parse(std::ifstream(out / "run.json"));
     EXPECT_EQ(j["summary"]["interrupted"], std::string("SIG") + sig);

@@ -182,7 +182,7 @@ FeedbackRun walkWithFeedback(const RobotDescription& robot, const walker::Walker
     for (int f = 0; f < 2; ++f)
       sole[f] = Eigen::Vector4d(now.foot[f].x, now.foot[f].y, now.foot[f].z, now.foot[f].yaw) + shift;
     const walker::SupportState before = pg.support();
-    c.feedBack(pg, n, sole);
+    if (const auto fb = c.footFeedback(pg, n, sole)) pg.setMeasuredFoot(fb->foot, fb->measured);
     run.refs.push_back(pg.tick());
     if (n % params.ticksPerSample() == 0 && before.phase == walker::SupportPhase::Single &&
         before.start == n / params.ticksPerSample() - 1)

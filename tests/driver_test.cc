@@ -9,6 +9,7 @@
 #include "app/robot_description.h"
 #include "app/session.h"
 #include "sim/driver.h"
+#include "walker/check.h"
 #include "tests/sim_helpers.h"
 
 namespace walksim {
@@ -64,6 +65,20 @@ TEST(Drive, RunsTheTicksAskedAndStopsBeforeATickWhenAskedButNeverBeforeTheFirst)
     EXPECT_EQ(drive(sim, f, c), DriveEnd::Stopped);
     EXPECT_EQ(c.ticks, 9);
   }
+}
+
+TEST(Drive, ASimulationSteppedAlreadyIsABugNamedNotARunFromTheMiddle) {
+  Simulation sim(nullptr, paramsFor(nullptr));
+  sim.step({});
+  Forward f;
+  Counter c;
+  try {
+    drive(sim, f, c);
+    FAIL() << "no invariant broken";
+  } catch (const walker::InvariantError& e) {
+    EXPECT_NE(std::string(e.what()).find("sim/driver.cc:"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(c.ticks, 0);
 }
 
 TEST(Drive, EndsOnTheTickTheRobotFalls) {

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/config.h"
 #include "app/robot_description.h"
 
 namespace walker {
@@ -302,10 +303,24 @@ struct MiniBiped {
       load(section);
     } catch (const RobotModelError& e) {
       return e.what();
+    } catch (const walksim::ConfigError& e) {  // its walker: section's
+      return e.what();
     }
     return "no error";
   }
 };
+
+TEST(RobotDescription, ItsWalkerSectionIsReadWithItOnTheDefaultsAndItsErrorsNameTheFile) {
+  // read once, with the rest of the description (robot-info refuses what run would)
+  const MiniBiped mb("walksim_robot_walker_section");
+  const walksim::RobotDescription r = mb.load("walker: {N: 20, alpha: 2}\n");
+  EXPECT_EQ(r.walker.N, 20);
+  EXPECT_EQ(r.walker.alpha, 2.0);
+  EXPECT_EQ(r.walker.beta, walker::WalkerParams{}.beta);
+  EXPECT_EQ(r.walker_keys, (std::set<std::string>{"N", "alpha"}));
+  EXPECT_EQ(mb.error("walker: {speed: 3}\n"), mb.yaml() + ":6: unknown parameter 'speed'");
+  EXPECT_NE(mb.error("walker: {alpha: -1}\n").find(mb.yaml() + ": parameter 'alpha'"), std::string::npos) << mb.error("walker: {alpha: -1}\n");
+}
 
 TEST(RobotDescription, PerJointServoGains) {
   const MiniBiped mb("walksim_robot_gains");

@@ -1,11 +1,13 @@
 // The sinks of the loop, each fed ticks from a test: the trace's rows fall on the trace ticks
 // and on the last one, the summary's statistics are those of the ticks it was given, the plots
 // are written, the progress line says nothing for a short run.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -162,7 +164,10 @@ TEST(Sinks, TheSummaryTimesTheOtherSinksOnEveryTickAndEndsLast) {
   struct Recorder : walksim::Sink {
     std::vector<int64_t> ticks;
     bool ended = false;
-    void onTick(const walksim::Simulation&, const walksim::Tick& t) override { ticks.push_back(t.n); }
+    void onTick(const walksim::Simulation&, const walksim::Tick& t) override {
+      ticks.push_back(t.n);
+      std::this_thread::sleep_for(std::chrono::microseconds(300));  // a sink's time the summary must count
+    }
     void onEnd(const walksim::Simulation&) override { ended = true; }
   };
   const auto dir = tempDir("fanout");
@@ -179,7 +184,8 @@ TEST(Sinks, TheSummaryTimesTheOtherSinksOnEveryTickAndEndsLast) {
   EXPECT_EQ(b.ticks, a.ticks);
   EXPECT_TRUE(a.ended && b.ended);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "run.json"));
-  EXPECT_GE(j["summary"]["tick_us"]["telemetry"]["mean"].get<double>(), 0.0);
+  // two sinks of at least 300 us a tick: the telemetry's time is theirs (a lower bound only)
+  EXPECT_GE(j["summary"]["tick_us"]["telemetry"]["mean"].get<double>(), 600.0);
   EXPECT_EQ(j["summary"]["qp"]["solves"], 1);
 }
 

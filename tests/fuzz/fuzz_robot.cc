@@ -34,9 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
-    walksim::loadRobot(path);
-    walker::WalkerParams p;
-    walksim::applyRobotWalkerSection(path, p, nullptr);
+    walksim::loadRobot(path);  // its walker: section too
   } catch (const walker::RobotModelError&) {
   } catch (const walksim::ConfigError&) {
   }
