@@ -465,7 +465,7 @@ std::vector<std::string> runResults(const std::string& run_dir, int exit_code) {
   if (!fs::exists(d / "run.json")) return out;  // it failed before running
   const nlohmann::json j = readJson(d / "run.json");
   const nlohmann::json& s = j["summary"];
-  const bool physics = s.contains("fallen");
+  const bool physics = j["mode"] != "open_loop";
   auto get = [&](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
   out[1] = physics ? (s["fallen"].get<bool>() ? "1" : "0") : "0";
   out[2] = physics ? num(get(s["fall_time_s"])) : "";
@@ -495,8 +495,8 @@ std::vector<std::string> runResults(const std::string& run_dir, int exit_code) {
   for (size_t r = 0; r < tr.rows(); ++r) {
     rows.read(r, f);
     // the measured CoP against the stance sole in single support
-    if (physics && (f.phase == "left" || f.phase == "right")) {
-      const Eigen::Vector4d& s = f.meas_sole[f.phase == "right"];
+    if (physics && walker::single(f.phase)) {
+      const Eigen::Vector4d& s = f.meas_sole[static_cast<int>(walker::stance(f.phase))];
       const Eigen::Vector2d p = Eigen::Rotation2Dd(-s[3]) * Eigen::Vector2d(f.meas_cop.x() - s[0], f.meas_cop.y() - s[1]);
       cop_worst = std::max(cop_worst, std::hypot(std::max(std::abs(p.x()) - half_l, 0.0), std::max(std::abs(p.y()) - half_w, 0.0)));
     }

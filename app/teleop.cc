@@ -90,7 +90,7 @@ std::string statusLine(const Simulation& sim, bool behind, double wall) {
     const Eigen::Vector2d v = walker::rot2(yawOf(m.trunk.linear())).transpose() * m.com_vel.head<2>();
     n += std::snprintf(buf + n, sizeof buf - n, "  meas vx %+.2f vy %+.2f", v.x(), v.y());
   }
-  std::snprintf(buf + n, sizeof buf - n, "  %s  %d steps  %.2fx real time%s%s", sim.reference().phase,
+  std::snprintf(buf + n, sizeof buf - n, "  %s  %d steps  %.2fx real time%s%s", walker::name(sim.reference().phase).data(),
                 static_cast<int>(sim.walker().footsteps().size()) - 2, wall > 0 ? sim.last().t / wall : 0.0,
                 behind ? " (cannot keep up)" : "", sim.fallen() ? "  FALLEN" : "");
   return buf;

@@ -178,7 +178,7 @@ void RunSeries::add(const FrameState& f) {
     foot_y[k].push_back(f.foot[k].y);
     foot_yaw[k].push_back(f.foot[k].yaw);
   }
-  phase.push_back(f.phase == "left" ? 1 : f.phase == "right" ? 2 : 0);
+  phase.push_back(static_cast<int>(f.phase));  // 0 double, 1 left, 2 right
   measured = f.measured;
   if (!f.measured) return;
   meas_com_x.push_back(f.meas_com.x());

@@ -109,7 +109,7 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
 
 void RunSummary::print(const std::string& name, const std::string& out_dir) const {
   const auto& s = j_["summary"];
-  const bool physics = s.contains("fallen");
+  const bool physics = j_["mode"] != "open_loop";
   const char* ended = physics && s["fallen"].get<bool>() ? ", FELL"
                       : s["diverged"].get<bool>()      ? ", DIVERGED (a non-finite state)"
                       : !s["interrupted"].is_null()    ? ", INTERRUPTED"

@@ -1,5 +1,6 @@
 #include "telemetry/trace_schema.h"
 
+#include <stdexcept>
 #include <type_traits>
 
 namespace telemetry {
@@ -44,7 +45,15 @@ using G = TraceColumn::Group;
   }
 
 const std::vector<TraceColumn> kSchema = {
-    NUM(G::Walker, "t", "s", t), TEXT(G::Walker, "phase", phase),
+    NUM(G::Walker, "t", "s", t),
+    TraceColumn{G::Walker, "phase", "", [](const FrameState& f, CsvWriter& w) { w.text(walker::name(f.phase).data()); },
+                [](FrameState& f, const CsvTable& c, size_t r, int k) {
+                  const std::string& s = c.text(r, k);
+                  if (s != "double" && s != "left" && s != "right")
+                    throw std::invalid_argument(c.path() + ":" + std::to_string(r + 2) +
+                                                ": column 'phase': expected double, left or right, got '" + s + "'");
+                  f.phase = s == "left" ? walker::Phase::Left : s == "right" ? walker::Phase::Right : walker::Phase::Double;
+                }},
     // the velocity command as given [m/s, m/s, rad/s], trunk frame
     NUM(G::Walker, "ref_vx", "m/s", ref.x()), NUM(G::Walker, "ref_vy", "m/s", ref.y()),
     NUM(G::Walker, "ref_wz", "rad/s", ref.z()),

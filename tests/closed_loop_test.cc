@@ -69,11 +69,11 @@ TEST(FootFeedback, AStanceSoleGlidesToItsMeasuredPoseAndTheNextStepsArePlannedFr
   // find a sample inside a single support, and its stance foot
   int64_t at = -1;
   for (int64_t n = tps; n < 3000 && at < 0; n += tps)
-    if (std::string(plain.refs[n - 1].phase) != "double" && std::string(plain.refs[n].phase) != "double" &&
+    if (plain.refs[n - 1].phase != Phase::Double && plain.refs[n].phase != Phase::Double &&
         n > 1000)
       at = n;
   ASSERT_GT(at, 0);
-  const Foot stance = std::string(plain.refs[at].phase) == "left" ? Foot::Left : Foot::Right;
+  const Foot stance = plain.refs[at].phase == Phase::Left ? Foot::Left : Foot::Right;
   const int f = static_cast<int>(stance);
   const FootPose shift{0.01, -0.006, 0.02};
   const Walk moved = walk(at, stance, shift);
@@ -111,9 +111,9 @@ TEST(FootFeedback, AMeasurementOfTheFootInTheAirIsIgnored) {
   const Walk plain = walk(-1, Foot::Left, {});
   int64_t at = -1;
   for (int64_t n = 1000; n < 3000 && at < 0; n += tps)
-    if (std::string(plain.refs[n].phase) != "double" && std::string(plain.refs[n + tps].phase) != "double") at = n;
+    if (plain.refs[n].phase != Phase::Double && plain.refs[n + tps].phase != Phase::Double) at = n;
   ASSERT_GT(at, 0);
-  const Foot swing = std::string(plain.refs[at].phase) == "left" ? Foot::Right : Foot::Left;
+  const Foot swing = plain.refs[at].phase == Phase::Left ? Foot::Right : Foot::Left;
   const Walk moved = walk(at, swing, {0.05, 0.05, 0.1});
   for (size_t n = 0; n < plain.refs.size(); ++n) {
     EXPECT_EQ(moved.refs[n].com, plain.refs[n].com) << n;

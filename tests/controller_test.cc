@@ -204,9 +204,9 @@ TEST_F(Fixture, TheFootFeedbackReanchorsTheStanceSoleOncePerSingleSupport) {
   const int64_t first = on.taken.front();
   for (int64_t n = 0; n < first; ++n) ASSERT_EQ(on.refs[n].com, plain.refs[n].com) << n;
   const int tps = params.ticksPerSample();
-  const std::string phase = on.refs[first].phase;
-  ASSERT_NE(phase, "double");
-  const int stance = phase == "left" ? 0 : 1;
+  const walker::Phase phase = on.refs[first].phase;
+  ASSERT_NE(phase, walker::Phase::Double);
+  const int stance = phase == walker::Phase::Left ? 0 : 1;
   const auto& a = on.refs[first + tps].foot[stance];
   const auto& b = plain.refs[first + tps].foot[stance];
   EXPECT_NEAR(a.x - b.x, shift[0], 1e-9);

@@ -38,7 +38,7 @@ FrameState randomFrame(std::mt19937_64& rng, bool measured, int next, int nq) {
   auto r = [&] { return u(rng) * std::pow(10.0, std::floor(u(rng))); };
   FrameState f;
   f.t = r();
-  f.phase = rng() % 2 ? "left" : "double";
+  f.phase = static_cast<walker::Phase>(rng() % 3);
   f.ref = {r(), r(), r()};
   f.walk = {r(), r(), r()};
   f.short_x = rng() % 2;

@@ -224,7 +224,7 @@ TEST(WalkerBehaviour, StopsInDoubleSupportWithTheFeetSideBySide) {
   s.duration = 40.0;  // long enough after the stop at 17 s for the CoM to settle
   const Walk w = walk(s);
   const WalkingReference& r = w.ticks.back().r;
-  EXPECT_STREQ(r.phase, "double");
+  EXPECT_EQ(r.phase, Phase::Double);
   const Eigen::Vector2d d = rot2(r.trunk_yaw).transpose() *
                             Eigen::Vector2d(r.foot[1].x - r.foot[0].x, r.foot[1].y - r.foot[0].y);
   EXPECT_LT(std::abs(d.x()), 0.005) << "along-track gap between the feet";
@@ -507,7 +507,7 @@ TEST(WalkerBehaviour, AStopSettlesBetweenTheFeetWithinOneAndAHalfSeconds) {
           const double t = n * p.control_dt;
           pg.setCommand(t < 8.0 ? VelocityCommand{vx, vy, wz} : VelocityCommand{});
           const WalkingReference& r = pg.tick();
-          if (r.phase == std::string("double") && t > 8.0) last_landing = std::max(last_landing, pg.footsteps().back().t_touchdown);
+          if (r.phase == Phase::Double && t > 8.0) last_landing = std::max(last_landing, pg.footsteps().back().t_touchdown);
           if (last_landing > 0 && t >= last_landing + 1.5 && pg.footsteps().back().t_touchdown == last_landing) {
             const Eigen::Vector2d mid(0.5 * (r.foot[0].x + r.foot[1].x), 0.5 * (r.foot[0].y + r.foot[1].y));
             worst_off = std::max(worst_off, (r.com.head<2>() - mid).norm());

@@ -292,7 +292,7 @@ void PatternGenerator::interpolate(int64_t n) {
   ref_.cop = {ref_.com[0] - hg * ref_.com_acc[0], ref_.com[1] - hg * ref_.com_acc[1]};  // (7)-(8)
 
   const bool in_air = swinging_ && n > lift_tick_ && n < touch_tick_;
-  ref_.phase = in_air ? name(support_.foot).data() : "double";
+  ref_.phase = !in_air ? Phase::Double : support_.foot == Foot::Left ? Phase::Left : Phase::Right;
   for (int f = 0; f < 2; ++f) {
     FootReference& fr = ref_.foot[f];
     fr.yaw = integrateJerk(footyaw_[f], foot_jerk_[f], tau)[0];

@@ -36,7 +36,7 @@ struct WalkingReference {
   FootReference foot[2];
   Eigen::Vector2d cop{0, 0};  // planned CoP, eq. (7)-(8)
   // "double", "left" or "right": the foot or feet on the ground
-  const char* phase = "double";
+  Phase phase = Phase::Double;
 
   // How far the planned CoP lies outside the soles on the ground (<= 0 inside).
   double copOutside(const CopPolygons& cop) const {

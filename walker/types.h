@@ -15,6 +15,12 @@ inline constexpr double kStandardGravity = 9.81;
 enum class Foot : int { Left = 0, Right = 1 };
 inline Foot other(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
 inline std::string_view name(Foot f) { return f == Foot::Left ? "left" : "right"; }
+
+// The feet on the ground: both, or the left or the right alone (trace.csv's `phase`).
+enum class Phase : int { Double = 0, Left = 1, Right = 2 };
+inline std::string_view name(Phase p) { return p == Phase::Double ? "double" : p == Phase::Left ? "left" : "right"; }
+inline bool single(Phase p) { return p != Phase::Double; }
+inline Foot stance(Phase p) { return p == Phase::Right ? Foot::Right : Foot::Left; }  // single support
 // +1 for the left foot, -1 for the right: the side a foot lies on in its partner's frame.
 inline double side(Foot f) { return f == Foot::Left ? 1.0 : -1.0; }
 

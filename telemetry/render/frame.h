@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "walker/types.h"
+
 namespace telemetry {
 
 struct FrameFoot {
@@ -30,7 +32,7 @@ struct FrameStep {  // a footstep on the ground
 // either way.
 struct FrameState {
   double t = 0;
-  std::string phase = "double";                       // the feet on the ground: double, left, right
+  walker::Phase phase = walker::Phase::Double;         // the feet on the ground
   Eigen::Vector3d ref{0, 0, 0};                       // vx, vy (trunk frame), wz
   Eigen::Vector3d walk{0, 0, 0};                      // the reference as the MPC followed it (ramped)
   bool short_x = false, short_y = false;              // the command not reached on average on vx / vy

@@ -107,7 +107,9 @@ void drawGroundOverlay(cv::Mat& img, const PinholeCamera& cam, const FrameState&
 
 void drawHud(cv::Mat& img, const FrameState& f) {
   char line[5][128];
-  const char* support = f.phase == "double" ? "double support" : f.phase == "left" ? "left support" : "right support";
+  const char* support = f.phase == walker::Phase::Double ? "double support"
+                        : f.phase == walker::Phase::Left ? "left support"
+                                                         : "right support";
   std::snprintf(line[0], sizeof line[0], "t %6.2f s   %s", f.t, support);
   std::snprintf(line[1], sizeof line[1], "ref   vx %+.2f  vy %+.2f m/s  wz %+.2f rad/s", f.ref.x(), f.ref.y(), f.ref.z());
   // the command not reached on average over whole gait periods (the walker's limits): said so
