@@ -362,6 +362,23 @@ void QpSolver::exportActiveSet(QpResult& out) const {
 template <class Space>
 QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::VectorXd& lin,
                                  const std::vector<int>& warm, QpResult& out) {
+  // the phases: the workspace and the unconstrained minimum; the equalities (and two-sided rows
+  // whose sides coincide), active for good; the hot start from the guessed active set; the dual
+  // method adding the most violated constraint until none is
+  startSolve(sp, qp, lin, out);
+  QpStatus st = QpStatus::Infeasible;
+  if (enterEqualities(sp, qp, out)) {
+    hotStart(sp, qp, warm);
+    st = dualSteps(sp, qp, out);
+    if (st == QpStatus::Optimal) st = checkFinal(qp);
+  }
+  sp.toX(y_, out.x);
+  exportActiveSet(out);
+  return st;
+}
+
+template <class Space>
+void QpSolver::startSolve(Space& sp, const QpProblem& qp, const Eigen::VectorXd& lin, QpResult& out) {
   const int n = qp.n(), meq = qp.meq(), mA = qp.mA();
   const int total = meq + 2 * mA + (qp.hasBounds() ? 2 * n : 0);
   n_ = n;
@@ -389,19 +406,19 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
   cand_.clear();
   for (int id = meq; id < total; ++id)
     if (std::isfinite(rhsOf(qp, id))) cand_.push_back(id);
-  Eigen::VectorXd& x = out.x;
-  x.resize(n);
+  out.x.resize(n);
   sp.initial(lin, y0_);  // the unconstrained minimum, y0 = -L^-1 lin
   y_ = y0_;
   out.iterations = 0;
-  const auto finish = [&](QpStatus st) {
-    sp.toX(y_, x);
-    exportActiveSet(out);
-    return st;
-  };
+
+}
+
+template <class Space>
+bool QpSolver::enterEqualities(Space& sp, const QpProblem& qp, QpResult& out) {
+  const int n = qp.n(), meq = qp.meq(), mA = qp.mA();
+  const int total = meq + 2 * mA + (qp.hasBounds() ? 2 * n : 0);
   auto w = a_.head(n);
   double b = 0.0;
-
   // equalities first, and rows or bounds whose two sides coincide; they stay active for good
   fixed_.assign(total, 0);
   eqlike_.clear();
@@ -417,14 +434,14 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
     b = rhsOf(qp, id);
     sp.normal(id, w);
     if (w.squaredNorm() == 0.0) {  // an empty row: consistent or infeasible, nothing to factor
-      if (std::abs(b) > opt_.feas_tol) return finish(QpStatus::Infeasible);
+      if (std::abs(b) > opt_.feas_tol) return false;
       isActive_[id] = 2;
       continue;
     }
     const double s = w.dot(y_) - b;
     const double rho2 = direction(sp, id, w);
     if (!(rho2 > opt_.dependence_tol * dir_.head(n).squaredNorm())) {
-      if (std::abs(s) > opt_.feas_tol * rownorm_[id] * (1.0 + std::abs(b))) return finish(QpStatus::Infeasible);
+      if (std::abs(s) > opt_.feas_tol * rownorm_[id] * (1.0 + std::abs(b))) return false;
       isActive_[id] = 2;
       continue;  // redundant equality
     }
@@ -438,6 +455,14 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
     ++out.iterations;
   }
 
+  return true;
+}
+
+template <class Space>
+bool QpSolver::enterGuess(Space& sp, const QpProblem& qp, const std::vector<int>& warm) {
+  const int n = qp.n(), meq = qp.meq(), mA = qp.mA();
+  const int total = meq + 2 * mA + (qp.hasBounds() ? 2 * n : 0);
+  auto w = a_.head(n);
   // hot start: enter the guessed inequalities all at once (their block of W, and of Rs by one
   // Cholesky), then drop those with negative multipliers
   bool warmed = false;
@@ -497,39 +522,54 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
       break;
     }
   }
-  if (warmed) {
-    // the subproblem on the guess: lambda = S^-1 (bW - W'y0). A guessed row with a negative
-    // multiplier is dropped and lambda recomputed until none is negative: an active set with
-    // non-negative multipliers is a start for the dual method. bW - W'y0 only loses the
-    // dropped row's entry, so only the two triangular solves are repeated.
-    const int k0 = k_;
-    for (int j = 0; j < k0; ++j) bW_[j] = rhsOf(qp, W_[j]);
-    bW_.head(k0).noalias() -= Wm_.leftCols(k0).transpose() * y0_.head(n);
-    for (;;) {
-      lam_.head(k_) = bW_.head(k_);
-      Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(lam_.head(k_));
-      Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().solveInPlace(lam_.head(k_));
-      int worst = -1, negatives = 0;
-      double most = 0.0;
-      for (int j = 0; j < k_; ++j)
-        if (!fixed_[W_[j]] && lam_[j] < 0.0) {
-          ++negatives;
-          if (lam_[j] < most) { most = lam_[j]; worst = j; }
-        }
-      if (worst < 0) break;
-      // A few negative multipliers are a few wrong rows: the most negative goes. Many (a third
-      // of the guess or more) are mostly right rows held off by one wrong row with a large
-      // positive multiplier -- at the start of a walk, the first sample's CoP edge carried over
-      // from the last plan; dropping the negative ones would drop right rows in a cascade, the
-      // dual method adding them back one by one. There the row whose drop frees the most goes.
-      if (3 * negatives >= k_) worst = freeingDrop(worst);
-      dropFromFactor(worst);
-      for (int i = worst; i < k_; ++i) bW_[i] = bW_[i + 1];
-    }
-    y_ = y0_;
-    y_.noalias() += Wm_.leftCols(k_) * lam_.head(k_);
-  }
+  return warmed;
+}
 
+void QpSolver::solveGuess(const QpProblem& qp) {
+  const int n = qp.n();
+  // the subproblem on the guess: lambda = S^-1 (bW - W'y0). A guessed row with a negative
+  // multiplier is dropped and lambda recomputed until none is negative: an active set with
+  // non-negative multipliers is a start for the dual method. bW - W'y0 only loses the
+  // dropped row's entry, so only the two triangular solves are repeated.
+  const int k0 = k_;
+  for (int j = 0; j < k0; ++j) bW_[j] = rhsOf(qp, W_[j]);
+  bW_.head(k0).noalias() -= Wm_.leftCols(k0).transpose() * y0_.head(n);
+  for (;;) {
+    lam_.head(k_) = bW_.head(k_);
+    Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().transpose().solveInPlace(lam_.head(k_));
+    Rs_.topLeftCorner(k_, k_).triangularView<Eigen::Upper>().solveInPlace(lam_.head(k_));
+    int worst = -1, negatives = 0;
+    double most = 0.0;
+    for (int j = 0; j < k_; ++j)
+      if (!fixed_[W_[j]] && lam_[j] < 0.0) {
+        ++negatives;
+        if (lam_[j] < most) { most = lam_[j]; worst = j; }
+      }
+    if (worst < 0) break;
+    // A few negative multipliers are a few wrong rows: the most negative goes. Many (a third
+    // of the guess or more) are mostly right rows held off by one wrong row with a large
+    // positive multiplier -- at the start of a walk, the first sample's CoP edge carried over
+    // from the last plan; dropping the negative ones would drop right rows in a cascade, the
+    // dual method adding them back one by one. There the row whose drop frees the most goes.
+    if (3 * negatives >= k_) worst = freeingDrop(worst);
+    dropFromFactor(worst);
+    for (int i = worst; i < k_; ++i) bW_[i] = bW_[i + 1];
+  }
+  y_ = y0_;
+  y_.noalias() += Wm_.leftCols(k_) * lam_.head(k_);
+}
+
+template <class Space>
+void QpSolver::hotStart(Space& sp, const QpProblem& qp, const std::vector<int>& warm) {
+  if (enterGuess(sp, qp, warm)) solveGuess(qp);
+}
+
+template <class Space>
+QpStatus QpSolver::dualSteps(Space& sp, const QpProblem& qp, QpResult& out) {
+  const int n = qp.n();
+  Eigen::VectorXd& x = out.x;
+  auto w = a_.head(n);
+  double b = 0.0;
   // the dual method: add the most violated constraint, dropping blocking ones on the way
   for (;;) {
     int p = -1;
@@ -543,13 +583,13 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
       if (isActive_[id] == 2 && -s <= acceptable(qp, id)) continue;
       if (s < worst) { worst = s; p = id; }
     }
-    if (p < 0) break;  // optimal
+    if (p < 0) return QpStatus::Optimal;
     isActive_[p] = 0;
     sp.normal(p, w);
     b = rhsOf(qp, p);
     double lam_p = 0.0;
     for (;;) {
-      if (++out.iterations > opt_.max_iter) return finish(QpStatus::MaxIterations);
+      if (++out.iterations > opt_.max_iter) return QpStatus::MaxIterations;
       const double rho2 = direction(sp, p, w);
       // dual step: largest t keeping the active inequalities' multipliers >= 0
       double t1 = kInf;
@@ -570,14 +610,14 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
           isActive_[p] = 2;  // dependent and violated by rounding only: accept as is
           break;
         }
-        return finish(QpStatus::Infeasible);
+        return QpStatus::Infeasible;
       }
       const double t = std::min(t1, t2);
       if (t2 != kInf) y_ += t * zt_.head(n);
       lam_.head(k_) -= t * r_.head(k_);
       lam_p += t;
       if (t2 <= t1) {
-        if (!addToFactor(rho2)) return finish(QpStatus::Infeasible);  // numerically dependent
+        if (!addToFactor(rho2)) return QpStatus::Infeasible;  // numerically dependent
         lam_[k_ - 1] = lam_p;
         W_.push_back(p);
         isActive_[p] = 1;
@@ -587,14 +627,18 @@ QpStatus QpSolver::dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::Ve
       dropFromFactor(l);
     }
   }
+}
+
+QpStatus QpSolver::checkFinal(const QpProblem& qp) const {
+  const int meq = qp.meq();
   // y is updated step by step: at an ill-conditioned vertex (as many active rows as unknowns)
   // it can drift off the active rows. Such an "optimum" is refused rather than returned; the
   // last look for a violated row has every slack at the final y.
   for (int id = 0; id < meq; ++id)
-    if (std::abs(slack_[id]) > opt_.accept_tol) return finish(QpStatus::Infeasible);
+    if (std::abs(slack_[id]) > opt_.accept_tol) return QpStatus::Infeasible;
   for (int id : cand_)
-    if (slack_[id] < -opt_.accept_tol) return finish(QpStatus::Infeasible);
-  return finish(QpStatus::Optimal);
+    if (slack_[id] < -opt_.accept_tol) return QpStatus::Infeasible;
+  return QpStatus::Optimal;
 }
 
 // The Cholesky factor of Q, reused when the same Q comes again (the walker's Hessian

@@ -125,6 +125,19 @@ class QpSolver {
   template <class Space>
   QpStatus dualActiveSet(Space& sp, const QpProblem& qp, const Eigen::VectorXd& lin,
                          const std::vector<int>& warm, QpResult& out);
+  // dualActiveSet's phases
+  template <class Space>
+  void startSolve(Space& sp, const QpProblem& qp, const Eigen::VectorXd& lin, QpResult& out);
+  template <class Space>
+  bool enterEqualities(Space& sp, const QpProblem& qp, QpResult& out);  // false: infeasible
+  template <class Space>
+  void hotStart(Space& sp, const QpProblem& qp, const std::vector<int>& warm);
+  template <class Space>
+  bool enterGuess(Space& sp, const QpProblem& qp, const std::vector<int>& warm);  // false: none entered
+  void solveGuess(const QpProblem& qp);  // the guess's multipliers, negative ones dropped
+  template <class Space>
+  QpStatus dualSteps(Space& sp, const QpProblem& qp, QpResult& out);
+  QpStatus checkFinal(const QpProblem& qp) const;  // the returned y on its rows
   template <class Space>
   QpStatus hotThenCold(Space& sp, const QpProblem& qp, const std::vector<int>& warm, QpResult& out);
   void normalOf(const QpProblem& qp, int id, Eigen::Ref<Eigen::VectorXd> a, double& b) const;
