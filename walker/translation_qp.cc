@@ -58,14 +58,15 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
                           Terminal terminal) {
   const int N = m_.N, m = pv.steps();
   const bool soft = terminal == Terminal::Soft;
-  const int n = 2 * (N + m) + (soft ? 1 : 0);  // u of eq. (18), then the slack of the soft rows
-  const int ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;  // blocks of u, eq. (18)
+  // u of eq. (18) (blocks: x jerks at 0, x footsteps at N, y jerks at N + m, y footsteps at
+  // 2N + m), then the slack of the soft rows
+  const int n = 2 * (N + m) + (soft ? 1 : 0);
   const int ncop = 4 * N, nplace = 5 * m, nterm = terminal != Terminal::None ? 4 : 0;
   qp_.resize(n, 0, ncop + nplace + nterm, true);
   // the two-axis structure (QpAxes): Q = diag(Q', Q') and every row is (n_x c', n_y c') for a
   // row c of C: one per sample (CoP rows), per footstep (placement), the terminal rows, and
   // the unit rows of the footsteps' bounds. The soft terminal's slack breaks it.
-  const int nb = N + m, kPlace = N, kTerm = N + m, kBound = N + m + 1;
+  const int nb = N + m, kBound = N + m + 1;  // C's rows: N CoP, m placement (kPlace), terminal (kTerm), bounds
   QpAxes& ax = qp_.axes;
   ax.C.setZero(N + 2 * m + 1, nb);
   ax.row_basis.assign(qp_.mA(), 0);
@@ -77,6 +78,15 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   }
   ax.used = !soft;
 
+  references(pv, yaw, in);
+  hessian(pv);
+  linearTerm(pv, in);
+  constraints(pv, yaw, in, terminal);
+}
+
+// The per-sample references and centring weights the cost is built from.
+void TranslationQp::references(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in) {
+  const int N = m_.N;
   // per-sample references: velocity rotated by the previewed trunk yaw, and the known part
   // of the CoP target F = V f_i + V-bar F-bar + centre offset (eq. 13, §VI)
   refx_.resize(N); refy_.resize(N); fx_.resize(N); fy_.resize(N);
@@ -97,12 +107,12 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
   UzG_ = gamma_.asDiagonal() * m_.Uz;
   // CoM-centring weight per sample (ours): in the double support of a stop the CoM itself is
   // drawn to the feet's middle -- the CoP term alone lets it stand wherever the CoP balances it
-  bool centring = false;
+  centring_ = false;
   for (int j = 1; j <= N; ++j) {
     delta_[j - 1] = in.stopping && pv.state[j].phase == SupportPhase::Double ? p_.com_centring : 0.0;
-    centring = centring || delta_[j - 1] > 0;
+    centring_ = centring_ || delta_[j - 1] > 0;
   }
-  if (centring) UpD_ = delta_.asDiagonal() * m_.Up;
+  if (centring_) UpD_ = delta_.asDiagonal() * m_.Up;
   // mean reference over each two-step window of (16)
   const int S2 = 2 * p_.samplesPerStep();
   mx_.resize(Ep_.rows()); my_.resize(Ep_.rows());
@@ -111,7 +121,10 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     mx_[r] = refx_.segment(j - S2, S2).mean();
     my_[r] = refy_.segment(j - S2, S2).mean();
   }
+}
 
+void TranslationQp::hessian(const Preview& pv) {
+  const int N = m_.N, m = pv.steps(), ox = 0, fxo = N;
   // Hessian (19)-(20): Q' built once in the x block, then copied to the y block
   auto Qx = qp_.Q.topLeftCorner(N + m, N + m);
   Qx.topLeftCorner(N, N) = Hjj_;
@@ -128,14 +141,17 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     }
   };
   centringHessian(m_.Uz, UzG_, gamma_);
-  if (centring) centringHessian(m_.Up, UpD_, delta_);
+  if (centring_) centringHessian(m_.Up, UpD_, delta_);
   // with gamma = 0 nothing weighs a footstep in single support (only the constraints place it):
   // a least weight keeps Q positive definite, so the problem stays strictly convex (its
   // solution unique) and the fast factorisation applies; the defaults weigh more already
   for (int k = 0; k < m; ++k) Qx(fxo + k, fxo + k) = std::max(Qx(fxo + k, fxo + k), kLeastFootstepWeight);
   Qx.block(fxo, ox, m, N) = Qx.block(ox, fxo, N, m).transpose();
   qp_.Q.block(N + m, N + m, N + m, N + m) = Qx;
+}
 
+void TranslationQp::linearTerm(const Preview& pv, const TranslationInput& in) {
+  const int N = m_.N, m = pv.steps(), ox = 0, fxo = N, oy = N + m, fyo = 2 * N + m;
   // linear term (21)
   for (int b = 0; b < 2; ++b) {
     const Eigen::Vector3d& c = b == 0 ? in.cx : in.cy;
@@ -158,7 +174,7 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
       t3_ -= mref;
       g.noalias() += p_.beta * (EpUp_.transpose() * t3_);
     }
-    if (centring) {
+    if (centring_) {
       t2_.noalias() = m_.Sp * c;
       t2_ -= f;  // CoM minus its target with zero jerk and zero footsteps
       g.noalias() += UpD_.transpose() * t2_;
@@ -169,7 +185,16 @@ void TranslationQp::build(const Preview& pv, const OrientationPlan& yaw, const T
     for (int j = 1; j <= N; ++j)
       if (pv.column[j] > 0) qp_.p[of + pv.column[j] - 1] -= gamma_[j - 1] * z[j - 1];
   }
+}
 
+void TranslationQp::constraints(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in,
+                                Terminal terminal) {
+  const int N = m_.N, m = pv.steps();
+  const bool soft = terminal == Terminal::Soft;
+  const int n = 2 * (N + m) + (soft ? 1 : 0), fxo = N, fyo = 2 * N + m;
+  const int ncop = 4 * N, nplace = 5 * m, nterm = terminal != Terminal::None ? 4 : 0;
+  const int kPlace = N, kTerm = N + m;  // C's rows (build)
+  QpAxes& ax = qp_.axes;
   // CoP constraints (26): rows 4(j-1)+e
   for (int j = 1; j <= N; ++j) {
     const SupportState& s = pv.state[j];

@@ -68,6 +68,11 @@ class TranslationQp {
   // references (m/s, and rad of trunk turn over the horizon) this close are the same command
   static constexpr double kSameReference = 0.01;
   void build(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, Terminal terminal);
+  // build()'s parts: the references, the Hessian (19)-(20), the linear term (21), the rows
+  void references(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in);
+  void hessian(const Preview& pv);
+  void linearTerm(const Preview& pv, const TranslationInput& in);
+  void constraints(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, Terminal terminal);
   void supportRows(int row0, int basis, const ConvexPolygon& poly, double yaw,
                    const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u, double px0, double py0,
                    int col, const TranslationInput& in);
@@ -84,6 +89,7 @@ class TranslationQp {
   Eigen::MatrixXd UzG_;    // diag(gamma) Uz
   Eigen::VectorXd delta_;  // CoM-centring weight per sample
   Eigen::MatrixXd UpD_;    // diag(delta) Up
+  bool centring_ = false;  // some delta > 0 (a stop's double support in the horizon)
   Eigen::VectorXd t1_, t2_, t3_;  // workspace
   Eigen::RowVectorXd xiRow_;
   Eigen::VectorXd uA0_;  // the bounds as built, while the constraints give way
