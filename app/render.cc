@@ -59,7 +59,7 @@ int renderRun(RenderOptions opt) {
   opt.video.snapshot_dir = dir.string();
   telemetry::VideoRecorder rec(opt.video, robot.get(), files.param("foot_length"), files.param("foot_width"));
   const std::vector<telemetry::FrameStep> steps = telemetry::readSteps(files.footsteps);
-  const telemetry::TraceFrames frames(trace, robot ? &robot->model : nullptr);
+  const telemetry::TraceRows frames(trace, robot ? &robot->model : nullptr);
   telemetry::FrameState f;
   size_t timing = 0;  // the last timings row at or before the frame
   for (size_t r = 0; r < trace.rows(); ++r) {
@@ -78,7 +78,7 @@ int renderRun(RenderOptions opt) {
 int plotRun(const std::string& d) {
   const fs::path dir = d;
   const RunFiles files(dir);
-  const telemetry::TraceFrames frames(files.trace, nullptr);
+  const telemetry::TraceRows frames(files.trace, nullptr);
   telemetry::FrameState f;
   telemetry::RunSeries series;
   for (size_t r = 0; r < files.trace.rows(); ++r) {

@@ -218,8 +218,7 @@ const walker::VelocityCommand& SessionPlayer::commandAt(double t) {
   return keys_.step(dt_);
 }
 
-void SessionPlayer::next(double t, const Simulation& sim, TickCommand& out) {
-  (void)sim;
+void SessionPlayer::next(double t, const Simulation&, TickCommand& out) {
   while (const SessionEvent* e = nextPush(t)) {
     PushCommand p;
     p.link = e->link;

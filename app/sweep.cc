@@ -241,13 +241,14 @@ class Preparer {
     };
     try {
       const RunFiles plain = unpushedFiles(s_, r);
+      const auto putSetup = [&] {  // the run's config and robot, where its axes changed them
+        put("config.yaml", plain.config_yaml);
+        put("robot.yaml", plain.robot_yaml);
+      };
       // the walker's setup, checked once for each distinct config and robot (it loads the URDF)
       const std::string setup_key = plain.config_yaml + '\0' + plain.robot_yaml;
       auto setup = setups_.find(setup_key);
-      if (write) {
-        put("config.yaml", plain.config_yaml);
-        put("robot.yaml", plain.robot_yaml);
-      }
+      if (write) putSetup();
       if (setup == setups_.end()) {
         // read from a scratch folder; from the run's own when refused, the message naming its files
         const auto read = [&](const fs::path& dir) { return readWalkerSetup(runOptions(s_, dir, s_.session_path, plain)); };
@@ -261,8 +262,7 @@ class Preparer {
           params = read(write ? p.dir : scratch_).params;
         } catch (const std::exception&) {
           if (write) throw;
-          put("config.yaml", plain.config_yaml);
-          put("robot.yaml", plain.robot_yaml);
+          putSetup();
           params = read(p.dir).params;  // throws as the scratch did, naming the run's files
         }
         setup = setups_.emplace(setup_key, params).first;
@@ -281,14 +281,14 @@ class Preparer {
       f = runFiles(s_, r, times);
       session_path = s_.session_path;
       if (!f.session_yaml.empty()) {
-        session_path = (p.dir / fs::path(s_.session_path).filename()).string();
-        if (write) put(fs::path(session_path).filename().string(), f.session_yaml);
+        const std::string name = fs::path(s_.session_path).filename().string();
+        session_path = (p.dir / name).string();
+        if (write) put(name, f.session_yaml);
         try {
           parseSession(f.session_yaml, session_path);
         } catch (const std::exception&) {
-          put(fs::path(session_path).filename().string(), f.session_yaml);  // the file the message names
-          put("config.yaml", plain.config_yaml);
-          put("robot.yaml", plain.robot_yaml);
+          put(name, f.session_yaml);  // the file the message names
+          putSetup();
           throw;
         }
       } else if (checked_session_.empty()) {

@@ -54,8 +54,7 @@ class KeyboardSource : public CommandSource {
  public:
   KeyboardSource(RawTerminal& term, const TeleopParams& p, double dt, double max_duration)
       : term_(term), keys_(p), dt_(dt), max_duration_(max_duration) {}
-  void next(double t, const Simulation& sim, TickCommand& out) override {
-    (void)sim;
+  void next(double t, const Simulation&, TickCommand& out) override {
     quit_ = RawTerminal::quitRequested() || t > max_duration_;
     for (const std::string& k : term_.keys()) {
       if (k == "escape" || k == "ctrl-c") quit_ = true;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include <LinearMath/btConvexHullComputer.h>
 
@@ -91,27 +92,16 @@ std::vector<std::vector<CollisionShape>> collisionShapes(const walker::RobotMode
 }
 
 void checkVisualMeshes(const walker::RobotModel& m, const CollisionSetup& s) {
-  std::map<std::string, std::string> read;  // file -> its error, "" when it reads
+  std::set<std::string> read;  // each file once
   for (const auto& link : m.links())
     for (const auto& g : link.visuals) {
       if (g.kind != walker::Geometry::Kind::Mesh) continue;
-      std::string error;
       try {
         const std::string path = resolveMeshPath(g.mesh, s.urdf_path, s.packages);
-        auto it = read.find(path);
-        if (it == read.end()) {
-          try {
-            loadMesh(path);
-            it = read.emplace(path, "").first;
-          } catch (const MeshError& e) {
-            it = read.emplace(path, e.what()).first;
-          }
-        }
-        error = it->second;
+        if (read.insert(path).second) loadMesh(path);
       } catch (const MeshError& e) {
-        error = e.what();
+        throw MeshError(s.urdf_path + ": link '" + link.name + "': visual mesh " + g.mesh + ": " + e.what());
       }
-      if (!error.empty()) throw MeshError(s.urdf_path + ": link '" + link.name + "': visual mesh " + g.mesh + ": " + error);
     }
 }
 

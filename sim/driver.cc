@@ -7,11 +7,12 @@
 
 namespace walksim {
 
+namespace {
+
+// The link a push acts on: the one it names, or the trunk (-1: none of that name).
 int pushLink(const PushCommand& p, const RobotDescription& robot) {
   return p.link.empty() ? robot.trunk_index : robot.model.linkIndex(p.link);
 }
-
-namespace {
 
 // The pushes of a tick handed to the simulation, in the world frame and in newtons.
 void applyPushes(Simulation& sim, const std::vector<PushCommand>& pushes) {
@@ -44,16 +45,11 @@ DriveEnd drive(Simulation& sim, CommandSource& source, Sink& sink, const DriveOp
     sink.onTick(sim, sim.step(cmd.velocity));
     if (sim.diverged()) return DriveEnd::Diverged;
     if (sim.fallen()) return DriveEnd::Fell;
-    bool behind = false;
-    if (o.real_time) {
-      const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((n + 1) * dt));
-      const auto now = Clock::now();
-      behind = now > due + std::chrono::milliseconds(100);
-      if (o.after_tick) o.after_tick(sim, behind);
-      if (now < due) std::this_thread::sleep_until(due);
-    } else if (o.after_tick) {
-      o.after_tick(sim, behind);
-    }
+    // paced: this tick's wall time is due at start + (n + 1) dt
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((n + 1) * dt));
+    const auto now = o.real_time ? Clock::now() : due;
+    if (o.after_tick) o.after_tick(sim, now > due + std::chrono::milliseconds(100));
+    if (now < due) std::this_thread::sleep_until(due);
   }
   return DriveEnd::LastTick;
 }

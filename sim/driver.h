@@ -53,7 +53,4 @@ enum class DriveEnd { LastTick, Fell, Diverged, Stopped };
 // Runs the loop; the sink's onTick sees every tick (its onEnd is the caller's to call).
 DriveEnd drive(Simulation& sim, CommandSource& source, Sink& sink, const DriveOptions& o = {});
 
-// The link index a push acts on in this robot (-1: none of that name).
-int pushLink(const PushCommand& p, const RobotDescription& robot);
-
 }  // namespace walksim

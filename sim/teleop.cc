@@ -28,15 +28,15 @@ double towards(double from, double to, double max_step) {
   return from + std::clamp(to - from, -max_step, max_step);
 }
 
+// The push keys, the same in every layout: the direction each pushes the robot towards, in its
+// heading frame [degrees counterclockwise from forward], laid out as a numeric keypad's arrows.
+int pushDirection(char c) { return c == '8' ? 0 : c == '4' ? 90 : c == '2' ? 180 : c == '6' ? 270 : -1; }
+
 }  // namespace
 
 bool knownLayout(const std::string& keys) { return keys == "ros" || keys == "wasd"; }
 
 KeyTeleop::KeyTeleop(const TeleopParams& p) : p_(p), step_{p.step_vx, p.step_vy, p.step_wz} {}
-
-// The push keys, the same in every layout: the direction each pushes the robot towards, in its
-// heading frame [degrees counterclockwise from forward], laid out as a numeric keypad's arrows.
-int pushDirection(char c) { return c == '8' ? 0 : c == '4' ? 90 : c == '2' ? 180 : c == '6' ? 270 : -1; }
 
 bool KeyTeleop::knows(std::string_view key) const {
   if (key == "up" || key == "down" || key == "left" || key == "right" || key == "space") return true;

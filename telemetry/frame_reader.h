@@ -1,6 +1,6 @@
 #pragma once
-// Frames read back from a finished run's files: each trace.csv row as the FrameState the live
-// run had at that tick (the numbers read back exactly), footsteps.csv as its footsteps.
+// Footsteps read back from a finished run's footsteps.csv (its trace's rows: TraceRows,
+// telemetry/trace_schema.h).
 #include <vector>
 
 #include "telemetry/render/frame.h"
@@ -11,9 +11,5 @@
 namespace telemetry {
 
 std::vector<FrameStep> readSteps(const CsvTable& footsteps);
-
-// A trace's rows as frames (model: the robot's, for its joints' q_ columns; null: the frames
-// have no joint positions, as open loop).
-using TraceFrames = TraceRows;
 
 }  // namespace telemetry

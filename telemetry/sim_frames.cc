@@ -58,9 +58,6 @@ void frameOf(const walksim::Simulation& sim, FrameState& f) {
   // the base as the trace has it: position and unit quaternion
   f.base_q = Eigen::Quaterniond(h.basePose().linear());
   f.base_pos = h.basePose().translation();
-  f.base = Eigen::Isometry3d::Identity();
-  f.base.linear() = f.base_q.toRotationMatrix();
-  f.base.translation() = f.base_pos;
   f.q = h.q();
 }
 

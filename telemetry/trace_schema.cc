@@ -101,6 +101,11 @@ const std::vector<TraceColumn> kSchema = {
 #undef NEXT
 #undef NEXT_FOOT
 
+// Whether the q_ columns follow column i (the last of the Measured group).
+bool jointsAfter(size_t i) {
+  return kSchema[i].group == G::Measured && (i + 1 == kSchema.size() || kSchema[i + 1].group != G::Measured);
+}
+
 }  // namespace
 
 const std::vector<TraceColumn>& traceSchema() { return kSchema; }
@@ -111,8 +116,7 @@ std::vector<std::string> traceHeader(const walker::RobotModel* model) {
     const TraceColumn& c = kSchema[i];
     if (c.group == G::Measured && !model) continue;
     h.push_back(c.name);
-    const bool last_measured = c.group == G::Measured && (i + 1 == kSchema.size() || kSchema[i + 1].group != G::Measured);
-    if (last_measured)
+    if (jointsAfter(i))
       for (int k = 0; k < model->nq(); ++k) h.push_back("q_" + model->qJoint(k).name);
   }
   return h;
@@ -123,7 +127,7 @@ void writeTraceRow(const FrameState& f, CsvWriter& w) {
     const TraceColumn& c = kSchema[i];
     if (c.group == G::Measured && !f.measured) continue;
     c.write(f, w);
-    if (c.group == G::Measured && (i + 1 == kSchema.size() || kSchema[i + 1].group != G::Measured))
+    if (jointsAfter(i))
       for (int k = 0; k < f.q.size(); ++k) w.num(f.q[k]);
   }
   w.endRow();
@@ -148,9 +152,6 @@ void TraceRows::read(size_t row, FrameState& f) const {
   if (!walk_) f.walk = f.ref;  // older traces: their walk is their ref
   f.measured = measured_;
   if (!measured_) return;
-  f.base = Eigen::Isometry3d::Identity();
-  f.base.linear() = f.base_q.toRotationMatrix();
-  f.base.translation() = f.base_pos;
   f.q.resize(static_cast<int>(q_.size()));
   for (size_t j = 0; j < q_.size(); ++j) f.q[static_cast<int>(j)] = c_.number(row, q_[j]);
 }

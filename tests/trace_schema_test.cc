@@ -72,8 +72,6 @@ FrameState randomFrame(std::mt19937_64& rng, bool measured, int next, int nq) {
   f.fallen = rng() % 2;
   f.base_pos = {r(), r(), r()};
   f.base_q = Eigen::Quaterniond(r(), r(), r(), r()).normalized();
-  f.base.linear() = f.base_q.toRotationMatrix();
-  f.base.translation() = f.base_pos;
   f.q = Eigen::VectorXd::NullaryExpr(nq, [&] { return r(); });
   return f;
 }
@@ -126,7 +124,7 @@ void expectSame(const FrameState& a, const FrameState& b) {
   EXPECT_EQ(a.fallen, b.fallen);
   EXPECT_EQ(a.base_pos, b.base_pos);
   EXPECT_EQ(a.base_q.coeffs(), b.base_q.coeffs());
-  EXPECT_EQ(a.base.matrix(), b.base.matrix());
+  EXPECT_EQ(a.base().matrix(), b.base().matrix());
   EXPECT_EQ(a.q, b.q);
 }
 

@@ -56,10 +56,17 @@ struct FrameState {
   bool fallen = false;
   Eigen::Vector3d base_pos{0, 0, 0};
   Eigen::Quaterniond base_q = Eigen::Quaterniond::Identity();  // as traced (w, x, y, z)
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();     // base_pos and base_q as a pose
   Eigen::VectorXd q;
   // timings of the last MPC sample (timings.csv; NaN where unknown)
   double qp_us = NAN, realtime_factor = NAN;
+
+  // base_pos and base_q as a pose
+  Eigen::Isometry3d base() const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = base_q.toRotationMatrix();
+    T.translation() = base_pos;
+    return T;
+  }
 };
 
 // The past of the run that a frame draws: one entry per trace row so far.

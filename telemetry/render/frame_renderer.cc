@@ -125,7 +125,7 @@ void FrameRenderer::sceneItems(const FrameState& f, const std::vector<FrameStep>
 void FrameRenderer::draw(const FrameState& f, const FrameHistory& history, const std::vector<FrameStep>& steps,
                          cv::Mat& out) {
   const auto t0 = Clock::now();
-  if (robot_ && f.q.size() == robot_->model.nq()) walker::forwardKinematics(robot_->model, f.base, f.q, *data_);
+  if (robot_ && f.q.size() == robot_->model.nq()) walker::forwardKinematics(robot_->model, f.base(), f.q, *data_);
   placeCamera(f);
   sceneItems(f, steps);
   gl_.begin();
