@@ -1,10 +1,8 @@
 add_library(walksim_app STATIC
   session.cc
-  config.cc
   run.cc
-  robot_description.cc
+  run_options.cc
   robot_info.cc
-  urdf_describe.cc
   render.cc
   outputs.cc
   terminal.cc
@@ -17,7 +15,7 @@ add_library(walksim_app STATIC
 )
 target_compile_definitions(walksim_app PUBLIC WALKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(walksim_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(walksim_app PUBLIC walker physics sim telemetry yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(walksim_app PUBLIC sim telemetry yaml-cpp nlohmann_json::nlohmann_json)
 
 add_executable(walksim main.cc)
 target_link_libraries(walksim PRIVATE walksim_app CLI11::CLI11)

@@ -2,20 +2,25 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <map>
+#include <set>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
-#include "app/config.h"
 #include "app/diff.h"
 #include "app/render.h"
 #include "app/run.h"
+#include "app/run_options.h"
 #include "app/teleop.h"
-#include "app/robot_description.h"
 #include "app/robot_info.h"
 #include "app/session.h"
 #include "app/plot_sweep.h"
 #include "app/sweep.h"
 #include "app/sweep_spec.h"
+#include "walker/mpc/input_error.h"
+#include "walker/robot/description_reader.h"
+#include "walker/robot/params_reader.h"
 
 namespace {
 
@@ -23,6 +28,7 @@ namespace {
 struct RunFlags {
   bool no_physics = false, hold = false, drive = false, no_stabilizer = false, no_foot_feedback = false,
        no_feedforward = false, no_plots = false;
+  std::string options;  // run --options FILE
 };
 
 // The robot, control and output flags `run` and `teleop` share.
@@ -57,9 +63,11 @@ void applyFlags(const RunFlags& f, walksim::RunOptions& opt) {
 CLI::App* addRun(CLI::App& app, walksim::RunOptions& opt, RunFlags& f) {
   CLI::App* run = app.add_subcommand("run", "Run a session: writes trace.csv, footsteps.csv, run.json and plots");
   run->add_option("session", opt.session_path, "Session YAML (duration and timed velocity events)")
-      ->required()
       ->check(CLI::ExistingFile);
   addSimulationFlags(run, opt, f);
+  run->add_option("--options", f.options,
+                  "Run what this file says (a run's run.json, or the options.json a sweep gives each run): its "
+                  "session, robot, config and flags; beside it only --out, --quiet and the video options");
   run->add_flag("--quiet", opt.quiet, "No progress line on stderr (it shows only on a terminal)");
   return run;
 }
@@ -92,22 +100,45 @@ void addVideoOptions(CLI::App* cmd, telemetry::VideoOptions& v, std::string& siz
   cmd->add_option("--snapshot", v.snapshots, "Write a PNG still of time T [s] (repeatable)")->take_all();
 }
 
+// The flag of each option the libraries check by name (walker::OptionError's field).
+std::string flagOf(const std::string& field) {
+  static const std::map<std::string, std::string> flags = {
+      {"video", "--video"},   {"video size", "--video-size"}, {"fps", "--fps"},         {"snapshot", "--snapshot"},
+      {"camera", "--camera"}, {"field of view", "--fov"},     {"columns", "--columns"},
+  };
+  const auto it = flags.find(field);
+  return it != flags.end() ? it->second : field;
+}
+
+// `run --options FILE`: the run FILE says, with what may be said beside it (the output folder,
+// the progress line, the video) taken from the command line.
+walksim::RunOptions fromOptionsFile(const std::string& file, const CLI::App& run, const walksim::RunOptions& given) {
+  static const std::set<std::string> beside = {"--options", "--out", "--quiet", "--video", "--video-size",
+                                               "--fps", "--camera", "--fov", "--snapshot"};
+  if (!given.session_path.empty())
+    throw std::invalid_argument("--options " + file + ": the session is the file's, not given beside it");
+  for (const CLI::Option* o : run.get_options())
+    if (o->count() > 0 && !o->get_lnames().empty() && !beside.count("--" + o->get_lnames()[0]))
+      throw std::invalid_argument("--options " + file + ": --" + o->get_lnames()[0] +
+                                  " is the file's to say (beside it only --out, --quiet and the video options)");
+  walksim::RunOptions o = walksim::loadRunOptions(file);
+  if (!given.out_dir.empty()) o.out_dir = given.out_dir;
+  o.quiet = given.quiet;
+  o.video = given.video;
+  return o;
+}
+
 // Runs the chosen command; bad input becomes exit code 2 with the message naming where.
 int dispatch(const std::function<int()>& command) {
   using namespace walksim;
   try {
     return command();
-  } catch (const SessionError& e) {
-    std::fprintf(stderr, "walksim: session error: %s\n", e.what());
+  } catch (const walker::OptionError& e) {  // a library's option, said as its flag
+    std::fprintf(stderr, "walksim: %s%s: %s\n", flagOf(e.field).c_str(), e.value.empty() ? "" : (" " + e.value).c_str(),
+                 e.expected.c_str());
     return kExitBadInput;
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "walksim: config error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const SweepError& e) {
-    std::fprintf(stderr, "walksim: sweep error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const walker::RobotModelError& e) {
-    std::fprintf(stderr, "walksim: robot error: %s\n", e.what());
+  } catch (const walker::InputError& e) {
+    std::fprintf(stderr, "walksim: %s%s%s\n", e.kind(), *e.kind() ? ": " : "", e.what());
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "walksim: %s\n", e.what());
@@ -208,7 +239,8 @@ int main(int argc, char** argv) {
   walksim::DiffCommand dc;
   RunFlags f, tf;
   std::string run_size = "1280x720", render_size = "1280x720", teleop_size = "1280x720", plot_dir;
-  addVideoOptions(addRun(app, opt, f), opt.video, run_size);
+  CLI::App* run_cmd = addRun(app, opt, f);
+  addVideoOptions(run_cmd, opt.video, run_size);
   CLI::App* teleop = addTeleop(app, topt, tf);
   addVideoOptions(teleop, topt.run.video, teleop_size);
   CLI::App* render = app.add_subcommand("render", "Re-render a finished run's video and stills from its files");
@@ -265,6 +297,8 @@ int main(int argc, char** argv) {
     });
   applyFlags(f, opt);
   return dispatch([&] {
+    if (!f.options.empty()) opt = fromOptionsFile(f.options, *run_cmd, opt);
+    else if (opt.session_path.empty()) throw std::invalid_argument("run: a session file (or --options FILE) is required");
     telemetry::parseVideoSize(run_size, opt.video.view.width, opt.video.view.height);
     return walksim::runSession(opt);
   });

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "telemetry/run_summary.h"
 #include "telemetry/figures.h"
 #include "telemetry/frame_reader.h"

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/robot_description.h"
-#include "app/urdf_describe.h"
+#include "walker/robot/description_reader.h"
+#include "walker/robot/description_writer.h"
 
 namespace walksim {
 namespace {
@@ -64,7 +64,7 @@ int robotInfo(const std::string& path, bool describe) {
   std::printf("\ncollides with the ground as (links not named: nothing):\n");
   for (size_t l = 0; l < r.physics.shapes.size(); ++l)
     if (!r.physics.shapes[l].empty())
-      std::printf("  %-20s %s\n", m.links()[l].name.c_str(), physics::describe(r.physics.shapes[l]).c_str());
+      std::printf("  %-20s %s\n", m.links()[l].name.c_str(), walker::describe(r.physics.shapes[l]).c_str());
   for (const auto& j : m.joints())
     if (!j.mimic_of.empty())
       std::printf("mimic joint %s: follows %s in the URDF; held at %.4g (not actuated)\n", j.name.c_str(),

@@ -1,5 +1,7 @@
 #include "app/run.h"
 
+#include "app/run_options.h"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -15,8 +17,8 @@
 #include <set>
 #include <vector>
 
-#include "app/config.h"
-#include "app/robot_description.h"
+#include "walker/robot/params_reader.h"
+#include "walker/robot/description_reader.h"
 #include "app/outputs.h"
 #include "app/signals.h"
 #include "sim/driver.h"
@@ -33,6 +35,7 @@ struct RunInputs {
   int64_t every = 1;                        // control ticks per trace row
   std::filesystem::path out;
   std::vector<std::string> warnings;        // readWalkerSetup's
+  nlohmann::json sources;                   // readWalkerSetup's
 };
 
 }  // namespace
@@ -56,6 +59,7 @@ RunInputs readInputs(const RunOptions& opt) {
   in.params = setup.params;
   in.robot = std::move(setup.robot);
   in.warnings = setup.warnings;
+  in.sources = setup.sources;
   if (in.robot)
     for (const auto& e : in.session.events)
       if (e.kind == SessionEvent::Kind::Push && !e.link.empty() && in.robot->model.linkIndex(e.link) < 0)
@@ -107,6 +111,14 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
                         " s in physics (the control tick is the physics step), got " + std::to_string(w.params.control_dt));
   }
   walker::validate(w.params);
+  const nlohmann::json defaults = toJson(walker::WalkerParams{}), resolved = toJson(w.params);
+  for (const auto& [name, value] : resolved.items()) {
+    std::string from = "default";
+    if (keys.count(name)) from = "config " + opt.config_path;
+    else if (robot_keys.count(name)) from = "robot " + w.robot->path + " (walker:)";
+    else if (w.robot && value != defaults[name]) from = "robot " + w.robot->path + " (adapted to it)";
+    w.sources[name] = from;
+  }
   return w;
 }
 
@@ -126,7 +138,10 @@ int runSession(const RunOptions& opt) {
   OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
   for (const auto& w : in.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
-  Outputs out(oo, sim, {{"session", toJson(in.session)}, {"params", toJson(in.params)}, {"warnings", in.warnings}}, started);
+  Outputs out(oo, sim,
+              {{"session", toJson(in.session)}, {"params", toJson(in.params)}, {"params_source", in.sources},
+               {"warnings", in.warnings}, {"run_options", toJson(opt)}},
+              started);
 
   // the session's commands and pushes, one tick at a time, until its end, a fall, a non-finite
   // state or a stop signal

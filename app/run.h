@@ -10,12 +10,14 @@
 #include <filesystem>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "app/exit_codes.h"
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "app/session.h"
 #include "sim/simulation.h"
 #include "telemetry/video.h"
-#include "walker/params.h"
+#include "walker/mpc/params.h"
 
 namespace walksim {
 
@@ -44,6 +46,9 @@ struct WalkerSetup {
   walker::WalkerParams params;
   std::unique_ptr<RobotDescription> robot;
   std::vector<std::string> warnings;  // where a default stood in for what the robot did not say
+  // where each parameter's value came from, by name: "default", "config FILE", "robot FILE
+  // (walker:)" or "robot FILE (adapted to it)"; in run.json as params_source
+  nlohmann::json sources;
 };
 WalkerSetup readWalkerSetup(const RunOptions& opt);
 // Control ticks per trace row at `rate` rows per second; std::invalid_argument unless a divisor.

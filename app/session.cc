@@ -8,7 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "walker/params.h"
+#include "walker/mpc/params.h"
 
 namespace walksim {
 namespace {
@@ -18,7 +18,7 @@ constexpr size_t kMaxSessionEvents = 1000000;
 
 [[noreturn]] void fail(const std::string& path, const YAML::Node& n, const std::string& msg) {
   const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
-  throw SessionError(path + ":" + std::to_string(line) + ": " + msg);
+  throw SessionError(path, line, msg);
 }
 
 double number(const std::string& path, const YAML::Node& n, const std::string& what) {

@@ -18,13 +18,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "walker/mpc/input_error.h"
 #include "sim/teleop.h"
-#include "walker/types.h"
+#include "walker/mpc/types.h"
 
 namespace walksim {
 
-struct SessionError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct SessionError : walker::InputError {  // bad input (walker/mpc/input_error.h): exit 2
+  using walker::InputError::InputError;
+  const char* kind() const noexcept override { return "session error"; }
 };
 
 struct SessionEvent {

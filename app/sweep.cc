@@ -1,5 +1,7 @@
 #include "app/sweep.h"
 
+#include "app/run_options.h"
+
 #include <fcntl.h>
 #include <sched.h>
 #include <sys/prctl.h>
@@ -192,6 +194,7 @@ RunOptions runOptions(const SweepSpec& s, const fs::path& dir, const std::string
   o.foot_feedback = s.foot_feedback;
   o.feedforward = s.feedforward;
   o.trace_rate = s.trace_rate;
+  o.plots = s.plots;
   return o;
 }
 
@@ -218,7 +221,10 @@ class Preparer {
   PreparedRun prepare(const SweepRun& r) {
     PreparedRun p = inputs(r, true);
     std::string cmd;
-    for (const auto& a : p.argv) cmd += (cmd.empty() ? "" : " ") + quote(a);
+    for (const auto& a : p.argv) {
+      if (!cmd.empty()) cmd += ' ';
+      cmd += quote(a);
+    }
     writeFile(p.dir / "command.sh", "#!/bin/sh\n# this run alone\nexec " + cmd + "\n");
     return p;
   }
@@ -305,15 +311,10 @@ class Preparer {
       std::snprintf(buf, sizeof buf, "%.10g", *f.push_time);
       p.push_time = buf;
     }
+    // the run as a file: the child reads it whole (walksim run --options), as a user can
     const RunOptions o = runOptions(s_, p.dir, session_path, f);
-    p.argv = {exe_, "run", o.session_path, "--out", o.out_dir, "--quiet", "--trace-rate", num(o.trace_rate)};
-    if (!s_.plots) p.argv.push_back("--no-plots");
-    if (!s_.physics) p.argv.push_back("--no-physics");
-    if (!o.config_path.empty()) p.argv.insert(p.argv.end(), {"--config", o.config_path});
-    if (!o.robot_path.empty()) p.argv.insert(p.argv.end(), {"--robot", o.robot_path});
-    if (!s_.stabilizer) p.argv.push_back("--no-stabilizer");
-    if (!s_.foot_feedback) p.argv.push_back("--no-foot-feedback");
-    if (!s_.feedforward) p.argv.push_back("--no-feedforward");
+    if (write) put("options.json", toJson(o).dump(2) + "\n");
+    p.argv = {exe_, "run", "--options", (p.dir / "options.json").string(), "--out", o.out_dir, "--quiet"};
     return p;
   }
 
@@ -541,6 +542,24 @@ OpenSweep openSweep(const SweepOptions& o) {
   return w;
 }
 
+// A finished run's row of results.csv: its id, its values, its push's time, what its files say
+// (only its exit code where they cannot be read, said in `errors`).
+std::string resultRow(const SweepSpec& spec, const PreparedRun& p, int code, std::vector<std::string>& errors) {
+  std::vector<std::string> row = {p.run.id};
+  row.insert(row.end(), p.run.values.begin(), p.run.values.end());
+  if (spec.push.used) row.push_back(p.push_time);
+  std::vector<std::string> res;
+  try {
+    res = runResults(p.dir.string(), code);
+  } catch (const std::exception& e) {
+    res = std::vector<std::string>(kSweepResultColumns.size());
+    res[0] = std::to_string(code);
+    errors.push_back("run " + p.run.id + ": its files: " + e.what());
+  }
+  row.insert(row.end(), res.begin(), res.end());
+  return join(row);
+}
+
 }  // namespace
 
 int runSweep(const SweepOptions& o) {
@@ -596,21 +615,10 @@ int runSweep(const SweepOptions& o) {
     running.erase(it);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (code == kExitInterrupted + SIGINT || code == kExitInterrupted + SIGTERM) continue;  // not finished: run again
-    std::vector<std::string> row = {p.run.id};
-    row.insert(row.end(), p.run.values.begin(), p.run.values.end());
-    if (spec.push.used) row.push_back(p.push_time);
-    std::vector<std::string> res;
-    try {
-      res = runResults(p.dir.string(), code);
-    } catch (const std::exception& e) {
-      res = std::vector<std::string>(kSweepResultColumns.size());
-      res[0] = std::to_string(code);
-      errors.push_back("run " + p.run.id + ": its files: " + e.what());
-    }
-    row.insert(row.end(), res.begin(), res.end());
-    std::fprintf(out, "%s\n", join(row).c_str());
+    const std::string row = resultRow(spec, p, code, errors);
+    std::fprintf(out, "%s\n", row.c_str());
     std::fflush(out);
-    done.emplace(p.run.id, join(row));
+    done.emplace(p.run.id, row);
     if (failedRun(code))
       errors.push_back("run " + p.run.id + " exited " + std::to_string(code) + " (" + (p.dir / "log.txt").string() + ")");
     progress.finished(code);

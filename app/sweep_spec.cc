@@ -8,14 +8,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 
 namespace walksim {
 namespace fs = std::filesystem;
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const YAML::Node& n, const std::string& what) {
-  throw SweepError(path + ":" + std::to_string(n.Mark().line + 1) + ": " + what);
+  throw SweepError(path, n.Mark().line + 1, what);
 }
 
 double number(const std::string& path, const YAML::Node& n, const std::string& field) {
@@ -220,6 +220,66 @@ std::string whereOf(const SweepSpec& s, const std::string& name, const std::stri
   return s.path + ": " + name + " = " + value + " (run " + r.id + ")";
 }
 
+// A push.* axis's value into `push`.
+void setPushField(SweepPush& push, const std::string& rest, const std::string& value, const std::string& where) {
+  double v = 0;
+  try {
+    size_t used = 0;
+    v = std::stod(value, &used);
+    if (used != value.size() || !std::isfinite(v)) throw std::invalid_argument(value);
+  } catch (const std::exception&) {
+    throw SweepError(where + ": expected a finite number");
+  }
+  if (rest == "impulse") push.impulse = v, push.by_impulse = true;
+  if (rest == "force") push.force = v, push.by_impulse = false;
+  if (rest == "direction") push.direction = v;
+  if (rest == "duration") push.duration = v;
+  if (rest == "time") push.time = v, push.step = 0;
+  if (rest == "phase") push.phase = v;
+  if (rest == "step") {
+    if (v != std::floor(v) || v < 2) throw SweepError(where + ": expected a footstep index (2 or more: 0, 1 are the initial stances)");
+    push.step = static_cast<int>(v);
+  }
+  if (!(push.duration > 0)) throw SweepError(where + ": push duration: expected a positive number of seconds");
+  if (!(push.phase >= 0 && push.phase <= 1)) throw SweepError(where + ": push phase: expected 0 to 1 of the single support");
+}
+
+// The run's push, as an event of its session; returns its time. A push given by footstep comes
+// at that phase of the footstep's single support, as the run without its push made it.
+double addPush(YAML::Node& session, const SweepPush& push, const std::vector<std::pair<double, double>>* step_times,
+               const SweepSpec& s, const SweepRun& r) {
+  double t = push.time;
+  if (push.step > 0) {
+    if (!step_times) throw SweepError(s.path + ": push.step needs the footsteps of the unpushed run");
+    if (static_cast<size_t>(push.step) >= step_times->size())
+      throw SweepError(whereOf(s, "push.step", std::to_string(push.step), r) + ": the run without its push makes only " +
+                       std::to_string(step_times->size()) + " footsteps (indices 0 to " +
+                       std::to_string(static_cast<int>(step_times->size()) - 1) + ")");
+    const auto [lo, td] = (*step_times)[push.step];
+    t = lo + push.phase * std::max(0.0, td - lo - push.duration);
+  }
+  const double force = push.by_impulse ? push.impulse / push.duration : push.force;
+  const double a = push.direction * M_PI / 180.0;
+  // ten digits: a push of 50 N at 90 degrees is [0, 50, 0], not [3.06e-15, 50, 0]
+  auto tidy = [](double v) { return formatNumber(std::abs(v) < 1e-9 ? 0.0 : v); };
+  YAML::Node ev(YAML::NodeType::Map), p(YAML::NodeType::Map), fv(YAML::NodeType::Sequence);
+  fv.push_back(tidy(force * std::cos(a)));
+  fv.push_back(tidy(force * std::sin(a)));
+  fv.push_back("0");
+  fv.SetStyle(YAML::EmitterStyle::Flow);
+  p["force"] = fv;
+  p["duration"] = tidy(push.duration);
+  if (!push.link.empty()) p["link"] = push.link;
+  p.SetStyle(YAML::EmitterStyle::Flow);
+  ev["t"] = tidy(t);
+  ev["push"] = p;
+  ev.SetStyle(YAML::EmitterStyle::Flow);
+  t = std::stod(tidy(t));
+  if (!session["events"]) session["events"] = YAML::Node(YAML::NodeType::Sequence);
+  session["events"].push_back(ev);
+  return t;
+}
+
 RunFiles filesOf(const SweepSpec& s, const SweepRun& r, bool with_push,
                  const std::vector<std::pair<double, double>>* step_times) {
   RunFiles f;
@@ -253,59 +313,11 @@ RunFiles filesOf(const SweepSpec& s, const SweepRun& r, bool with_push,
       }
       setField(robot, rest, value, where);
     } else {  // push
-      double v = 0;
-      try {
-        size_t used = 0;
-        v = std::stod(value, &used);
-        if (used != value.size() || !std::isfinite(v)) throw std::invalid_argument(value);
-      } catch (const std::exception&) {
-        throw SweepError(where + ": expected a finite number");
-      }
-      if (rest == "impulse") push.impulse = v, push.by_impulse = true;
-      if (rest == "force") push.force = v, push.by_impulse = false;
-      if (rest == "direction") push.direction = v;
-      if (rest == "duration") push.duration = v;
-      if (rest == "time") push.time = v, push.step = 0;
-      if (rest == "phase") push.phase = v;
-      if (rest == "step") {
-        if (v != std::floor(v) || v < 2) throw SweepError(where + ": expected a footstep index (2 or more: 0, 1 are the initial stances)");
-        push.step = static_cast<int>(v);
-      }
-      if (!(push.duration > 0)) throw SweepError(where + ": push duration: expected a positive number of seconds");
-      if (!(push.phase >= 0 && push.phase <= 1)) throw SweepError(where + ": push phase: expected 0 to 1 of the single support");
+      setPushField(push, rest, value, where);
     }
   }
   if (with_push && push.used) {
-    double t = push.time;
-    if (push.step > 0) {
-      if (!step_times) throw SweepError(s.path + ": push.step needs the footsteps of the unpushed run");
-      if (static_cast<size_t>(push.step) >= step_times->size())
-        throw SweepError(whereOf(s, "push.step", std::to_string(push.step), r) + ": the run without its push makes only " +
-                         std::to_string(step_times->size()) + " footsteps (indices 0 to " +
-                         std::to_string(static_cast<int>(step_times->size()) - 1) + ")");
-      const auto [lo, td] = (*step_times)[push.step];
-      t = lo + push.phase * std::max(0.0, td - lo - push.duration);
-    }
-    const double force = push.by_impulse ? push.impulse / push.duration : push.force;
-    const double a = push.direction * M_PI / 180.0;
-    // ten digits: a push of 50 N at 90 degrees is [0, 50, 0], not [3.06e-15, 50, 0]
-    auto tidy = [](double v) { return formatNumber(std::abs(v) < 1e-9 ? 0.0 : v); };
-    YAML::Node ev(YAML::NodeType::Map), p(YAML::NodeType::Map), fv(YAML::NodeType::Sequence);
-    fv.push_back(tidy(force * std::cos(a)));
-    fv.push_back(tidy(force * std::sin(a)));
-    fv.push_back("0");
-    fv.SetStyle(YAML::EmitterStyle::Flow);
-    p["force"] = fv;
-    p["duration"] = tidy(push.duration);
-    if (!push.link.empty()) p["link"] = push.link;
-    p.SetStyle(YAML::EmitterStyle::Flow);
-    ev["t"] = tidy(t);
-    ev["push"] = p;
-    ev.SetStyle(YAML::EmitterStyle::Flow);
-    t = std::stod(tidy(t));
-    if (!session["events"]) session["events"] = YAML::Node(YAML::NodeType::Sequence);
-    session["events"].push_back(ev);
-    f.push_time = t;
+    f.push_time = addPush(session, push, step_times, s, r);
     session_changed = true;
   }
   if (session_changed) f.session_yaml = emit(session);
@@ -323,6 +335,79 @@ SweepSpec loadSweepSpec(const std::string& path) {
   ss << in.rdbuf();
   return parseSweepSpec(ss.str(), path);
 }
+
+namespace {
+
+// sample: {count: N, seed: S}
+void readSample(const std::string& path, const YAML::Node& v, SweepSpec& s) {
+  if (!v.IsMap() || !v["count"]) fail(path, v, "sample: expected {count: N, seed: S}");
+  for (const auto& f : v)
+    if (f.first.as<std::string>() != "count" && f.first.as<std::string>() != "seed")
+      fail(path, f.first, "sample: unknown key '" + f.first.as<std::string>() + "' (expected count, seed)");
+  const double c = number(path, v["count"], "sample count");
+  if (!(c >= 1 && c <= kMaxSweepRuns && c == std::floor(c)))
+    fail(path, v["count"], "sample count: expected 1 to " + std::to_string(kMaxSweepRuns) + " (the most runs a sweep holds)");
+  s.samples = static_cast<int>(c);
+  if (v["seed"]) {
+    const double seed = number(path, v["seed"], "sample seed");
+    if (!(seed >= 0 && seed == std::floor(seed) && seed < 9e15)) fail(path, v["seed"], "sample seed: expected a whole number >= 0");
+    s.seed = static_cast<uint64_t>(seed);
+  }
+}
+
+// The push section's numbers as fixed push.* values, through the same checks as the axes'.
+void readPushNumbers(const std::string& path, const YAML::Node& root, SweepSpec& s) {
+  const YAML::Node p = root["push"];
+  std::vector<std::pair<std::string, std::string>> given;
+  if (p)
+    for (const auto& kv : p)
+      if (kv.first.as<std::string>() != "link")
+        given.emplace_back("push." + kv.first.as<std::string>(), cell(path, kv.second, "push." + kv.first.as<std::string>()));
+  s.fixed.insert(s.fixed.begin(), given.begin(), given.end());
+  bool timed = false;
+  for (const auto& [name, value] : s.fixed) timed = timed || name == "push.time" || name == "push.step";
+  for (const auto& a : s.axes) timed = timed || a.name == "push.time" || a.name == "push.step";
+  if (!timed) fail(path, p ? p : root, "push: expected its time (push.time) or its footstep (push.step, with push.phase)");
+}
+
+// What the spec's parts say together: the axes, the push, the grid's size, physics.
+void checkWhole(const std::string& path, const YAML::Node& root, SweepSpec& s) {
+  if (s.session_path.empty()) fail(path, root, "missing 'session' (the base session's file)");
+  if (s.axes.empty()) fail(path, root, "missing 'axes' (what to vary)");
+  bool push_named = false;
+  for (const auto& a : s.axes) {
+    push_named = push_named || a.name.rfind("push.", 0) == 0;
+    if (a.range && s.samples == 0)
+      throw SweepError(path + ":" + std::to_string(a.line) + ": axis " + a.name +
+                       ": a range without step or count is for random samples (sample: {count: N})");
+    for (const auto& b : s.axes)
+      if (&a != &b && a.name == b.name) throw SweepError(path + ":" + std::to_string(b.line) + ": axis " + a.name + " twice");
+  }
+  for (const auto& [name, value] : s.fixed) push_named = push_named || name.rfind("push.", 0) == 0;
+  if (push_named) s.push.used = true;
+  if (s.push.used) readPushNumbers(path, root, s);
+  if (!s.physics && s.push.used) fail(path, root, "push: pushes act on the physics only (physics: false)");
+  if (s.samples == 0) {
+    size_t total = 1;
+    for (const auto& a : s.axes) {
+      total *= a.values.size();
+      if (total > kMaxSweepRuns)
+        throw SweepError(path + ":" + std::to_string(a.line) + ": more than " + std::to_string(kMaxSweepRuns) +
+                         " runs in the grid, the most a sweep holds: fewer values, sample it (sample: {count: N}), "
+                         "or split it into sweeps");
+    }
+  }
+  if (!s.physics) {  // open loop the walker plans for its config alone: a robot would change nothing
+    const std::string why = ": the robot acts in physics only (physics: false plans from the config alone)";
+    if (root["robot"]) fail(path, root["robot"], "robot" + why);
+    for (const auto& a : s.axes)
+      if (a.name.rfind("robot.", 0) == 0) throw SweepError(path + ":" + std::to_string(a.line) + ": axis " + a.name + why);
+    for (const auto& [name, value] : s.fixed)
+      if (name.rfind("robot.", 0) == 0) fail(path, root["fixed"], "fixed " + name + why);
+  }
+}
+
+}  // namespace
 
 SweepSpec parseSweepSpec(const std::string& text, const std::string& path) {
   YAML::Node root;
@@ -359,69 +444,13 @@ SweepSpec parseSweepSpec(const std::string& text, const std::string& path) {
       if (!v.IsSequence() || v.size() == 0) fail(path, v, "axes: expected a list of axes");
       for (const auto& a : v) s.axes.push_back(readAxis(path, a));
     } else if (k == "sample") {
-      if (!v.IsMap() || !v["count"]) fail(path, v, "sample: expected {count: N, seed: S}");
-      for (const auto& f : v)
-        if (f.first.as<std::string>() != "count" && f.first.as<std::string>() != "seed")
-          fail(path, f.first, "sample: unknown key '" + f.first.as<std::string>() + "' (expected count, seed)");
-      const double c = number(path, v["count"], "sample count");
-      if (!(c >= 1 && c <= kMaxSweepRuns && c == std::floor(c)))
-        fail(path, v["count"], "sample count: expected 1 to " + std::to_string(kMaxSweepRuns) + " (the most runs a sweep holds)");
-      s.samples = static_cast<int>(c);
-      if (v["seed"]) {
-        const double seed = number(path, v["seed"], "sample seed");
-        if (!(seed >= 0 && seed == std::floor(seed) && seed < 9e15)) fail(path, v["seed"], "sample seed: expected a whole number >= 0");
-        s.seed = static_cast<uint64_t>(seed);
-      }
+      readSample(path, v, s);
     } else {
       fail(path, kv.first, "unknown key '" + k + "' (expected session, robot, config, physics, stabilizer, foot_feedback, "
                            "feedforward, plots, trace_rate, push, fixed, axes, sample)");
     }
   }
-  if (s.session_path.empty()) fail(path, root, "missing 'session' (the base session's file)");
-  if (s.axes.empty()) fail(path, root, "missing 'axes' (what to vary)");
-  bool push_named = false;
-  for (const auto& a : s.axes) {
-    push_named = push_named || a.name.rfind("push.", 0) == 0;
-    if (a.range && s.samples == 0)
-      throw SweepError(path + ":" + std::to_string(a.line) + ": axis " + a.name +
-                       ": a range without step or count is for random samples (sample: {count: N})");
-    for (const auto& b : s.axes)
-      if (&a != &b && a.name == b.name) throw SweepError(path + ":" + std::to_string(b.line) + ": axis " + a.name + " twice");
-  }
-  for (const auto& [name, value] : s.fixed) push_named = push_named || name.rfind("push.", 0) == 0;
-  if (push_named) s.push.used = true;
-  if (s.push.used) {  // the push section's numbers, through the same checks as the axes'
-    const YAML::Node p = root["push"];
-    std::vector<std::pair<std::string, std::string>> given;
-    if (p)
-      for (const auto& kv : p)
-        if (kv.first.as<std::string>() != "link")
-          given.emplace_back("push." + kv.first.as<std::string>(), cell(path, kv.second, "push." + kv.first.as<std::string>()));
-    s.fixed.insert(s.fixed.begin(), given.begin(), given.end());
-    bool timed = false;
-    for (const auto& [name, value] : s.fixed) timed = timed || name == "push.time" || name == "push.step";
-    for (const auto& a : s.axes) timed = timed || a.name == "push.time" || a.name == "push.step";
-    if (!timed) fail(path, p ? p : root, "push: expected its time (push.time) or its footstep (push.step, with push.phase)");
-  }
-  if (!s.physics && s.push.used) fail(path, root, "push: pushes act on the physics only (physics: false)");
-  if (s.samples == 0) {
-    size_t total = 1;
-    for (const auto& a : s.axes) {
-      total *= a.values.size();
-      if (total > kMaxSweepRuns)
-        throw SweepError(path + ":" + std::to_string(a.line) + ": more than " + std::to_string(kMaxSweepRuns) +
-                         " runs in the grid, the most a sweep holds: fewer values, sample it (sample: {count: N}), "
-                         "or split it into sweeps");
-    }
-  }
-  if (!s.physics) {  // open loop the walker plans for its config alone: a robot would change nothing
-    const std::string why = ": the robot acts in physics only (physics: false plans from the config alone)";
-    if (root["robot"]) fail(path, root["robot"], "robot" + why);
-    for (const auto& a : s.axes)
-      if (a.name.rfind("robot.", 0) == 0) throw SweepError(path + ":" + std::to_string(a.line) + ": axis " + a.name + why);
-    for (const auto& [name, value] : s.fixed)
-      if (name.rfind("robot.", 0) == 0) fail(path, root["fixed"], "fixed " + name + why);
-  }
+  checkWhole(path, root, s);
   return s;
 }
 

@@ -15,7 +15,7 @@
 //     - {name: walker.alpha, values: [0.5, 1, 2]}
 //   sample: {count: 50, seed: 1}                   # optional: random samples, not the grid
 //
-// Axis names: walker.<parameter> (walker/params.h), robot.<a.b.c> (a field of the robot
+// Axis names: walker.<parameter> (walker/mpc/params.h), robot.<a.b.c> (a field of the robot
 // description), session.<a.0.b> (a field of the session: map keys and list indices, e.g.
 // session.events.0.set.vx), push.<impulse|force|direction|duration|time|phase|step>.
 // Bad input throws SweepError naming the file, line and field.
@@ -25,10 +25,13 @@
 #include <string>
 #include <vector>
 
+#include "walker/mpc/input_error.h"
+
 namespace walksim {
 
-struct SweepError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct SweepError : walker::InputError {  // bad input (walker/mpc/input_error.h): exit 2
+  using walker::InputError::InputError;
+  const char* kind() const noexcept override { return "sweep error"; }
 };
 
 struct SweepAxis {

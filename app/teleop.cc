@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/config.h"
+#include "walker/robot/params_reader.h"
 #include "app/outputs.h"
 #include "app/terminal.h"
 #include "sim/driver.h"
@@ -114,7 +114,7 @@ int runTeleop(TeleopOptions opt) {
   Session none;
   none.name = "teleop";
   none.teleop = opt.keys;
-  Outputs out(oo, sim, {{"session", toJson(none)}, {"params", toJson(setup.params)}, {"warnings", setup.warnings}}, started);
+  Outputs out(oo, sim, {{"session", toJson(none)}, {"params", toJson(setup.params)}, {"params_source", setup.sources}, {"warnings", setup.warnings}}, started);
   std::unique_ptr<telemetry::LiveWindowSink> live;
   if (opt.live) out.sinks().add(*(live = std::make_unique<telemetry::LiveWindowSink>(opt.run.video.view, opt.run.video.fps, sim, every)));
 

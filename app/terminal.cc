@@ -45,7 +45,7 @@ void RawTerminal::message(const std::string& text) {
     else if (c != '\r') lines += c;
   if (!lines.empty() && lines.back() != '\n') lines += out_ == Output::Plain ? "\n" : "\r\n";
   if (out_ == Output::Ansi && shown_ > 0) lines = "\r\033[K" + lines;
-  if (out_ == Output::Dumb && shown_ > 0) lines = "\r" + std::string(shown_, ' ') + "\r" + lines;
+  if (out_ == Output::Dumb && shown_ > 0) lines.insert(0, std::string("\r").append(shown_, ' ').append("\r"));
   shown_ = 0;
   write(lines);
 }

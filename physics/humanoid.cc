@@ -184,7 +184,25 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     : m_(m), p_(p), w_impl_(std::make_unique<Impl>()), data_(m) {
   feet_link_[0] = feet[0];
   feet_link_[1] = feet[1];
+  addBody();
+  addColliders();
+  addGround();
+  const Legs legs = setInitialState(base, q0);
+  setServoGains(q0, legs);
+  addLegDampers(legs);
+  btAlignedObjectArray<btQuaternion> wq;
+  btAlignedObjectArray<btVector3> wv;
+  mb_->forwardKinematics(wq, wv);
+  mb_->updateCollisionObjectWorldTransforms(wq, wv);
+  readState();
+}
+
+// The multibody: a floating base and a link per joint, the URDF's joint limits, the world's
+// gravity and solver.
+void Humanoid::addBody() {
   auto& W = *w_impl_;
+  const walker::RobotModel& m = m_;
+  const PhysicsParams& p = p_;
   const auto& links = m.links();
   const int nl = static_cast<int>(links.size()) - 1;
   auto inertia = [&](const walker::RobotLink& l) {
@@ -233,23 +251,29 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   // Coulomb friction in both tangent directions (Bullet's default has one, along the
   // sliding velocity, which lets a sole slip sideways and spin)
   W.world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+}
 
-  // collision shapes (physics/collision_shapes.h), in each link's CoM frame
-  shapes_ = p.shapes.empty() ? physics::collisionShapes(m, p.collision, feet) : p.shapes;
+// What each link collides as (walker/robot/collision_shapes.h), in each link's CoM frame.
+void Humanoid::addColliders() {
+  auto& W = *w_impl_;
+  const PhysicsParams& p = p_;
+  const auto& links = m_.links();
+  const int nl = static_cast<int>(links.size()) - 1;
+  shapes_ = p.shapes.empty() ? walker::collisionShapes(m_, p.collision, feet_link_) : p.shapes;
   for (int k = 0; k <= nl; ++k) {
     if (shapes_[k].empty()) continue;
     auto compound = std::make_unique<btCompoundShape>();
     Eigen::Isometry3d com_inv = Eigen::Isometry3d::Identity();
     com_inv.translation() = -links[k].com;
-    for (const CollisionShape& g : shapes_[k]) {
+    for (const walker::CollisionShape& g : shapes_[k]) {
       std::unique_ptr<btCollisionShape> s;
       switch (g.kind) {
-        case CollisionShape::Kind::Box: s = std::make_unique<btBoxShape>(bt(g.size / 2)); break;
-        case CollisionShape::Kind::Sphere: s = std::make_unique<btSphereShape>(g.size.x()); break;
-        case CollisionShape::Kind::Cylinder:
+        case walker::CollisionShape::Kind::Box: s = std::make_unique<btBoxShape>(bt(g.size / 2)); break;
+        case walker::CollisionShape::Kind::Sphere: s = std::make_unique<btSphereShape>(g.size.x()); break;
+        case walker::CollisionShape::Kind::Cylinder:
           s = std::make_unique<btCylinderShapeZ>(btVector3(g.size.x(), g.size.y(), g.size.z() / 2));
           break;
-        case CollisionShape::Kind::ConvexHull: {
+        case walker::CollisionShape::Kind::ConvexHull: {
           auto hull = std::make_unique<btConvexHullShape>();
           for (const Eigen::Vector3d& v : g.points) hull->addPoint(bt(v), false);
           hull->recalcLocalAabb();
@@ -274,12 +298,24 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     else mb_->getLink(k - 1).m_collider = col.get();
     W.colliders.push_back(std::move(col));
   }
+}
+
+// The ground: a plane at z = 0 with the soles' friction.
+void Humanoid::addGround() {
+  auto& W = *w_impl_;
+  const PhysicsParams& p = p_;
   btRigidBody::btRigidBodyConstructionInfo gi(0.0, nullptr, &W.plane);
   W.ground = std::make_unique<btRigidBody>(gi);
   W.ground->setFriction(p.friction);
   W.ground->setSpinningFriction(p.spinning_friction > 0 ? 1.0 : 0.0);  // combined: the product
   W.world.addRigidBody(W.ground.get(), btBroadphaseProxy::StaticFilter, btBroadphaseProxy::AllFilter);
+}
 
+// The robot at rest at `base` and `q0`, the servo holding it there; which joints are the legs'.
+Humanoid::Legs Humanoid::setInitialState(const Eigen::Isometry3d& base, const Eigen::VectorXd& q0) {
+  const walker::RobotModel& m = m_;
+  const PhysicsParams& p = p_;
+  const auto& links = m.links();
   // initial state
   Eigen::Isometry3d com0 = Eigen::Isometry3d::Identity();
   com0.translation() = links[0].com;
@@ -293,20 +329,28 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   tauff_ = Eigen::VectorXd::Zero(nq);
   kp_.resize(nq);
   kd_.resize(nq);
-  std::vector<bool> leg(nq, false);  // on the chain from the base to a foot
-  std::vector<int> legs[2];          // the q indices of each foot's chain
+  Legs L;
+  L.leg.assign(nq, false);
   for (int k = 0; k < nq; ++k) {
     const walker::RobotJoint& j = m.qJoint(k);
     mb_->setJointPos(j.child - 1, q0[k]);
     for (int f = 0; f < 2; ++f)
-      for (int l = feet[f]; l > 0; l = m.parentLink(l))
+      for (int l = feet_link_[f]; l > 0; l = m.parentLink(l))
         if (l == j.child) {
-          leg[k] = true;
-          legs[f].push_back(k);
+          L.leg[k] = true;
+          L.chain[f].push_back(k);
         }
-    kp_[k] = leg[k] ? p.kp_leg : p.kp_other;
-    kd_[k] = leg[k] ? p.kd_leg : p.kd_other;
+    kp_[k] = L.leg[k] ? p.kp_leg : p.kp_other;
+    kd_[k] = L.leg[k] ? p.kd_leg : p.kd_other;
   }
+  return L;
+}
+
+void Humanoid::setServoGains(const Eigen::VectorXd& q0, const Legs& legs) {
+  const walker::RobotModel& m = m_;
+  const PhysicsParams& p = p_;
+  const int nq = m.nq();
+  const std::vector<bool>& leg = legs.leg;
   // The explicit PD of a joint off the legs is stable at dt only for a load heavy enough:
   // kd dt / I and kp dt^2 / I below 1/2, I being the inertia of everything beyond the joint
   // about its axis (a 0.2 kg finger has 1e-5 kg m^2: kd at most 0.005) -- the joint's diagonal
@@ -338,12 +382,19 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
     // A leg's stiffness is explicit too (its damping is the implicit motors'): with its foot in
     // the air, the light foot rings on the ankle past a rate of 4. Ours is at 2.1; a 0.6 m
     // robot's was at 12, and its stance foot rang itself off the ground.
-    for (int f = 0; f < 2; ++f) capRate(Mi, legs[f], p.dt * p.dt, kMaxLegStiffnessRate, kp_);
+    for (int f = 0; f < 2; ++f) capRate(Mi, legs.chain[f], p.dt * p.dt, kMaxLegStiffnessRate, kp_);
   }
   for (const auto& g : p.joint_gains) {
     kp_[g.q] = g.kp;
     kd_[g.q] = g.kd;
   }
+}
+
+void Humanoid::addLegDampers(const Legs& legs) {
+  auto& W = *w_impl_;
+  const walker::RobotModel& m = m_;
+  const PhysicsParams& p = p_;
+  const int nq = m.nq();
   // implicit damping on the leg joints, where the explicit damping of the light links below
   // them is unstable at 1 ms; the arms' explicit PD is stable, and each motor is a constraint
   // row more in every solver iteration
@@ -351,15 +402,10 @@ Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const Physics
   if (p.motor_damping > 0)
     for (int k = 0; k < nq; ++k) {
       const walker::RobotJoint& j = m.qJoint(k);
-      if (!leg[k]) continue;
+      if (!legs.leg[k]) continue;
       W.motors[k] = std::make_unique<LegDamper>(mb_, j.child - 1, p.motor_damping, j.effort * p.dt);
       W.world.addMultiBodyConstraint(W.motors[k].get());
     }
-  btAlignedObjectArray<btQuaternion> wq;
-  btAlignedObjectArray<btVector3> wv;
-  mb_->forwardKinematics(wq, wv);
-  mb_->updateCollisionObjectWorldTransforms(wq, wv);
-  readState();
 }
 
 Humanoid::~Humanoid() {

@@ -10,56 +10,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "physics/collision_shapes.h"
-
-#include "walker/robot_model.h"
-#include "walker/types.h"
+#include "walker/mpc/types.h"
+#include "walker/robot/physics_params.h"
+#include "walker/robot/robot_model.h"
 
 class btMultiBody;
 class btMultiBodyDynamicsWorld;
 
 namespace physics {
-
-// The servo is an explicit torque PD: its gains must suit the robot (a light robot's light
-// links go unstable under a heavy robot's damping), so the robot description may set them.
-struct PhysicsParams {
-  double gravity = walker::kStandardGravity;  // along -z [m/s^2]; a run's is WalkerParams::g
-  double dt = 0.001;            // physics step [s]
-  double friction = 1.0;        // ground and sole friction coefficient
-  double kp_leg = 8000.0;       // servo stiffness of the joints between the base and a foot [Nm/rad]
-  double kd_leg = 60.0;         // their damping [Nms/rad]
-  double kp_other = 300.0;      // arms, head, ... [Nm/rad]
-  double kd_other = 6.0;        // both capped, joint by joint, to what the joint's load can take
-                                // at dt (see Humanoid): a light hand or finger gets less
-  // contact solver iterations per step: 16 meet every acceptance figure of the shipped
-  // sessions (30 cost 20% more physics time for nothing the figures show)
-  int solver_iterations = 16;
-  // implicit damping: a velocity motor per leg joint, solved with the contacts, removes this
-  // fraction of the velocity error each step (0: off; the explicit kd then applies alone;
-  // the other joints always have the explicit kd); solved soft while standing (setStanding)
-  double motor_damping = 0.0;
-  // that damping solved soft while walking too, not only standing: a light robot's hard rows
-  // trade impulses through the ground in double support until its soles bounce off it (a
-  // 0.6 m robot falls within 7 steps with them, and walks every unpushed session without)
-  bool soft_walking_damping = false;
-  // compliant contact (a rubber sole): stiffness [N/m] and damping [Ns/m] of each contact
-  // point; 0: Bullet's rigid contact
-  double contact_stiffness = 0.0;
-  double contact_damping = 0.0;
-  // torsional friction of a contact point [m]: the largest torque about the normal is this
-  // times the normal force (a sole's contact patch resists spinning even on one corner)
-  double spinning_friction = 0.0;
-  // per-joint overrides
-  struct JointGain {
-    int q;  // index in q
-    double kp, kd;
-  };
-  std::vector<JointGain> joint_gains;
-  CollisionSetup collision;  // meshes and soles (physics/collision_shapes.h)
-  // the shapes collisionShapes() makes of them, when made already (a robot description reads
-  // every mesh once, as it loads); empty: the physics makes them
-  std::vector<std::vector<CollisionShape>> shapes;
-};
 
 struct ContactPoint {
   Eigen::Vector3d position{0, 0, 0};  // on the ground, world frame [m]
@@ -117,7 +75,7 @@ class Humanoid {
   // once per step, on first use).
   const Eigen::Vector3d& comVelocity();
   // What each link collides as (model order), as built.
-  const std::vector<std::vector<CollisionShape>>& collisionShapes() const { return shapes_; }
+  const std::vector<std::vector<walker::CollisionShape>>& collisionShapes() const { return shapes_; }
   // The servo gains in use, per q (after the caps for light loads and the overrides).
   const Eigen::VectorXd& kp() const { return kp_; }
   const Eigen::VectorXd& kd() const { return kd_; }
@@ -127,6 +85,17 @@ class Humanoid {
   double time() const { return steps_ * p_.dt; }
 
  private:
+  // the parts of the constructor, in their order
+  struct Legs {
+    std::vector<bool> leg;       // by q index: on the chain from the base to a foot
+    std::vector<int> chain[2];   // the q indices of each foot's chain
+  };
+  void addBody();
+  void addColliders();
+  void addGround();
+  Legs setInitialState(const Eigen::Isometry3d& base, const Eigen::VectorXd& q0);
+  void setServoGains(const Eigen::VectorXd& q0, const Legs& legs);
+  void addLegDampers(const Legs& legs);
   void readState();
 
   const walker::RobotModel& m_;
@@ -136,7 +105,7 @@ class Humanoid {
   std::unique_ptr<Impl> w_impl_;
   btMultiBody* mb_ = nullptr;
   Eigen::VectorXd q_, dq_, qref_, dqref_, tauff_, tau_, kp_, kd_;
-  std::vector<std::vector<CollisionShape>> shapes_;
+  std::vector<std::vector<walker::CollisionShape>> shapes_;
   Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
   FootSensor feet_[2];

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <thread>
 
-#include "walker/check.h"
+#include "walker/mpc/check.h"
 
 namespace walksim {
 

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "physics/humanoid.h"
-#include "sim/robot_description.h"
+#include "walker/robot/robot_description.h"
 
 namespace walksim {
 

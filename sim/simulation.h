@@ -18,9 +18,9 @@
 
 #include <Eigen/Core>
 
-#include "sim/controller.h"
+#include "walker/control/controller.h"
 #include "sim/robot.h"
-#include "walker/pattern_generator.h"
+#include "walker/mpc/pattern_generator.h"
 
 namespace walksim {
 

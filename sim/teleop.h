@@ -14,7 +14,7 @@
 #include <string_view>
 
 #include "sim/driver.h"
-#include "walker/types.h"
+#include "walker/mpc/types.h"
 
 namespace walksim {
 

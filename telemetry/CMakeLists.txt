@@ -34,6 +34,6 @@ add_library(telemetry STATIC
 )
 target_include_directories(telemetry PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(telemetry PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(telemetry PUBLIC walker sim nlohmann_json::nlohmann_json
+target_link_libraries(telemetry PUBLIC sim nlohmann_json::nlohmann_json
   opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui ${CMAKE_DL_LIBS}
   OpenGL::OpenGL OpenGL::EGL assimp::assimp Threads::Threads)

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "walker/check.h"
+#include "walker/mpc/check.h"
 
 namespace telemetry {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "telemetry/plots.h"
-#include "walker/types.h"
+#include "walker/mpc/types.h"
 
 namespace telemetry {
 namespace {

@@ -6,7 +6,7 @@
 #include "telemetry/render/frame.h"
 #include "telemetry/trace_reader.h"
 #include "telemetry/trace_schema.h"
-#include "walker/robot_model.h"
+#include "walker/robot/robot_model.h"
 
 namespace telemetry {
 

@@ -16,7 +16,7 @@
 #include <string>
 
 #include "sim/sink.h"
-#include "walker/qp_solver.h"
+#include "walker/mpc/qp_solver.h"
 
 namespace telemetry {
 

@@ -1,5 +1,7 @@
 #include "telemetry/trace_diff.h"
 
+#include "walker/mpc/input_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -47,7 +49,7 @@ std::vector<ColumnDiff> commonColumns(const CsvTable& a, const CsvTable& b, cons
   if (!o.columns.empty()) {
     for (const std::string& c : o.columns) {
       if (!a.has(c) || !b.has(c))
-        throw std::invalid_argument("--columns: no column '" + c + "' in " + (a.has(c) ? b.path() : a.path()));
+        throw walker::OptionError("columns", "", "no column '" + c + "' in " + (a.has(c) ? b.path() : a.path()));
       cols.push_back({c});
     }
     return cols;

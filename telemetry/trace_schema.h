@@ -10,7 +10,7 @@
 #include "telemetry/csv_writer.h"
 #include "telemetry/render/frame.h"
 #include "telemetry/trace_reader.h"
-#include "walker/robot_model.h"
+#include "walker/robot/robot_model.h"
 
 namespace telemetry {
 

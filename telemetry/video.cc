@@ -1,5 +1,7 @@
 #include "telemetry/video.h"
 
+#include "walker/mpc/input_error.h"
+
 #include <fstream>
 
 #include <algorithm>
@@ -23,10 +25,10 @@ double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 void checkWritable(const std::string& path, const std::string& what) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::absolute(path).parent_path();
-  if (!fs::is_directory(dir)) throw std::invalid_argument(what + " " + path + ": no folder " + dir.string());
+  if (!fs::is_directory(dir)) throw walker::OptionError(what, path, "no folder " + dir.string());
   const fs::path probe = dir / ".walksim-write-test";
   std::FILE* f = std::fopen(probe.c_str(), "w");
-  if (!f) throw std::invalid_argument(what + " " + path + ": the folder " + dir.string() + " is not writable");
+  if (!f) throw walker::OptionError(what, path, "the folder " + dir.string() + " is not writable");
   std::fclose(f);
   fs::remove(probe);
 }
@@ -38,7 +40,7 @@ void parseVideoSize(const std::string& s, int& width, int& height) {
   char x = 0, extra = 0;
   if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 16 || h < 16 ||
       w > 8192 || h > 8192 || w % 2 || h % 2)
-    throw std::invalid_argument("--video-size " + s + ": expected WIDTHxHEIGHT, even numbers from 16 to 8192 (e.g. 1280x720)");
+    throw walker::OptionError("video size", s, "expected WIDTHxHEIGHT, even numbers from 16 to 8192 (e.g. 1280x720)");
   width = w;
   height = h;
 }
@@ -46,7 +48,7 @@ void parseVideoSize(const std::string& s, int& width, int& height) {
 AsyncVideoWriter::AsyncVideoWriter(const std::string& path, double fps, cv::Size size) {
   writer_.open(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size);
   if (!writer_.isOpened())
-    throw RenderError("--video " + path + ": OpenCV cannot write H.264 (avc1) MP4 here: its FFmpeg back end " +
+    throw RenderError(path + ": OpenCV cannot write H.264 (avc1) MP4 here: its FFmpeg back end " +
                       "or the libx264 encoder is missing (Debian: libopencv-videoio4.6 with ffmpeg)");
   ring_.resize(4);
   for (cv::Mat& m : ring_) m.create(size, CV_8UC3);
@@ -127,16 +129,16 @@ double AsyncVideoWriter::close() {
 VideoRecorder::VideoRecorder(const VideoOptions& o, const walksim::RobotDescription* robot, double foot_length,
                              double foot_width)
     : o_(o), renderer_(o.view, robot, foot_length, foot_width) {
-  if (!(o_.fps > 0 && o_.fps <= 240)) throw std::invalid_argument("--fps: expected a rate above 0 and at most 240 frames per second, got " + std::to_string(o_.fps));
+  if (!(o_.fps > 0 && o_.fps <= 240)) throw walker::OptionError("fps", "", "expected a rate above 0 and at most 240 frames per second, got " + std::to_string(o_.fps));
   std::sort(o_.snapshots.begin(), o_.snapshots.end());
-  if (!o_.snapshots.empty()) checkWritable((std::filesystem::path(o_.snapshot_dir) / "snapshot.png").string(), "--snapshot");
+  if (!o_.snapshots.empty()) checkWritable((std::filesystem::path(o_.snapshot_dir) / "snapshot.png").string(), "snapshot");
   if (o_.path.empty()) return;
-  // an MP4 by name: anything else (`--video --no-plots` takes the flag for the file) would fail
+  // an MP4 by name: anything else (a command line can take its next flag for the file) would fail
   // below as if the encoder were missing
   std::string ext = std::filesystem::path(o_.path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext != ".mp4") throw std::invalid_argument("--video " + o_.path + ": expected a file name ending in .mp4");
-  checkWritable(o_.path, "--video");
+  if (ext != ".mp4") throw walker::OptionError("video", o_.path, "expected a file name ending in .mp4");
+  checkWritable(o_.path, "video");
   writer_ = std::make_unique<AsyncVideoWriter>(o_.path, o_.fps, cv::Size(o_.view.width, o_.view.height));
 }
 

@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "physics/humanoid.h"
 #include "sim/simulation.h"
-#include "walker/ik.h"
-#include "walker/pattern_generator.h"
-#include "walker/static_torques.h"
+#include "walker/robot/ik.h"
+#include "walker/mpc/pattern_generator.h"
+#include "walker/robot/static_torques.h"
 
 // Every heap allocation goes through malloc (operator new and Eigen's aligned_malloc alike);
 // count them with glibc's own entry points underneath.

@@ -16,7 +16,7 @@
 #include <Eigen/Cholesky>
 #include <benchmark/benchmark.h>
 
-#include "walker/pattern_generator.h"
+#include "walker/mpc/pattern_generator.h"
 
 namespace {
 

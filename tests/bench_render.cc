@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "sim/simulation.h"
 #include "telemetry/video.h"
 

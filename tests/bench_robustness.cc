@@ -14,7 +14,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "sim/simulation.h"
 #include "tests/random_teleop.h"
 

@@ -18,9 +18,10 @@
 #include "telemetry/trace_reader.h"
 #include "tests/kkt.h"
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
+#include "tests/acceptance.h"
 #include "tests/cli_helpers.h"
-#include "walker/polygon.h"
+#include "walker/mpc/polygon.h"
 
 namespace {
 
@@ -28,12 +29,11 @@ namespace fs = std::filesystem;
 using walksim_test::kBin;
 using walksim_test::kSrc;
 using walksim_test::run;
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using walksim_test::Acceptance;
+using walksim_test::measure;
+using walksim_test::readCsv;
+using walksim_test::slurp;
+using walksim_test::Trace;
 std::string firstLine(const fs::path& p) {
   std::ifstream in(p);
   std::string l;
@@ -46,6 +46,42 @@ class Cli : public ::testing::Test {
   fs::path dir = fs::temp_directory_path() / ("walksim_cli_" + std::to_string(::getpid()));
   void TearDown() override { fs::remove_all(dir); }
 };
+
+TEST_F(Cli, ARunsRunJsonRunsItAgainAndAnOptionsFileIsCheckedLikeTheCommandLine) {
+  // run.json keeps what the run was (run_options); `run --options` of it, into another folder,
+  // makes the same bytes -- in physics, with a config and a control loop switched off
+  fs::create_directories(dir);
+  std::ofstream(dir / "c.yaml") << "alpha: 2\n";
+  const std::string session = kSrc + "/assets/sessions/paper-fig7-lateral.yaml";
+  ASSERT_EQ(run("run " + session + " --no-plots --no-stabilizer --trace-rate 100 --config " + (dir / "c.yaml").string() +
+                " --out " + (dir / "a").string()),
+            0);
+  const auto j = nlohmann::json::parse(slurp(dir / "a" / "run.json"));
+  EXPECT_EQ(j["run_options"]["stabilizer"], false);
+  EXPECT_EQ(j["run_options"]["trace_rate"], 100.0);
+  EXPECT_EQ(j["params_source"]["alpha"], "config " + (dir / "c.yaml").string());
+  ASSERT_EQ(run("run --options " + (dir / "a" / "run.json").string() + " --quiet --out " + (dir / "b").string()), 0);
+  EXPECT_EQ(slurp(dir / "a" / "trace.csv"), slurp(dir / "b" / "trace.csv"));
+  EXPECT_EQ(slurp(dir / "a" / "footsteps.csv"), slurp(dir / "b" / "footsteps.csv"));
+  EXPECT_FALSE(fs::exists(dir / "b" / "topview.png"));  // --no-plots, the file's
+  // what the file says is not said again beside it
+  const auto [rc, err] = walksim_test::runCapturing("run --options " + (dir / "a" / "run.json").string() + " --no-physics");
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(err.find("--no-physics is the file's to say"), std::string::npos) << err;
+  // a bad file: its name and the field
+  std::ofstream(dir / "bad.json") << R"({"session": ")" << session << R"(", "stabiliser": false})";
+  const auto [rc2, err2] = walksim_test::runCapturing("run --options " + (dir / "bad.json").string());
+  EXPECT_EQ(rc2, 2);
+  EXPECT_NE(err2.find((dir / "bad.json").string() + ": unknown key 'stabiliser'"), std::string::npos) << err2;
+  std::ofstream(dir / "bad2.json") << R"({"session": ")" << session << R"(", "trace_rate": "fast"})";
+  const auto [rc3, err3] = walksim_test::runCapturing("run --options " + (dir / "bad2.json").string());
+  EXPECT_EQ(rc3, 2);
+  EXPECT_NE(err3.find("bad2.json: trace_rate: expected a rate"), std::string::npos) << err3;
+  // neither a session nor --options: said so
+  const auto [rc4, err4] = walksim_test::runCapturing("run --no-plots");
+  EXPECT_EQ(rc4, 2);
+  EXPECT_NE(err4.find("a session file (or --options FILE) is required"), std::string::npos) << err4;
+}
 
 TEST_F(Cli, RunWritesTheContractedFilesByteIdenticallyTwice) {
   const std::string session = kSrc + "/assets/sessions/paper-fig3.yaml";
@@ -97,21 +133,6 @@ TEST_F(Cli, RunWritesTheContractedFilesByteIdenticallyTwice) {
   EXPECT_EQ(blocks, 201);
 }
 
-// Rows of a CSV file as strings.
-std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
-    if (!line.empty() && line.back() == ',') f.push_back("");
-    rows.push_back(f);
-  }
-  return rows;
-}
 
 void expectMatchesGolden(const fs::path& got, const fs::path& golden) {
   const auto a = readCsv(got), b = readCsv(golden);
@@ -138,17 +159,6 @@ void expectMatchesGolden(const fs::path& got, const fs::path& golden) {
   }
 }
 
-// Reads a trace's columns by name.
-struct Trace {
-  std::vector<std::vector<std::string>> rows;
-  explicit Trace(const fs::path& p) : rows(readCsv(p)) {}
-  size_t col(const std::string& name) const {
-    const auto it = std::find(rows[0].begin(), rows[0].end(), name);
-    EXPECT_NE(it, rows[0].end()) << name;
-    return static_cast<size_t>(it - rows[0].begin());
-  }
-  double at(size_t r, const std::string& name) const { return std::stod(rows[r][col(name)]); }
-};
 
 TEST_F(Cli, PaperFig3MatchesTheReviewedGoldenTrace) {
   ASSERT_EQ(run("run " + kSrc + "/assets/sessions/paper-fig3.yaml --no-physics --no-plots --trace-rate 10 --out " +
@@ -223,119 +233,11 @@ TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
   }
 }
 
-// The walking acceptance, measured on one run: landings against their plan, and the measured
-// CoP against the stance sole over the ticks the plan has in single support.
 // `walksim robot-info URDF --describe > YAML`: the starter description of a bare URDF; the exit status.
 int describeTo(const fs::path& urdf, const fs::path& yaml) {
   return std::system((kBin + " robot-info " + urdf.string() + " --describe > " + yaml.string()).c_str());
 }
 
-struct Acceptance {
-  double worst_landing = 0, worst_landing_yaw = 0;  // [m], [rad]
-  double cop_inside = 1.0;                          // fraction of single-support ticks
-  double cop_outside = 0;                           // farthest the CoP went out of the stance sole [m]
-  double cop_outside_support = 0;  // farthest it went out of the soles in contact, every tick [m]
-  double worst_ik_residual = 0;
-  double worst_com = 0;                             // measured CoM off the planned one [m]
-  int single_ticks = 0;
-  int airborne_ticks = 0;  // no sole carried a load: no CoP (the robot's reports its CoM's projection)
-  int longest_airborne = 0;  // the most such ticks in a row (a hop, where it is more than a few)
-  int landings = 0;
-};
-Acceptance measure(const fs::path& out) {
-  const auto j = nlohmann::json::parse(slurp(out / "run.json"));
-  const double half_l = j["params"]["foot_length"].get<double>() / 2, half_w = j["params"]["foot_width"].get<double>() / 2;
-  Acceptance a;
-  const auto steps = readCsv(out / "footsteps.csv");
-  for (size_t k = 3; k < steps.size(); ++k) {  // rows 1 and 2: the initial stances
-    const double dx = std::stod(steps[k][7]) - std::stod(steps[k][4]), dy = std::stod(steps[k][8]) - std::stod(steps[k][5]);
-    a.worst_landing = std::max(a.worst_landing, std::hypot(dx, dy));
-    a.worst_landing_yaw =
-        std::max(a.worst_landing_yaw, std::abs(std::remainder(std::stod(steps[k][9]) - std::stod(steps[k][6]), 2 * M_PI)));
-  }
-  a.landings = static_cast<int>(steps.size()) - 3;
-  const Trace tr(out / "trace.csv");
-  int inside = 0, in_air = 0;
-  for (size_t r = 1; r < tr.rows.size(); ++r) {
-    a.worst_ik_residual = std::max(a.worst_ik_residual, tr.at(r, "ik_residual"));
-    a.worst_com = std::max(a.worst_com, std::hypot(tr.at(r, "meas_com_x") - tr.at(r, "com_x"), tr.at(r, "meas_com_y") - tr.at(r, "com_y")));
-    // the soles that carry a load, as their measured rectangles
-    std::vector<Eigen::Vector2d> corners;
-    for (const std::string f : {"meas_lfoot_", "meas_rfoot_"}) {
-      if (tr.at(r, f == "meas_lfoot_" ? "lcontact_fz" : "rcontact_fz") < 1.0) continue;
-      for (const double sx : {-half_l, half_l})
-        for (const double sy : {-half_w, half_w})
-          corners.push_back(Eigen::Vector2d(tr.at(r, f + "x"), tr.at(r, f + "y")) +
-                            Eigen::Rotation2Dd(tr.at(r, f + "yaw")) * Eigen::Vector2d(sx, sy));
-    }
-    const Eigen::Vector2d cop(tr.at(r, "meas_cop_x"), tr.at(r, "meas_cop_y"));
-    if (corners.empty()) {
-      ++a.airborne_ticks;
-      a.longest_airborne = std::max(a.longest_airborne, ++in_air);
-      continue;
-    }
-    in_air = 0;
-    a.cop_outside_support = std::max(a.cop_outside_support, walker::convexHull(corners).violation(cop));
-    const std::string& phase = tr.rows[r][tr.col("phase")];
-    if (phase != "left" && phase != "right") continue;
-    const std::string f = phase == "left" ? "meas_lfoot_" : "meas_rfoot_";
-    const Eigen::Vector2d p = Eigen::Rotation2Dd(-tr.at(r, f + "yaw")) *
-                              Eigen::Vector2d(tr.at(r, "meas_cop_x") - tr.at(r, f + "x"), tr.at(r, "meas_cop_y") - tr.at(r, f + "y"));
-    // inside the sole; a CoP on its edge (the robot on one edge of its sole) up to 0.1 mm of rounding
-    inside += std::abs(p.x()) <= half_l + 1e-4 && std::abs(p.y()) <= half_w + 1e-4;
-    a.cop_outside = std::max(a.cop_outside, std::hypot(std::max(std::abs(p.x()) - half_l, 0.0),
-                                                       std::max(std::abs(p.y()) - half_w, 0.0)));
-    ++a.single_ticks;
-  }
-  if (a.single_ticks > 0) a.cop_inside = static_cast<double>(inside) / a.single_ticks;
-  return a;
-}
-
-TEST_F(Cli, EveryShippedSessionWalksInPhysicsOnItsPlan) {
-  // The whole of each session at 1 kHz, walker -> IK -> Bullet with the DCM stabiliser and the
-  // foot feedback: no fall; every landed foot within 2 cm and 3 degrees of its planned landing;
-  // the measured CoP inside the stance sole on at least 95% of the single-support ticks and
-  // never more than 1 cm outside it; the
-  // Fig. 3 run at its reference speed and ending standing still in double support, the feet
-  // side by side.
-  for (const auto& e : std::filesystem::directory_iterator(kSrc + "/assets/sessions")) {
-    const std::string name = e.path().stem().string();
-    const auto out = dir / name;
-    EXPECT_EQ(run("run " + e.path().string() + " --no-plots --trace-rate 1000 --out " + out.string()), 0) << name;
-    const auto j = nlohmann::json::parse(slurp(out / "run.json"));
-    EXPECT_EQ(j["summary"]["fallen"], false) << name;
-    EXPECT_NEAR(j["summary"]["sim_time_s"].get<double>(), j["session"]["duration"].get<double>(), 1e-9) << name;
-    const Acceptance a = measure(out);
-    EXPECT_LT(a.worst_landing, 0.02) << name;
-    EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
-    EXPECT_GE(a.cop_inside, 0.95) << name << " (" << a.single_ticks << " single-support ticks)";
-    EXPECT_LE(a.cop_outside, 0.01) << name;
-    // the walker asks only what the robot can do: the IK meets every target, all the way
-    // (the feet turn from the trunk no further than the hips' yaw joints allow)
-    EXPECT_LT(a.worst_ik_residual, 1e-5) << name;
-    EXPECT_LE(j["params"]["foot_trunk_angle_in"].get<double>(), 0.52) << name;  // the hip yaw's limit
-    if (name != "paper-fig3") continue;
-    const Trace tr(out / "trace.csv");
-    // steady forward walking at 0.25 m/s between 2 and 5 s: the mean measured speed
-    size_t r2 = 0, r5 = 0;
-    for (size_t r = 1; r < tr.rows.size(); ++r) {
-      if (!r2 && tr.at(r, "t") >= 2.0 - 1e-9) r2 = r;
-      if (!r5 && tr.at(r, "t") >= 5.0 - 1e-9) r5 = r;
-    }
-    const double v = (tr.at(r5, "meas_com_x") - tr.at(r2, "meas_com_x")) / (tr.at(r5, "t") - tr.at(r2, "t"));
-    EXPECT_NEAR(v, 0.25, 0.05 * 0.25);
-    const size_t last = tr.rows.size() - 1;
-    EXPECT_EQ(tr.rows[last][tr.col("phase")], "double");
-    EXPECT_EQ(tr.rows[last][tr.col("fallen")], "0");
-    const double yaw = tr.at(last, "meas_trunk_yaw");
-    const Eigen::Vector2d l(tr.at(last, "meas_lfoot_x"), tr.at(last, "meas_lfoot_y"));
-    const Eigen::Vector2d r(tr.at(last, "meas_rfoot_x"), tr.at(last, "meas_rfoot_y"));
-    const Eigen::Vector2d d = Eigen::Rotation2Dd(-yaw) * (l - r);  // left minus right, trunk frame
-    EXPECT_LT(std::abs(d.x()), 0.02);                               // side by side
-    EXPECT_NEAR(d.y(), 0.2, 0.02);                                  // at the stance width
-    EXPECT_LT(std::hypot(tr.at(last, "meas_com_vx"), tr.at(last, "meas_com_vy")), 0.02);  // still
-  }
-}
 
 TEST_F(Cli, TheStabiliserTheFootFeedbackAndTheFeedForwardEachDoTheirPart) {
   // Each switched off in turn, on Fig. 4 medium (0.35 m/s): without the stabiliser the measured

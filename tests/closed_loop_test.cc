@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "walker/dcm_stabilizer.h"
-#include "walker/pattern_generator.h"
+#include "walker/control/dcm_stabilizer.h"
+#include "walker/mpc/pattern_generator.h"
 
 namespace walker {
 namespace {

@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "app/robot_description.h"
-#include "sim/controller.h"
-#include "walker/pattern_generator.h"
+#include "walker/robot/description_reader.h"
+#include "walker/control/controller.h"
+#include "walker/mpc/pattern_generator.h"
 
 namespace walksim {
 namespace {

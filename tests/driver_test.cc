@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "app/session.h"
 #include "sim/driver.h"
-#include "walker/check.h"
+#include "walker/mpc/check.h"
 #include "tests/sim_helpers.h"
 
 namespace walksim {

@@ -1,4 +1,5 @@
 // Trace regression: every shipped session, in physics and open loop, against its golden trace
+// (in physics also the walking acceptance, on the same run)
 // and footsteps (tests/golden/sessions/, regenerated on purpose by scripts/golden.sh), with
 // walksim diff; and walksim diff itself, which must catch a one-tick, one-column change.
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/acceptance.h"
 #include "tests/cli_helpers.h"
 
 namespace {
@@ -18,21 +20,90 @@ namespace fs = std::filesystem;
 using walksim_test::kSrc;
 using walksim_test::run;
 using walksim_test::tempDir;
+using walksim_test::Acceptance;
+using walksim_test::measure;
+using walksim_test::slurp;
+using walksim_test::Trace;
 
 std::string output(const std::string& args) { return walksim_test::runCapturing(args, true).second; }
 
 class Golden : public ::testing::TestWithParam<std::string> {};
 
+// The trace at 10 Hz that --trace-rate 10 writes, from the 1 kHz one of the same run: its rows
+// at every 100th tick and at the last (telemetry/row_sink.h), the footsteps as they are.
+void decimateTo10Hz(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  std::ifstream in(from / "trace.csv");
+  std::ofstream out(to / "trace.csv");
+  std::string line, last;
+  std::getline(in, line);
+  out << line << "\n";
+  int64_t k = 0;
+  for (; std::getline(in, line); ++k) {
+    if (k % 100 == 0) out << line << "\n";
+    last = line;
+  }
+  if (k > 0 && (k - 1) % 100 != 0) out << last << "\n";
+  fs::copy_file(from / "footsteps.csv", to / "footsteps.csv");
+}
+
+// In physics, the same run is also the walking acceptance: the whole of the session at 1 kHz,
+// walker -> IK -> Bullet with the DCM stabiliser and the foot feedback: no fall; every landed
+// foot within 2 cm and 3 degrees of its planned landing; the measured CoP inside the stance
+// sole on at least 95% of the single-support ticks and never more than 1 cm outside it; the
+// Fig. 3 run at its reference speed and ending standing still in double support, the feet side
+// by side. (One run for both: the trace at 1 kHz, its 10 Hz rows against the golden.)
+void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
+  const auto j = nlohmann::json::parse(slurp(out / "run.json"));
+  EXPECT_EQ(j["summary"]["fallen"], false) << name;
+  EXPECT_NEAR(j["summary"]["sim_time_s"].get<double>(), j["session"]["duration"].get<double>(), 1e-9) << name;
+  const Acceptance a = measure(out);
+  EXPECT_LT(a.worst_landing, 0.02) << name;
+  EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
+  EXPECT_GE(a.cop_inside, 0.95) << name << " (" << a.single_ticks << " single-support ticks)";
+  EXPECT_LE(a.cop_outside, 0.01) << name;
+  // the walker asks only what the robot can do: the IK meets every target, all the way
+  // (the feet turn from the trunk no further than the hips' yaw joints allow)
+  EXPECT_LT(a.worst_ik_residual, 1e-5) << name;
+  EXPECT_LE(j["params"]["foot_trunk_angle_in"].get<double>(), 0.52) << name;  // the hip yaw's limit
+  if (name != "paper-fig3") return;
+  const Trace tr(out / "trace.csv");
+  // steady forward walking at 0.25 m/s between 2 and 5 s: the mean measured speed
+  size_t r2 = 0, r5 = 0;
+  for (size_t r = 1; r < tr.rows.size(); ++r) {
+    if (!r2 && tr.at(r, "t") >= 2.0 - 1e-9) r2 = r;
+    if (!r5 && tr.at(r, "t") >= 5.0 - 1e-9) r5 = r;
+  }
+  const double v = (tr.at(r5, "meas_com_x") - tr.at(r2, "meas_com_x")) / (tr.at(r5, "t") - tr.at(r2, "t"));
+  EXPECT_NEAR(v, 0.25, 0.05 * 0.25);
+  const size_t last = tr.rows.size() - 1;
+  EXPECT_EQ(tr.rows[last][tr.col("phase")], "double");
+  EXPECT_EQ(tr.rows[last][tr.col("fallen")], "0");
+  const double yaw = tr.at(last, "meas_trunk_yaw");
+  const Eigen::Vector2d l(tr.at(last, "meas_lfoot_x"), tr.at(last, "meas_lfoot_y"));
+  const Eigen::Vector2d r(tr.at(last, "meas_rfoot_x"), tr.at(last, "meas_rfoot_y"));
+  const Eigen::Vector2d d = Eigen::Rotation2Dd(-yaw) * (l - r);  // left minus right, trunk frame
+  EXPECT_LT(std::abs(d.x()), 0.02);                               // side by side
+  EXPECT_NEAR(d.y(), 0.2, 0.02);                                  // at the stance width
+  EXPECT_LT(std::hypot(tr.at(last, "meas_com_vx"), tr.at(last, "meas_com_vy")), 0.02);  // still
+}
+
 TEST_P(Golden, TheSessionWalksAsItsGoldenTraceSays) {
   const std::string name = GetParam();  // SESSION-MODE
   const bool open = name.size() > 10 && name.compare(name.size() - 10, 10, "-open-loop") == 0;
   const std::string session = name.substr(0, name.size() - (open ? 10 : 8));
-  const fs::path dir = tempDir(name);
-  const int rc = run("run " + kSrc + "/assets/sessions/" + session + ".yaml --trace-rate 10 --no-plots --quiet" +
-                     (open ? " --no-physics" : "") + " --out " + dir.string());
-  EXPECT_TRUE(rc == 0 || rc == 3) << rc;
+  const fs::path dir = tempDir(name), at10 = open ? dir : dir / "10hz";
+  const int rc = run("run " + kSrc + "/assets/sessions/" + session + ".yaml --trace-rate " + (open ? "10" : "1000") +
+                     " --no-plots --quiet" + (open ? " --no-physics" : "") + " --out " + dir.string());
+  if (open) {
+    EXPECT_TRUE(rc == 0 || rc == 3) << rc;
+  } else {
+    EXPECT_EQ(rc, 0);
+    expectWalksOnItsPlan(session, dir);
+    decimateTo10Hz(dir, at10);
+  }
   const fs::path golden = kSrc + "/tests/golden/sessions/" + name;
-  EXPECT_EQ(run("diff " + dir.string() + " " + golden.string()), 0) << output("diff " + dir.string() + " " + golden.string());
+  EXPECT_EQ(run("diff " + at10.string() + " " + golden.string()), 0) << output("diff " + at10.string() + " " + golden.string());
   fs::remove_all(dir);
 }
 

@@ -1,11 +1,11 @@
 // Whole-body IK: reachable targets are met, unreachable ones degrade gracefully.
-#include "walker/ik.h"
+#include "walker/robot/ik.h"
 
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 
 namespace walker {
 namespace {

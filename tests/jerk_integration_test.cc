@@ -1,5 +1,5 @@
 // Eq. (2)-(12): the integration matrices against step-by-step closed-form integration.
-#include "walker/jerk_integration.h"
+#include "walker/mpc/jerk_integration.h"
 
 #include <random>
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "walker/qp_solver.h"
+#include "walker/mpc/qp_solver.h"
 
 namespace walker::test {
 

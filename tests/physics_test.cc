@@ -6,11 +6,15 @@
 
 #include <gtest/gtest.h>
 
-#include "app/robot_description.h"
-#include "physics/mesh.h"
+#include "walker/robot/description_reader.h"
+#include "walker/robot/mesh.h"
 
 namespace physics {
 namespace {
+
+using walker::CollisionShape;
+using walker::loadMesh;
+using walker::TriangleMesh;
 
 const std::string kSrc = WALKSIM_SOURCE_DIR;
 
@@ -176,7 +180,7 @@ TEST(Physics, ServoGainsOffTheLegsAreCappedToWhatALightLoadTakes) {
   const auto& sole = shapes[mb.feet[0]];
   ASSERT_EQ(sole.size(), 1u);
   EXPECT_EQ(sole[0].kind, CollisionShape::Kind::Box);
-  EXPECT_TRUE(sole[0].size.isApprox(Eigen::Vector3d(0.20, 0.08, kSoleThickness)));
+  EXPECT_TRUE(sole[0].size.isApprox(Eigen::Vector3d(0.20, 0.08, walker::kSoleThickness)));
   EXPECT_NEAR(sole[0].origin.translation().z() - sole[0].size.z() / 2, -0.105, 1e-12);  // its bottom on the sole
 }
 

@@ -1,11 +1,11 @@
 // The convex-polygon helpers against each other and against hand-made cases.
-#include "walker/polygon.h"
+#include "walker/mpc/polygon.h"
 
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "walker/cop_constraints.h"
+#include "walker/mpc/cop_constraints.h"
 
 namespace walker {
 namespace {

@@ -1,5 +1,5 @@
 // The QP solver against the KKT conditions on random, degenerate and infeasible problems.
-#include "walker/qp_solver.h"
+#include "walker/mpc/qp_solver.h"
 
 #include <algorithm>
 #include <cmath>

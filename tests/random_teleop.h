@@ -8,7 +8,7 @@
 #include <random>
 
 #include "tests/kkt.h"
-#include "walker/pattern_generator.h"
+#include "walker/mpc/pattern_generator.h"
 
 namespace walker::test {
 

@@ -284,11 +284,12 @@ TEST(Video, ReadsBackWithItsFramesSizeAndDurationAndReRendersToTheLiveFrames) {
 }
 
 TEST(Video, OntoAFullDiskItIsAnErrorNotATruncatedFile) {
-  // a 400 KiB file system (tmpfs, as root) that the video outgrows: exit 1 naming the file, for
-  // the live video and for render (the encoder's failure was silent: exit 0, no 'moov' index)
+  // a 64 KiB file system (tmpfs, as root) that the video outgrows (a small one: 130 KiB at
+  // 320x180): exit 1 naming the file, for the live video and for render (the encoder's failure
+  // was silent: exit 0, no 'moov' index)
   const fs::path dir = tempDir("full"), small = dir / "small";
   fs::create_directories(small);
-  if (std::system(("mount -t tmpfs -o size=400k tmpfs " + small.string() + " > /dev/null 2>&1").c_str()) != 0)
+  if (std::system(("mount -t tmpfs -o size=64k tmpfs " + small.string() + " > /dev/null 2>&1").c_str()) != 0)
     GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
   struct Unmount {
     fs::path p;
@@ -296,11 +297,11 @@ TEST(Video, OntoAFullDiskItIsAnErrorNotATruncatedFile) {
   } unmount{small};
   const std::string s = kSrc + "/assets/sessions/stand.yaml --no-physics --no-plots --out ";
   ASSERT_EQ(run("run " + s + (dir / "out").string()), 0);
-  const auto [rc, err] = walksim_test::runCapturing("render " + (dir / "out").string() + " --video " + (small / "r.mp4").string());
+  const auto [rc, err] = walksim_test::runCapturing("render " + (dir / "out").string() + " --video-size 320x180 --video " + (small / "r.mp4").string());
   EXPECT_EQ(rc, 1);
   EXPECT_NE(err.find((small / "r.mp4").string() + ": the video could not be written whole"), std::string::npos) << err;
   fs::remove(small / "r.mp4");
-  const auto [rc2, err2] = walksim_test::runCapturing("run " + s + (dir / "live").string() + " --video " + (small / "v.mp4").string());
+  const auto [rc2, err2] = walksim_test::runCapturing("run " + s + (dir / "live").string() + " --video-size 320x180 --video " + (small / "v.mp4").string());
   EXPECT_EQ(rc2, 1);
   EXPECT_NE(err2.find((small / "v.mp4").string() + ": the video could not be written whole"), std::string::npos) << err2;
 }

@@ -1,6 +1,6 @@
 // The robot model: kinematic identities, Jacobians against finite differences, and every
 // kind of bad input with an error that names the file and the element.
-#include "walker/robot_model.h"
+#include "walker/robot/robot_model.h"
 
 #include <filesystem>
 #include <fstream>
@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/config.h"
-#include "app/robot_description.h"
+#include "walker/robot/params_reader.h"
+#include "walker/robot/description_reader.h"
 
 namespace walker {
 namespace {

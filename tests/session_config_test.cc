@@ -1,7 +1,7 @@
 // Bad sessions and configs are errors that name the file, the line and what was expected.
 #include <gtest/gtest.h>
 
-#include "app/config.h"
+#include "walker/robot/params_reader.h"
 #include "app/session.h"
 
 namespace walksim {
@@ -133,6 +133,33 @@ TEST(Config, ErrorsNameFileLineAndField) {
             "c.yaml: parameter 'epsilon': expected a positive weight (it keeps the QP strictly convex)");
   EXPECT_EQ(configError("placement_x: [1, 2]\n"), "c.yaml:1: placement_x: expected a list of 5 numbers");
   EXPECT_EQ(configError("N: 4\n"), "c.yaml: parameter 'N': expected at least one step of samples (step_period / T)");
+}
+
+TEST(InputError, EveryParserThrowsTheOneInputErrorTypeWithItsFileAndLineWhereItKnowsThem) {
+  // one type for bad input, whichever parser found it: the session's carries its file and line
+  try {
+    parseSession("duration: 5\nevents:\n  - {t: -1, set: {vx: 0.1}}\n", "s.yaml");
+    FAIL() << "expected an error";
+  } catch (const walker::InputError& e) {
+    EXPECT_EQ(e.file, "s.yaml");
+    EXPECT_EQ(e.line, 3);
+    EXPECT_STREQ(e.kind(), "session error");
+  }
+  walker::WalkerParams p;
+  EXPECT_THROW(applyConfig("bogus: 3\n", "c.yaml", p), walker::InputError);
+  // a parameter out of range names itself as the field
+  p.epsilon = 0;
+  try {
+    walker::validate(p);
+    FAIL() << "expected an error";
+  } catch (const walker::InputError& e) {
+    EXPECT_EQ(e.field, "epsilon");
+  }
+  // an option a library refuses: its name and value kept apart, for the command line to say its flag
+  const walker::OptionError o("video size", "1280by720", "expected WIDTHxHEIGHT");
+  EXPECT_EQ(o.field, "video size");
+  EXPECT_EQ(o.value, "1280by720");
+  EXPECT_STREQ(o.what(), "video size 1280by720: expected WIDTHxHEIGHT");
 }
 
 }  // namespace

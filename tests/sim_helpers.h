@@ -1,8 +1,8 @@
 #pragma once
 // What the in-process simulation tests share: our humanoid, loaded once, and the walker's
 // parameters for a robot (or none: open loop) as `walksim run` adapts them.
-#include "app/robot_description.h"
-#include "walker/params.h"
+#include "walker/robot/description_reader.h"
+#include "walker/mpc/params.h"
 
 namespace walksim_test {
 

@@ -5,10 +5,13 @@
 #include <filesystem>
 #include <functional>
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "app/run.h"
+#include "walker/robot/params_reader.h"
 #include "app/session.h"
 #include "tests/wild_sessions.h"
 #include "tests/sim_helpers.h"
@@ -142,6 +145,33 @@ TEST(Simulation, ThePlanAndThePhysicsHaveOneGravityTheWalkersG) {
   }
   EXPECT_NEAR(standing, weight, 0.01 * weight);
   EXPECT_GT(sim.measured().com.x(), 0.4);  // it walked
+}
+
+TEST(RunConfig, EachParameterSaysWhereItsValueCameFrom) {
+  // the small robot's description (its walker: section sets none), a config setting alpha and
+  // swing_height: those two from the config, the CoM height and sole adapted to the robot, the
+  // rest the defaults
+  const std::string src = WALKSIM_SOURCE_DIR;
+  const std::string config = testing::TempDir() + "/sources.yaml";
+  std::ofstream(config) << "alpha: 2\nswing_height: 0.03\n";
+  RunOptions o;
+  o.robot_path = src + "/assets/robots/walksim_small.yaml";
+  o.config_path = config;
+  const WalkerSetup w = readWalkerSetup(o);
+  EXPECT_EQ(w.sources["alpha"], "config " + config);
+  EXPECT_EQ(w.sources["swing_height"], "config " + config);
+  EXPECT_EQ(w.sources["com_height"], "robot " + w.robot->path + " (adapted to it)");
+  EXPECT_EQ(w.sources["foot_length"], "robot " + w.robot->path + " (adapted to it)");
+  EXPECT_EQ(w.sources["beta"], "default");
+  EXPECT_EQ(w.sources["N"], "default");
+  // every parameter run.json has, and nothing else
+  EXPECT_EQ(w.sources.size(), toJson(w.params).size());
+  // open loop: no robot, so nothing is adapted
+  o.physics = false;
+  o.robot_path.clear();
+  const WalkerSetup open = readWalkerSetup(o);
+  EXPECT_EQ(open.sources["com_height"], "default");
+  EXPECT_EQ(open.sources["alpha"], "config " + config);
 }
 
 TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDamping) {

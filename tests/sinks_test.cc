@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "telemetry/footsteps_sink.h"
 #include "telemetry/plot_sink.h"
 #include "telemetry/progress_line.h"

@@ -1,13 +1,13 @@
 // The static joint torques and the planned ground reaction they balance: checked against the
 // Jacobian form of the equations of motion, against the floating base's equilibrium, and in
 // Bullet (the servo's sag under the robot's weight).
-#include "walker/static_torques.h"
+#include "walker/robot/static_torques.h"
 
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "app/robot_description.h"
+#include "walker/robot/description_reader.h"
 #include "physics/humanoid.h"
 
 namespace walker {

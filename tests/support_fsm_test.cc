@@ -1,9 +1,9 @@
 // Paper §VI, Fig. 2: the sequences of support phases.
-#include "walker/support_fsm.h"
+#include "walker/mpc/support_fsm.h"
 
 #include <gtest/gtest.h>
 
-#include "walker/preview.h"
+#include "walker/mpc/preview.h"
 
 namespace walker {
 namespace {

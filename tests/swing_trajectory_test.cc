@@ -1,4 +1,4 @@
-// The swing foot's trajectory (walker/swing_trajectory.h): the quintic meets its ends exactly --
+// The swing foot's trajectory (walker/mpc/swing_trajectory.h): the quintic meets its ends exactly --
 // position, velocity and acceleration at the start, the landing point at rest at its end, held
 // after -- and its velocity and acceleration are the derivatives of its position; the height
 // leaves and meets the ground at rest and peaks at h halfway.
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "walker/swing_trajectory.h"
+#include "walker/mpc/swing_trajectory.h"
 
 namespace walker {
 namespace {

@@ -12,8 +12,8 @@
 #include "app/session.h"
 #include "tests/kkt.h"
 #include "tests/wild_sessions.h"
-#include "walker/params_fields.h"
-#include "walker/pattern_generator.h"
+#include "walker/mpc/params_fields.h"
+#include "walker/mpc/pattern_generator.h"
 
 namespace walker {
 namespace {

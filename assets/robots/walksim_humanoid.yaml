@@ -28,7 +28,7 @@ contact:          # the robot's contacts with the ground: a stiff rubber sole th
   stiffness: 2.0e6  # per contact point [N/m]: the standing robot sinks about 0.1 mm (0: rigid)
   damping: 2.0e4    # [Ns/m]
   spinning_friction: 0.01  # [m]: torque about the normal up to this times the normal force, even on one corner
-stabilizer:       # DCM stabiliser (walker/dcm_stabilizer.h); --no-stabilizer switches it off
+stabilizer:       # DCM stabiliser (walker/control/dcm_stabilizer.h); --no-stabilizer switches it off
   dcm_gain: 0.6
   velocity_filter: 0.01
   max_offset: 0.05

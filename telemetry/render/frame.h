@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "walker/types.h"
+#include "walker/mpc/types.h"
 
 namespace telemetry {
 

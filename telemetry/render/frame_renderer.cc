@@ -1,5 +1,7 @@
 #include "telemetry/render/frame_renderer.h"
 
+#include "walker/mpc/input_error.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,10 +34,10 @@ FrameRenderer::FrameRenderer(const ViewOptions& o, const walksim::RobotDescripti
                              double foot_width)
     : o_(o), robot_(robot), foot_length_(foot_length), foot_width_(foot_width), gl_(o.width, o.height, o.samples) {
   if (!knownCamera(o_.camera))
-    throw std::invalid_argument("--camera " + o_.camera + ": expected follow, side, top or camera");
+    throw walker::OptionError("camera", o_.camera, "expected follow, side, top or camera");
   if (o_.camera == "camera" && (!robot_ || robot_->camera.empty()))
-    throw std::invalid_argument("--camera camera: the robot description names no camera link");
-  if (!(o_.fov_deg > 1 && o_.fov_deg < 170)) throw std::invalid_argument("--fov: expected 1 to 170 degrees");
+    throw walker::OptionError("camera", "camera", "the robot description names no camera link");
+  if (!(o_.fov_deg > 1 && o_.fov_deg < 170)) throw walker::OptionError("field of view", "", "expected 1 to 170 degrees");
   if (robot_) {
     visuals_ = std::make_unique<RobotVisuals>(robot_->model, robot_->urdf_path, scene_);
     data_ = std::make_unique<walker::RobotData>(robot_->model);

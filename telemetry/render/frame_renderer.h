@@ -9,7 +9,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "sim/robot_description.h"
+#include "walker/robot/robot_description.h"
 #include "telemetry/render/camera.h"
 #include "telemetry/render/frame.h"
 #include "telemetry/render/gl_context.h"

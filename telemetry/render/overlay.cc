@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "walker/types.h"
+#include "walker/mpc/types.h"
 
 namespace telemetry {
 namespace {

@@ -1,27 +1,27 @@
-#include "physics/mesh.h"
+#include "walker/robot/mesh.h"
 #include "telemetry/render/gl_context.h"
 #include "telemetry/render/scene.h"
 
 namespace telemetry {
 
-std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path, const physics::PackageDirs& packages) {
+std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path, const walker::PackageDirs& packages) {
   try {
-    return physics::resolveMeshPath(uri, urdf_path, packages);
-  } catch (const physics::MeshError& e) {
+    return walker::resolveMeshPath(uri, urdf_path, packages);
+  } catch (const walker::MeshError& e) {
     throw RenderError(e.what());
   }
 }
 
 MeshData loadMesh(const std::string& path) {
   try {
-    return MeshData{physics::loadMesh(path).vertices};
-  } catch (const physics::MeshError& e) {
+    return MeshData{walker::loadMesh(path).vertices};
+  } catch (const walker::MeshError& e) {
     throw RenderError(e.what());
   }
 }
 
 RobotVisuals::RobotVisuals(const walker::RobotModel& model, const std::string& urdf_path, SceneRenderer& scene,
-                           const physics::PackageDirs& packages)
+                           const walker::PackageDirs& packages)
     : m_(model) {
   std::map<std::string, int> loaded;  // one upload per file
   for (const auto& link : m_.links())

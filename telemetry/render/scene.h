@@ -11,9 +11,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "physics/mesh.h"
+#include "walker/robot/mesh.h"
 #include "telemetry/render/camera.h"
-#include "walker/robot_model.h"
+#include "walker/robot/robot_model.h"
 
 namespace telemetry {
 
@@ -70,7 +70,7 @@ class RobotVisuals {
  public:
   // urdf_path: for mesh file names relative to the URDF and package:// URIs.
   RobotVisuals(const walker::RobotModel& model, const std::string& urdf_path, SceneRenderer& scene,
-               const physics::PackageDirs& packages = {});
+               const walker::PackageDirs& packages = {});
   void items(const std::vector<Eigen::Isometry3d>& pose, std::vector<SceneItem>& out) const;
 
  private:
@@ -81,8 +81,8 @@ class RobotVisuals {
 // Loads a mesh file (STL, DAE, OBJ, ... through assimp) as triangles in its own frame, in
 // metres. Throws RenderError naming the file.
 MeshData loadMesh(const std::string& path);
-// A URDF mesh file name as a path (physics::resolveMeshPath); throws RenderError.
+// A URDF mesh file name as a path (walker::resolveMeshPath); throws RenderError.
 std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path,
-                            const physics::PackageDirs& packages = {});
+                            const walker::PackageDirs& packages = {});
 
 }  // namespace telemetry

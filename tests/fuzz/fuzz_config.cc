@@ -1,10 +1,10 @@
-// libFuzzer harness of the walker-parameter config parser (app/config.cc): any bytes give
+// libFuzzer harness of the walker-parameter config parser (walker/robot/params_reader.cc): any bytes give
 // parameters that validate, or throw ConfigError naming the file.
 #include <cstdint>
 
-#include "app/config.h"
+#include "walker/robot/params_reader.h"
 #include "tests/fuzz/fuzz_input.h"
-#include "walker/params.h"
+#include "walker/mpc/params.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using walksim::fuzz::finding;

@@ -1,4 +1,4 @@
-// libFuzzer harness of the robot-description parser (app/robot_description.cc): any bytes,
+// libFuzzer harness of the robot-description parser (walker/robot/description_reader.cc): any bytes,
 // as a robot YAML beside the shipped URDFs, load into a robot or throw RobotModelError; its
 // walker section, if any, sets walker parameters or throws ConfigError.
 #include <cstdint>
@@ -7,8 +7,8 @@
 
 #include <unistd.h>
 
-#include "app/config.h"
-#include "app/robot_description.h"
+#include "walker/robot/params_reader.h"
+#include "walker/robot/description_reader.h"
 #include "tests/fuzz/fuzz_input.h"
 
 namespace {

@@ -1,0 +1,270 @@
+#include "walker/robot/description_reader.h"
+
+#include "walker/robot/params_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace walksim {
+namespace {
+
+std::string at(const std::string& path, const YAML::Node& n) {
+  return path + ":" + std::to_string(n.Mark().line + 1) + ": ";
+}
+
+// A number of the description: finite (no .nan or .inf is a robot's).
+double num(const std::string& path, const YAML::Node& n, const std::string& what) {
+  double v;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw walker::RobotModelError(at(path, n) + what + ": expected a number");
+  }
+  if (!std::isfinite(v)) throw walker::RobotModelError(at(path, n) + what + ": expected a finite number, got " + n.Scalar());
+  return v;
+}
+
+// One entry of a section of named numbers: `section.key` sets *dst, which must be finite and
+// >= 0; `others` names the section's other keys (may be empty), for the error on an unknown one.
+using NamedNumbers = std::vector<std::pair<const char*, double*>>;
+void readNumber(const std::string& path, const std::string& section, const YAML::Node& key, const YAML::Node& value,
+                const NamedNumbers& fields, const char* others) {
+  const std::string k = key.as<std::string>();
+  std::string expected;
+  for (const auto& [name, dst] : fields) {
+    if (k == name) {
+      *dst = num(path, value, section + "." + k);
+      if (!(*dst >= 0) || !std::isfinite(*dst))
+        throw walker::RobotModelError(at(path, value) + section + "." + k + ": expected a finite number >= 0");
+      return;
+    }
+    expected += (expected.empty() ? "" : ", ") + std::string(name);
+  }
+  if (*others) expected += std::string(", ") + others;
+  throw walker::RobotModelError(at(path, key) + section + ": unknown key '" + k + "' (expected " + expected + ")");
+}
+
+}  // namespace
+
+std::string defaultRobotPath() { return std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_humanoid.yaml"; }
+
+namespace {
+
+YAML::Node readRoot(const std::string& p) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(p);
+  } catch (const YAML::ParserException& e) {
+    throw walker::RobotModelError(p + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw walker::RobotModelError(p + ":1: expected a mapping with urdf, trunk, feet, postures");
+  static const std::vector<std::string> kSections = {"urdf",    "packages", "trunk",   "camera",     "feet",
+                                                     "postures", "servo",    "contact", "stabilizer", "walker"};
+  for (const auto& kv : root) {
+    const std::string k = kv.first.as<std::string>();
+    if (std::find(kSections.begin(), kSections.end(), k) != kSections.end()) continue;
+    std::string expected;
+    for (const auto& s : kSections) expected += (expected.empty() ? "" : ", ") + s;
+    throw walker::RobotModelError(at(p, kv.first) + "unknown key '" + k + "' (expected " + expected + ")");
+  }
+  for (const char* k : {"urdf", "trunk", "feet"})
+    if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
+  return root;
+}
+
+// A link the description names: its index in the model.
+int namedLink(const RobotDescription& r, const YAML::Node& n, const std::string& field, const std::string& name) {
+  const int i = r.model.linkIndex(name);
+  if (i < 0) throw walker::RobotModelError(at(r.path, n) + field + ": no link '" + name + "' in " + r.urdf_path);
+  return i;
+}
+
+// No humanoid stands on a sole longer than this [m]: a typo or a unit error (mm for m).
+constexpr double kLongestSole = 1.0;
+
+void readFeet(const YAML::Node& feet, RobotDescription& r) {
+  const std::string& p = r.path;
+  for (int f = 0; f < 2; ++f) {
+    const char* side = f == 0 ? "left" : "right";
+    const YAML::Node n = feet[side];
+    if (!n) throw walker::RobotModelError(at(p, feet) + "feet: missing '" + side + "'");
+    SoleDescription& s = r.feet[f];
+    if (!n["link"]) throw walker::RobotModelError(at(p, n) + "feet." + side + ": missing 'link'");
+    s.link = n["link"].as<std::string>();
+    s.link_index = namedLink(r, n["link"], std::string("feet.") + side + ".link", s.link);
+    if (!n["sole_length"] || !n["sole_width"])
+      throw walker::RobotModelError(at(p, n) + "feet." + side + ": expected sole_length and sole_width");
+    s.length = num(p, n["sole_length"], "sole_length");
+    s.width = num(p, n["sole_width"], "sole_width");
+    if (!(s.length > 0 && s.width > 0))
+      throw walker::RobotModelError(at(p, n) + "feet." + side + ": sole dimensions must be positive");
+    if (s.length > kLongestSole || s.width > kLongestSole)
+      throw walker::RobotModelError(at(p, n) + "feet." + side + ": a sole of at most 1 m expected, got " + n["sole_length"].Scalar() + " x " + n["sole_width"].Scalar() + " m");
+    if (s.link_index == r.trunk_index)
+      throw walker::RobotModelError(at(p, n["link"]) + "feet." + side + ".link: '" + s.link +
+                                    "' is the trunk: a foot is a link of its own below it");
+    if (const YAML::Node c = n["sole_center"]) {
+      if (!c.IsSequence() || c.size() != 3)
+        throw walker::RobotModelError(at(p, c) + "sole_center: expected [x, y, z] in the foot frame");
+      for (int k = 0; k < 3; ++k) s.center[k] = num(p, c[k], "sole_center");
+    }
+  }
+}
+
+void readServo(const YAML::Node& s, RobotDescription& r) {
+  const std::string& p = r.path;
+  if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "servo: expected a map of gains");
+  for (const auto& kv : s) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "walking_damping") {  // the legs' implicit damping while walking: hard or soft
+      const std::string v = kv.second.IsScalar() ? kv.second.as<std::string>() : "";
+      if (v != "hard" && v != "soft")
+        throw walker::RobotModelError(at(p, kv.second) + "servo.walking_damping: expected hard or soft");
+      r.physics.soft_walking_damping = v == "soft";
+      continue;
+    }
+    if (k == "joints") {  // per-joint gains: {name: [kp, kd]}
+      for (const auto& jv : kv.second) {
+        const std::string jn = jv.first.as<std::string>();
+        const int ji = r.model.jointIndex(jn);
+        if (ji < 0 || r.model.joints()[ji].q < 0)
+          throw walker::RobotModelError(at(p, jv.first) + "servo.joints: no actuated joint '" + jn + "'");
+        if (!jv.second.IsSequence() || jv.second.size() != 2)
+          throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected [kp, kd]");
+        const double kp = num(p, jv.second[0], "kp"), kd = num(p, jv.second[1], "kd");
+        if (!(kp >= 0 && kd >= 0))
+          throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected gains >= 0");
+        r.physics.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
+      }
+      continue;
+    }
+    auto& sv = r.physics;
+    readNumber(p, "servo", kv.first, kv.second,
+               {{"kp_leg", &sv.kp_leg}, {"kd_leg", &sv.kd_leg}, {"kp_other", &sv.kp_other},
+                {"kd_other", &sv.kd_other}, {"motor_damping", &sv.motor_damping}},
+               "joints, walking_damping");
+  }
+}
+
+void readContact(const YAML::Node& s, RobotDescription& r) {
+  if (!s.IsMap()) throw walker::RobotModelError(at(r.path, s) + "contact: expected a map of numbers");
+  auto& c = r.physics;
+  for (const auto& kv : s)
+    readNumber(r.path, "contact", kv.first, kv.second,
+               {{"friction", &c.friction}, {"stiffness", &c.contact_stiffness}, {"damping", &c.contact_damping},
+                {"spinning_friction", &c.spinning_friction}},
+               "");
+}
+
+void readStabilizer(const YAML::Node& s, RobotDescription& r) {
+  const std::string& p = r.path;
+  if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "stabilizer: expected a map of gains");
+  for (const auto& kv : s) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "enabled") {
+      try {
+        r.stabilizer.enabled = kv.second.as<bool>();
+      } catch (const YAML::Exception&) {
+        throw walker::RobotModelError(at(p, kv.second) + "stabilizer.enabled: expected true or false");
+      }
+      continue;
+    }
+    auto& st = r.stabilizer;
+    readNumber(p, "stabilizer", kv.first, kv.second,
+               {{"dcm_gain", &st.gain}, {"velocity_filter", &st.velocity_filter}, {"max_offset", &st.max_offset}},
+               "enabled");
+  }
+}
+
+void readHalfSitting(const YAML::Node& hs, RobotDescription& r) {
+  const auto& m = r.model;
+  r.half_sitting = Eigen::VectorXd::Zero(m.nq());
+  if (!hs || hs.IsNull()) return;
+  if (!hs.IsMap()) throw walker::RobotModelError(at(r.path, hs) + "half_sitting: expected a map of joint: angle");
+  for (const auto& kv : hs) {
+    const std::string j = kv.first.as<std::string>();
+    const int ji = m.jointIndex(j);
+    if (ji < 0 || m.joints()[ji].q < 0)
+      throw walker::RobotModelError(at(r.path, kv.first) + "half_sitting: no actuated joint '" + j + "' in " +
+                                    r.urdf_path);
+    const double v = num(r.path, kv.second, j);
+    const auto& jt = m.joints()[ji];
+    if (v < jt.lower || v > jt.upper)
+      throw walker::RobotModelError(at(r.path, kv.second) + "half_sitting: " + j + " = " + std::to_string(v) +
+                                    " is outside its limits [" + std::to_string(jt.lower) + ", " +
+                                    std::to_string(jt.upper) + "]");
+    r.half_sitting[jt.q] = v;
+  }
+}
+
+}  // namespace
+
+static RobotDescription loadRobotYaml(const std::string& given) {
+  namespace fs = std::filesystem;
+  fs::path path = given;
+  if (path.extension() == ".urdf") path.replace_extension(".yaml");
+  if (!fs::exists(path))
+    throw walker::RobotModelError(path.string() + ": no robot description (expected a YAML file naming the feet and trunk)");
+  RobotDescription r;
+  r.path = path.string();
+  const YAML::Node root = readRoot(r.path);
+  r.urdf_path = (path.parent_path() / root["urdf"].as<std::string>()).string();
+  r.model = walker::RobotModel::fromUrdfFile(r.urdf_path);
+  r.physics = physicsFor(r.model.mass());  // what the servo: and contact: sections do not say
+  r.physics.collision.urdf_path = r.urdf_path;
+  if (const YAML::Node pk = root["packages"]) {  // package://NAME/... folders, relative to this file
+    if (!pk.IsMap()) throw walker::RobotModelError(at(r.path, pk) + "packages: expected a map of NAME: folder");
+    for (const auto& kv : pk) {
+      const std::string name = kv.first.as<std::string>();
+      if (!kv.second.IsScalar())
+        throw walker::RobotModelError(at(r.path, kv.second) + "packages." + name + ": expected a folder");
+      const fs::path dir = path.parent_path() / kv.second.as<std::string>();
+      if (!fs::is_directory(dir))
+        throw walker::RobotModelError(at(r.path, kv.second) + "packages." + name + ": no folder " + dir.string());
+      r.physics.collision.packages[name] = dir.string();
+    }
+  }
+  r.trunk = root["trunk"].as<std::string>();
+  r.trunk_index = namedLink(r, root["trunk"], "trunk", r.trunk);
+  if (root["camera"]) {
+    r.camera = root["camera"].as<std::string>();
+    namedLink(r, root["camera"], "camera", r.camera);
+  }
+  readFeet(root["feet"], r);
+  for (int f = 0; f < 2; ++f) r.physics.collision.soles[f] = {r.feet[f].length, r.feet[f].width, r.feet[f].center};
+  try {  // every collision and visual mesh read now, so that a bad one is bad input, named
+    const int feet[2] = {r.feet[0].link_index, r.feet[1].link_index};
+    r.physics.shapes = walker::collisionShapes(r.model, r.physics.collision, feet);
+    walker::checkVisualMeshes(r.model, r.physics.collision);
+  } catch (const walker::MeshError& e) {
+    throw walker::RobotModelError(r.path + ": " + e.what());
+  }
+  if (const YAML::Node s = root["walker"]) applyConfigNode(s, r.path, r.walker, &r.walker_keys);
+  if (const YAML::Node s = root["servo"]) readServo(s, r);
+  if (const YAML::Node s = root["contact"]) readContact(s, r);
+  if (const YAML::Node s = root["stabilizer"]) readStabilizer(s, r);
+  const YAML::Node postures = root["postures"];
+  if (postures && !postures.IsMap())
+    throw walker::RobotModelError(at(r.path, postures) + "postures: expected a map of named postures (half_sitting)");
+  readHalfSitting(postures ? postures["half_sitting"] : YAML::Node(YAML::NodeType::Undefined), r);
+  // the base pose that puts both soles on the ground, centred on the origin
+  walker::RobotData d(r.model);
+  walker::forwardKinematics(r.model, Eigen::Isometry3d::Identity(), r.half_sitting, d);
+  r.half_sitting_base.translation() = -0.5 * (r.sole(0, d).pose.translation() + r.sole(1, d).pose.translation());
+  return r;
+}
+
+RobotDescription loadRobot(const std::string& given) {
+  try {
+    return loadRobotYaml(given);
+  } catch (const YAML::Exception& e) {  // yaml-cpp's own, with the file and line
+    throw walker::RobotModelError(given + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+}  // namespace walksim
