@@ -129,6 +129,19 @@ SimulationOptions simulationOptions(const RunOptions& opt) {
   return o;
 }
 
+namespace {
+
+// The options as the run took them: its output folder and robot named, not left to defaults,
+// so that run.json's run_options make the same run from any folder.
+RunOptions resolved(const RunOptions& opt, const RunInputs& in) {
+  RunOptions o = opt;
+  o.out_dir = in.out.string();
+  if (o.physics && o.robot_path.empty()) o.robot_path = in.robot->path;
+  return o;
+}
+
+}  // namespace
+
 int runSession(const RunOptions& opt) {
   const auto started = Outputs::Clock::now();
   const RunInputs in = readInputs(opt);
@@ -140,7 +153,7 @@ int runSession(const RunOptions& opt) {
   for (const auto& w : in.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
   Outputs out(oo, sim,
               {{"session", toJson(in.session)}, {"params", toJson(in.params)}, {"params_source", in.sources},
-               {"warnings", in.warnings}, {"run_options", toJson(opt)}},
+               {"warnings", in.warnings}, {"run_options", toJson(resolved(opt, in))}},
               started);
 
   // the session's commands and pushes, one tick at a time, until its end, a fall, a non-finite

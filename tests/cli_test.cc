@@ -59,6 +59,9 @@ TEST_F(Cli, ARunsRunJsonRunsItAgainAndAnOptionsFileIsCheckedLikeTheCommandLine) 
   const auto j = nlohmann::json::parse(slurp(dir / "a" / "run.json"));
   EXPECT_EQ(j["run_options"]["stabilizer"], false);
   EXPECT_EQ(j["run_options"]["trace_rate"], 100.0);
+  // as the run took them: its folder and its robot named, not left to the defaults
+  EXPECT_EQ(j["run_options"]["out"], fs::absolute(dir / "a").lexically_normal().string());
+  EXPECT_EQ(j["run_options"]["robot"], walksim::defaultRobotPath());
   EXPECT_EQ(j["params_source"]["alpha"], "config " + (dir / "c.yaml").string());
   ASSERT_EQ(run("run --options " + (dir / "a" / "run.json").string() + " --quiet --out " + (dir / "b").string()), 0);
   EXPECT_EQ(slurp(dir / "a" / "trace.csv"), slurp(dir / "b" / "trace.csv"));

@@ -146,7 +146,14 @@ TEST(InputError, EveryParserThrowsTheOneInputErrorTypeWithItsFileAndLineWhereItK
     EXPECT_STREQ(e.kind(), "session error");
   }
   walker::WalkerParams p;
-  EXPECT_THROW(applyConfig("bogus: 3\n", "c.yaml", p), walker::InputError);
+  try {  // a config's, and a robot description's (the same helper), too
+    applyConfig("alpha: 1\nbogus: 3\n", "c.yaml", p);
+    FAIL() << "expected an error";
+  } catch (const walker::InputError& e) {
+    EXPECT_EQ(e.file, "c.yaml");
+    EXPECT_EQ(e.line, 2);
+    EXPECT_STREQ(e.kind(), "config error");
+  }
   // a parameter out of range names itself as the field
   p.epsilon = 0;
   try {

@@ -13,8 +13,9 @@
 namespace walksim {
 namespace {
 
-std::string at(const std::string& path, const YAML::Node& n) {
-  return path + ":" + std::to_string(n.Mark().line + 1) + ": ";
+// Bad input at node n of the file: its file and line kept (walker::InputError).
+[[noreturn]] void failAt(const std::string& path, const YAML::Node& n, const std::string& what) {
+  throw walker::RobotModelError(path, n.Mark().line + 1, what);
 }
 
 // A number of the description: finite (no .nan or .inf is a robot's).
@@ -23,9 +24,9 @@ double num(const std::string& path, const YAML::Node& n, const std::string& what
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    throw walker::RobotModelError(at(path, n) + what + ": expected a number");
+    failAt(path, n, what + ": expected a number");
   }
-  if (!std::isfinite(v)) throw walker::RobotModelError(at(path, n) + what + ": expected a finite number, got " + n.Scalar());
+  if (!std::isfinite(v)) failAt(path, n, what + ": expected a finite number, got " + n.Scalar());
   return v;
 }
 
@@ -40,13 +41,13 @@ void readNumber(const std::string& path, const std::string& section, const YAML:
     if (k == name) {
       *dst = num(path, value, section + "." + k);
       if (!(*dst >= 0) || !std::isfinite(*dst))
-        throw walker::RobotModelError(at(path, value) + section + "." + k + ": expected a finite number >= 0");
+        failAt(path, value, section + "." + k + ": expected a finite number >= 0");
       return;
     }
     expected += (expected.empty() ? "" : ", ") + std::string(name);
   }
   if (*others) expected += std::string(", ") + others;
-  throw walker::RobotModelError(at(path, key) + section + ": unknown key '" + k + "' (expected " + expected + ")");
+  failAt(path, key, section + ": unknown key '" + k + "' (expected " + expected + ")");
 }
 
 }  // namespace
@@ -70,7 +71,7 @@ YAML::Node readRoot(const std::string& p) {
     if (std::find(kSections.begin(), kSections.end(), k) != kSections.end()) continue;
     std::string expected;
     for (const auto& s : kSections) expected += (expected.empty() ? "" : ", ") + s;
-    throw walker::RobotModelError(at(p, kv.first) + "unknown key '" + k + "' (expected " + expected + ")");
+    failAt(p, kv.first, std::string("unknown key '") + k + "' (expected " + expected + ")");
   }
   for (const char* k : {"urdf", "trunk", "feet"})
     if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
@@ -80,7 +81,7 @@ YAML::Node readRoot(const std::string& p) {
 // A link the description names: its index in the model.
 int namedLink(const RobotDescription& r, const YAML::Node& n, const std::string& field, const std::string& name) {
   const int i = r.model.linkIndex(name);
-  if (i < 0) throw walker::RobotModelError(at(r.path, n) + field + ": no link '" + name + "' in " + r.urdf_path);
+  if (i < 0) failAt(r.path, n, field + ": no link '" + name + "' in " + r.urdf_path);
   return i;
 }
 
@@ -92,25 +93,25 @@ void readFeet(const YAML::Node& feet, RobotDescription& r) {
   for (int f = 0; f < 2; ++f) {
     const char* side = f == 0 ? "left" : "right";
     const YAML::Node n = feet[side];
-    if (!n) throw walker::RobotModelError(at(p, feet) + "feet: missing '" + side + "'");
+    if (!n) failAt(p, feet, std::string("feet: missing '") + side + "'");
     SoleDescription& s = r.feet[f];
-    if (!n["link"]) throw walker::RobotModelError(at(p, n) + "feet." + side + ": missing 'link'");
+    if (!n["link"]) failAt(p, n, std::string("feet.") + side + ": missing 'link'");
     s.link = n["link"].as<std::string>();
     s.link_index = namedLink(r, n["link"], std::string("feet.") + side + ".link", s.link);
     if (!n["sole_length"] || !n["sole_width"])
-      throw walker::RobotModelError(at(p, n) + "feet." + side + ": expected sole_length and sole_width");
+      failAt(p, n, std::string("feet.") + side + ": expected sole_length and sole_width");
     s.length = num(p, n["sole_length"], "sole_length");
     s.width = num(p, n["sole_width"], "sole_width");
     if (!(s.length > 0 && s.width > 0))
-      throw walker::RobotModelError(at(p, n) + "feet." + side + ": sole dimensions must be positive");
+      failAt(p, n, std::string("feet.") + side + ": sole dimensions must be positive");
     if (s.length > kLongestSole || s.width > kLongestSole)
-      throw walker::RobotModelError(at(p, n) + "feet." + side + ": a sole of at most 1 m expected, got " + n["sole_length"].Scalar() + " x " + n["sole_width"].Scalar() + " m");
+      failAt(p, n, std::string("feet.") + side + ": a sole of at most 1 m expected, got " + n["sole_length"].Scalar() + " x " + n["sole_width"].Scalar() + " m");
     if (s.link_index == r.trunk_index)
-      throw walker::RobotModelError(at(p, n["link"]) + "feet." + side + ".link: '" + s.link +
+      failAt(p, n["link"], std::string("feet.") + side + ".link: '" + s.link +
                                     "' is the trunk: a foot is a link of its own below it");
     if (const YAML::Node c = n["sole_center"]) {
       if (!c.IsSequence() || c.size() != 3)
-        throw walker::RobotModelError(at(p, c) + "sole_center: expected [x, y, z] in the foot frame");
+        failAt(p, c, "sole_center: expected [x, y, z] in the foot frame");
       for (int k = 0; k < 3; ++k) s.center[k] = num(p, c[k], "sole_center");
     }
   }
@@ -118,13 +119,13 @@ void readFeet(const YAML::Node& feet, RobotDescription& r) {
 
 void readServo(const YAML::Node& s, RobotDescription& r) {
   const std::string& p = r.path;
-  if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "servo: expected a map of gains");
+  if (!s.IsMap()) failAt(p, s, "servo: expected a map of gains");
   for (const auto& kv : s) {
     const std::string k = kv.first.as<std::string>();
     if (k == "walking_damping") {  // the legs' implicit damping while walking: hard or soft
       const std::string v = kv.second.IsScalar() ? kv.second.as<std::string>() : "";
       if (v != "hard" && v != "soft")
-        throw walker::RobotModelError(at(p, kv.second) + "servo.walking_damping: expected hard or soft");
+        failAt(p, kv.second, "servo.walking_damping: expected hard or soft");
       r.physics.soft_walking_damping = v == "soft";
       continue;
     }
@@ -133,12 +134,12 @@ void readServo(const YAML::Node& s, RobotDescription& r) {
         const std::string jn = jv.first.as<std::string>();
         const int ji = r.model.jointIndex(jn);
         if (ji < 0 || r.model.joints()[ji].q < 0)
-          throw walker::RobotModelError(at(p, jv.first) + "servo.joints: no actuated joint '" + jn + "'");
+          failAt(p, jv.first, std::string("servo.joints: no actuated joint '") + jn + "'");
         if (!jv.second.IsSequence() || jv.second.size() != 2)
-          throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected [kp, kd]");
+          failAt(p, jv.second, std::string("servo.joints.") + jn + ": expected [kp, kd]");
         const double kp = num(p, jv.second[0], "kp"), kd = num(p, jv.second[1], "kd");
         if (!(kp >= 0 && kd >= 0))
-          throw walker::RobotModelError(at(p, jv.second) + "servo.joints." + jn + ": expected gains >= 0");
+          failAt(p, jv.second, std::string("servo.joints.") + jn + ": expected gains >= 0");
         r.physics.joint_gains.push_back({r.model.joints()[ji].q, kp, kd});
       }
       continue;
@@ -152,7 +153,7 @@ void readServo(const YAML::Node& s, RobotDescription& r) {
 }
 
 void readContact(const YAML::Node& s, RobotDescription& r) {
-  if (!s.IsMap()) throw walker::RobotModelError(at(r.path, s) + "contact: expected a map of numbers");
+  if (!s.IsMap()) failAt(r.path, s, "contact: expected a map of numbers");
   auto& c = r.physics;
   for (const auto& kv : s)
     readNumber(r.path, "contact", kv.first, kv.second,
@@ -163,14 +164,14 @@ void readContact(const YAML::Node& s, RobotDescription& r) {
 
 void readStabilizer(const YAML::Node& s, RobotDescription& r) {
   const std::string& p = r.path;
-  if (!s.IsMap()) throw walker::RobotModelError(at(p, s) + "stabilizer: expected a map of gains");
+  if (!s.IsMap()) failAt(p, s, "stabilizer: expected a map of gains");
   for (const auto& kv : s) {
     const std::string k = kv.first.as<std::string>();
     if (k == "enabled") {
       try {
         r.stabilizer.enabled = kv.second.as<bool>();
       } catch (const YAML::Exception&) {
-        throw walker::RobotModelError(at(p, kv.second) + "stabilizer.enabled: expected true or false");
+        failAt(p, kv.second, "stabilizer.enabled: expected true or false");
       }
       continue;
     }
@@ -185,17 +186,17 @@ void readHalfSitting(const YAML::Node& hs, RobotDescription& r) {
   const auto& m = r.model;
   r.half_sitting = Eigen::VectorXd::Zero(m.nq());
   if (!hs || hs.IsNull()) return;
-  if (!hs.IsMap()) throw walker::RobotModelError(at(r.path, hs) + "half_sitting: expected a map of joint: angle");
+  if (!hs.IsMap()) failAt(r.path, hs, "half_sitting: expected a map of joint: angle");
   for (const auto& kv : hs) {
     const std::string j = kv.first.as<std::string>();
     const int ji = m.jointIndex(j);
     if (ji < 0 || m.joints()[ji].q < 0)
-      throw walker::RobotModelError(at(r.path, kv.first) + "half_sitting: no actuated joint '" + j + "' in " +
+      failAt(r.path, kv.first, std::string("half_sitting: no actuated joint '") + j + "' in " +
                                     r.urdf_path);
     const double v = num(r.path, kv.second, j);
     const auto& jt = m.joints()[ji];
     if (v < jt.lower || v > jt.upper)
-      throw walker::RobotModelError(at(r.path, kv.second) + "half_sitting: " + j + " = " + std::to_string(v) +
+      failAt(r.path, kv.second, std::string("half_sitting: ") + j + " = " + std::to_string(v) +
                                     " is outside its limits [" + std::to_string(jt.lower) + ", " +
                                     std::to_string(jt.upper) + "]");
     r.half_sitting[jt.q] = v;
@@ -218,14 +219,14 @@ static RobotDescription loadRobotYaml(const std::string& given) {
   r.physics = physicsFor(r.model.mass());  // what the servo: and contact: sections do not say
   r.physics.collision.urdf_path = r.urdf_path;
   if (const YAML::Node pk = root["packages"]) {  // package://NAME/... folders, relative to this file
-    if (!pk.IsMap()) throw walker::RobotModelError(at(r.path, pk) + "packages: expected a map of NAME: folder");
+    if (!pk.IsMap()) failAt(r.path, pk, "packages: expected a map of NAME: folder");
     for (const auto& kv : pk) {
       const std::string name = kv.first.as<std::string>();
       if (!kv.second.IsScalar())
-        throw walker::RobotModelError(at(r.path, kv.second) + "packages." + name + ": expected a folder");
+        failAt(r.path, kv.second, std::string("packages.") + name + ": expected a folder");
       const fs::path dir = path.parent_path() / kv.second.as<std::string>();
       if (!fs::is_directory(dir))
-        throw walker::RobotModelError(at(r.path, kv.second) + "packages." + name + ": no folder " + dir.string());
+        failAt(r.path, kv.second, std::string("packages.") + name + ": no folder " + dir.string());
       r.physics.collision.packages[name] = dir.string();
     }
   }
@@ -250,7 +251,7 @@ static RobotDescription loadRobotYaml(const std::string& given) {
   if (const YAML::Node s = root["stabilizer"]) readStabilizer(s, r);
   const YAML::Node postures = root["postures"];
   if (postures && !postures.IsMap())
-    throw walker::RobotModelError(at(r.path, postures) + "postures: expected a map of named postures (half_sitting)");
+    failAt(r.path, postures, "postures: expected a map of named postures (half_sitting)");
   readHalfSitting(postures ? postures["half_sitting"] : YAML::Node(YAML::NodeType::Undefined), r);
   // the base pose that puts both soles on the ground, centred on the origin
   walker::RobotData d(r.model);

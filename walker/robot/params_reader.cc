@@ -14,8 +14,9 @@
 namespace walksim {
 namespace {
 
-std::string at(const std::string& path, const YAML::Node& n) {
-  return path + ":" + std::to_string(n.Mark().line + 1) + ": ";
+// Bad input at node n of the file: its file and line kept (walker::InputError).
+[[noreturn]] void failAt(const std::string& path, const YAML::Node& n, const std::string& what) {
+  throw ConfigError(path, n.Mark().line + 1, what);
 }
 
 }  // namespace
@@ -23,12 +24,12 @@ std::string at(const std::string& path, const YAML::Node& n) {
 void applyConfigNode(const YAML::Node& root, const std::string& path, walker::WalkerParams& p,
                      std::set<std::string>* keys) {
   if (root.IsNull()) return;
-  if (!root.IsMap()) throw ConfigError(at(path, root) + "expected a mapping of parameter names to values");
+  if (!root.IsMap()) failAt(path, root, "expected a mapping of parameter names to values");
   std::map<std::string, int> seen;  // a parameter given twice is a mistake, not a choice
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (const auto [it, fresh] = seen.emplace(key, kv.first.Mark().line + 1); !fresh)
-      throw ConfigError(at(path, kv.first) + "'" + key + "' given twice (first at line " + std::to_string(it->second) + ")");
+      failAt(path, kv.first, std::string("'") + key + "' given twice (first at line " + std::to_string(it->second) + ")");
     if (keys) keys->insert(key);
     const YAML::Node& v = kv.second;
     bool found = false;
@@ -36,7 +37,7 @@ void applyConfigNode(const YAML::Node& root, const std::string& path, walker::Wa
       if (key != name) return;
       found = true;
       using T = std::remove_reference_t<decltype(field)>;
-      if (!v.IsScalar()) throw ConfigError(at(path, v) + key + ": expected a single value");
+      if (!v.IsScalar()) failAt(path, v, key + ": expected a single value");
       try {
         if constexpr (std::is_same_v<T, int>) {
           field = v.as<int>();
@@ -44,10 +45,10 @@ void applyConfigNode(const YAML::Node& root, const std::string& path, walker::Wa
           field = v.as<bool>();
         } else {
           field = v.as<double>();
-          if (!std::isfinite(field)) throw ConfigError(at(path, v) + key + ": expected a finite number");
+          if (!std::isfinite(field)) failAt(path, v, key + ": expected a finite number");
         }
       } catch (const YAML::Exception&) {
-        throw ConfigError(at(path, v) + key + ": expected " +
+        failAt(path, v, key + ": expected " +
                           (std::is_same_v<T, int> ? "an integer" : std::is_same_v<T, bool> ? "true or false" : "a number") + ", got '" + v.Scalar() + "'");
       }
     });
@@ -56,19 +57,19 @@ void applyConfigNode(const YAML::Node& root, const std::string& path, walker::Wa
       const std::string s = v.IsScalar() ? v.Scalar() : "";
       if (s == "left") p.first_swing = walker::Foot::Left;
       else if (s == "right") p.first_swing = walker::Foot::Right;
-      else throw ConfigError(at(path, v) + "first_swing: expected 'left' or 'right'");
+      else failAt(path, v, "first_swing: expected 'left' or 'right'");
     } else if (key == "placement_x" || key == "placement_y") {
-      if (!v.IsSequence() || v.size() != 5) throw ConfigError(at(path, v) + key + ": expected a list of 5 numbers");
+      if (!v.IsSequence() || v.size() != 5) failAt(path, v, key + ": expected a list of 5 numbers");
       auto& dst = key == "placement_x" ? p.placement_x : p.placement_y;
       for (int k = 0; k < 5; ++k) {
         try {
           dst[k] = v[k].as<double>();
         } catch (const YAML::Exception&) {
-          throw ConfigError(at(path, v[k]) + key + ": expected a number");
+          failAt(path, v[k], key + ": expected a number");
         }
       }
     } else {
-      throw ConfigError(at(path, kv.first) + "unknown parameter '" + key + "'");
+      failAt(path, kv.first, std::string("unknown parameter '") + key + "'");
     }
   }
   try {
