@@ -5,6 +5,7 @@ add_library(sim STATIC
   simulation.cc
   teleop.cc
   driver.cc
+  tick_record.cc
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC walker_control physics nlohmann_json::nlohmann_json)

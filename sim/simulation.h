@@ -20,6 +20,7 @@
 
 #include "walker/control/controller.h"
 #include "sim/robot.h"
+#include "sim/tick_record.h"
 #include "walker/mpc/pattern_generator.h"
 
 namespace walksim {
@@ -66,6 +67,15 @@ class Simulation {
   int64_t nextTick() const { return n_; }
   double nextTime() const { return n_ * p_.control_dt; }
   const Tick& last() const { return tick_; }
+  // The record of the last tick (sim/tick_record.h): made when first asked for after a step,
+  // so that a tick nobody records costs nothing, and every sink reads the same one.
+  const FrameState& record() const {
+    if (record_at_ != n_) {
+      fillRecord(*this, record_);
+      record_at_ = n_;
+    }
+    return record_;
+  }
   const walker::WalkerParams& params() const { return p_; }
   const walker::PatternGenerator& walker() const { return *pg_; }
   const walker::WalkingReference& reference() const { return pg_->reference(); }
@@ -103,6 +113,8 @@ class Simulation {
   int64_t fall_tick_ = -1;
   int64_t diverge_tick_ = -1;
   Tick tick_;
+  mutable FrameState record_;
+  mutable int64_t record_at_ = -1;  // nextTick() when record_ was made
 };
 
 }  // namespace walksim

@@ -22,7 +22,6 @@ add_library(telemetry STATIC
   trace_diff.cc
   frame_reader.cc
   figures.cc
-  sim_frames.cc
   video.cc
   live_window.cc
   render/camera.cc

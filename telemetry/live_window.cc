@@ -5,7 +5,7 @@
 #include <dlfcn.h>
 #include <opencv2/highgui.hpp>
 
-#include "telemetry/sim_frames.h"
+#include "sim/simulation.h"
 
 namespace telemetry {
 namespace {
@@ -39,10 +39,10 @@ LiveWindowSink::LiveWindowSink(const ViewOptions& view, double fps, const walksi
 LiveWindowSink::~LiveWindowSink() { cv::destroyWindow(kWindow); }
 
 void LiveWindowSink::onRow(const walksim::Simulation& sim) {
-  frameOf(sim, f_);
+  f_ = sim.record();
   history_.add(f_);
   if (f_.t < frames_ / fps_ - 1e-9) return;
-  stepsOf(sim, steps_);
+  walksim::stepsOf(sim, steps_);
   renderer_.draw(f_, history_, steps_, image_);
   cv::imshow(kWindow, image_);
   cv::waitKey(1);  // lets the window draw

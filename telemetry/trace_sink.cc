@@ -1,6 +1,5 @@
 #include "telemetry/trace_sink.h"
 
-#include "telemetry/sim_frames.h"
 #include "telemetry/trace_schema.h"
 
 namespace telemetry {
@@ -14,8 +13,7 @@ TraceSink::TraceSink(const std::string& path, const walksim::Simulation& sim, in
 }
 
 void TraceSink::onRow(const walksim::Simulation& sim) {
-  frameOf(sim, f_);
-  writeTraceRow(f_, csv_);
+  writeTraceRow(sim.record(), csv_);
 }
 
 }  // namespace telemetry

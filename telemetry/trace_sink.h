@@ -24,7 +24,6 @@ class TraceSink : public RowSink {
   void onRow(const walksim::Simulation& sim) override;
   void onFinish(const walksim::Simulation&) override { csv_.close(); }
   CsvWriter csv_;
-  FrameState f_;  // the row's tick (telemetry/trace_schema.h: its columns)
 };
 
 }  // namespace telemetry

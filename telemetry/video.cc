@@ -219,12 +219,12 @@ VideoSink::VideoSink(const VideoOptions& o, const walksim::Simulation& sim, int6
       rec_(o, sim.robot() ? &sim.robot()->description() : nullptr, sim.params().foot_length, sim.params().foot_width) {}
 
 void VideoSink::onRow(const walksim::Simulation& sim) {
-  frameOf(sim, f_);
+  f_ = sim.record();
   if (timings_) {
     f_.qp_us = timings_->qpMicroseconds();
     f_.realtime_factor = timings_->realtimeFactor();
   }
-  stepsOf(sim, steps_);
+  walksim::stepsOf(sim, steps_);
   rec_.offer(f_, steps_);
 }
 

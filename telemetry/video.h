@@ -20,7 +20,7 @@
 #include "telemetry/csv_writer.h"
 #include "telemetry/render/frame_renderer.h"
 #include "telemetry/row_sink.h"
-#include "telemetry/sim_frames.h"
+#include "sim/simulation.h"
 
 namespace telemetry {
 

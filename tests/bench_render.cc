@@ -22,12 +22,12 @@ struct Scene {
     for (int n = 0; n < 3000; ++n) {  // 3 s walking forward
       sim.step({n < 300 ? 0.0 : 0.25, 0.0, 0.0});
       if (n % 5 == 0) {
-        telemetry::frameOf(sim, frame);
+        frame = sim.record();
         history.add(frame);
       }
     }
-    telemetry::frameOf(sim, frame);
-    telemetry::stepsOf(sim, steps);
+    frame = sim.record();
+    walksim::stepsOf(sim, steps);
   }
 };
 
