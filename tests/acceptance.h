@@ -14,7 +14,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sim/tick_record.h"
 #include "walker/mpc/polygon.h"
+#include "walker/mpc/types.h"
 
 namespace walksim_test {
 
@@ -71,53 +73,107 @@ struct Acceptance {
   int longest_airborne = 0;  // the most such ticks in a row (a hop, where it is more than a few)
   int landings = 0;
 };
-inline Acceptance measure(const std::filesystem::path& out) {
-  const auto j = nlohmann::json::parse(slurp(out / "run.json"));
-  const double half_l = j["params"]["foot_length"].get<double>() / 2, half_w = j["params"]["foot_width"].get<double>() / 2;
-  Acceptance a;
-  const auto steps = readCsv(out / "footsteps.csv");
-  for (size_t k = 3; k < steps.size(); ++k) {  // rows 1 and 2: the initial stances
-    const double dx = std::stod(steps[k][7]) - std::stod(steps[k][4]), dy = std::stod(steps[k][8]) - std::stod(steps[k][5]);
-    a.worst_landing = std::max(a.worst_landing, std::hypot(dx, dy));
-    a.worst_landing_yaw =
-        std::max(a.worst_landing_yaw, std::abs(std::remainder(std::stod(steps[k][9]) - std::stod(steps[k][6]), 2 * M_PI)));
+// One tick as the acceptance reads it: the measured soles (x, y, z, yaw) and their loads, the
+// measured CoP, the planned phase, the IK's residual, the measured CoM off the planned one.
+struct AcceptanceTick {
+  Eigen::Vector4d sole[2];
+  double fz[2] = {0, 0};
+  Eigen::Vector2d cop{0, 0};
+  walker::Phase phase = walker::Phase::Double;
+  double ik_residual = 0, com_error = 0;
+};
+
+inline AcceptanceTick acceptanceTick(const walksim::FrameState& f) {
+  AcceptanceTick t;
+  for (int k = 0; k < 2; ++k) {
+    t.sole[k] = f.meas_sole[k];
+    t.fz[k] = f.contact_fz[k];
   }
-  a.landings = static_cast<int>(steps.size()) - 3;
-  const Trace tr(out / "trace.csv");
-  int inside = 0, in_air = 0;
-  for (size_t r = 1; r < tr.rows.size(); ++r) {
-    a.worst_ik_residual = std::max(a.worst_ik_residual, tr.at(r, "ik_residual"));
-    a.worst_com = std::max(a.worst_com, std::hypot(tr.at(r, "meas_com_x") - tr.at(r, "com_x"), tr.at(r, "meas_com_y") - tr.at(r, "com_y")));
+  t.cop = f.meas_cop;
+  t.phase = f.phase;
+  t.ik_residual = f.ik_residual;
+  t.com_error = (f.meas_com.head<2>() - f.com.head<2>()).norm();
+  return t;
+}
+
+// The acceptance, tick by tick and landing by landing: the same measure for a finished run's
+// files and for a run watched in-process.
+class AcceptanceMeter {
+ public:
+  AcceptanceMeter(double foot_length, double foot_width) : half_l_(foot_length / 2), half_w_(foot_width / 2) {}
+
+  // a landing, the measured sole less its plan
+  void landing(double dx, double dy, double dyaw) {
+    a_.worst_landing = std::max(a_.worst_landing, std::hypot(dx, dy));
+    a_.worst_landing_yaw = std::max(a_.worst_landing_yaw, std::abs(std::remainder(dyaw, 2 * M_PI)));
+    ++a_.landings;
+  }
+
+  void tick(const AcceptanceTick& t) {
+    a_.worst_ik_residual = std::max(a_.worst_ik_residual, t.ik_residual);
+    a_.worst_com = std::max(a_.worst_com, t.com_error);
     // the soles that carry a load, as their measured rectangles
     std::vector<Eigen::Vector2d> corners;
-    for (const std::string f : {"meas_lfoot_", "meas_rfoot_"}) {
-      if (tr.at(r, f == "meas_lfoot_" ? "lcontact_fz" : "rcontact_fz") < 1.0) continue;
-      for (const double sx : {-half_l, half_l})
-        for (const double sy : {-half_w, half_w})
-          corners.push_back(Eigen::Vector2d(tr.at(r, f + "x"), tr.at(r, f + "y")) +
-                            Eigen::Rotation2Dd(tr.at(r, f + "yaw")) * Eigen::Vector2d(sx, sy));
+    for (int f = 0; f < 2; ++f) {
+      if (t.fz[f] < 1.0) continue;
+      for (const double sx : {-half_l_, half_l_})
+        for (const double sy : {-half_w_, half_w_})
+          corners.push_back(t.sole[f].head<2>() + Eigen::Rotation2Dd(t.sole[f][3]) * Eigen::Vector2d(sx, sy));
     }
-    const Eigen::Vector2d cop(tr.at(r, "meas_cop_x"), tr.at(r, "meas_cop_y"));
     if (corners.empty()) {
-      ++a.airborne_ticks;
-      a.longest_airborne = std::max(a.longest_airborne, ++in_air);
-      continue;
+      ++a_.airborne_ticks;
+      a_.longest_airborne = std::max(a_.longest_airborne, ++in_air_);
+      return;
     }
-    in_air = 0;
-    a.cop_outside_support = std::max(a.cop_outside_support, walker::convexHull(corners).violation(cop));
-    const std::string& phase = tr.rows[r][tr.col("phase")];
-    if (phase != "left" && phase != "right") continue;
-    const std::string f = phase == "left" ? "meas_lfoot_" : "meas_rfoot_";
-    const Eigen::Vector2d p = Eigen::Rotation2Dd(-tr.at(r, f + "yaw")) *
-                              Eigen::Vector2d(tr.at(r, "meas_cop_x") - tr.at(r, f + "x"), tr.at(r, "meas_cop_y") - tr.at(r, f + "y"));
+    in_air_ = 0;
+    a_.cop_outside_support = std::max(a_.cop_outside_support, walker::convexHull(corners).violation(t.cop));
+    if (t.phase == walker::Phase::Double) return;
+    const Eigen::Vector4d& s = t.sole[t.phase == walker::Phase::Left ? 0 : 1];
+    const Eigen::Vector2d p = Eigen::Rotation2Dd(-s[3]) * (t.cop - s.head<2>());
     // inside the sole; a CoP on its edge (the robot on one edge of its sole) up to 0.1 mm of rounding
-    inside += std::abs(p.x()) <= half_l + 1e-4 && std::abs(p.y()) <= half_w + 1e-4;
-    a.cop_outside = std::max(a.cop_outside, std::hypot(std::max(std::abs(p.x()) - half_l, 0.0),
-                                                       std::max(std::abs(p.y()) - half_w, 0.0)));
-    ++a.single_ticks;
+    inside_ += std::abs(p.x()) <= half_l_ + 1e-4 && std::abs(p.y()) <= half_w_ + 1e-4;
+    a_.cop_outside = std::max(a_.cop_outside, std::hypot(std::max(std::abs(p.x()) - half_l_, 0.0),
+                                                         std::max(std::abs(p.y()) - half_w_, 0.0)));
+    ++a_.single_ticks;
   }
-  if (a.single_ticks > 0) a.cop_inside = static_cast<double>(inside) / a.single_ticks;
-  return a;
+
+  Acceptance result() const {
+    Acceptance a = a_;
+    if (a.single_ticks > 0) a.cop_inside = static_cast<double>(inside_) / a.single_ticks;
+    return a;
+  }
+
+ private:
+  double half_l_, half_w_;
+  Acceptance a_;
+  int inside_ = 0, in_air_ = 0;
+};
+
+// The acceptance of a finished run, from its files (its trace at 1 kHz for every tick).
+inline Acceptance measure(const std::filesystem::path& out) {
+  const auto j = nlohmann::json::parse(slurp(out / "run.json"));
+  AcceptanceMeter meter(j["params"]["foot_length"].get<double>(), j["params"]["foot_width"].get<double>());
+  const auto steps = readCsv(out / "footsteps.csv");
+  for (size_t k = 3; k < steps.size(); ++k)  // rows 1 and 2: the initial stances
+    meter.landing(std::stod(steps[k][7]) - std::stod(steps[k][4]), std::stod(steps[k][8]) - std::stod(steps[k][5]),
+                  std::stod(steps[k][9]) - std::stod(steps[k][6]));
+  const Trace tr(out / "trace.csv");
+  for (size_t r = 1; r < tr.rows.size(); ++r) {
+    AcceptanceTick t;
+    int k = 0;
+    for (const std::string f : {"meas_lfoot_", "meas_rfoot_"}) {
+      t.sole[k] = {tr.at(r, f + "x"), tr.at(r, f + "y"), 0.0, tr.at(r, f + "yaw")};
+      t.fz[k] = tr.at(r, k == 0 ? "lcontact_fz" : "rcontact_fz");
+      ++k;
+    }
+    t.cop = {tr.at(r, "meas_cop_x"), tr.at(r, "meas_cop_y")};
+    const std::string& phase = tr.rows[r][tr.col("phase")];
+    t.phase = phase == "left" ? walker::Phase::Left : phase == "right" ? walker::Phase::Right : walker::Phase::Double;
+    t.ik_residual = tr.at(r, "ik_residual");
+    t.com_error = std::hypot(tr.at(r, "meas_com_x") - tr.at(r, "com_x"), tr.at(r, "meas_com_y") - tr.at(r, "com_y"));
+    meter.tick(t);
+  }
+  return meter.result();
 }
 
 }  // namespace walksim_test

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,9 @@
 #include "walker/robot/params_reader.h"
 #include "app/session.h"
 #include "tests/wild_sessions.h"
+#include "tests/acceptance.h"
 #include "tests/sim_helpers.h"
+#include "sim/driver.h"
 #include "sim/simulation.h"
 
 namespace walksim {
@@ -172,6 +175,105 @@ TEST(RunConfig, EachParameterSaysWhereItsValueCameFrom) {
   const WalkerSetup open = readWalkerSetup(o);
   EXPECT_EQ(open.sources["com_height"], "default");
   EXPECT_EQ(open.sources["alpha"], "config " + config);
+}
+
+// What `walksim run SESSION --robot ROBOT` does, in-process through drive(), with the acceptance
+// measured on every tick of it (walksim_test::AcceptanceMeter, as on a run's files).
+class AcceptanceSink : public Sink {
+ public:
+  AcceptanceSink(const walker::WalkerParams& p) : meter_(p.foot_length, p.foot_width) {}
+  void onTick(const Simulation& sim, const Tick&) override { meter_.tick(walksim_test::acceptanceTick(sim.record())); }
+  void onEnd(const Simulation& sim) override {
+    for (const walker::Footstep& s : sim.walker().footsteps()) {
+      if (s.index < 2) continue;  // the initial stances
+      const Eigen::Vector3d& m = sim.landings()[s.index];
+      meter_.landing(m.x() - s.x, m.y() - s.y, m.z() - s.yaw);
+    }
+  }
+  walksim_test::Acceptance result() const { return meter_.result(); }
+
+ private:
+  walksim_test::AcceptanceMeter meter_;
+};
+
+// Every shipped session in physics for a robot given by its description alone (neither servo:
+// nor contact:): no fall, the whole session, landings within 2 cm of their plan, the measured CoP
+// inside the stance sole on 98% of the single-support ticks, and never more than 1 cm outside
+// the soles that carry a load. Returns each session's run.json robot and params.
+std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string& robot) {
+  const std::string yaml = walksim_test::slurp(robot);
+  EXPECT_EQ(yaml.find("servo:"), std::string::npos);
+  EXPECT_EQ(yaml.find("contact:"), std::string::npos);
+  std::map<std::string, nlohmann::json> runs;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(WALKSIM_SOURCE_DIR) + "/assets/sessions")) {
+    const std::string name = e.path().stem().string();
+    RunOptions o;
+    o.session_path = e.path().string();
+    o.robot_path = robot;
+    const WalkerSetup w = readWalkerSetup(o);
+    const Session session = loadSession(o.session_path);
+    Simulation sim(w.robot.get(), w.params, simulationOptions(o));
+    SessionPlayer player(session, w.params.control_dt);
+    AcceptanceSink sink(w.params);
+    DriveOptions d;
+    d.last_tick = std::llround(session.duration / w.params.control_dt);
+    drive(sim, player, sink, d);
+    sink.onEnd(sim);  // as the run's outputs are told, after drive()
+    EXPECT_EQ(exitCode(sim, 0), kExitOk) << name;
+    EXPECT_FALSE(sim.fallen()) << name;
+    EXPECT_NEAR(sim.last().t, session.duration, 1e-9) << name;
+    const walksim_test::Acceptance a = sink.result();
+    if (name != "stand") EXPECT_GT(a.landings, 2) << name;  // it walked: the landings are measured
+    EXPECT_LT(a.worst_landing, 0.02) << name;
+    EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
+    EXPECT_LT(a.cop_outside_support, 0.01) << name;
+    // ticks of contact chatter at a landing, not a hop (tens of milliseconds in the air); the
+    // most, measured: the small robot's Fig. 5, 33 ticks over 14 landings, 11 in a row once
+    EXPECT_LE(a.airborne_ticks, std::max(3 * a.landings, 20)) << name;
+    EXPECT_LE(a.longest_airborne, 15) << name;
+    testing::Test::RecordProperty("worst_cop_outside_m_" + name, std::to_string(a.cop_outside));
+    runs[name] = {{"robot", describe(*w.robot, w.params.com_height)}, {"params", toJson(w.params)}};
+  }
+  return runs;
+}
+
+TEST(Robots, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
+  // walksim_meshbot as such robots are published: package:// meshes found through its
+  // package.xml (DAE visuals, STL collision, no primitive), mimic fingers on light hands, soles
+  // 0.20 x 0.08 m, the hip yaw after the hip pitch, and a description with neither servo: nor
+  // contact:. Its CoP leaves the stance sole only under the sideways push, when the swing foot
+  // strikes the ground early (by 23 cm: the CoP between both soles, each carrying a load).
+  const std::string robot = std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml";
+  for (const auto& [name, j] : walkEveryShippedSession(robot)) {
+    if (name != "stand") continue;
+    // what it collides as and which joints only follow, in run.json
+    const auto& r = j["robot"];
+    EXPECT_EQ(r["dof"], 22);
+    EXPECT_EQ(r["collides_as"]["l_foot"], "sole box 0.2 x 0.08 from the robot description");
+    EXPECT_EQ(r["collides_as"]["pelvis"].get<std::string>().rfind("convex hull of package://walksim_meshbot/meshes/", 0), 0u)
+        << r["collides_as"];
+    EXPECT_EQ(r["collides_as"]["l_finger2"].get<std::string>().find("(8 vertices)") != std::string::npos, true);
+    EXPECT_EQ(r["mimic_joints"].size(), 2u);
+    EXPECT_EQ(r["mimic_joints"][0]["mimics"], "l_finger1_joint");
+    // the hip yaw comes after the hip pitch (joints in chain order), and it is the one that
+    // bounds the feet's turn from the trunk, (31): its -0.52 rad less the margin
+    EXPECT_EQ(r["joints"][0]["name"], "l_hip_pitch");
+    EXPECT_EQ(r["joints"][2]["name"], "l_hip_yaw");
+    EXPECT_NEAR(j["params"]["foot_trunk_angle_in"].get<double>(), 0.52 - 0.03, 1e-12);
+  }
+}
+
+TEST(Robots, ASmallRobotOfOtherProportionsWithOnlyItsDescriptionWalksEveryShippedSession) {
+  // walksim_small: 0.6 m and 5.3 kg (NAO-sized), legs shorter for its size than ours, longer
+  // and wider feet, wider hips, a bigger head; its description the unedited starter's feet,
+  // soles and half-sitting. The pushes are per kilogram (4.5 N on it). Measured at 1 kHz, its
+  // CoP leaves the stance sole on single ticks where the swing foot grazes the ground (up to
+  // 9 cm on Fig. 3, between the soles), recorded, not asserted.
+  const std::string robot = std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_small.yaml";
+  for (const auto& [name, j] : walkEveryShippedSession(robot)) {
+    EXPECT_LT(j["robot"]["com_height"].get<double>(), 0.35) << name;  // ours: 0.81 m
+    EXPECT_NEAR(j["robot"]["mass"].get<double>(), 5.3, 0.1) << name;
+  }
 }
 
 TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDamping) {
