@@ -63,7 +63,7 @@ RunInputs readInputs(const RunOptions& opt) {
   if (in.robot)
     for (const auto& e : in.session.events)
       if (e.kind == SessionEvent::Kind::Push && !e.link.empty() && in.robot->model.linkIndex(e.link) < 0)
-        throw SessionError(in.session.path + ":" + std::to_string(e.line) + ": push: no link '" + e.link +
+        throw SessionError(in.session.path, e.line, std::string("push: no link '") + e.link +
                            "' in the robot " + in.robot->model.name());
   in.every = traceEvery(opt.trace_rate, in.params.control_dt);
   in.out = opt.out_dir.empty() ? std::filesystem::path("out") / in.session.name : std::filesystem::path(opt.out_dir);
@@ -107,7 +107,7 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
       throw walker::RobotModelError(w.robot->path + ": walker." + e.field + " does not suit this robot: " + e.what());
     }
     if (std::abs(w.params.control_dt - w.robot->physics.dt) > 1e-12)
-      throw ConfigError(opt.config_path + ": control_dt: expected " + std::to_string(w.robot->physics.dt) +
+      throw ConfigError(opt.config_path, 0, std::string("control_dt: expected ") + std::to_string(w.robot->physics.dt) +
                         " s in physics (the control tick is the physics step), got " + std::to_string(w.params.control_dt));
   }
   walker::validate(w.params);

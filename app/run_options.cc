@@ -10,62 +10,66 @@ namespace {
 
 std::string absolute(const std::string& p) { return p.empty() ? p : std::filesystem::absolute(p).lexically_normal().string(); }
 
-[[noreturn]] void fail(const std::string& path, const std::string& field, const std::string& expected) {
-  walker::InputError e(path, 0, field + ": expected " + expected);
+// Bad input in the file at `field` (the message names it).
+[[noreturn]] void fail(const std::string& path, const std::string& field, const std::string& what) {
+  walker::InputError e(path, 0, what);
   e.field = field;
   throw e;
+}
+
+// The run options by name, once: the file's keys, written and read.
+struct Field {
+  const char* name;
+  std::string RunOptions::*path = nullptr;  // a file name (absolute in the file)
+  bool RunOptions::*flag = nullptr;
+  double RunOptions::*number = nullptr;
+};
+const Field kFields[] = {
+    {"session", &RunOptions::session_path},    {"out", &RunOptions::out_dir},
+    {"config", &RunOptions::config_path},      {"robot", &RunOptions::robot_path},
+    {"physics", nullptr, &RunOptions::physics}, {"drive_robot", nullptr, &RunOptions::drive_robot},
+    {"stabilizer", nullptr, &RunOptions::stabilizer}, {"foot_feedback", nullptr, &RunOptions::foot_feedback},
+    {"feedforward", nullptr, &RunOptions::feedforward}, {"trace_rate", nullptr, nullptr, &RunOptions::trace_rate},
+    {"plots", nullptr, &RunOptions::plots},    {"dump_qp", &RunOptions::dump_qp},
+};
+
+std::string fieldNames() {
+  std::string s;
+  for (const Field& f : kFields) s += (s.empty() ? "" : ", ") + std::string(f.name);
+  return s;
 }
 
 }  // namespace
 
 nlohmann::json toJson(const RunOptions& o) {
-  return {{"session", absolute(o.session_path)},
-          {"out", absolute(o.out_dir)},
-          {"config", absolute(o.config_path)},
-          {"robot", absolute(o.robot_path)},
-          {"physics", o.physics},
-          {"drive_robot", o.drive_robot},
-          {"stabilizer", o.stabilizer},
-          {"foot_feedback", o.foot_feedback},
-          {"feedforward", o.feedforward},
-          {"trace_rate", o.trace_rate},
-          {"plots", o.plots},
-          {"dump_qp", absolute(o.dump_qp)}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const Field& f : kFields) {
+    if (f.path) j[f.name] = absolute(o.*f.path);
+    else if (f.flag) j[f.name] = o.*f.flag;
+    else j[f.name] = o.*f.number;
+  }
+  return j;
 }
 
 void applyJson(const nlohmann::json& j, const std::string& path, RunOptions& o) {
-  if (!j.is_object()) fail(path, "run options", "an object of session, out, config, robot, physics, ...");
+  if (!j.is_object()) fail(path, "", "run options: expected an object of " + fieldNames());
   for (const auto& [key, v] : j.items()) {
-    const auto text = [&](std::string& to) {
-      if (!v.is_string()) fail(path, key, "a file name (a string)");
-      to = v.get<std::string>();
-    };
-    const auto flag = [&](bool& to) {
-      if (!v.is_boolean()) fail(path, key, "true or false");
-      to = v.get<bool>();
-    };
-    if (key == "session") text(o.session_path);
-    else if (key == "out") text(o.out_dir);
-    else if (key == "config") text(o.config_path);
-    else if (key == "robot") text(o.robot_path);
-    else if (key == "dump_qp") text(o.dump_qp);
-    else if (key == "physics") flag(o.physics);
-    else if (key == "drive_robot") flag(o.drive_robot);
-    else if (key == "stabilizer") flag(o.stabilizer);
-    else if (key == "foot_feedback") flag(o.foot_feedback);
-    else if (key == "feedforward") flag(o.feedforward);
-    else if (key == "plots") flag(o.plots);
-    else if (key == "trace_rate") {
-      if (!v.is_number()) fail(path, key, "a rate in rows per simulated second");
-      o.trace_rate = v.get<double>();
+    const Field* f = nullptr;
+    for (const Field& g : kFields)
+      if (key == g.name) f = &g;
+    if (!f) fail(path, key, "unknown key '" + key + "' (expected one of: " + fieldNames() + ")");
+    if (f->path) {
+      if (!v.is_string()) fail(path, key, key + ": expected a file name (a string)");
+      o.*f->path = v.get<std::string>();
+    } else if (f->flag) {
+      if (!v.is_boolean()) fail(path, key, key + ": expected true or false");
+      o.*f->flag = v.get<bool>();
     } else {
-      walker::InputError e(path, 0, "unknown key '" + key + "' (expected one of: session, out, config, robot, physics, "
-                                    "drive_robot, stabilizer, foot_feedback, feedforward, trace_rate, plots, dump_qp)");
-      e.field = key;
-      throw e;
+      if (!v.is_number()) fail(path, key, key + ": expected a rate in rows per simulated second");
+      o.*f->number = v.get<double>();
     }
   }
-  if (o.session_path.empty()) fail(path, "session", "the session's file");
+  if (o.session_path.empty()) fail(path, "session", "session: expected the session's file");
 }
 
 RunOptions loadRunOptions(const std::string& path) {

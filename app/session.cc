@@ -174,7 +174,7 @@ static Session parseSessionYaml(const std::string& text, const std::string& path
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw SessionError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+    throw SessionError(path, e.mark.line + 1, std::string("malformed YAML: ") + e.msg);
   }
   Session s;
   s.path = path;
@@ -182,9 +182,9 @@ static Session parseSessionYaml(const std::string& text, const std::string& path
   std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   const auto dot = base.find_last_of('.');
   s.name = dot == std::string::npos ? base : base.substr(0, dot);
-  if (!root.IsMap()) throw SessionError(path + ":1: expected a mapping with 'duration' and 'events'");
+  if (!root.IsMap()) throw SessionError(path, 1, "expected a mapping with 'duration' and 'events'");
   onlyKeys(path, root, {"duration", "events", "teleop"}, "the session");
-  if (!root["duration"]) throw SessionError(path + ":1: missing 'duration' (simulated seconds)");
+  if (!root["duration"]) throw SessionError(path, 1, "missing 'duration' (simulated seconds)");
   s.duration = number(path, root["duration"], "duration");
   if (s.duration <= 0 || s.duration > 1e6)
     fail(path, root["duration"], "duration: expected a positive number of seconds, at most 1e6 (11 days)");
@@ -270,14 +270,14 @@ Session parseSession(const std::string& text, const std::string& path) {
   try {
     return parseSessionYaml(text, path);
   } catch (const YAML::Exception& e) {
-    throw SessionError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw SessionError(path, e.mark.line + 1, e.msg);
   }
 }
 
 Session loadSession(const std::string& path) {
   std::ifstream in(path, std::ios::ate);
-  if (!in) throw SessionError(path + ": cannot open the session file");
-  if (in.tellg() > (16 << 20)) throw SessionError(path + ": a session file of at most 16 MiB was expected");
+  if (!in) throw SessionError(path, 0, "cannot open the session file");
+  if (in.tellg() > (16 << 20)) throw SessionError(path, 0, "a session file of at most 16 MiB was expected");
   in.seekg(0);
   std::stringstream ss;
   ss << in.rdbuf();

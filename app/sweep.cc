@@ -304,7 +304,7 @@ class Preparer {
     } catch (const SweepError&) {
       throw;
     } catch (const std::exception& e) {
-      throw SweepError(s_.path + ": run " + r.id + " (" + describe(r) + "): " + e.what());
+      throw SweepError(s_.path, 0, std::string("run ") + r.id + " (" + describe(r) + "): " + e.what());
     }
     if (f.push_time) {  // as the session has it
       char buf[40];

@@ -152,7 +152,7 @@ YAML::Node loadYaml(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw SweepError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+    throw SweepError(path, e.mark.line + 1, std::string("malformed YAML: ") + e.msg);
   }
 }
 
@@ -250,7 +250,7 @@ double addPush(YAML::Node& session, const SweepPush& push, const std::vector<std
                const SweepSpec& s, const SweepRun& r) {
   double t = push.time;
   if (push.step > 0) {
-    if (!step_times) throw SweepError(s.path + ": push.step needs the footsteps of the unpushed run");
+    if (!step_times) throw SweepError(s.path, 0, "push.step needs the footsteps of the unpushed run");
     if (static_cast<size_t>(push.step) >= step_times->size())
       throw SweepError(whereOf(s, "push.step", std::to_string(push.step), r) + ": the run without its push makes only " +
                        std::to_string(step_times->size()) + " footsteps (indices 0 to " +
@@ -299,7 +299,7 @@ RunFiles filesOf(const SweepSpec& s, const SweepRun& r, bool with_push,
         have_config = true;
         config = s.config_path.empty() ? YAML::Node(YAML::NodeType::Map) : loadYaml(s.config_path);
         if (config.IsNull()) config = YAML::Node(YAML::NodeType::Map);
-        if (!config.IsMap()) throw SweepError(s.config_path + ":1: expected a mapping of walker parameters");
+        if (!config.IsMap()) throw SweepError(s.config_path, 1, "expected a mapping of walker parameters");
       }
       if (rest.find('.') != std::string::npos) throw SweepError(where + ": expected walker.<parameter>, one name");
       config[rest] = YAML::Load(value);
@@ -308,7 +308,7 @@ RunFiles filesOf(const SweepSpec& s, const SweepRun& r, bool with_push,
         have_robot = true;
         const std::string rp = s.robot_path.empty() ? defaultRobotPath() : s.robot_path;
         robot = loadYaml(rp);
-        if (!robot.IsMap() || !robot["urdf"]) throw SweepError(rp + ":1: expected a robot description with urdf");
+        if (!robot.IsMap() || !robot["urdf"]) throw SweepError(rp, 1, "expected a robot description with urdf");
         robot["urdf"] = (fs::path(rp).parent_path() / robot["urdf"].as<std::string>()).lexically_normal().string();
       }
       setField(robot, rest, value, where);
@@ -330,7 +330,7 @@ RunFiles filesOf(const SweepSpec& s, const SweepRun& r, bool with_push,
 
 SweepSpec loadSweepSpec(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw SweepError(path + ": cannot read the sweep spec");
+  if (!in) throw SweepError(path, 0, "cannot read the sweep spec");
   std::stringstream ss;
   ss << in.rdbuf();
   return parseSweepSpec(ss.str(), path);
@@ -378,10 +378,10 @@ void checkWhole(const std::string& path, const YAML::Node& root, SweepSpec& s) {
   for (const auto& a : s.axes) {
     push_named = push_named || a.name.rfind("push.", 0) == 0;
     if (a.range && s.samples == 0)
-      throw SweepError(path + ":" + std::to_string(a.line) + ": axis " + a.name +
+      throw SweepError(path, a.line, std::string("axis ") + a.name +
                        ": a range without step or count is for random samples (sample: {count: N})");
     for (const auto& b : s.axes)
-      if (&a != &b && a.name == b.name) throw SweepError(path + ":" + std::to_string(b.line) + ": axis " + a.name + " twice");
+      if (&a != &b && a.name == b.name) throw SweepError(path, b.line, std::string("axis ") + a.name + " twice");
   }
   for (const auto& [name, value] : s.fixed) push_named = push_named || name.rfind("push.", 0) == 0;
   if (push_named) s.push.used = true;
@@ -392,7 +392,7 @@ void checkWhole(const std::string& path, const YAML::Node& root, SweepSpec& s) {
     for (const auto& a : s.axes) {
       total *= a.values.size();
       if (total > kMaxSweepRuns)
-        throw SweepError(path + ":" + std::to_string(a.line) + ": more than " + std::to_string(kMaxSweepRuns) +
+        throw SweepError(path, a.line, std::string("more than ") + std::to_string(kMaxSweepRuns) +
                          " runs in the grid, the most a sweep holds: fewer values, sample it (sample: {count: N}), "
                          "or split it into sweeps");
     }
@@ -401,7 +401,7 @@ void checkWhole(const std::string& path, const YAML::Node& root, SweepSpec& s) {
     const std::string why = ": the robot acts in physics only (physics: false plans from the config alone)";
     if (root["robot"]) fail(path, root["robot"], "robot" + why);
     for (const auto& a : s.axes)
-      if (a.name.rfind("robot.", 0) == 0) throw SweepError(path + ":" + std::to_string(a.line) + ": axis " + a.name + why);
+      if (a.name.rfind("robot.", 0) == 0) throw SweepError(path, a.line, std::string("axis ") + a.name + why);
     for (const auto& [name, value] : s.fixed)
       if (name.rfind("robot.", 0) == 0) fail(path, root["fixed"], "fixed " + name + why);
   }
@@ -414,9 +414,9 @@ SweepSpec parseSweepSpec(const std::string& text, const std::string& path) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw SweepError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+    throw SweepError(path, e.mark.line + 1, std::string("malformed YAML: ") + e.msg);
   }
-  if (!root.IsMap()) throw SweepError(path + ":1: expected a mapping with session and axes");
+  if (!root.IsMap()) throw SweepError(path, 1, "expected a mapping with session and axes");
   SweepSpec s;
   s.path = path;
   s.hash = fnv1a(text);

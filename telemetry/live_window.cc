@@ -39,11 +39,11 @@ LiveWindowSink::LiveWindowSink(const ViewOptions& view, double fps, const walksi
 LiveWindowSink::~LiveWindowSink() { cv::destroyWindow(kWindow); }
 
 void LiveWindowSink::onRow(const walksim::Simulation& sim) {
-  f_ = sim.record();
-  history_.add(f_);
-  if (f_.t < frames_ / fps_ - 1e-9) return;
+  const FrameState& f = sim.record();
+  history_.add(f);
+  if (f.t < frames_ / fps_ - 1e-9) return;
   walksim::stepsOf(sim, steps_);
-  renderer_.draw(f_, history_, steps_, image_);
+  renderer_.draw(f, history_, steps_, image_);
   cv::imshow(kWindow, image_);
   cv::waitKey(1);  // lets the window draw
   ++frames_;

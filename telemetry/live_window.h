@@ -24,7 +24,6 @@ class LiveWindowSink : public RowSink {
   FrameRenderer renderer_;
   double fps_;
   int frames_ = 0;
-  FrameState f_;
   FrameHistory history_;
   std::vector<FrameStep> steps_;
   cv::Mat image_;

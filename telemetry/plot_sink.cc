@@ -5,8 +5,7 @@
 namespace telemetry {
 
 void PlotSink::onRow(const walksim::Simulation& sim) {
-  f_ = sim.record();
-  series_.add(f_);
+  series_.add(sim.record());
 }
 
 void PlotSink::onFinish(const walksim::Simulation& sim) {

@@ -19,7 +19,6 @@ class PlotSink : public RowSink {
   void onRow(const walksim::Simulation& sim) override;
   void onFinish(const walksim::Simulation& sim) override;
   std::string dir_, title_;
-  FrameState f_;
   RunSeries series_;
   std::vector<FrameStep> steps_;
 };

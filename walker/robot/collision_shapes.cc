@@ -76,10 +76,10 @@ std::vector<std::vector<CollisionShape>> collisionShapes(const walker::RobotMode
             if (it == hulls.end()) it = hulls.emplace(key, hullOf(loadMesh(path), g.scale)).first;
             c.points = it->second;
           } catch (const MeshError& e) {
-            throw MeshError(s.urdf_path + ": link '" + m.links()[l].name + "': collision mesh " + g.mesh + ": " + e.what());
+            throw MeshError(s.urdf_path, 0, std::string("link '") + m.links()[l].name + "': collision mesh " + g.mesh + ": " + e.what());
           }
           if (c.points.size() < 4)
-            throw MeshError(s.urdf_path + ": link '" + m.links()[l].name + "': collision mesh " + g.mesh +
+            throw MeshError(s.urdf_path, 0, std::string("link '") + m.links()[l].name + "': collision mesh " + g.mesh +
                             ": flat or empty, no convex hull");
           c.what = "convex hull of " + g.mesh + " (" + std::to_string(c.points.size()) + " vertices)";
           break;
@@ -100,7 +100,7 @@ void checkVisualMeshes(const walker::RobotModel& m, const CollisionSetup& s) {
         const std::string path = resolveMeshPath(g.mesh, s.urdf_path, s.packages);
         if (read.insert(path).second) loadMesh(path);
       } catch (const MeshError& e) {
-        throw MeshError(s.urdf_path + ": link '" + link.name + "': visual mesh " + g.mesh + ": " + e.what());
+        throw MeshError(s.urdf_path, 0, std::string("link '") + link.name + "': visual mesh " + g.mesh + ": " + e.what());
       }
     }
 }

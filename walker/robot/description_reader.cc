@@ -61,9 +61,9 @@ YAML::Node readRoot(const std::string& p) {
   try {
     root = YAML::LoadFile(p);
   } catch (const YAML::ParserException& e) {
-    throw walker::RobotModelError(p + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+    throw walker::RobotModelError(p, e.mark.line + 1, std::string("malformed YAML: ") + e.msg);
   }
-  if (!root.IsMap()) throw walker::RobotModelError(p + ":1: expected a mapping with urdf, trunk, feet, postures");
+  if (!root.IsMap()) throw walker::RobotModelError(p, 1, "expected a mapping with urdf, trunk, feet, postures");
   static const std::vector<std::string> kSections = {"urdf",    "packages", "trunk",   "camera",     "feet",
                                                      "postures", "servo",    "contact", "stabilizer", "walker"};
   for (const auto& kv : root) {
@@ -74,7 +74,7 @@ YAML::Node readRoot(const std::string& p) {
     failAt(p, kv.first, std::string("unknown key '") + k + "' (expected " + expected + ")");
   }
   for (const char* k : {"urdf", "trunk", "feet"})
-    if (!root[k]) throw walker::RobotModelError(p + ":1: missing '" + std::string(k) + "'");
+    if (!root[k]) throw walker::RobotModelError(p, 1, "missing '" + std::string(k) + "'");
   return root;
 }
 
@@ -243,7 +243,7 @@ static RobotDescription loadRobotYaml(const std::string& given) {
     r.physics.shapes = walker::collisionShapes(r.model, r.physics.collision, feet);
     walker::checkVisualMeshes(r.model, r.physics.collision);
   } catch (const walker::MeshError& e) {
-    throw walker::RobotModelError(r.path + ": " + e.what());
+    throw walker::RobotModelError(r.path, 0, e.what());
   }
   if (const YAML::Node s = root["walker"]) applyConfigNode(s, r.path, r.walker, &r.walker_keys);
   if (const YAML::Node s = root["servo"]) readServo(s, r);
@@ -264,7 +264,7 @@ RobotDescription loadRobot(const std::string& given) {
   try {
     return loadRobotYaml(given);
   } catch (const YAML::Exception& e) {  // yaml-cpp's own, with the file and line
-    throw walker::RobotModelError(given + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw walker::RobotModelError(given, e.mark.line + 1, e.msg);
   }
 }
 

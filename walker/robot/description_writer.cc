@@ -129,7 +129,7 @@ std::string guessDescription(const RobotModel& m, const std::string& urdf_path) 
     if (std::abs(y) > 1e-4 && z < low[side] - 1e-6) low[side] = z, foot[side] = static_cast<int>(k);
   }
   if (foot[0] < 0 || foot[1] < 0)
-    throw walker::RobotModelError(urdf_file_name + ": cannot guess the feet (no leaf link on each side of the root)");
+    throw walker::RobotModelError(urdf_file_name, 0, "cannot guess the feet (no leaf link on each side of the root)");
   std::ostringstream out;
   out << "# A starter description guessed by walksim robot-info from " << urdf_file_name << ": check every line.\n";
   out << "urdf: " << urdf_file_name << "\ntrunk: " << m.links()[0].name << "\nfeet:\n";

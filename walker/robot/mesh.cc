@@ -76,7 +76,7 @@ std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path
     const std::string name = rest.substr(0, slash);
     const std::string dir = packageDir(name, urdf_path, packages);
     if (dir.empty())
-      throw MeshError(urdf_path + ": mesh " + uri + ": no package '" + name +
+      throw MeshError(urdf_path, 0, std::string("mesh ") + uri + ": no package '" + name +
                       "' in the robot description's packages, on ROS_PACKAGE_PATH, nor a folder of that name "
                       "(or with a package.xml naming it) above the URDF");
     return (fs::path(dir) / (slash == std::string::npos ? "" : rest.substr(slash + 1))).string();
@@ -108,12 +108,12 @@ TriangleMesh loadMesh(const std::string& path) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                                                  aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (!s || !s->mRootNode) throw MeshError(path + ": cannot read the mesh: " + importer.GetErrorString());
+  if (!s || !s->mRootNode) throw MeshError(path, 0, std::string("cannot read the mesh: ") + importer.GetErrorString());
   TriangleMesh out;
   aiMatrix4x4 up;  // identity; for Y_UP a quarter turn about x: (x, y, z) -> (x, -z, y)
   if (colladaYUp(path)) aiMatrix4x4::RotationX(static_cast<float>(M_PI / 2), up);
   collect(s, s->mRootNode, up, out);
-  if (out.vertices.empty()) throw MeshError(path + ": the mesh has no triangles");
+  if (out.vertices.empty()) throw MeshError(path, 0, "the mesh has no triangles");
   return out;
 }
 

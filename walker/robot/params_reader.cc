@@ -74,14 +74,16 @@ void applyConfigNode(const YAML::Node& root, const std::string& path, walker::Wa
   }
   try {
     walker::validate(p);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(path + ": " + e.what());
+  } catch (const walker::ParamError& e) {  // the file's, its field kept
+    ConfigError c(path, 0, e.what());
+    c.field = e.field;
+    throw c;
   }
 }
 
 void loadConfig(const std::string& path, walker::WalkerParams& p, std::set<std::string>* keys) {
   std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the config file");
+  if (!in) throw ConfigError(path, 0, "cannot open the config file");
   std::stringstream ss;
   ss << in.rdbuf();
   applyConfig(ss.str(), path, p, keys);
@@ -103,11 +105,11 @@ void applyConfig(const std::string& text, const std::string& path, walker::Walke
     try {
       root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-      throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+      throw ConfigError(path, e.mark.line + 1, std::string("malformed YAML: ") + e.msg);
     }
     applyConfigNode(root, path, p, keys);
   } catch (const YAML::Exception& e) {  // yaml-cpp's own, with the file and line
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw ConfigError(path, e.mark.line + 1, e.msg);
   }
 }
 

@@ -113,7 +113,7 @@ void blameTheRobot(const RobotDescription& robot, const walker::WalkerParams& p,
     } else {
       throw;
     }
-    throw walker::RobotModelError(robot.path + ": this robot does not suit the walker: " + why + " (" + what + ")");
+    throw walker::RobotModelError(robot.path, 0, std::string("this robot does not suit the walker: ") + why + " (" + what + ")");
   }
 }
 }  // namespace
@@ -149,7 +149,7 @@ std::vector<std::string> adaptToRobot(const RobotDescription& robot, walker::Wal
     const double reach = std::min(legReach(robot, d, 0), legReach(robot, d, 1));
     const double h = std::min(hipHeight(robot, d, 0), hipHeight(robot, d, 1));
     if (h > 0 && reach < 0.1 * h)
-      throw walker::RobotModelError(robot.path + ": half_sitting leaves the legs no reach (the hips " +
+      throw walker::RobotModelError(robot.path, 0, std::string("half_sitting leaves the legs no reach (the hips ") +
                                     std::to_string(h) + " m above the soles, " + std::to_string(reach) +
                                     " m reach): bend the knees in postures.half_sitting");
     if (h > 0) {

@@ -74,7 +74,7 @@ std::string massText(const std::string& xml, const std::string& name) {
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw RobotModelError(path + ": cannot open the URDF file");
+  if (!in) throw RobotModelError(path, 0, "cannot open the URDF file");
   std::stringstream ss;
   ss << in.rdbuf();
   return fromUrdfString(ss.str(), path);
@@ -91,7 +91,7 @@ std::vector<urdf::LinkConstSharedPtr> treeOrder(const urdf::ModelInterface& urdf
   std::map<std::string, std::string> parent_of;  // child link -> the joint it hangs from
   for (const auto& [name, j] : u->joints_)
     if (const auto [it, fresh] = parent_of.emplace(j->child_link_name, name); !fresh)
-      throw RobotModelError(src + ": link '" + j->child_link_name + "' is the child of two joints ('" + it->second +
+      throw RobotModelError(src, 0, std::string("link '") + j->child_link_name + "' is the child of two joints ('" + it->second +
                             "' and '" + name + "'): a URDF must be a tree, every link hanging from one joint");
   // parents before children, each limb's chain together: depth-first from the root
   std::vector<urdf::LinkConstSharedPtr> order, stack{u->getRoot()};
@@ -102,7 +102,7 @@ std::vector<urdf::LinkConstSharedPtr> treeOrder(const urdf::ModelInterface& urdf
     for (auto c = l->child_links.rbegin(); c != l->child_links.rend(); ++c) stack.push_back(*c);
   }
   if (order.size() != u->links_.size())
-    throw RobotModelError(src + ": " + std::to_string(u->links_.size() - order.size()) +
+    throw RobotModelError(src, 0, std::to_string(u->links_.size() - order.size()) +
                           " link(s) not connected to the root '" + u->getRoot()->name + "'");
   return order;
 }
@@ -199,8 +199,8 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
   console_bridge::useOutputHandler(&cap);
   urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
-  if (!u) throw RobotModelError(src + ": not a valid URDF: " + (cap.text.empty() ? "parse failed" : cap.text));
-  if (!u->getRoot()) throw RobotModelError(src + ": the URDF has no root link");
+  if (!u) throw RobotModelError(src, 0, std::string("not a valid URDF: ") + (cap.text.empty() ? "parse failed" : cap.text));
+  if (!u->getRoot()) throw RobotModelError(src, 0, "the URDF has no root link");
 
   RobotModel m;
   m.name_ = u->getName();
@@ -219,11 +219,11 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
   }
   for (const RobotJoint& j : m.joints_)
     if (!j.mimic_of.empty() && m.jointIndex(j.mimic_of) < 0)
-      throw RobotModelError(src + ": joint '" + j.name + "': mimics '" + j.mimic_of + "', which is no joint");
+      throw RobotModelError(src, 0, std::string("joint '") + j.name + "': mimics '" + j.mimic_of + "', which is no joint");
   m.qjoint_.assign(m.nq_, -1);
   for (size_t k = 0; k < m.joints_.size(); ++k)
     if (m.joints_[k].q >= 0) m.qjoint_[m.joints_[k].q] = static_cast<int>(k);
-  if (!(m.mass_ > 0)) throw RobotModelError(src + ": the robot has no mass (no link has an <inertial>)");
+  if (!(m.mass_ > 0)) throw RobotModelError(src, 0, "the robot has no mass (no link has an <inertial>)");
   return m;
 }
 
