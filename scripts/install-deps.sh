@@ -9,7 +9,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libbullet-dev libbullet-extras-dev liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
-  libopencv-dev ffmpeg libassimp-dev tmux xvfb x11-utils
+  libopencv-dev libpng-dev ffmpeg libassimp-dev tmux xvfb x11-utils
   slurm-wlm munge
   libegl-dev libgl-dev libgles-dev libopengl-dev libglvnd-dev libegl-mesa0 libgl1-mesa-dri
   "$@"

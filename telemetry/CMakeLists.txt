@@ -1,5 +1,6 @@
 # The sinks of the simulation loop (trace, footsteps, plots, run summary, QP dump, progress
-# line, timings, video) and what they draw with: OpenCV, and a headless OpenGL 3.3 renderer
+# line, timings, video) and what they draw with: OpenCV (core and imgproc; PNG by libpng; the
+# video encoder and the window in a module of their own), and a headless OpenGL 3.3 renderer
 # through EGL (render/) with meshes read by assimp.
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
@@ -22,6 +23,8 @@ add_library(telemetry STATIC
   trace_diff.cc
   frame_reader.cc
   figures.cc
+  png.cc
+  media.cc
   video.cc
   live_window.cc
   render/camera.cc
@@ -33,6 +36,17 @@ add_library(telemetry STATIC
 )
 target_include_directories(telemetry PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(telemetry PUBLIC ${OpenCV_INCLUDE_DIRS})
+find_package(PNG REQUIRED)
 target_link_libraries(telemetry PUBLIC sim nlohmann_json::nlohmann_json
-  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui ${CMAKE_DL_LIBS}
+  opencv_core opencv_imgproc PNG::PNG ${CMAKE_DL_LIBS}
   OpenGL::OpenGL OpenGL::EGL assimp::assimp Threads::Threads)
+
+# The H.264 encoder and the live window (OpenCV's videoio and highgui) as a module loaded only
+# when a run asks for them (telemetry/media.h), put beside the walksim binary.
+add_library(walksim_media MODULE media/opencv_media.cc)
+target_include_directories(walksim_media PRIVATE ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(walksim_media PRIVATE opencv_core opencv_videoio opencv_highgui)
+set_target_properties(walksim_media PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)
+add_dependencies(telemetry walksim_media)
+set_source_files_properties(media.cc PROPERTIES
+  COMPILE_DEFINITIONS WALKSIM_MEDIA_MODULE="${PROJECT_BINARY_DIR}/app/libwalksim_media.so")

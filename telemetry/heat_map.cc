@@ -5,8 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "telemetry/png.h"
 
 namespace telemetry {
 namespace {
@@ -121,7 +122,7 @@ void plotHeatMap(const std::string& path, const HeatMap& m, int width, int heigh
     }
   }
   text(img, m.value_label, {l.bar_left - 10, l.top - 12}, 0.5);
-  if (!cv::imwrite(path, img)) throw std::runtime_error(path + ": cannot write the image");
+  writePng(path, img);
 }
 
 }  // namespace telemetry

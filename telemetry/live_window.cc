@@ -3,9 +3,9 @@
 #include <cstdlib>
 
 #include <dlfcn.h>
-#include <opencv2/highgui.hpp>
 
 #include "sim/simulation.h"
+#include "telemetry/media.h"
 
 namespace telemetry {
 namespace {
@@ -33,10 +33,10 @@ LiveWindowSink::LiveWindowSink(const ViewOptions& view, double fps, const walksi
       renderer_(view, sim.robot() ? &sim.robot()->description() : nullptr, sim.params().foot_length,
                 sim.params().foot_width),
       fps_(fps) {
-  cv::namedWindow(kWindow, cv::WINDOW_AUTOSIZE);
+  media();  // a missing module fails here, before the run
 }
 
-LiveWindowSink::~LiveWindowSink() { cv::destroyWindow(kWindow); }
+LiveWindowSink::~LiveWindowSink() { media().closeWindow(kWindow); }
 
 void LiveWindowSink::onRow(const walksim::Simulation& sim) {
   const FrameState& f = sim.record();
@@ -44,8 +44,7 @@ void LiveWindowSink::onRow(const walksim::Simulation& sim) {
   if (f.t < frames_ / fps_ - 1e-9) return;
   walksim::stepsOf(sim, steps_);
   renderer_.draw(f, history_, steps_, image_);
-  cv::imshow(kWindow, image_);
-  cv::waitKey(1);  // lets the window draw
+  media().show(kWindow, image_);
   ++frames_;
 }
 

@@ -6,8 +6,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "telemetry/png.h"
 
 namespace telemetry {
 namespace {
@@ -114,10 +115,6 @@ void range(const std::vector<Series>& series, double& x0, double& x1, double& y0
   if (x0 > x1) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
 }
 
-void save(const std::string& path, const cv::Mat& img) {
-  if (!cv::imwrite(path, img)) throw std::runtime_error(path + ": cannot write the image");
-}
-
 }  // namespace
 
 void plotLines(const std::string& path, const std::string& title, const std::string& xlabel,
@@ -138,7 +135,7 @@ void plotLines(const std::string& path, const std::string& title, const std::str
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   axes(img, f, title, xlabel, ylabel);
   draw(img, f, series);
-  save(path, img);
+  writePng(path, img);
 }
 
 void plotTopView(const std::string& path, const std::string& title, const std::vector<Series>& series,
@@ -174,7 +171,7 @@ void plotTopView(const std::string& path, const std::string& title, const std::v
     else cv::polylines(img, poly, true, col, 2, cv::LINE_AA);
   }
   draw(img, f, series);
-  save(path, img);
+  writePng(path, img);
 }
 
 }  // namespace telemetry

@@ -11,9 +11,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "telemetry/csv_writer.h"
+#include "telemetry/png.h"
 
 namespace telemetry {
 namespace {
@@ -46,8 +45,8 @@ void parseVideoSize(const std::string& s, int& width, int& height) {
 }
 
 AsyncVideoWriter::AsyncVideoWriter(const std::string& path, double fps, cv::Size size) {
-  writer_.open(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size);
-  if (!writer_.isOpened())
+  writer_ = media().openVideo(path, fps, size);
+  if (!writer_)
     throw RenderError(path + ": OpenCV cannot write H.264 (avc1) MP4 here: its FFmpeg back end " +
                       "or the libx264 encoder is missing (Debian: libopencv-videoio4.6 with ffmpeg)");
   ring_.resize(4);
@@ -75,7 +74,7 @@ void AsyncVideoWriter::run() {
     cv::Mat& m = ring_[head_];
     lock.unlock();  // the slot stays ours until count_ drops
     const auto t0 = Clock::now();
-    writer_.write(m);
+    writer_->write(m);
     const double dt = ms(t0, Clock::now());
     lock.lock();
     encode_ms_ += dt;
@@ -122,7 +121,7 @@ double AsyncVideoWriter::close() {
   }
   changed_.notify_all();
   thread_.join();
-  writer_.release();
+  writer_->release();
   return encode_ms_;
 }
 
@@ -164,7 +163,11 @@ void VideoRecorder::offer(const FrameState& f, const std::vector<FrameStep>& ste
     char name[64];
     std::snprintf(name, sizeof name, "snapshot-%g.png", o_.snapshots[next_snapshot_++]);
     const std::string path = (std::filesystem::path(o_.snapshot_dir) / name).string();
-    if (!cv::imwrite(path, frame_)) throw RenderError(path + ": cannot write the still");
+    try {
+      writePng(path, frame_);
+    } catch (const std::runtime_error&) {
+      throw RenderError(path + ": cannot write the still");
+    }
   }
   // a fall ends the run: its frame is drawn, to stay on screen when the video closes
   if (f.fallen) draw();

@@ -2,7 +2,7 @@
 // Video and stills of a run: trace rows are offered one by one (from the running simulation,
 // or read back from a finished run's files) and a frame is drawn at each frame time, 1/fps
 // apart (at the first trace row at or after it), encoded as H.264 MP4 through OpenCV's FFmpeg
-// back end; a still is written at each snapshot time. Everything is checked when it is built:
+// back end (telemetry/media.h); a still is written at each snapshot time. Everything is checked when it is built:
 // no EGL device, no H.264 encoder or an unwritable file fail before the run starts.
 #include <chrono>
 #include <condition_variable>
@@ -14,10 +14,10 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "sim/sink.h"
 #include "telemetry/csv_writer.h"
+#include "telemetry/media.h"
 #include "telemetry/render/frame_renderer.h"
 #include "telemetry/row_sink.h"
 #include "sim/simulation.h"
@@ -48,7 +48,7 @@ class AsyncVideoWriter {
 
  private:
   void run();
-  cv::VideoWriter writer_;
+  std::unique_ptr<VideoEncoder> writer_;
   std::vector<cv::Mat> ring_;
   size_t head_ = 0, count_ = 0;  // the oldest frame waiting, and how many wait
   bool closing_ = false;

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include <opencv2/videoio.hpp>
+
 #include "walker/robot/description_reader.h"
 #include "sim/simulation.h"
 #include "telemetry/video.h"

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "telemetry/png.h"
 
 #include "sim/simulation.h"
 #include "telemetry/trace_sink.h"
@@ -78,7 +78,7 @@ TEST(Figures, EachCurveOfASmallFixtureIsWhereItsValueSays) {
                         "fig7-lateral-speed.png", "cop-in-sole.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_FALSE(fs::exists(dir / "cop-measured.png"));  // open loop: nothing measured
-  const cv::Mat fig4 = cv::imread((dir / "fig4-forward-speed.png").string());
+  const cv::Mat fig4 = telemetry::readPng((dir / "fig4-forward-speed.png").string());
   ASSERT_FALSE(fig4.empty());
   // two horizontal lines across the plot: the CoM (red, 0.1) below the reference (blue, 0.3),
   // with the axes' 0.1 m/s steps between them
@@ -93,7 +93,7 @@ TEST(Figures, EachCurveOfASmallFixtureIsWhereItsValueSays) {
   EXPECT_GT(blue_n, 1500);
   EXPECT_GT(red.front(), blue.back() + 100);  // 0.1 lies well below 0.3
   // in the top view the CoM's red line runs along x at y = 0, between the feet
-  const cv::Mat top = cv::imread((dir / "topview.png").string());
+  const cv::Mat top = telemetry::readPng((dir / "topview.png").string());
   int top_n = 0;
   const std::vector<int> com = rowsOf(top, cv::Vec3b(30, 30, 220), top_n);
   ASSERT_FALSE(com.empty());
@@ -112,7 +112,7 @@ TEST(Figures, TheLiveRunsFiguresAreThoseRedrawnFromItsFiles) {
   ASSERT_EQ(run("plot " + again.string()), 0);
   for (const char* f : {"topview.png", "velocity.png", "orientation.png", "fig4-forward-speed.png",
                         "fig7-lateral-speed.png", "cop-in-sole.png", "cop-measured.png"}) {
-    const cv::Mat a = cv::imread((dir / f).string()), b = cv::imread((again / f).string());
+    const cv::Mat a = telemetry::readPng((dir / f).string()), b = telemetry::readPng((again / f).string());
     ASSERT_FALSE(a.empty()) << f;
     ASSERT_EQ(a.size(), b.size()) << f;
     EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << f;

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "telemetry/png.h"
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -264,13 +264,13 @@ TEST(Video, ReadsBackWithItsFramesSizeAndDurationAndReRendersToTheLiveFrames) {
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "run" / "run.json"));
   EXPECT_EQ(j["summary"]["video"]["frames"], 51);
   // re-rendered from the run's files: the same still to the pixel, the same video frames
-  const cv::Mat live_still = cv::imread((dir / "run" / "snapshot-1.5.png").string());
+  const cv::Mat live_still = telemetry::readPng((dir / "run" / "snapshot-1.5.png").string());
   ASSERT_FALSE(live_still.empty());
   fs::rename(dir / "run" / "snapshot-1.5.png", dir / "live-still.png");
   ASSERT_EQ(run("render " + (dir / "run").string() + " --video " + (dir / "again.mp4").string() +
                 " --video-size 320x240 --fps 25 --snapshot 1.5"),
             0);
-  const cv::Mat again_still = cv::imread((dir / "run" / "snapshot-1.5.png").string());
+  const cv::Mat again_still = telemetry::readPng((dir / "run" / "snapshot-1.5.png").string());
   ASSERT_EQ(again_still.size(), live_still.size());
   EXPECT_EQ(cv::norm(again_still, live_still, cv::NORM_INF), 0.0);
   cv::VideoCapture cap2((dir / "again.mp4").string());

@@ -223,7 +223,9 @@ std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string&
     EXPECT_FALSE(sim.fallen()) << name;
     EXPECT_NEAR(sim.last().t, session.duration, 1e-9) << name;
     const walksim_test::Acceptance a = sink.result();
-    if (name != "stand") EXPECT_GT(a.landings, 2) << name;  // it walked: the landings are measured
+    if (name != "stand") {
+      EXPECT_GT(a.landings, 2) << name;  // it walked: the landings are measured
+    }
     EXPECT_LT(a.worst_landing, 0.02) << name;
     EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
     EXPECT_LT(a.cop_outside_support, 0.01) << name;

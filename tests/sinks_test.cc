@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
+#include "telemetry/png.h"
 
 #include "walker/robot/description_reader.h"
 #include "telemetry/footsteps_sink.h"
@@ -195,11 +195,11 @@ TEST(PlotSink, WritesTheThreeFigures) {
   PlotSink plots(dir.string(), "synthetic", 5);
   feed(sim, plots, 1200);
   for (const char* f : {"topview.png", "velocity.png", "orientation.png"}) {
-    const cv::Mat img = cv::imread((dir / f).string());
+    const cv::Mat img = telemetry::readPng((dir / f).string());
     ASSERT_FALSE(img.empty()) << f;
     EXPECT_EQ(img.cols, 1200) << f;
   }
-  EXPECT_EQ(cv::imread((dir / "velocity.png").string()).rows, 500);
+  EXPECT_EQ(telemetry::readPng((dir / "velocity.png").string()).rows, 500);
 }
 
 TEST(ProgressLine, SaysWhereTheRunIsAndNothingForAShortRun) {

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
+#include "telemetry/png.h"
 #include <yaml-cpp/yaml.h>
 
 #include "app/plot_sweep.h"
@@ -413,7 +413,7 @@ TEST(PlotSweep, EachCellIsDrawnInItsValuesColour) {
   EXPECT_EQ(m.ys, (std::vector<std::string>{"10", "20"}));
   const std::string png = (dir / "map.png").string();
   ASSERT_EQ(walksim_test::run("plot-sweep " + dir.string() + " --value v --out " + png), 0);
-  const cv::Mat img = cv::imread(png);
+  const cv::Mat img = telemetry::readPng(png);
   ASSERT_FALSE(img.empty());
   const auto l = telemetry::heatMapLayout(m, img.cols, img.rows);
   auto expect = [&](int i, int j, std::array<unsigned char, 3> c, const char* what) {
