@@ -29,4 +29,10 @@ check physics        "walker/mpc walker/robot physics"             "opencv|GL/|E
 check sim            "walker physics sim"                          "opencv|GL/|EGL/|yaml-cpp"
 check telemetry      "walker physics sim telemetry"                "yaml-cpp"
 check app            "walker physics sim telemetry app"            ""
+# OpenCV's codecs, video and window libraries only in the module loaded when asked for
+# (telemetry/media.h): linked into walksim they cost a fifth of a second at every start
+while IFS= read -r hit; do
+  echo "$hit: only telemetry/media/ may include OpenCV's imgcodecs, videoio or highgui"; bad=1
+done < <(grep -nE '#include <opencv2/(imgcodecs|videoio|highgui)' -r walker physics sim telemetry app \
+           --include='*.h' --include='*.cc' | grep -v '^telemetry/media/')
 exit $bad
