@@ -82,6 +82,8 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
                                                          {!opt.stabilizer, "--no-stabilizer"},
                                                          {!opt.foot_feedback, "--no-foot-feedback"},
                                                          {!opt.feedforward, "--no-feedforward"},
+                                                         {!opt.com_feedback, "--no-com-feedback"},
+                                                         {opt.state_truth, "--state truth"},
                                                          {!opt.robot_path.empty(), "--robot"}};
     for (const auto& [given, flag] : physics_only)
       if (given) throw std::invalid_argument(std::string(flag) + ": only with physics, not with --no-physics");
@@ -125,7 +127,8 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
 SimulationOptions simulationOptions(const RunOptions& opt) {
   SimulationOptions o;
   o.drive_robot = opt.drive_robot;
-  o.control = {opt.stabilizer, opt.foot_feedback, opt.feedforward};
+  o.control = {opt.stabilizer, opt.foot_feedback, opt.feedforward, opt.com_feedback};
+  o.state = opt.state_truth ? StateSource::Truth : StateSource::Estimated;
   return o;
 }
 

@@ -29,7 +29,8 @@ const Field kFields[] = {
     {"config", &RunOptions::config_path},      {"robot", &RunOptions::robot_path},
     {"physics", nullptr, &RunOptions::physics}, {"drive_robot", nullptr, &RunOptions::drive_robot},
     {"stabilizer", nullptr, &RunOptions::stabilizer}, {"foot_feedback", nullptr, &RunOptions::foot_feedback},
-    {"feedforward", nullptr, &RunOptions::feedforward}, {"trace_rate", nullptr, nullptr, &RunOptions::trace_rate},
+    {"feedforward", nullptr, &RunOptions::feedforward}, {"com_feedback", nullptr, &RunOptions::com_feedback},
+    {"state_truth", nullptr, &RunOptions::state_truth}, {"trace_rate", nullptr, nullptr, &RunOptions::trace_rate},
     {"plots", nullptr, &RunOptions::plots},    {"dump_qp", &RunOptions::dump_qp},
 };
 

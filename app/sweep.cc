@@ -193,6 +193,8 @@ RunOptions runOptions(const SweepSpec& s, const fs::path& dir, const std::string
   o.stabilizer = s.stabilizer;
   o.foot_feedback = s.foot_feedback;
   o.feedforward = s.feedforward;
+  o.com_feedback = s.com_feedback;
+  o.state_truth = s.state_truth;
   o.trace_rate = s.trace_rate;
   o.plots = s.plots;
   return o;

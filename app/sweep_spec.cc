@@ -430,6 +430,12 @@ SweepSpec parseSweepSpec(const std::string& text, const std::string& path) {
     else if (k == "stabilizer") s.stabilizer = flag(path, v, k);
     else if (k == "foot_feedback") s.foot_feedback = flag(path, v, k);
     else if (k == "feedforward") s.feedforward = flag(path, v, k);
+    else if (k == "com_feedback") s.com_feedback = flag(path, v, k);
+    else if (k == "state") {
+      const std::string st = v.IsScalar() ? v.as<std::string>() : "";
+      if (st != "estimated" && st != "truth") fail(path, v, "state: expected estimated or truth");
+      s.state_truth = st == "truth";
+    }
     else if (k == "plots") s.plots = flag(path, v, k);
     else if (k == "trace_rate") s.trace_rate = number(path, v, k);
     else if (k == "push") readPush(path, v, s.push);
@@ -447,7 +453,7 @@ SweepSpec parseSweepSpec(const std::string& text, const std::string& path) {
       readSample(path, v, s);
     } else {
       fail(path, kv.first, "unknown key '" + k + "' (expected session, robot, config, physics, stabilizer, foot_feedback, "
-                           "feedforward, plots, trace_rate, push, fixed, axes, sample)");
+                           "feedforward, com_feedback, state, plots, trace_rate, push, fixed, axes, sample)");
     }
   }
   checkWhole(path, root, s);

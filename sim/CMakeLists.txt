@@ -2,6 +2,7 @@
 # its controller, one control tick at a time; the command sources and the one run loop, drive().
 add_library(sim STATIC
   robot.cc
+  sensors.cc
   simulation.cc
   teleop.cc
   driver.cc

@@ -5,11 +5,12 @@
 
 namespace walksim {
 
-SimulatedRobot::SimulatedRobot(const RobotDescription& robot, double gravity) : r_(robot) {
+SimulatedRobot::SimulatedRobot(const RobotDescription& robot, double gravity, double dt) : r_(robot) {
   const auto feet = r_.footLinks();
   physics::PhysicsParams p = r_.physics;
   p.gravity = gravity;
   h_ = std::make_unique<physics::Humanoid>(r_.model, feet.data(), p, r_.half_sitting_base, r_.half_sitting);
+  sensors_ = std::make_unique<SimulatedSensors>(r_, gravity, dt, *h_);
   walker::RobotData d(r_.model);
   walker::forwardKinematics(r_.model, r_.half_sitting_base, r_.half_sitting, d);
   nominal_height_ = d.pose[r_.trunk_index].translation().z();
@@ -19,6 +20,7 @@ SimulatedRobot::SimulatedRobot(const RobotDescription& robot, double gravity) : 
 void SimulatedRobot::step() {
   h_->step();
   measure();
+  sensors_->read(*h_);
 }
 
 Eigen::Vector4d SimulatedRobot::sole(int f) const {

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "physics/humanoid.h"
+#include "sim/sensors.h"
 #include "walker/robot/robot_description.h"
 
 namespace walksim {
@@ -26,7 +27,8 @@ class SimulatedRobot {
  public:
   // The robot stands in half-sitting, soles flat on the ground, under `gravity` (the walker's g,
   // so that the plan and the physics agree). The description must outlive it.
-  SimulatedRobot(const RobotDescription& robot, double gravity);
+  // dt: the control tick, one physics step (the IMU's rate is counted in them).
+  SimulatedRobot(const RobotDescription& robot, double gravity, double dt);
 
   // Servo targets, held until changed (tau: feed-forward torques, one per q entry).
   void setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau) {
@@ -39,7 +41,10 @@ class SimulatedRobot {
   // One physics step, then the measurement.
   void step();
 
+  // The ground truth (Bullet's state): the telemetry's and `--state truth`'s.
   const Measurement& measured() const { return m_; }
+  // What the robot's own sensors read after the last step (the state estimator's input).
+  const SensorReadings& sensors() const { return sensors_->readings(); }
   const physics::Humanoid& humanoid() const { return *h_; }
   const RobotDescription& description() const { return r_; }
   // Sole f's measured pose: the sole centre's position and the link's yaw.
@@ -53,6 +58,7 @@ class SimulatedRobot {
 
   const RobotDescription& r_;
   std::unique_ptr<physics::Humanoid> h_;
+  std::unique_ptr<SimulatedSensors> sensors_;
   double nominal_height_ = 0;  // trunk link height in half-sitting
   Measurement m_;
 };

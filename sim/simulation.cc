@@ -25,8 +25,11 @@ bool Simulation::finite(const walker::WalkingReference& r) const {
 Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams& params, const SimulationOptions& o)
     : p_(params), o_(o) {
   if (robot) {
-    robot_ = std::make_unique<SimulatedRobot>(*robot, p_.g);
+    robot_ = std::make_unique<SimulatedRobot>(*robot, p_.g, p_.control_dt);
     controller_ = std::make_unique<WholeBodyController>(*robot, p_, o_.control);
+    estimator_ = std::make_unique<StateEstimator>(*robot, p_.g, p_.control_dt);
+    estimator_->reset(robot_->humanoid().basePose(), robot_->humanoid().q());
+    observe();
     // the walker starts from the simulated robot's stance
     pg_ = std::make_unique<walker::PatternGenerator>(p_, startPose(*robot));
   } else {
@@ -34,6 +37,20 @@ Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams
   }
   pushes_.reserve(16);
   landed_.reserve(1024);
+}
+
+void Simulation::observe() {
+  if (o_.state == StateSource::Truth) {
+    const Measurement& m = robot_->measured();
+    observed_.com = m.com;
+    observed_.com_vel = m.com_vel;
+    for (int f = 0; f < 2; ++f) observed_.sole[f] = m.sole[f];
+  } else {
+    const StateEstimate& e = estimator_->estimate();
+    observed_.com = e.com;
+    observed_.com_vel = e.com_vel;
+    for (int f = 0; f < 2; ++f) observed_.sole[f] = e.sole[f];
+  }
 }
 
 void Simulation::push(int link, const Eigen::Vector3d& force, double duration) {
@@ -46,8 +63,12 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
   tick_.t = n_ * p_.control_dt;
   tick_.sample = n_ % p_.ticksPerSample() == 0;
   pg_->setCommand(cmd);
-  if (drivesRobot())
-    if (const auto fb = controller_->footFeedback(*pg_, n_, robot_->measured().sole)) pg_->setMeasuredFoot(fb->foot, fb->measured);
+  if (drivesRobot()) {
+    if (const auto fb = controller_->footFeedback(*pg_, n_, observed_.sole)) pg_->setMeasuredFoot(fb->foot, fb->measured);
+    // the MPC's initial state from the robot's, every sample (within its dead band: the plan's)
+    if (tick_.sample && n_ > 0 && o_.control.com_feedback)
+      pg_->setMeasuredCom(observed_.com.head<2>(), observed_.com_vel.head<2>());
+  }
 
   // the walker: interpolation, and the MPC at a sample
   const auto t0 = Clock::now();
@@ -62,9 +83,9 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
     // the controller's servo targets, then the physics step (none at t = 0: the robot starts
     // where it stands)
     const auto k0 = Clock::now();
-    const Measurement& m = robot_->measured();
-    if (o_.drive_robot) controller_->measureSoles(m.sole);
-    const ServoTargets& s = o_.drive_robot ? controller_->track(r, m.com, m.com_vel, p_.control_dt) : controller_->hold();
+    if (o_.drive_robot) controller_->measureSoles(observed_.sole);
+    const ServoTargets& s =
+        o_.drive_robot ? controller_->track(r, observed_.com, observed_.com_vel, p_.control_dt) : controller_->hold();
     robot_->setTargets(s.q, s.dq, s.tau);
     // standing: the walker's (walker::SupportState::standing), or the servo holding half-sitting
     robot_->setStanding(!o_.drive_robot || pg_->support().standing());
@@ -72,6 +93,8 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
     tick_.times.ik = us(k0, p0);
     if (n_ > 0) robot_->step();
     tick_.times.physics = us(p0, Clock::now());
+    if (n_ > 0) estimator_->update(robot_->sensors());
+    observe();
     // the measured sole of each footstep that landed
     const auto& steps = pg_->footsteps();
     while (landed_.size() < steps.size()) {

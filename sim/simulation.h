@@ -19,15 +19,29 @@
 #include <Eigen/Core>
 
 #include "walker/control/controller.h"
+#include "walker/control/state_estimator.h"
 #include "sim/robot.h"
 #include "sim/tick_record.h"
 #include "walker/mpc/pattern_generator.h"
 
 namespace walksim {
 
+// What the controller and the walker take as the robot's state.
+enum class StateSource {
+  Estimated,  // the state estimator's, from the robot's sensors (walker/control/state_estimator.h)
+  Truth,      // Bullet's own (for comparison: no real robot has it)
+};
+
 struct SimulationOptions {
   bool drive_robot = true;  // walker -> IK -> servo targets; false: the servo holds half-sitting
   ControllerOptions control;
+  StateSource state = StateSource::Estimated;
+};
+
+// The robot's state as the controller and the walker see it: the estimate's or the truth's.
+struct ObservedState {
+  Eigen::Vector3d com{0, 0, 0}, com_vel{0, 0, 0};
+  Eigen::Vector4d sole[2];  // x, y, z, yaw
 };
 
 // Wall time of one tick's parts [us] (diagnostics: never traced).
@@ -85,7 +99,11 @@ class Simulation {
   // physics only (null open loop)
   const SimulatedRobot* robot() const { return robot_.get(); }
   const WholeBodyController* controller() const { return controller_.get(); }
-  const Measurement& measured() const { return robot_->measured(); }
+  const Measurement& measured() const { return robot_->measured(); }  // the truth
+  const StateEstimate& estimate() const { return estimator_->estimate(); }
+  // What the controller and the walker took as the robot's state on the last tick (physics).
+  const ObservedState& observed() const { return observed_; }
+  StateSource stateSource() const { return o_.state; }
   // the measured sole (x, y, yaw) of each footstep when it touched down, by its index
   const std::vector<Eigen::Vector3d>& landings() const { return landed_; }
   bool fallen() const { return fall_tick_ >= 0; }
@@ -96,10 +114,13 @@ class Simulation {
 
  private:
   bool finite(const walker::WalkingReference& r) const;
+  void observe();
   const walker::WalkerParams p_;
   const SimulationOptions o_;
   std::unique_ptr<SimulatedRobot> robot_;
   std::unique_ptr<WholeBodyController> controller_;
+  std::unique_ptr<StateEstimator> estimator_;
+  ObservedState observed_;
   std::unique_ptr<walker::PatternGenerator> pg_;
   struct Push {
     int link;

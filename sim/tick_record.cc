@@ -61,6 +61,18 @@ void fillRecord(const Simulation& sim, FrameState& f) {
   f.base_q = Eigen::Quaterniond(h.basePose().linear());
   f.base_pos = h.basePose().translation();
   f.q = h.q();
+  const StateEstimate& e = sim.estimate();
+  const Eigen::Matrix3d& Rb = e.base.linear();
+  f.est_com = e.com;
+  f.est_com_vel = e.com_vel.head<2>();
+  f.est_base_rpy = {std::atan2(Rb(2, 1), Rb(2, 2)), std::asin(std::clamp(-Rb(2, 0), -1.0, 1.0)), yawOf(Rb)};
+  f.est_com_error = (e.com - m.com).norm();
+  f.est_com_vel_error = (e.com_vel - m.com_vel).head<2>().norm();
+  // the angle between the estimated and the true "up" of the base
+  const Eigen::Vector3d up = Rb.transpose().row(2), true_up = h.basePose().linear().transpose().row(2);
+  f.est_tilt_error = std::acos(std::clamp(up.dot(true_up), -1.0, 1.0));
+  f.state_truth = sim.stateSource() == StateSource::Truth;
+  f.com_correction = s.com_correction;
 }
 
 void stepsOf(const Simulation& sim, std::vector<FrameStep>& steps) {

@@ -60,6 +60,13 @@ struct FrameState {
   Eigen::Vector3d base_pos{0, 0, 0};
   Eigen::Quaterniond base_q = Eigen::Quaterniond::Identity();  // as traced (w, x, y, z)
   Eigen::VectorXd q;
+  // the state estimator's (physics), its errors against the truth, and whether the controller
+  // and the walker took the truth instead
+  Eigen::Vector3d est_com{0, 0, 0}, est_base_rpy{0, 0, 0};
+  Eigen::Vector2d est_com_vel{0, 0};
+  double est_com_error = 0, est_com_vel_error = 0, est_tilt_error = 0;
+  bool state_truth = false;
+  double com_correction = 0;  // how far the MPC moved its CoM to the robot's at the last sample [m]
   // timings of the last MPC sample (timings.csv; NaN where unknown)
   double qp_us = NAN, realtime_factor = NAN;
 

@@ -93,7 +93,16 @@ const std::vector<TraceColumn> kSchema = {
     // mean-velocity loop's correction), and whether the command is short of it on average
     NUM(G::Walking, "walk_vx", "m/s", walk.x()), NUM(G::Walking, "walk_vy", "m/s", walk.y()),
     NUM(G::Walking, "walk_wz", "rad/s", walk.z()), INT(G::Walking, "short_vx", short_x),
-    INT(G::Walking, "short_vy", short_y)};
+    INT(G::Walking, "short_vy", short_y),
+    // the state estimator's (physics; walker/control/state_estimator.h), its error against the
+    // truth (meas_*), and how far the MPC moved its CoM to the robot's at the last sample
+    NUM(G::Estimated, "est_com_x", "m", est_com.x()), NUM(G::Estimated, "est_com_y", "m", est_com.y()),
+    NUM(G::Estimated, "est_com_z", "m", est_com.z()), NUM(G::Estimated, "est_com_vx", "m/s", est_com_vel.x()),
+    NUM(G::Estimated, "est_com_vy", "m/s", est_com_vel.y()), NUM(G::Estimated, "est_base_roll", "rad", est_base_rpy.x()),
+    NUM(G::Estimated, "est_base_pitch", "rad", est_base_rpy.y()), NUM(G::Estimated, "est_base_yaw", "rad", est_base_rpy.z()),
+    NUM(G::Estimated, "est_com_error", "m", est_com_error), NUM(G::Estimated, "est_com_vel_error", "m/s", est_com_vel_error),
+    NUM(G::Estimated, "est_base_tilt_error", "rad", est_tilt_error), INT(G::Estimated, "state_truth", state_truth),
+    NUM(G::Estimated, "mpc_com_correction", "m", com_correction)};
 
 #undef NUM
 #undef INT
@@ -114,7 +123,7 @@ std::vector<std::string> traceHeader(const walker::RobotModel* model) {
   std::vector<std::string> h;
   for (size_t i = 0; i < kSchema.size(); ++i) {
     const TraceColumn& c = kSchema[i];
-    if (c.group == G::Measured && !model) continue;
+    if ((c.group == G::Measured || c.group == G::Estimated) && !model) continue;
     h.push_back(c.name);
     if (jointsAfter(i))
       for (int k = 0; k < model->nq(); ++k) h.push_back("q_" + model->qJoint(k).name);
@@ -125,7 +134,7 @@ std::vector<std::string> traceHeader(const walker::RobotModel* model) {
 void writeTraceRow(const FrameState& f, CsvWriter& w) {
   for (size_t i = 0; i < kSchema.size(); ++i) {
     const TraceColumn& c = kSchema[i];
-    if (c.group == G::Measured && !f.measured) continue;
+    if ((c.group == G::Measured || c.group == G::Estimated) && !f.measured) continue;
     c.write(f, w);
     if (jointsAfter(i))
       for (int k = 0; k < f.q.size(); ++k) w.num(f.q[k]);
@@ -137,8 +146,8 @@ TraceRows::TraceRows(const CsvTable& c, const walker::RobotModel* model) : c_(c)
   measured_ = c.has("meas_com_x");
   walk_ = c.has("walk_vx");
   for (const TraceColumn& col : kSchema) {
-    if (col.group == G::Measured && !measured_) continue;
-    const bool optional = col.group == G::Preview || col.group == G::Walking;
+    if ((col.group == G::Measured || col.group == G::Estimated) && !measured_) continue;
+    const bool optional = col.group == G::Preview || col.group == G::Walking || col.group == G::Estimated;
     if (optional && !c.has(col.name)) continue;
     cols_.emplace_back(&col, c.column(col.name));  // throws naming a missing one
   }

@@ -3,7 +3,8 @@
 // FrameState. The trace writer, the trace reader (render, the figures from files) and the
 // README's list come from this one table; `walksim diff` and the goldens read any column by
 // name. Groups, in order: the walker's; in physics the measured robot's and a q_ column per
-// joint; the next two previewed footsteps; the reference as the MPC followed it.
+// joint; the next two previewed footsteps; the reference as the MPC followed it; in physics the
+// state estimator's estimate, its error against the truth, and what the MPC took of it.
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@
 namespace telemetry {
 
 struct TraceColumn {
-  enum class Group { Walker, Measured, Preview, Walking } group;
+  enum class Group { Walker, Measured, Preview, Walking, Estimated } group;
   const char* name;
   const char* unit;  // SI; "" for text, counts and flags
   void (*write)(const FrameState& f, CsvWriter& w);

@@ -42,6 +42,6 @@ target_compile_definitions(walker_robot PRIVATE WALKSIM_SOURCE_DIR="${PROJECT_SO
 target_link_libraries(walker_robot PUBLIC walker_mpc urdfdom::urdfdom_model console_bridge::console_bridge
   assimp::assimp yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET)
 
-add_library(walker_control STATIC control/controller.cc)
+add_library(walker_control STATIC control/controller.cc control/state_estimator.cc)
 target_include_directories(walker_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(walker_control PUBLIC walker_robot walker_mpc)

@@ -52,6 +52,7 @@ void validate(const WalkerParams& p) {
     require(finite(v) && v >= 0 && v * p.T <= 0.5, n, "a non-negative gain [1/s] (0: off), at most 0.5 / T (the loop is stable well below)");
   require(finite(p.mean_velocity_correction_max) && p.mean_velocity_correction_max >= 0, "mean_velocity_correction_max",
           "a non-negative speed [m/s]");
+  require(finite(p.com_feedback_band) && p.com_feedback_band >= 0, "com_feedback_band", "a non-negative distance [m]");
   require(p.qp_max_iter >= 1, "qp_max_iter", "a positive integer");
 }
 

@@ -76,6 +76,10 @@ struct WalkerParams {
   double mean_velocity_gain = 0.5;            // [1/s], forward; 0: off (the paper's QP alone)
   double mean_velocity_gain_y = 0.25;         // [1/s], sideways: the lateral response overshoots at more
   double mean_velocity_correction_max = 0.05; // [m/s] per axis
+  // the measured state in the MPC (ours; PatternGenerator::setMeasuredCom): at each sample the
+  // plan's CoM moves to the measured one by what its DCM error exceeds this band [m]; within
+  // it the plan keeps its own prediction (the stabiliser takes small errors)
+  double com_feedback_band = 0.01;
 
   // solver
   int qp_max_iter = 200;  // active-set iterations before giving up

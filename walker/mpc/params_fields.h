@@ -47,6 +47,7 @@ void forEachParam(P& p, F&& f) {
   f("mean_velocity_gain", p.mean_velocity_gain);
   f("mean_velocity_gain_y", p.mean_velocity_gain_y);
   f("mean_velocity_correction_max", p.mean_velocity_correction_max);
+  f("com_feedback_band", p.com_feedback_band);
 }
 
 }  // namespace walker

@@ -148,11 +148,32 @@ const WalkingReference& PatternGenerator::tick() {
           footyaw_[f] = {yaw, 0.0, 0.0};  // a foot on the ground does not turn
         }
       }
+    const double moved = takeMeasuredCom();
     runMpc(n / tps_);
+    stats_.com_correction = moved;
   }
   interpolate(n);
   ++n_;
   return ref_;
+}
+
+// setMeasuredCom's state into the plan's, beyond the dead band: the excess of the DCM error
+// over com_feedback_band, taken as the same fraction of the position and velocity errors (so a
+// state on the band's edge is left alone, and the correction grows from zero). Returns it [m].
+double PatternGenerator::takeMeasuredCom() {
+  if (!have_measured_com_) return 0.0;
+  have_measured_com_ = false;
+  const double omega = std::sqrt(p_.g / p_.com_height);
+  const Eigen::Vector2d ep = measured_com_ - Eigen::Vector2d(c_[0][0], c_[1][0]);
+  const Eigen::Vector2d ev = measured_com_vel_ - Eigen::Vector2d(c_[0][1], c_[1][1]);
+  const double dcm = (ep + ev / omega).norm();
+  if (!(dcm > p_.com_feedback_band)) return 0.0;  // (a NaN measurement is refused too)
+  const double s = 1.0 - p_.com_feedback_band / dcm;
+  for (int a = 0; a < 2; ++a) {
+    c_[a][0] += s * ep[a];
+    c_[a][1] += s * ev[a];
+  }
+  return dcm - p_.com_feedback_band;
 }
 
 void PatternGenerator::runMpc(int64_t i) {

@@ -68,6 +68,8 @@ struct MpcSample {
   // over whole gait periods falls short of the (saturated) command on that axis
   bool short_x = false, short_y = false;
   bool walking = false;   // a reference to follow (the walking one or the command not zero): no stop
+  // how far the measured CoM moved the plan's at this sample (setMeasuredCom), in DCM terms [m]
+  double com_correction = 0.0;
 };
 
 // Something out of the ordinary (a QP failure and its fallback).
@@ -103,6 +105,16 @@ class PatternGenerator {
   void setMeasuredFoot(Foot f, const FootPose& measured) {
     measured_[static_cast<int>(f)] = measured;
     have_measured_[static_cast<int>(f)] = true;
+  }
+  // Closes the loop on the CoM (ours; the paper's MPC starts each sample from the state the
+  // last one predicted): at the next sample the plan's CoM state (x, y and their rates) moves
+  // toward this measured one by what the DCM error (c + dc/omega) exceeds com_feedback_band, so
+  // that within the band the plan goes on as predicted and beyond it the QP plans the CoM and
+  // the footsteps from where the robot is: a push moves the next steps.
+  void setMeasuredCom(const Eigen::Vector2d& com, const Eigen::Vector2d& com_vel) {
+    measured_com_ = com;
+    measured_com_vel_ = com_vel;
+    have_measured_com_ = true;
   }
   const VelocityCommand& command() const { return cmd_; }  // as asked
   const VelocityCommand& saturatedCommand() const { return aim_; }  // within referenceLimits()
@@ -160,6 +172,7 @@ class PatternGenerator {
   void followSolution(int64_t now);
   void reaimSwing(const TranslationInput& in, int64_t now, const Eigen::Vector3d& sx, const Eigen::Vector3d& sy);
   void prepareStart();
+  double takeMeasuredCom();
   void interpolate(int64_t n);
   FootPose stanceBeside(Foot stance) const;
   void event(double t, std::string what);
@@ -198,6 +211,8 @@ class PatternGenerator {
   FootPose ground_[2];
   FootPose measured_[2];         // setMeasuredFoot, taken at the next sample
   bool have_measured_[2] = {false, false};
+  Eigen::Vector2d measured_com_{0, 0}, measured_com_vel_{0, 0};  // setMeasuredCom, taken at the next sample
+  bool have_measured_com_ = false;
   FootPose anchored_from_[2];    // the sole reference before the last re-anchoring
   static constexpr int64_t kNever = std::numeric_limits<int64_t>::min() / 2;
   int64_t anchored_tick_[2] = {kNever, kNever};  // the tick of the last re-anchoring

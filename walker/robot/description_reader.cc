@@ -65,7 +65,8 @@ YAML::Node readRoot(const std::string& p) {
   }
   if (!root.IsMap()) throw walker::RobotModelError(p, 1, "expected a mapping with urdf, trunk, feet, postures");
   static const std::vector<std::string> kSections = {"urdf",    "packages", "trunk",   "camera",     "feet",
-                                                     "postures", "servo",    "contact", "stabilizer", "walker"};
+                                                     "postures", "servo",    "contact", "stabilizer", "walker",
+                                                     "sensors"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (std::find(kSections.begin(), kSections.end(), k) != kSections.end()) continue;
@@ -182,6 +183,55 @@ void readStabilizer(const YAML::Node& s, RobotDescription& r) {
   }
 }
 
+Eigen::Vector3d vec3(const std::string& path, const YAML::Node& n, const std::string& what) {
+  if (!n.IsSequence() || n.size() != 3) failAt(path, n, what + ": expected [x, y, z]");
+  return {num(path, n[0], what), num(path, n[1], what), num(path, n[2], what)};
+}
+
+// sensors: {imu: {link, rate, gyro_noise, gyro_bias, accel_noise, accel_bias}, encoder_noise, seed}
+void readImu(const YAML::Node& s, RobotDescription& r) {
+  const std::string& p = r.path;
+  if (!s.IsMap()) failAt(p, s, "sensors.imu: expected a map");
+  walker::ImuParams& imu = r.sensors.imu;
+  for (const auto& kv : s) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "link") {
+      imu.link = kv.second.as<std::string>();
+      imu.link_index = namedLink(r, kv.second, "sensors.imu.link", imu.link);
+    } else if (k == "gyro_bias" || k == "accel_bias") {
+      (k == "gyro_bias" ? imu.gyro_bias : imu.accel_bias) = vec3(p, kv.second, "sensors.imu." + k);
+    } else {
+      readNumber(p, "sensors.imu", kv.first, kv.second,
+                 {{"rate", &imu.rate}, {"gyro_noise", &imu.gyro_noise}, {"accel_noise", &imu.accel_noise}},
+                 "link, gyro_bias, accel_bias");
+    }
+  }
+  const double per_tick = imu.rate * r.walker.control_dt;  // samples per control tick
+  const double every = std::round(1.0 / per_tick);
+  if (!(imu.rate > 0) || per_tick > 1.0 + 1e-9 || std::abs(1.0 / per_tick - every) > 1e-6)
+    failAt(p, s["rate"] ? s["rate"] : s,
+           "sensors.imu.rate: expected a divisor of the control rate (" + std::to_string(std::lround(1.0 / r.walker.control_dt)) +
+               " Hz)");
+}
+
+void readSensors(const YAML::Node& s, RobotDescription& r) {
+  const std::string& p = r.path;
+  if (!s.IsMap()) failAt(p, s, "sensors: expected a map (imu, encoder_noise, seed)");
+  for (const auto& kv : s) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "imu") {
+      readImu(kv.second, r);
+    } else if (k == "seed") {
+      const double v = num(p, kv.second, "sensors.seed");
+      if (!(v >= 0) || v != std::floor(v) || v > 9007199254740992.0)
+        failAt(p, kv.second, "sensors.seed: expected a whole number >= 0");
+      r.sensors.seed = static_cast<uint64_t>(v);
+    } else {
+      readNumber(p, "sensors", kv.first, kv.second, {{"encoder_noise", &r.sensors.encoder_noise}}, "imu, seed");
+    }
+  }
+}
+
 void readHalfSitting(const YAML::Node& hs, RobotDescription& r) {
   const auto& m = r.model;
   r.half_sitting = Eigen::VectorXd::Zero(m.nq());
@@ -249,6 +299,11 @@ static RobotDescription loadRobotYaml(const std::string& given) {
   if (const YAML::Node s = root["servo"]) readServo(s, r);
   if (const YAML::Node s = root["contact"]) readContact(s, r);
   if (const YAML::Node s = root["stabilizer"]) readStabilizer(s, r);
+  if (const YAML::Node s = root["sensors"]) readSensors(s, r);
+  if (r.sensors.imu.link_index < 0) {  // on the trunk unless said
+    r.sensors.imu.link = r.trunk;
+    r.sensors.imu.link_index = r.trunk_index;
+  }
   const YAML::Node postures = root["postures"];
   if (postures && !postures.IsMap())
     failAt(r.path, postures, "postures: expected a map of named postures (half_sitting)");

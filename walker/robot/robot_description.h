@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "walker/robot/physics_params.h"
+#include "walker/robot/sensor_params.h"
 #include "walker/robot/stabilizer_params.h"
 #include "walker/mpc/params.h"
 #include "walker/mpc/pattern_generator.h"
@@ -38,6 +39,7 @@ struct RobotDescription {
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin
   physics::PhysicsParams physics;          // servo and contacts; the physics' defaults where the description is silent
   walker::DcmStabilizerParams stabilizer;  // its gains suit this robot and servo
+  walker::SensorParams sensors;            // the IMU (on the trunk unless said) and the encoders
   // the walker's parameters with the description's `walker:` section applied onto the
   // defaults, and the keys it gave (a config file's values go on top)
   walker::WalkerParams walker;

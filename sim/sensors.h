@@ -1,0 +1,36 @@
+#pragma once
+// The simulated robot's proprioceptive sensors, as the description's `sensors:` gives them
+// (walker/robot/sensor_params.h): an IMU on a link -- its gyroscope the link's angular
+// velocity in its own frame, its accelerometer the link's acceleration less gravity in its own
+// frame, both from Bullet's link poses of consecutive physics steps, at the IMU's rate, with
+// their bias and white noise -- the joint encoders with their noise, and each sole's normal
+// force. What the state estimator reads (walker/control/state_estimator.h).
+#include <random>
+
+#include "physics/humanoid.h"
+#include "walker/control/state_estimator.h"
+#include "walker/robot/robot_description.h"
+
+namespace walksim {
+
+class SimulatedSensors {
+ public:
+  // dt: the control tick (one physics step); the robot at rest in its first pose.
+  SimulatedSensors(const RobotDescription& robot, double gravity, double dt, const physics::Humanoid& h);
+  // The readings after the physics step that made h's state.
+  const SensorReadings& read(const physics::Humanoid& h);
+  const SensorReadings& readings() const { return out_; }
+
+ private:
+  const RobotDescription& r_;
+  const double g_, dt_;
+  const int every_;  // control ticks per IMU sample
+  int64_t tick_ = 0;
+  Eigen::Isometry3d prev_ = Eigen::Isometry3d::Identity();  // the IMU link, one step ago
+  Eigen::Vector3d vel_{0, 0, 0};  // its velocity over the last step
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> unit_{0.0, 1.0};
+  SensorReadings out_;
+};
+
+}  // namespace walksim

@@ -1,0 +1,156 @@
+#include "walker/control/state_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace walksim {
+namespace {
+
+// The rotation of the rotation vector w (Rodrigues).
+Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
+  const double a = w.norm();
+  if (a < 1e-12) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
+}
+
+}  // namespace
+
+StateEstimator::StateEstimator(const RobotDescription& robot, double gravity, double dt, const StateEstimatorParams& p)
+    : r_(robot), cfg_(p), g_(gravity), dt_(dt), d_(robot.model) {
+  reset(robot.half_sitting_base, robot.half_sitting);
+}
+
+void StateEstimator::reset(const Eigen::Isometry3d& base, const Eigen::VectorXd& q) {
+  walker::forwardKinematics(r_.model, Eigen::Isometry3d::Identity(), q, d_);
+  R_imu_ = base.linear() * d_.pose[r_.sensors.imu.link_index].linear();
+  gyro_.setZero();
+  accel_ = R_imu_.transpose() * Eigen::Vector3d(0, 0, g_);  // at rest
+  p_ = base.translation();
+  v_.setZero();
+  v_prev_.setZero();
+  acc_.setZero();
+  for (auto& P : P_) P = Eigen::Vector2d(1e-8, 1e-8).asDiagonal();  // known to within 0.1 mm
+  kinematics(q);
+  com_rel_prev_ = com_rel_;
+  for (int f = 0; f < 2; ++f) sole_rel_prev_[f] = sole_rel_[f];
+  for (int f = 0; f < 2; ++f) {
+    anchor_[f] = p_ + sole_rel_[f];
+    e_.contact[f] = true;
+  }
+  first_ = true;
+  e_.base.linear() = base.linear();
+  e_.base.translation() = p_;
+  e_.base_vel.setZero();
+  e_.com = p_ + com_rel_;
+  e_.com_vel.setZero();
+  com_vel_.setZero();
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Vector3d c = p_ + sole_rel_[f];
+    e_.sole[f] = {c.x(), c.y(), c.z(), yawOf(sole_R_[f])};
+  }
+}
+
+// The IMU link's orientation: the gyroscope's rate held between samples, and at each sample
+// roll and pitch pulled toward the accelerometer's gravity when it reads about 1 g.
+void StateEstimator::integrateGyro(const SensorReadings& s) {
+  if (s.imu_fresh) {
+    gyro_ = s.gyro;
+    accel_ = s.accel;
+  }
+  R_imu_ = R_imu_ * expSo3(gyro_ * dt_);
+  // the specific force the estimated motion makes, and the one measured, in the world frame
+  const Eigen::Vector3d expected = acc_ + Eigen::Vector3d(0, 0, g_);
+  const double a = accel_.norm();
+  if (s.imu_fresh && std::abs(a - expected.norm()) < cfg_.tilt_accel_band * g_) {
+    const Eigen::Vector3d measured = R_imu_ * accel_ / a;
+    // the rotation taking measured onto expected, its horizontal part only: yaw untouched
+    Eigen::Vector3d axis = measured.cross(expected.normalized());
+    axis.z() = 0;
+    const double k = std::min(1.0, dt_ / cfg_.tilt_time_constant), sin = axis.norm();
+    if (sin > 1e-12) R_imu_ = expSo3(k * std::asin(std::min(1.0, sin)) / sin * axis) * R_imu_;
+  }
+  // keep it a rotation
+  const Eigen::Quaterniond q(R_imu_);
+  R_imu_ = q.normalized().toRotationMatrix();
+}
+
+// The encoders' kinematics, the base at the origin, turned to the estimated orientation.
+void StateEstimator::kinematics(const Eigen::VectorXd& q) {
+  walker::forwardKinematics(r_.model, Eigen::Isometry3d::Identity(), q, d_);
+  const Eigen::Matrix3d R_base = R_imu_ * d_.pose[r_.sensors.imu.link_index].linear().transpose();
+  e_.base.linear() = R_base;
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Isometry3d& T = d_.pose[r_.feet[f].link_index];
+    sole_rel_[f] = R_base * (T * r_.feet[f].center);
+    sole_R_[f] = R_base * T.linear();
+  }
+  com_rel_ = R_base * walker::centerOfMass(r_.model, d_);
+}
+
+void StateEstimator::predict(const Eigen::Vector3d& acc) {
+  Eigen::Matrix2d F;
+  F << 1, dt_, 0, 1;
+  const Eigen::Vector2d B(0.5 * dt_ * dt_, dt_);
+  const Eigen::Matrix2d Q = B * B.transpose() * (cfg_.accel_noise * cfg_.accel_noise);
+  for (int k = 0; k < 3; ++k) {
+    p_[k] += v_[k] * dt_ + B[0] * acc[k];
+    v_[k] += B[1] * acc[k];
+    P_[k] = F * P_[k] * F.transpose() + Q;
+  }
+}
+
+// Leg odometry: a loaded sole stays at its anchor (set when it became loaded), so the base is
+// the anchor less the sole's offset; one Kalman update per loaded sole.
+void StateEstimator::correct(const SensorReadings& s) {
+  const double loaded = cfg_.contact_fraction * r_.model.mass() * g_;
+  const double R = cfg_.odometry_noise * cfg_.odometry_noise,
+               Rv = cfg_.odometry_velocity_noise * cfg_.odometry_velocity_noise;
+  for (int f = 0; f < 2; ++f) {
+    const bool contact = s.sole_fz[f] > loaded;
+    if (contact && !e_.contact[f]) anchor_[f] = p_ + sole_rel_[f];
+    e_.contact[f] = contact;
+    if (!contact) continue;
+    const Eigen::Vector3d z = anchor_[f] - sole_rel_[f], zv = (sole_rel_prev_[f] - sole_rel_[f]) / dt_;
+    for (int k = 0; k < 3; ++k) {
+      // position (H = [1 0]), then velocity (H = [0 1])
+      double S = P_[k](0, 0) + R;
+      Eigen::Vector2d K = P_[k].col(0) / S;
+      double innovation = z[k] - p_[k];
+      p_[k] += K[0] * innovation;
+      v_[k] += K[1] * innovation;
+      P_[k] -= K * P_[k].row(0);
+      S = P_[k](1, 1) + Rv;
+      K = P_[k].col(1) / S;
+      innovation = zv[k] - v_[k];
+      p_[k] += K[0] * innovation;
+      v_[k] += K[1] * innovation;
+      P_[k] -= K * P_[k].row(1);
+    }
+  }
+}
+
+const StateEstimate& StateEstimator::update(const SensorReadings& s) {
+  integrateGyro(s);
+  for (int f = 0; f < 2; ++f) sole_rel_prev_[f] = sole_rel_[f];
+  kinematics(s.q);
+  predict(R_imu_ * accel_ - Eigen::Vector3d(0, 0, g_));
+  correct(s);
+  e_.base.translation() = p_;
+  e_.base_vel = v_;
+  const double k = std::min(1.0, dt_ / cfg_.accel_filter);
+  acc_ += k * ((v_ - v_prev_) / dt_ - acc_);
+  v_prev_ = v_;
+  e_.com = p_ + com_rel_;
+  const Eigen::Vector3d com_vel = v_ + (first_ ? Eigen::Vector3d::Zero() : Eigen::Vector3d((com_rel_ - com_rel_prev_) / dt_));
+  com_vel_ += dt_ / (cfg_.velocity_filter + dt_) * (com_vel - com_vel_);
+  e_.com_vel = com_vel_;
+  com_rel_prev_ = com_rel_;
+  first_ = false;
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Vector3d c = p_ + sole_rel_[f];
+    e_.sole[f] = {c.x(), c.y(), c.z(), yawOf(sole_R_[f])};
+  }
+  return e_;
+}
+
+}  // namespace walksim

@@ -1,0 +1,92 @@
+#pragma once
+// The robot's state from its own sensors, as a real robot must know it: a kinematic-inertial
+// estimator reading the IMU (gyroscope and accelerometer on one link), the joint encoders and
+// the soles' normal forces -- never the simulator's state.
+//   - Orientation: the gyroscope integrated on SO(3), its drift in roll and pitch pulled by a
+//     complementary filter (time constant tilt_time_constant) toward where the accelerometer
+//     says gravity is -- once the estimated acceleration of the walk is taken out of it: the
+//     sway's +-1 m/s^2 alone tilted the estimate by 3 degrees and the CoM by 2 cm. Yaw is the
+//     gyroscope's alone (nothing observes it).
+//   - Base position and velocity: a Kalman filter per world axis, [p, v], predicted by the
+//     accelerometer's acceleration in the world frame and corrected by leg odometry: each sole
+//     that carries load stays where it was when it touched down (its anchor), so the base is
+//     at the anchor less the sole's position from the base by the encoders' kinematics, and
+//     moves at the rate that position changes (measured too: a position alone left the
+//     velocity 45 ms late, and the stabiliser fed by it made the robot shake itself over).
+//   - CoM: the model's on the estimated base pose and the encoders; its velocity the base's plus
+//     the rate of the CoM's offset from the base (finite differences of the kinematics).
+// Why this one: it is the standard filter of legged robots (leg odometry fused with an IMU),
+// each part is a few lines that can be checked against the simulator's truth, and it needs no
+// model of the contacts beyond "a loaded sole does not slide". Plain Eigen: no physics here.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "walker/robot/robot_description.h"
+#include "walker/robot/robot_model.h"
+
+namespace walksim {
+
+// One control tick's sensor readings.
+struct SensorReadings {
+  bool imu_fresh = true;            // a new IMU sample on this tick (the IMU's rate)
+  Eigen::Vector3d gyro{0, 0, 0};    // angular velocity of the IMU link in its own frame [rad/s]
+  Eigen::Vector3d accel{0, 0, 0};   // specific force (acceleration less gravity) in its frame [m/s^2]
+  Eigen::VectorXd q;                // the joint encoders
+  double sole_fz[2] = {0, 0};       // left, right: normal force under each sole [N]
+};
+
+struct StateEstimate {
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // the root link's pose
+  Eigen::Vector3d base_vel{0, 0, 0};                       // of its origin, world frame
+  Eigen::Vector3d com{0, 0, 0}, com_vel{0, 0, 0};
+  Eigen::Vector4d sole[2];          // left, right: sole centre x, y, z and yaw
+  bool contact[2] = {true, true};   // the sole carries load (leg odometry uses it)
+};
+
+struct StateEstimatorParams {
+  double tilt_time_constant = 20.0;  // of the accelerometer's pull on roll and pitch [s]
+  double tilt_accel_band = 0.05;    // it pulls only when |accel| is within this fraction of g of
+                                    // what the estimated motion makes it
+  double velocity_filter = 0.01;    // time constant of the low-pass on the CoM velocity it gives [s]
+  double accel_filter = 0.02;       // time constant of the estimated acceleration the pull expects [s]
+  double accel_noise = 1.0;         // the Kalman filter's process noise [m/s^2]: the IMU's lever arm and impacts
+  double odometry_noise = 0.002;    // the leg odometry's position noise [m]
+  double odometry_velocity_noise = 0.001;  // and its velocity's [m/s]
+  double contact_fraction = 0.1;    // a sole carries load above this fraction of the robot's weight
+};
+
+class StateEstimator {
+ public:
+  // dt: the control tick. The description must outlive it.
+  StateEstimator(const RobotDescription& robot, double gravity, double dt, const StateEstimatorParams& p = {});
+  // The state it starts from: the robot at rest in a known pose (a real robot's world frame is
+  // defined where it stands when it starts).
+  void reset(const Eigen::Isometry3d& base, const Eigen::VectorXd& q);
+  // One tick's readings (the state after the tick's physics step).
+  const StateEstimate& update(const SensorReadings& s);
+  const StateEstimate& estimate() const { return e_; }
+
+ private:
+  void integrateGyro(const SensorReadings& s);
+  void predict(const Eigen::Vector3d& acc_world);
+  void correct(const SensorReadings& s);
+  void kinematics(const Eigen::VectorXd& q);
+
+  const RobotDescription& r_;
+  const StateEstimatorParams cfg_;
+  const double g_, dt_;
+  walker::RobotData d_;                         // the kinematics with the base at the origin, world-aligned
+  Eigen::Matrix3d R_imu_ = Eigen::Matrix3d::Identity();  // the IMU link's orientation, world frame
+  Eigen::Vector3d gyro_{0, 0, 0}, accel_{0, 0, 0};       // the last IMU sample
+  Eigen::Vector3d p_{0, 0, 0}, v_{0, 0, 0};     // base position and velocity (the filter's state)
+  Eigen::Vector3d v_prev_{0, 0, 0}, acc_{0, 0, 0};  // the base's acceleration, low-passed
+  Eigen::Matrix2d P_[3];                        // its covariance, per axis
+  Eigen::Vector3d anchor_[2];                   // where each loaded sole stands
+  Eigen::Vector3d sole_rel_[2], sole_rel_prev_[2];  // each sole centre from the base, world frame
+  Eigen::Matrix3d sole_R_[2];
+  Eigen::Vector3d com_rel_{0, 0, 0}, com_rel_prev_{0, 0, 0}, com_vel_{0, 0, 0};
+  bool first_ = true;
+  StateEstimate e_;
+};
+
+}  // namespace walksim

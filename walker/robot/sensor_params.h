@@ -1,0 +1,28 @@
+#pragma once
+// The robot's proprioceptive sensors as its description gives them (`sensors:`): an IMU on a
+// link (the trunk unless said) and the joint encoders, each with optional noise and bias, so
+// that the state estimator (walker/control/state_estimator.h) reads what a real robot reads.
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace walker {
+
+struct ImuParams {
+  std::string link;                  // the link it is fixed to; empty: the trunk
+  int link_index = -1;
+  double rate = 1000.0;              // samples per second (a divisor of the control rate)
+  double gyro_noise = 0.0;           // white noise of each axis, standard deviation [rad/s]
+  double accel_noise = 0.0;          // [m/s^2]
+  Eigen::Vector3d gyro_bias{0, 0, 0};   // constant, in the IMU's frame [rad/s]
+  Eigen::Vector3d accel_bias{0, 0, 0};  // [m/s^2]
+};
+
+struct SensorParams {
+  ImuParams imu;
+  double encoder_noise = 0.0;        // white noise of each joint's position [rad or m]
+  uint64_t seed = 1;                 // of the noise: a run stays a pure function of its inputs
+};
+
+}  // namespace walker
