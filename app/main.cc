@@ -27,8 +27,8 @@ namespace {
 // The flags of `walksim run` that are switched off, named for what they switch off.
 struct RunFlags {
   bool no_physics = false, hold = false, drive = false, no_stabilizer = false, no_foot_feedback = false,
-       no_feedforward = false, no_com_feedback = false, no_plots = false;
-  std::string state = "estimated";  // --state
+       no_feedforward = false, com_feedback = false, no_plots = false;
+  std::string state = "truth";  // --state
   std::string options;  // run --options FILE
 };
 
@@ -42,11 +42,13 @@ void addSimulationFlags(CLI::App* cmd, walksim::RunOptions& opt, RunFlags& f) {
                 "Physics: the walker plans from its own feet, not from the measured soles on the ground");
   cmd->add_flag("--no-feedforward", f.no_feedforward,
                 "Physics: the joint servo without the static torques of the planned ground reaction (PD alone)");
-  cmd->add_flag("--no-com-feedback", f.no_com_feedback,
-                "Physics: the walker's MPC plans from its own predicted CoM, not from the robot's (footsteps do not react to a push)");
+  cmd->add_flag("--com-feedback", f.com_feedback,
+                "Physics (experimental): the walker's MPC starts each sample from the robot's CoM state beyond "
+                "com_feedback_band, so that its footsteps react to a push");
   cmd->add_option("--state", f.state,
-                  "Physics: the robot's state the controller and walker use: estimated (from its IMU, encoders and "
-                  "contact forces) or truth (the simulator's own, for comparison)")
+                  "Physics: the robot's state the controller and walker use: truth (the simulator's own) or "
+                  "estimated (experimental: from its IMU, encoders and contact forces); the estimate and its "
+                  "error are traced either way")
       ->check(CLI::IsMember({"estimated", "truth"}))
       ->capture_default_str();
   cmd->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
@@ -66,7 +68,7 @@ void applyFlags(const RunFlags& f, walksim::RunOptions& opt) {
   opt.stabilizer = !f.no_stabilizer;
   opt.foot_feedback = !f.no_foot_feedback;
   opt.feedforward = !f.no_feedforward;
-  opt.com_feedback = !f.no_com_feedback;
+  opt.com_feedback = f.com_feedback;
   opt.state_truth = f.state == "truth";
 }
 

@@ -82,8 +82,8 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
                                                          {!opt.stabilizer, "--no-stabilizer"},
                                                          {!opt.foot_feedback, "--no-foot-feedback"},
                                                          {!opt.feedforward, "--no-feedforward"},
-                                                         {!opt.com_feedback, "--no-com-feedback"},
-                                                         {opt.state_truth, "--state truth"},
+                                                         {opt.com_feedback, "--com-feedback"},
+                                                         {!opt.state_truth, "--state estimated"},
                                                          {!opt.robot_path.empty(), "--robot"}};
     for (const auto& [given, flag] : physics_only)
       if (given) throw std::invalid_argument(std::string(flag) + ": only with physics, not with --no-physics");

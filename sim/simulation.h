@@ -29,13 +29,13 @@ namespace walksim {
 // What the controller and the walker take as the robot's state.
 enum class StateSource {
   Estimated,  // the state estimator's, from the robot's sensors (walker/control/state_estimator.h)
-  Truth,      // Bullet's own (for comparison: no real robot has it)
+  Truth,      // Bullet's own (the default, until the estimated loop takes pushes as well)
 };
 
 struct SimulationOptions {
   bool drive_robot = true;  // walker -> IK -> servo targets; false: the servo holds half-sitting
   ControllerOptions control;
-  StateSource state = StateSource::Estimated;
+  StateSource state = StateSource::Truth;
 };
 
 // The robot's state as the controller and the walker see it: the estimate's or the truth's.

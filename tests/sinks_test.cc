@@ -86,12 +86,15 @@ TEST(TraceSink, InPhysicsTheMeasuredColumnsAndEveryJointFollow) {
   walksim::adaptToRobot(robot, p, {});
   walksim::Simulation sim(&robot, p);
   const auto c = TraceSink::columns(sim);
-  EXPECT_EQ(c.size(), 31u + 29u + static_cast<size_t>(robot.model.nq()) + 8u + 3u + 2u);
+  // walker 31, measured 29, joints, preview 8, walking 3 + 2, estimated 13
+  EXPECT_EQ(c.size(), 31u + 29u + static_cast<size_t>(robot.model.nq()) + 8u + 3u + 2u + 13u);
   EXPECT_EQ(c[31], "meas_com_x");
-  EXPECT_EQ(c[c.size() - 14], "q_" + robot.model.qJoint(robot.model.nq() - 1).name);
-  EXPECT_EQ(c[c.size() - 6], "next2_yaw");
-  EXPECT_EQ(c[c.size() - 3], "walk_wz");
-  EXPECT_EQ(c.back(), "short_vy");
+  EXPECT_EQ(c[c.size() - 27], "q_" + robot.model.qJoint(robot.model.nq() - 1).name);
+  EXPECT_EQ(c[c.size() - 19], "next2_yaw");
+  EXPECT_EQ(c[c.size() - 16], "walk_wz");
+  EXPECT_EQ(c[c.size() - 14], "short_vy");
+  EXPECT_EQ(c[c.size() - 13], "est_com_x");
+  EXPECT_EQ(c.back(), "mpc_com_correction");
   const auto dir = tempDir("trace-physics");
   {
     TraceSink trace((dir / "trace.csv").string(), sim, 1);

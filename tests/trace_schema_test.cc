@@ -20,7 +20,8 @@ TEST(TraceSchema, EachColumnOnceInItsGroupsOrderWithTheJointsAfterTheMeasuredOne
   const walker::RobotModel& model = walksim_test::humanoid().model;
   const auto open = traceHeader(nullptr), physics = traceHeader(&model);
   EXPECT_EQ(std::set<std::string>(physics.begin(), physics.end()).size(), physics.size());
-  EXPECT_EQ(physics.size(), open.size() + 29 + model.nq());
+  EXPECT_EQ(physics.size(), open.size() + 29 + model.nq() + 13);  // measured, joints, estimated
+  EXPECT_EQ(physics.back(), "mpc_com_correction");
   EXPECT_EQ(open.front(), "t");
   EXPECT_EQ(open.back(), "short_vy");
   const size_t q0 = std::find(physics.begin(), physics.end(), "q_" + model.qJoint(0).name) - physics.begin();
@@ -73,6 +74,14 @@ FrameState randomFrame(std::mt19937_64& rng, bool measured, int next, int nq) {
   f.base_pos = {r(), r(), r()};
   f.base_q = Eigen::Quaterniond(r(), r(), r(), r()).normalized();
   f.q = Eigen::VectorXd::NullaryExpr(nq, [&] { return r(); });
+  f.est_com = {r(), r(), r()};
+  f.est_com_vel = {r(), r()};
+  f.est_base_rpy = {r(), r(), r()};
+  f.est_com_error = r();
+  f.est_com_vel_error = r();
+  f.est_tilt_error = r();
+  f.state_truth = rng() % 2;
+  f.com_correction = r();
   return f;
 }
 
@@ -126,6 +135,14 @@ void expectSame(const FrameState& a, const FrameState& b) {
   EXPECT_EQ(a.base_q.coeffs(), b.base_q.coeffs());
   EXPECT_EQ(a.base().matrix(), b.base().matrix());
   EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.est_com, b.est_com);
+  EXPECT_EQ(a.est_com_vel, b.est_com_vel);
+  EXPECT_EQ(a.est_base_rpy, b.est_base_rpy);
+  EXPECT_EQ(a.est_com_error, b.est_com_error);
+  EXPECT_EQ(a.est_com_vel_error, b.est_com_vel_error);
+  EXPECT_EQ(a.est_tilt_error, b.est_tilt_error);
+  EXPECT_EQ(a.state_truth, b.state_truth);
+  EXPECT_EQ(a.com_correction, b.com_correction);
 }
 
 TEST(TraceSchema, ARowWrittenReadsBackIntoTheSameFrameEveryField) {
