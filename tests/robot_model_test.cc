@@ -391,5 +391,44 @@ TEST(RobotDescription, PosturesAndTheirErrors) {
             mb.yaml() + ":7: half_sitting: no actuated joint 'elbow' in " + mb.dir + "/m.urdf");
 }
 
+TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey) {
+  const MiniBiped mb("walksim_robot_sensors_section");
+  // unsaid: the IMU on the trunk, at the control rate, without noise or bias
+  const walksim::RobotDescription plain = mb.load("");
+  EXPECT_EQ(plain.sensors.imu.link, "hips");
+  EXPECT_EQ(plain.sensors.imu.link_index, plain.trunk_index);
+  EXPECT_EQ(plain.sensors.imu.rate, 1000.0);
+  EXPECT_EQ(plain.sensors.imu.gyro_noise, 0.0);
+  EXPECT_EQ(plain.sensors.encoder_noise, 0.0);
+  const walksim::RobotDescription r = mb.load(
+      "sensors:\n  imu: {link: left_sole_link, rate: 500, gyro_noise: 0.001, gyro_bias: [0.01, 0, -0.02],\n"
+      "        accel_noise: 0.05, accel_bias: [0, 0.1, 0]}\n  encoder_noise: 0.0001\n  seed: 7\n");
+  EXPECT_EQ(r.sensors.imu.link, "left_sole_link");
+  EXPECT_EQ(r.sensors.imu.link_index, r.feet[0].link_index);
+  EXPECT_EQ(r.sensors.imu.rate, 500.0);
+  EXPECT_EQ(r.sensors.imu.gyro_noise, 0.001);
+  EXPECT_EQ(r.sensors.imu.gyro_bias, Eigen::Vector3d(0.01, 0, -0.02));
+  EXPECT_EQ(r.sensors.imu.accel_bias, Eigen::Vector3d(0, 0.1, 0));
+  EXPECT_EQ(r.sensors.encoder_noise, 0.0001);
+  EXPECT_EQ(r.sensors.seed, 7u);
+  const std::pair<std::string, std::string> bad[] = {
+      {"sensors: 3\n", "m.yaml:6: sensors: expected a map"},
+      {"sensors: {imu: {link: nowhere}}\n", "sensors.imu.link: no link 'nowhere'"},
+      {"sensors: {imu: {rate: 300}}\n", "sensors.imu.rate: expected a divisor of the control rate (1000 Hz)"},
+      {"sensors: {imu: {rate: 2000}}\n", "sensors.imu.rate: expected a divisor"},
+      {"sensors: {imu: {gyro_noise: -1}}\n", "sensors.imu.gyro_noise: expected a finite number >= 0"},
+      {"sensors: {imu: {gyro_bias: [1, 2]}}\n", "sensors.imu.gyro_bias: expected [x, y, z]"},
+      {"sensors: {imu: {magnetometer: 1}}\n", "sensors.imu: unknown key 'magnetometer'"},
+      {"sensors: {encoder_noise: x}\n", "encoder_noise: expected a number"},
+      {"sensors: {seed: 1.5}\n", "sensors.seed: expected a whole number >= 0"},
+      {"sensors: {lidar: 1}\n", "sensors: unknown key 'lidar' (expected encoder_noise, imu, seed)"},
+  };
+  for (const auto& [section, message] : bad) {
+    const std::string e = mb.error(section);
+    EXPECT_NE(e.find(message), std::string::npos) << section << " gave: " << e;
+    EXPECT_NE(e.find("m.yaml:"), std::string::npos) << e;
+  }
+}
+
 }  // namespace
 }  // namespace walker

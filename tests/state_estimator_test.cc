@@ -1,0 +1,125 @@
+// The state estimator (walker/control/state_estimator.h) against Bullet's truth, on the simulated
+// sensors (sim/sensors.h): standing and walking, with the truth in the loop and with its own
+// estimate in the loop, and with noisy, biased sensors; the sensors themselves.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/simulation.h"
+#include "tests/sim_helpers.h"
+
+namespace walksim {
+namespace {
+
+using walksim_test::humanoid;
+using walksim_test::paramsFor;
+
+struct Worst {
+  double com = 0, vel = 0, tilt = 0;
+  bool fell = false;
+};
+
+// Walks forward and turning for `seconds`, then stops; the worst errors of the estimate.
+Worst walk(const RobotDescription& robot, StateSource state, double seconds) {
+  SimulationOptions o;
+  o.state = state;
+  Simulation sim(&robot, paramsFor(&robot), o);
+  Worst w;
+  const int64_t ticks = std::llround(seconds / sim.params().control_dt);
+  for (int64_t n = 0; n <= ticks && !sim.fallen(); ++n) {
+    const double t = n * sim.params().control_dt;
+    sim.step(t < 0.5 || t > seconds - 1.5 ? walker::VelocityCommand{} : walker::VelocityCommand{0.25, 0.05, 0.2});
+    const StateEstimate& e = sim.estimate();
+    const Measurement& m = sim.measured();
+    w.com = std::max(w.com, (e.com - m.com).norm());
+    w.vel = std::max(w.vel, (e.com_vel - m.com_vel).head<2>().norm());
+    const Eigen::Vector3d up = e.base.linear().row(2), true_up = sim.robot()->humanoid().basePose().linear().row(2);
+    w.tilt = std::max(w.tilt, std::acos(std::clamp(up.dot(true_up), -1.0, 1.0)));
+  }
+  w.fell = sim.fallen();
+  return w;
+}
+
+TEST(StateEstimator, WalkingItFollowsTheTruthWithinACentimetreAndFiveCentimetresASecond) {
+  const Worst w = walk(humanoid(), StateSource::Truth, 8.0);
+  EXPECT_FALSE(w.fell);
+  EXPECT_LT(w.com, 0.01);
+  EXPECT_LT(w.vel, 0.05);
+  EXPECT_LT(w.tilt, 0.005);
+  std::printf("worst error, truth in the loop: CoM %.4f m, velocity %.4f m/s, tilt %.5f rad\n", w.com, w.vel, w.tilt);
+}
+
+TEST(StateEstimator, ItsOwnEstimateInTheLoopWalksAndStaysOnTheTruth) {
+  const Worst w = walk(humanoid(), StateSource::Estimated, 8.0);
+  EXPECT_FALSE(w.fell);
+  EXPECT_LT(w.com, 0.01);
+  EXPECT_LT(w.vel, 0.05);
+  std::printf("worst error, estimate in the loop: CoM %.4f m, velocity %.4f m/s, tilt %.5f rad\n", w.com, w.vel, w.tilt);
+}
+
+TEST(StateEstimator, NoisyAndBiasedSensorsMoveItByMillimetresNotCentimetres) {
+  RobotDescription robot = humanoid();
+  walker::ImuParams& imu = robot.sensors.imu;
+  imu.gyro_noise = 0.002;                      // rad/s per sample
+  imu.gyro_bias = {0.001, -0.001, 0.0005};     // a calibrated MEMS gyroscope's
+  imu.accel_noise = 0.05;
+  imu.accel_bias = {0.02, -0.02, 0.0};
+  robot.sensors.encoder_noise = 1e-4;          // a 16-bit encoder's
+  const Worst w = walk(robot, StateSource::Truth, 8.0);
+  EXPECT_FALSE(w.fell);
+  EXPECT_LT(w.com, 0.02);
+  EXPECT_LT(w.vel, 0.1);
+  EXPECT_LT(w.tilt, 0.01);
+  std::printf("worst error, noisy sensors: CoM %.4f m, velocity %.4f m/s, tilt %.5f rad\n", w.com, w.vel, w.tilt);
+}
+
+TEST(SimulatedSensors, StandingTheImuReadsGravityAndItsBiasAtItsRateAndTheNoiseIsSeeded) {
+  RobotDescription robot = humanoid();
+  robot.sensors.imu.rate = 250;  // every 4th control tick
+  robot.sensors.imu.gyro_bias = {0.01, -0.02, 0.03};
+  const walker::WalkerParams p = paramsFor(&robot);
+  SimulatedRobot a(robot, p.g, p.control_dt);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.model.nq());
+  a.setTargets(robot.half_sitting, zero, zero);  // the servo holds half-sitting
+  a.setStanding(true);
+  int fresh = 0;
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero(), accel = Eigen::Vector3d::Zero();
+  for (int n = 1; n <= 2000; ++n) {
+    a.step();
+    fresh += a.sensors().imu_fresh;
+    EXPECT_EQ(a.sensors().imu_fresh, n % 4 == 0) << n;
+    if (n > 1000 && a.sensors().imu_fresh) {  // the last second's means
+      gyro += a.sensors().gyro / 250.0;
+      accel += a.sensors().accel / 250.0;
+    }
+    EXPECT_EQ(a.sensors().q, a.humanoid().q());
+    for (int f = 0; f < 2; ++f) EXPECT_EQ(a.sensors().sole_fz[f], a.humanoid().foot(f).force.z());
+  }
+  EXPECT_EQ(fresh, 500);
+  EXPECT_LT((gyro - robot.sensors.imu.gyro_bias).norm(), 1e-4) << gyro.transpose();
+  // standing still: the accelerometer reads 1 g, up in the trunk's frame (the servo's jitter
+  // rides on each sample: 0.1 m/s^2)
+  const Eigen::Vector3d up = a.humanoid().linkPose(robot.sensors.imu.link_index).linear().row(2);
+  EXPECT_LT((accel - p.g * up).norm(), 0.05) << accel.transpose();
+
+  // the same seed, the same noise; another seed, another
+  robot.sensors.imu.gyro_noise = 0.01;
+  robot.sensors.encoder_noise = 1e-3;
+  SimulatedRobot b(robot, p.g, p.control_dt), c(robot, p.g, p.control_dt);
+  robot.sensors.seed = 2;
+  SimulatedRobot d(robot, p.g, p.control_dt);
+  for (int n = 0; n < 8; ++n) {
+    b.step();
+    c.step();
+    d.step();
+  }
+  EXPECT_EQ(b.sensors().gyro, c.sensors().gyro);
+  EXPECT_EQ(b.sensors().q, c.sensors().q);
+  EXPECT_NE(b.sensors().gyro, d.sensors().gyro);
+  EXPECT_NE(b.sensors().q, b.humanoid().q());
+  EXPECT_LT((b.sensors().q - b.humanoid().q()).cwiseAbs().maxCoeff(), 6e-3);  // 6 sigma
+}
+
+}  // namespace
+}  // namespace walksim
