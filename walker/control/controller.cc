@@ -35,6 +35,16 @@ const ServoTargets& WholeBodyController::track(const walker::WalkingReference& r
   if (stabilizer_)
     targets_.com.head<2>() +=
         stabilizer_->offset(com.head<2>(), com_vel.head<2>(), r.com.head<2>(), r.com_vel.head<2>(), dt);
+  if (r.replanned && tracked_) {
+    glide_ = last_com_target_ - targets_.com.head<2>();
+    glide_tick_ = 0;
+  }
+  if (glide_tick_ < kGlideTicks) {
+    const double s = static_cast<double>(glide_tick_++) / kGlideTicks, w = 1.0 - s * s * (3.0 - 2.0 * s);
+    targets_.com.head<2>() += w * glide_;
+  }
+  last_com_target_ = targets_.com.head<2>();
+  tracked_ = true;
   targets_.trunk = Eigen::AngleAxisd(r.trunk_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   for (int f = 0; f < 2; ++f) {
     targets_.sole[f].linear() = Eigen::AngleAxisd(r.foot[f].yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -95,6 +95,13 @@ class WholeBodyController {
   double measured_sole_z_[2] = {0, 0};
   double lift_hold_[2] = {0, 0};
   bool in_contact_[2] = {true, true};  // the plan's, at the last tick
+  // the CoM target glides over kGlideTicks from where it was when the walker replanned from
+  // the measured CoM (walker::WalkingReference::replanned): the plan jumps there, and the
+  // stabiliser's offset vanishes with the error it answered
+  static constexpr int kGlideTicks = 100;
+  Eigen::Vector2d last_com_target_{0, 0}, glide_{0, 0};
+  int glide_tick_ = kGlideTicks;
+  bool tracked_ = false;
 };
 
 }  // namespace walksim

@@ -111,6 +111,7 @@ FootPose PatternGenerator::stanceBeside(Foot stance) const {
 
 const WalkingReference& PatternGenerator::tick() {
   const int64_t n = n_;
+  ref_.replanned = false;
   if (n % tps_ == 0) {
     if (n > 0) {  // the state at the new sample, exactly as (2)-(4) predicted it
       for (int a = 0; a < 2; ++a) {
@@ -151,6 +152,7 @@ const WalkingReference& PatternGenerator::tick() {
     const double moved = takeMeasuredCom();
     runMpc(n / tps_);
     stats_.com_correction = moved;
+    ref_.replanned = moved > 0;
   }
   interpolate(n);
   ++n_;

@@ -37,6 +37,9 @@ struct WalkingReference {
   Eigen::Vector2d cop{0, 0};  // planned CoP, eq. (7)-(8)
   // "double", "left" or "right": the foot or feet on the ground
   Phase phase = Phase::Double;
+  // this tick's sample moved the plan's CoM to the measured one (setMeasuredCom): the CoM
+  // jumps here, and a follower should glide to it rather than kick the robot
+  bool replanned = false;
 
   // How far the planned CoP lies outside the soles on the ground (<= 0 inside).
   double copOutside(const CopPolygons& cop) const {
