@@ -68,6 +68,7 @@ struct Acceptance {
   double cop_outside_support = 0;  // farthest it went out of the soles in contact, every tick [m]
   double worst_ik_residual = 0;
   double worst_com = 0;                             // measured CoM off the planned one [m]
+  double worst_estimate = 0, worst_estimate_vel = 0;  // the state estimator's CoM off the truth [m], [m/s]
   int single_ticks = 0;
   int airborne_ticks = 0;  // no sole carried a load: no CoP (the robot's reports its CoM's projection)
   int longest_airborne = 0;  // the most such ticks in a row (a hop, where it is more than a few)
@@ -81,6 +82,7 @@ struct AcceptanceTick {
   Eigen::Vector2d cop{0, 0};
   walker::Phase phase = walker::Phase::Double;
   double ik_residual = 0, com_error = 0;
+  double estimate_error = 0, estimate_vel_error = 0;
 };
 
 inline AcceptanceTick acceptanceTick(const walksim::FrameState& f) {
@@ -93,6 +95,8 @@ inline AcceptanceTick acceptanceTick(const walksim::FrameState& f) {
   t.phase = f.phase;
   t.ik_residual = f.ik_residual;
   t.com_error = (f.meas_com.head<2>() - f.com.head<2>()).norm();
+  t.estimate_error = f.est_com_error;
+  t.estimate_vel_error = f.est_com_vel_error;
   return t;
 }
 
@@ -112,6 +116,8 @@ class AcceptanceMeter {
   void tick(const AcceptanceTick& t) {
     a_.worst_ik_residual = std::max(a_.worst_ik_residual, t.ik_residual);
     a_.worst_com = std::max(a_.worst_com, t.com_error);
+    a_.worst_estimate = std::max(a_.worst_estimate, t.estimate_error);
+    a_.worst_estimate_vel = std::max(a_.worst_estimate_vel, t.estimate_vel_error);
     // the soles that carry a load, as their measured rectangles
     std::vector<Eigen::Vector2d> corners;
     for (int f = 0; f < 2; ++f) {
@@ -171,6 +177,8 @@ inline Acceptance measure(const std::filesystem::path& out) {
     t.phase = phase == "left" ? walker::Phase::Left : phase == "right" ? walker::Phase::Right : walker::Phase::Double;
     t.ik_residual = tr.at(r, "ik_residual");
     t.com_error = std::hypot(tr.at(r, "meas_com_x") - tr.at(r, "com_x"), tr.at(r, "meas_com_y") - tr.at(r, "com_y"));
+    t.estimate_error = tr.at(r, "est_com_error");
+    t.estimate_vel_error = tr.at(r, "est_com_vel_error");
     meter.tick(t);
   }
   return meter.result();

@@ -62,6 +62,10 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
   EXPECT_GE(a.cop_inside, 0.95) << name << " (" << a.single_ticks << " single-support ticks)";
   EXPECT_LE(a.cop_outside, 0.01) << name;
+  // the state estimator, from the robot's IMU, encoders and contact forces, on the truth
+  // (measured: 7-8 mm and 2-3 cm/s at worst, on the 20 and 40 s tours)
+  EXPECT_LT(a.worst_estimate, 0.01) << name;
+  EXPECT_LT(a.worst_estimate_vel, 0.05) << name;
   // the walker asks only what the robot can do: the IK meets every target, all the way
   // (the feet turn from the trunk no further than the hips' yaw joints allow)
   EXPECT_LT(a.worst_ik_residual, 1e-5) << name;

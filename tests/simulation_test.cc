@@ -233,6 +233,10 @@ std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string&
     // most, measured: the small robot's Fig. 5, 33 ticks over 14 landings, 11 in a row once
     EXPECT_LE(a.airborne_ticks, std::max(3 * a.landings, 20)) << name;
     EXPECT_LE(a.longest_airborne, 15) << name;
+    // the state estimator on the truth, for this robot too (its sole forces: a small robot's)
+    EXPECT_LT(a.worst_estimate, 0.01) << name;
+    EXPECT_LT(a.worst_estimate_vel, 0.05) << name;
+    testing::Test::RecordProperty("worst_estimate_m_" + name, std::to_string(a.worst_estimate));
     testing::Test::RecordProperty("worst_cop_outside_m_" + name, std::to_string(a.cop_outside));
     runs[name] = {{"robot", describe(*w.robot, w.params.com_height)}, {"params", toJson(w.params)}};
   }
