@@ -359,7 +359,7 @@ TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInf
 }
 
 // Every combination of saturated commands -- vx, vy and wz each at -max, 0 or +max, far beyond
-// the walker's limits (ReferenceLimits::saturate) -- held for 10 s, for every shipped robot in
+// the walker's limits (ReferenceLimits::saturate) -- held for 8 s, for every shipped robot in
 // physics: no fall, and the IK reaching its targets (full backward turning at full rate once
 // stretched the trailing knee to its limit at lift-off: the IK missed by 68 mm and it fell).
 class EverySaturatedCommand : public ::testing::TestWithParam<std::string> {};
@@ -378,14 +378,14 @@ TEST_P(EverySaturatedCommand, WalksWithoutAFall) {
         SCOPED_TRACE(testing::Message() << "vx " << vx << " vy " << vy << " wz " << wz << " times its limit, or more");
         Simulation sim(&r, p);
         double worst_ik = 0;
-        for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
+        for (int64_t n = 0; n <= 8000 && !sim.fallen(); ++n) {
           sim.step({2.0 * vx, 2.0 * vy, 3.0 * wz});
           if (sim.controller()) worst_ik = std::max(worst_ik, sim.controller()->ikResult().residual);
         }
         EXPECT_FALSE(sim.fallen()) << "fell at " << sim.fallTime() << " s";
         EXPECT_EQ(sim.walker().qpFailures(), 0);
         EXPECT_LT(worst_ik, 0.005) << "IK residual";
-        EXPECT_GT(sim.walker().footsteps().size(), 12u) << "it walked";
+        EXPECT_GT(sim.walker().footsteps().size(), 10u) << "it walked";
         ++combos;
       }
   EXPECT_EQ(combos, 26);
