@@ -784,11 +784,16 @@ TEST_F(Cli, EveryBadInputIsExitTwoNamingTheCulprit) {
   std::ofstream(dir / "long.yaml") << "duration: 1e9\n";
   EXPECT_EQ(run("run " + (dir / "long.yaml").string() + " --no-physics"), 2);
   // physics-only flags with --no-physics
-  for (const char* flag : {"--hold", "--no-stabilizer", "--no-foot-feedback", "--no-feedforward"}) {
+  for (const char* flag : {"--hold", "--no-stabilizer", "--no-foot-feedback", "--no-feedforward", "--com-feedback",
+                           "--state estimated"}) {
     std::tie(rc, msg) = error("run " + session + " --no-physics " + flag);
     EXPECT_EQ(rc, 2) << flag;
     EXPECT_NE(msg.find(std::string(flag) + ": only with physics"), std::string::npos) << msg;
   }
+  // a state source that is neither
+  std::tie(rc, msg) = error("run " + session + " --state guessed");
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(msg.find("--state"), std::string::npos) << msg;
   // a control tick the physics does not step
   std::ofstream(dir / "dt.yaml") << "control_dt: 0.002\n";
   std::tie(rc, msg) = error("run " + session + " --config " + (dir / "dt.yaml").string());

@@ -123,3 +123,64 @@ TEST(FootFeedback, AMeasurementOfTheFootInTheAirIsIgnored) {
 
 }  // namespace
 }  // namespace walker
+
+namespace walker {
+namespace {
+
+// Walks forward 0.2 m/s for 3 s; at tick `at` (a sample) the CoM is measured at `plan`'s state
+// there, off by (dp, dv) in x; the references, the footsteps, and the sample's correction.
+struct ComWalk {
+  std::vector<WalkingReference> refs;
+  double correction = 0;
+  std::vector<Footstep> steps;
+  int64_t failures = 0;
+};
+ComWalk comWalk(const ComWalk* plan, int64_t at, double dp, double dv) {
+  const WalkerParams p;
+  PatternGenerator pg(p);
+  ComWalk w;
+  for (int64_t n = 0; n < 3000; ++n) {
+    pg.setCommand({0.2, 0.0, 0.0});
+    if (plan && n == at) {
+      const WalkingReference& r = plan->refs[static_cast<size_t>(at)];  // the plan's state at the sample
+      pg.setMeasuredCom({r.com.x() + dp, r.com.y()}, {r.com_vel.x() + dv, r.com_vel.y()});
+    }
+    w.refs.push_back(pg.tick());
+    if (n == at) w.correction = pg.lastSample().com_correction;
+  }
+  w.steps = pg.footsteps();
+  w.failures = pg.qpFailures();
+  return w;
+}
+
+TEST(ComFeedback, WithinItsBandThePlanKeepsItsOwnStateBeyondItMovesByTheExcessAndSaysSo) {
+  const WalkerParams p;
+  const int64_t at = 15 * p.ticksPerSample();
+  const ComWalk plain = comWalk(nullptr, -1, 0, 0);
+  // within the dead band (a DCM error of 0.5 cm, band 1 cm): nothing changes, bit for bit
+  const ComWalk small = comWalk(&plain, at, 0.005, 0.0);
+  EXPECT_EQ(small.correction, 0.0);
+  for (size_t n = 0; n < plain.refs.size(); ++n) ASSERT_EQ(small.refs[n].com, plain.refs[n].com) << n;
+  for (const WalkingReference& r : small.refs) EXPECT_FALSE(r.replanned);
+  // beyond it (a push: +0.1 m/s, a DCM error of 0.1 / omega): the plan's state takes the excess,
+  // leaving exactly the band's error behind, and says so on that tick alone
+  const double omega = std::sqrt(p.g / p.com_height), dcm = 0.1 / omega;
+  const ComWalk pushed = comWalk(&plain, at, 0.0, 0.1);
+  EXPECT_NEAR(pushed.correction, dcm - p.com_feedback_band, 1e-9);
+  for (size_t n = 0; n < pushed.refs.size(); ++n) EXPECT_EQ(pushed.refs[n].replanned, n == static_cast<size_t>(at)) << n;
+  const double moved_v = pushed.refs[at].com_vel.x() - plain.refs[at].com_vel.x();
+  EXPECT_NEAR(moved_v, 0.1 * (1.0 - p.com_feedback_band / dcm), 1e-12);
+  for (int64_t n = 0; n < at; ++n) ASSERT_EQ(pushed.refs[n].com, plain.refs[n].com) << n;
+  // and the footsteps after it move forward, the planned CoP in the soles but for what the
+  // translation QP's relaxation gives (its rows loosened by at most 8 mm), no QP failing
+  const CopPolygons cop(p);
+  EXPECT_EQ(pushed.failures, 0);
+  for (const WalkingReference& r : pushed.refs) EXPECT_LT(r.copOutside(cop), 0.008) << r.t;
+  size_t next = 0;
+  while (next < plain.steps.size() && plain.steps[next].t_touchdown * 1000 <= at) ++next;
+  ASSERT_LT(next, pushed.steps.size());
+  EXPECT_GT(pushed.steps[next].x - plain.steps[next].x, 0.005);
+}
+
+}  // namespace
+}  // namespace walker

@@ -217,5 +217,31 @@ TEST_F(Fixture, TheFootFeedbackReanchorsTheStanceSoleOncePerSingleSupport) {
   for (size_t k = 1; k < on.taken.size(); ++k) EXPECT_EQ(on.taken[k] - on.taken[k - 1], period);
 }
 
+// When the walker replans from the measured CoM (WalkingReference::replanned) its CoM jumps;
+// the IK's target does not: it glides from where it was to the new plan over one sample period
+// (100 ticks), and gets there.
+TEST_F(Fixture, AReplannedCoMIsGlidedToNotJumpedTo) {
+  WholeBodyController c(robot, params, withoutStabilizer());
+  walker::PatternGenerator pg(params, startPose(robot));
+  walker::WalkingReference r = pg.tick();
+  c.track(r, r.com, r.com_vel, dt);
+  const Eigen::Vector3d before = solvedCom(c);
+  r.com.x() += 0.03;  // the plan, moved 3 cm at a replanning sample
+  r.replanned = true;
+  c.track(r, r.com, r.com_vel, dt);
+  EXPECT_LT((solvedCom(c) - before).norm(), 1e-5);  // no jump on that tick
+  r.replanned = false;
+  double worst_step = 0;
+  Eigen::Vector3d last = solvedCom(c);
+  for (int n = 1; n < 100; ++n) {
+    c.track(r, r.com, r.com_vel, dt);
+    worst_step = std::max(worst_step, (solvedCom(c) - last).norm());
+    last = solvedCom(c);
+  }
+  EXPECT_LT(worst_step, 1.6 * 0.03 / 100);  // a smoothstep's steepest, 1.5 times the mean
+  c.track(r, r.com, r.com_vel, dt);
+  EXPECT_LT((solvedCom(c) - r.com).norm(), 1e-5);  // there
+}
+
 }  // namespace
 }  // namespace walksim
