@@ -92,6 +92,23 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   EXPECT_LT(std::hypot(tr.at(last, "meas_com_vx"), tr.at(last, "meas_com_vy")), 0.02);  // still
 }
 
+// The key sessions end where they are meant to, on the same runs (their trace's last row, the
+// walker's plan open loop, the measured robot in physics): the servo approach within 10 cm of its
+// goal (3, 1) and facing it as seen from the start, standing; the tour standing. Standing: both
+// feet down, the planned CoM still but for the slow creep of a stopped walker (2 mm/s).
+void expectEndsAsMeant(const std::string& session, const fs::path& trace, bool physics) {
+  if (session != "servo-approach" && session != "teleop-tour") return;
+  const Trace tr(trace);
+  const size_t last = tr.rows.size() - 1;
+  if (session == "servo-approach") {
+    const double x = tr.at(last, physics ? "meas_com_x" : "com_x"), y = tr.at(last, physics ? "meas_com_y" : "com_y");
+    EXPECT_LT(std::hypot(x - 3.0, y - 1.0), 0.10) << session;
+    EXPECT_NEAR(tr.at(last, physics ? "meas_trunk_yaw" : "trunk_yaw"), std::atan2(1.0, 3.0), 0.05) << session;
+  }
+  EXPECT_EQ(tr.rows[last][tr.col("phase")], "double") << session;
+  EXPECT_LT(std::hypot(tr.at(last, "com_vx"), tr.at(last, "com_vy")), 5e-3) << session;
+}
+
 TEST_P(Golden, TheSessionWalksAsItsGoldenTraceSays) {
   const std::string name = GetParam();  // SESSION-MODE
   const bool open = name.size() > 10 && name.compare(name.size() - 10, 10, "-open-loop") == 0;
@@ -99,6 +116,7 @@ TEST_P(Golden, TheSessionWalksAsItsGoldenTraceSays) {
   const fs::path dir = tempDir(name), at10 = open ? dir : dir / "10hz";
   const int rc = run("run " + kSrc + "/assets/sessions/" + session + ".yaml --trace-rate " + (open ? "10" : "1000") +
                      " --no-plots --quiet" + (open ? " --no-physics" : "") + " --out " + dir.string());
+  expectEndsAsMeant(session, dir / "trace.csv", !open);
   if (open) {
     EXPECT_TRUE(rc == 0 || rc == 3) << rc;
   } else {

@@ -299,45 +299,7 @@ TEST_F(TmuxTeleop, LiveOpensAWindowWhereThereIsADisplayAndSaysSoWhereThereIsNone
   EXPECT_TRUE(terminalRestored());
 }
 
-// The last row of a run's trace, by column.
-std::map<std::string, std::string> lastRow(const fs::path& trace) {
-  std::ifstream in(trace);
-  std::string header, line, last;
-  std::getline(in, header);
-  while (std::getline(in, line)) last = line;
-  std::map<std::string, std::string> row;
-  std::stringstream h(header), v(last);
-  for (std::string name, value; std::getline(h, name, ',');) {
-    std::getline(v, value, ',');
-    row[name] = value;
-  }
-  return row;
-}
-
-TEST(KeySessions, TheServoApproachEndsAtItsGoalFacingItAndTheTourStanding) {
-  const fs::path dir = walksim_test::tempDir("key-sessions");
-  for (const std::string mode : {"", " --no-physics"}) {
-    ASSERT_EQ(walksim_test::run("run " + walksim_test::kSrc + "/assets/sessions/servo-approach.yaml --no-plots --out " +
-                                (dir / "servo").string() + mode),
-              0);
-    auto r = lastRow(dir / "servo" / "trace.csv");
-    const bool physics = mode.empty();
-    const double x = std::stod(r[physics ? "meas_com_x" : "com_x"]), y = std::stod(r[physics ? "meas_com_y" : "com_y"]);
-    EXPECT_LT(std::hypot(x - 3.0, y - 1.0), 0.10) << mode;  // within 10 cm of the goal
-    const double yaw = std::stod(r[physics ? "meas_trunk_yaw" : "trunk_yaw"]);
-    EXPECT_NEAR(yaw, std::atan2(1.0, 3.0), 0.05) << mode;  // facing it, as seen from the start
-    // standing: both feet down, the CoM still but for the slow creep of a stopped walker (2 mm/s)
-    EXPECT_EQ(r["phase"], "double") << mode;
-    EXPECT_LT(std::hypot(std::stod(r["com_vx"]), std::stod(r["com_vy"])), 5e-3) << mode;
-    ASSERT_EQ(walksim_test::run("run " + walksim_test::kSrc + "/assets/sessions/teleop-tour.yaml --no-plots --out " +
-                                (dir / "tour").string() + mode),
-              0);
-    r = lastRow(dir / "tour" / "trace.csv");
-    EXPECT_EQ(r["phase"], "double") << mode;
-    EXPECT_LT(std::hypot(std::stod(r["com_vx"]), std::stod(r["com_vy"])), 5e-3) << mode;
-  }
-  fs::remove_all(dir);
-}
+// (the key sessions' ends: tests/golden_test.cc, on the golden runs)
 
 TEST(Teleop, WithoutATerminalItSaysSoAndWritesNothing) {
   const fs::path out = fs::temp_directory_path() / ("walksim-teleop-none-" + std::to_string(::getpid()));
