@@ -50,11 +50,10 @@ void fillRecord(const Simulation& sim, FrameState& f) {
     f.contact_fz[k] = h.foot(k).force.z();
     f.meas_sole[k] = m.sole[k];
   }
-  // roll-pitch-yaw (Z-Y-X): yaw first, then pitch, then roll
-  const Eigen::Matrix3d& Rt = m.trunk.linear();
-  f.meas_trunk_roll = std::atan2(Rt(2, 1), Rt(2, 2));
-  f.meas_trunk_pitch = std::asin(std::clamp(-Rt(2, 0), -1.0, 1.0));
-  f.meas_trunk_yaw = yawOf(Rt);
+  const Eigen::Vector3d trunk = rollPitchYaw(m.trunk.linear());
+  f.meas_trunk_roll = trunk.x();
+  f.meas_trunk_pitch = trunk.y();
+  f.meas_trunk_yaw = trunk.z();
   f.ik_residual = sim.controller()->ikResult().residual;
   f.fallen = sim.fallen();
   // the base as the trace has it: position and unit quaternion
@@ -65,7 +64,7 @@ void fillRecord(const Simulation& sim, FrameState& f) {
   const Eigen::Matrix3d& Rb = e.base.linear();
   f.est_com = e.com;
   f.est_com_vel = e.com_vel.head<2>();
-  f.est_base_rpy = {std::atan2(Rb(2, 1), Rb(2, 2)), std::asin(std::clamp(-Rb(2, 0), -1.0, 1.0)), yawOf(Rb)};
+  f.est_base_rpy = rollPitchYaw(Rb);
   f.est_com_error = (e.com - m.com).norm();
   f.est_com_vel_error = (e.com_vel - m.com_vel).head<2>().norm();
   // the angle between the estimated and the true "up" of the base

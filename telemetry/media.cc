@@ -15,7 +15,6 @@ constexpr const char* kModule = "libwalksim_media.so";
 
 // Beside the running binary first (a copied build), then where this build put it.
 Media* load() {
-  std::string tried;
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   std::vector<std::string> places;

@@ -13,6 +13,16 @@ Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
   return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
 }
 
+// One scalar Kalman measurement z of the state [p, v]: of the position (i = 0) or of the
+// velocity (i = 1), with variance R.
+void measureKalman(Eigen::Matrix2d& P, double& p, double& v, int i, double z, double R) {
+  const Eigen::Vector2d K = P.col(i) / (P(i, i) + R);
+  const double innovation = z - (i == 0 ? p : v);
+  p += K[0] * innovation;
+  v += K[1] * innovation;
+  P -= K * P.row(i);
+}
+
 }  // namespace
 
 StateEstimator::StateEstimator(const RobotDescription& robot, double gravity, double dt, const StateEstimatorParams& p)
@@ -39,11 +49,15 @@ void StateEstimator::reset(const Eigen::Isometry3d& base, const Eigen::VectorXd&
   }
   first_ = true;
   e_.base.linear() = base.linear();
-  e_.base.translation() = p_;
-  e_.base_vel.setZero();
-  e_.com = p_ + com_rel_;
   e_.com_vel.setZero();
-  com_vel_.setZero();
+  publish();
+}
+
+// The estimate of the filter's state and the kinematics: the base, the CoM, the soles.
+void StateEstimator::publish() {
+  e_.base.translation() = p_;
+  e_.base_vel = v_;
+  e_.com = p_ + com_rel_;
   for (int f = 0; f < 2; ++f) {
     const Eigen::Vector3d c = p_ + sole_rel_[f];
     e_.sole[f] = {c.x(), c.y(), c.z(), yawOf(sole_R_[f])};
@@ -112,19 +126,8 @@ void StateEstimator::correct(const SensorReadings& s) {
     if (!contact) continue;
     const Eigen::Vector3d z = anchor_[f] - sole_rel_[f], zv = (sole_rel_prev_[f] - sole_rel_[f]) / dt_;
     for (int k = 0; k < 3; ++k) {
-      // position (H = [1 0]), then velocity (H = [0 1])
-      double S = P_[k](0, 0) + R;
-      Eigen::Vector2d K = P_[k].col(0) / S;
-      double innovation = z[k] - p_[k];
-      p_[k] += K[0] * innovation;
-      v_[k] += K[1] * innovation;
-      P_[k] -= K * P_[k].row(0);
-      S = P_[k](1, 1) + Rv;
-      K = P_[k].col(1) / S;
-      innovation = zv[k] - v_[k];
-      p_[k] += K[0] * innovation;
-      v_[k] += K[1] * innovation;
-      P_[k] -= K * P_[k].row(1);
+      measureKalman(P_[k], p_[k], v_[k], 0, z[k], R);
+      measureKalman(P_[k], p_[k], v_[k], 1, zv[k], Rv);
     }
   }
 }
@@ -135,21 +138,14 @@ const StateEstimate& StateEstimator::update(const SensorReadings& s) {
   kinematics(s.q);
   predict(R_imu_ * accel_ - Eigen::Vector3d(0, 0, g_));
   correct(s);
-  e_.base.translation() = p_;
-  e_.base_vel = v_;
   const double k = std::min(1.0, dt_ / cfg_.accel_filter);
   acc_ += k * ((v_ - v_prev_) / dt_ - acc_);
   v_prev_ = v_;
-  e_.com = p_ + com_rel_;
   const Eigen::Vector3d com_vel = v_ + (first_ ? Eigen::Vector3d::Zero() : Eigen::Vector3d((com_rel_ - com_rel_prev_) / dt_));
-  com_vel_ += dt_ / (cfg_.velocity_filter + dt_) * (com_vel - com_vel_);
-  e_.com_vel = com_vel_;
+  e_.com_vel += dt_ / (cfg_.velocity_filter + dt_) * (com_vel - e_.com_vel);
   com_rel_prev_ = com_rel_;
   first_ = false;
-  for (int f = 0; f < 2; ++f) {
-    const Eigen::Vector3d c = p_ + sole_rel_[f];
-    e_.sole[f] = {c.x(), c.y(), c.z(), yawOf(sole_R_[f])};
-  }
+  publish();
   return e_;
 }
 

@@ -71,6 +71,7 @@ class StateEstimator {
   void predict(const Eigen::Vector3d& acc_world);
   void correct(const SensorReadings& s);
   void kinematics(const Eigen::VectorXd& q);
+  void publish();
 
   const RobotDescription& r_;
   const StateEstimatorParams cfg_;
@@ -84,7 +85,7 @@ class StateEstimator {
   Eigen::Vector3d anchor_[2];                   // where each loaded sole stands
   Eigen::Vector3d sole_rel_[2], sole_rel_prev_[2];  // each sole centre from the base, world frame
   Eigen::Matrix3d sole_R_[2];
-  Eigen::Vector3d com_rel_{0, 0, 0}, com_rel_prev_{0, 0, 0}, com_vel_{0, 0, 0};
+  Eigen::Vector3d com_rel_{0, 0, 0}, com_rel_prev_{0, 0, 0};
   bool first_ = true;
   StateEstimate e_;
 };

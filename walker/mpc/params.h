@@ -85,6 +85,8 @@ struct WalkerParams {
   int qp_max_iter = 200;  // active-set iterations before giving up
 
   // integer counts derived from the periods (validated by validate()).
+  // the LIPM's natural frequency sqrt(g / h) (eq. (7)-(8)'s cart-table) [1/s]
+  double omega() const { return std::sqrt(g / com_height); }
   int ticksPerSample() const { return static_cast<int>(std::lround(T / control_dt)); }
   int samplesPerStep() const { return static_cast<int>(std::lround(step_period / T)); }
   int dsSamples() const { return static_cast<int>(std::lround(double_support / T)); }

@@ -165,7 +165,7 @@ const WalkingReference& PatternGenerator::tick() {
 double PatternGenerator::takeMeasuredCom() {
   if (!have_measured_com_) return 0.0;
   have_measured_com_ = false;
-  const double omega = std::sqrt(p_.g / p_.com_height);
+  const double omega = p_.omega();
   const Eigen::Vector2d ep = measured_com_ - Eigen::Vector2d(c_[0][0], c_[1][0]);
   const Eigen::Vector2d ev = measured_com_vel_ - Eigen::Vector2d(c_[0][1], c_[1][1]);
   const double dcm = (ep + ev / omega).norm();

@@ -3,7 +3,9 @@
 // description says -- which links are the feet (with their soles) and the trunk, its named
 // postures, its servo and stabiliser -- so that another humanoid needs no code change. Read by
 // walker/robot/description_reader.cc; used by the controller, the simulated robot and the summary.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <set>
 #include <string>
 #include <vector>
@@ -95,5 +97,9 @@ nlohmann::json describe(const RobotDescription& robot, double com_height);
 
 // Yaw of a rotation (Z-Y-X convention).
 inline double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+// Roll, pitch and yaw (Z-Y-X: yaw first, then pitch, then roll) of a rotation.
+inline Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), yawOf(R)};
+}
 
 }  // namespace walksim
