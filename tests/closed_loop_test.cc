@@ -6,6 +6,7 @@
 
 #include "walker/control/dcm_stabilizer.h"
 #include "walker/mpc/pattern_generator.h"
+#include "tests/kkt.h"
 
 namespace walker {
 namespace {
@@ -180,6 +181,45 @@ TEST(ComFeedback, WithinItsBandThePlanKeepsItsOwnStateBeyondItMovesByTheExcessAn
   while (next < plain.steps.size() && plain.steps[next].t_touchdown * 1000 <= at) ++next;
   ASSERT_LT(next, pushed.steps.size());
   EXPECT_GT(pushed.steps[next].x - plain.steps[next].x, 0.005);
+}
+
+}  // namespace
+}  // namespace walker
+
+namespace walker {
+namespace {
+
+// A push far beyond what two steps can catch (the CoM measured 0.4 m/s sideways in single
+// support): the terminal capturability rows cannot hold, hard, loosened or soft, and are
+// dropped; every QP after it is still solved (its KKT conditions, recomputed from the relaxed
+// problem), the planned CoP stays in the soles, the walker says what it did, and no QP fails.
+constexpr double kPush = 0.4;  // [m/s]: the hard, loosened and soft terminal rows all infeasible
+TEST(ComFeedback, APushBeyondCaptureDropsTheTerminalRowsAndEveryQpIsStillSolved) {
+  const WalkerParams p;
+  PatternGenerator pg(p);
+  const CopPolygons cop(p);
+  const int64_t at = 15 * p.ticksPerSample();
+  double worst_kkt = 0;
+  int dropped = 0;
+  for (int64_t n = 0; n < 3000; ++n) {
+    pg.setCommand({0.2, 0.0, 0.0});
+    if (n == at) {
+      const WalkingReference& r = pg.reference();
+      pg.setMeasuredCom(r.com.head<2>(), {r.com_vel.x(), r.com_vel.y() + kPush});
+    }
+    const WalkingReference& r = pg.tick();
+    EXPECT_LT(r.copOutside(cop), 0.008) << r.t;
+    if (n % p.ticksPerSample() != 0) continue;
+    ASSERT_EQ(pg.lastSample().status, QpStatus::Optimal) << r.t;
+    worst_kkt = std::max(worst_kkt, test::kkt(pg.translation().problem(), pg.translation().result()).worstRelative());
+    if (pg.translation().problem().mA() == 4 * p.N + 5 * pg.preview().steps()) ++dropped;
+  }
+  EXPECT_EQ(pg.qpFailures(), 0);
+  EXPECT_GT(dropped, 0);
+  EXPECT_LT(worst_kkt, 1e-6);
+  bool said = false;
+  for (const WalkerEvent& e : pg.events()) said = said || e.what.find("terminal capturability rows dropped") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 }  // namespace

@@ -289,6 +289,9 @@ void PatternGenerator::followSolution(int64_t now) {
     if (sol_.soft_terminal)
       what = "translation QP relaxed: the terminal capturability rows soft (the DCM " + mm(sol_.terminal_excess) +
              " mm outside), every other constraint loosened by " + mm(sol_.loosened) + " mm";
+    if (sol_.no_terminal)
+      what = "translation QP relaxed: the terminal capturability rows dropped (no plan brings the DCM back "
+             "within the horizon), every other constraint loosened by " + mm(sol_.loosened) + " mm";
     event(now * p_.control_dt, what);
   }
   if (yaw_.relaxed > 0)

@@ -292,7 +292,7 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   if (periodic) shifted_ = ago.active;
   solver_.solve(qp_, shifted_, res_);
   out.iterations = res_.iterations;
-  out.relaxed = out.soft_terminal = false;
+  out.relaxed = out.soft_terminal = out.no_terminal = false;
   out.loosened = out.terminal_excess = 0.0;
   if (res_.status != QpStatus::Optimal) relax(pv, yaw, in, nterm, out);
   out.status = res_.status;
@@ -391,6 +391,21 @@ void TranslationQp::relax(const Preview& pv, const OrientationPlan& yaw, const T
     ok = retry(0.0);
     if (!ok) ok = retry(0.008);
     if (ok) out.terminal_excess = res_.x[qp_.n() - 1];
+  }
+  if (!ok && nterm > 0) {
+    // the soft rows' slack grows with the DCM's divergence over the horizon (metres after a
+    // push) until the solver cannot tell it from rounding: the CoP and placement rows alone are
+    // always feasible (any CoP path has its jerks, eq. 8), so the plan is made without them
+    const int keep = 2 * (4 * m_.N + 5 * pv.steps());
+    shifted_.erase(std::remove_if(shifted_.begin(), shifted_.end(), [&](int id) { return id >= keep; }),
+                   shifted_.end());
+    build(pv, yaw, in, Terminal::None);
+    out.soft_terminal = false;
+    out.no_terminal = true;
+    out.terminal_excess = 0.0;
+    uA0_ = qp_.uA;
+    ok = retry(0.0);
+    if (!ok) ok = retry(0.008);
   }
 }
 

@@ -35,8 +35,9 @@ struct TranslationSolution {
   int active = 0;
   // The constraints gave way, the least that made the QP feasible: every row loosened by
   // `loosened` (m), and when that was not enough the terminal capturability rows made soft:
-  // the DCM at the horizon's end lies `terminal_excess` (m) outside its polygon.
-  bool relaxed = false, soft_terminal = false;
+  // the DCM at the horizon's end lies `terminal_excess` (m) outside its polygon; and when even
+  // that failed (a push far beyond capture) the terminal rows dropped (no_terminal).
+  bool relaxed = false, soft_terminal = false, no_terminal = false;
   double loosened = 0.0, terminal_excess = 0.0;
 };
 
