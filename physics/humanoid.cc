@@ -179,6 +179,28 @@ struct Humanoid::Impl {
   std::vector<std::unique_ptr<LegDamper>> motors;  // by q index; null where the damping is explicit
 };
 
+namespace {
+// A link's body frame for Bullet: at its CoM, along the eigenvectors of its inertia (a right-
+// handed frame; any one for equal moments), and the principal moments. The model has checked
+// that the inertia is physical (robot_model.cc). Already diagonal: the link's own axes, so
+// that a robot without products of inertia is simulated exactly as it always was.
+void principalAxes(const walker::RobotLink& l, Eigen::Isometry3d& body, Eigen::Vector3d& moments) {
+  body = Eigen::Isometry3d::Identity();
+  body.translation() = l.com;
+  const Eigen::Matrix3d& I = l.inertia;
+  const Eigen::Matrix3d off = I - Eigen::Matrix3d(I.diagonal().asDiagonal());
+  if (!(off.cwiseAbs().maxCoeff() > 1e-12 * I.diagonal().cwiseAbs().maxCoeff())) {
+    moments = I.diagonal();
+    return;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+  Eigen::Matrix3d R = es.eigenvectors();
+  if (R.determinant() < 0) R.col(2) = -R.col(2);
+  body.linear() = R;
+  moments = es.eigenvalues();
+}
+}  // namespace
+
 Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const PhysicsParams& p,
                    const Eigen::Isometry3d& base, const Eigen::VectorXd& q0)
     : m_(m), p_(p), w_impl_(std::make_unique<Impl>()), data_(m) {
@@ -205,32 +227,33 @@ void Humanoid::addBody() {
   const PhysicsParams& p = p_;
   const auto& links = m.links();
   const int nl = static_cast<int>(links.size()) - 1;
-  auto inertia = [&](const walker::RobotLink& l) {
-    const Eigen::Matrix3d& I = l.inertia;
-    if ((I - Eigen::Matrix3d(I.diagonal().asDiagonal())).cwiseAbs().maxCoeff() > 1e-9 * I.diagonal().maxCoeff())
-      throw walker::RobotModelError("link '" + l.name + "': the physics needs an inertia diagonal in the link frame");
-    return l.mass > 0 ? bt(I.diagonal()) : btVector3(1e-8, 1e-8, 1e-8);
-  };
+  body_.resize(links.size());
+  principal_.resize(links.size());
+  for (size_t k = 0; k < links.size(); ++k) principalAxes(links[k], body_[k], principal_[k]);
+  auto inertia = [&](int k) { return links[k].mass > 0 ? bt(principal_[k]) : btVector3(1e-8, 1e-8, 1e-8); };
   auto mass = [](const walker::RobotLink& l) { return l.mass > 0 ? l.mass : 1e-4; };
 
-  W.mb = std::make_unique<btMultiBody>(nl, mass(links[0]), inertia(links[0]), false, false);
+  W.mb = std::make_unique<btMultiBody>(nl, mass(links[0]), inertia(0), false, false);
   mb_ = W.mb.get();
   for (int k = 1; k <= nl; ++k) {
     const walker::RobotJoint& j = m.joints()[links[k].parent_joint];
-    const walker::RobotLink& parent = links[j.parent];
-    const btQuaternion rot = btq(j.origin.linear().transpose());  // parent -> this, at q = 0
-    const btVector3 pivot = bt(j.origin.translation() - parent.com);  // parent CoM to pivot, parent frame
-    const btVector3 com = bt(links[k].com);                          // pivot to this CoM, this frame
+    const Eigen::Matrix3d& Rp = body_[j.parent].linear();  // parent body axes, in the parent link frame
+    const Eigen::Matrix3d& Rk = body_[k].linear();         // this body's, in this link frame
+    // parent body -> this body at q = 0 (Bullet rotates vectors from the parent's frame into this one)
+    const btQuaternion rot = btq(Rk.transpose() * j.origin.linear().transpose() * Rp);
+    const btVector3 pivot = bt(Rp.transpose() * (j.origin.translation() - links[j.parent].com));  // parent CoM to pivot
+    const btVector3 com = bt(Rk.transpose() * links[k].com);  // pivot to this CoM, this body's axes
+    const btVector3 axis = bt(Rk.transpose() * j.axis);
     switch (j.type) {
       case walker::RobotJoint::Type::Revolute:
       case walker::RobotJoint::Type::Continuous:
-        mb_->setupRevolute(k - 1, mass(links[k]), inertia(links[k]), j.parent - 1, rot, bt(j.axis), pivot, com, true);
+        mb_->setupRevolute(k - 1, mass(links[k]), inertia(k), j.parent - 1, rot, axis, pivot, com, true);
         break;
       case walker::RobotJoint::Type::Prismatic:
-        mb_->setupPrismatic(k - 1, mass(links[k]), inertia(links[k]), j.parent - 1, rot, bt(j.axis), pivot, com, true);
+        mb_->setupPrismatic(k - 1, mass(links[k]), inertia(k), j.parent - 1, rot, axis, pivot, com, true);
         break;
       case walker::RobotJoint::Type::Fixed:
-        mb_->setupFixed(k - 1, mass(links[k]), inertia(links[k]), j.parent - 1, rot, pivot, com, true);
+        mb_->setupFixed(k - 1, mass(links[k]), inertia(k), j.parent - 1, rot, pivot, com, true);
         break;
     }
   }
@@ -263,8 +286,7 @@ void Humanoid::addColliders() {
   for (int k = 0; k <= nl; ++k) {
     if (shapes_[k].empty()) continue;
     auto compound = std::make_unique<btCompoundShape>();
-    Eigen::Isometry3d com_inv = Eigen::Isometry3d::Identity();
-    com_inv.translation() = -links[k].com;
+    const Eigen::Isometry3d com_inv = body_[k].inverse();
     for (const walker::CollisionShape& g : shapes_[k]) {
       std::unique_ptr<btCollisionShape> s;
       switch (g.kind) {
@@ -317,9 +339,7 @@ Humanoid::Legs Humanoid::setInitialState(const Eigen::Isometry3d& base, const Ei
   const PhysicsParams& p = p_;
   const auto& links = m.links();
   // initial state
-  Eigen::Isometry3d com0 = Eigen::Isometry3d::Identity();
-  com0.translation() = links[0].com;
-  mb_->setBaseWorldTransform(btT(base * com0));
+  mb_->setBaseWorldTransform(btT(base * body_[0]));
   const int nq = m.nq();
   q_ = q0;
   dq_ = Eigen::VectorXd::Zero(nq);
@@ -465,9 +485,7 @@ void Humanoid::step() {
 
 void Humanoid::readState() {
   const auto& links = m_.links();
-  Eigen::Isometry3d com0 = Eigen::Isometry3d::Identity();
-  com0.translation() = -links[0].com;
-  base_ = eigT(mb_->getBaseWorldTransform()) * com0;
+  base_ = eigT(mb_->getBaseWorldTransform()) * body_[0].inverse();
   w_ = eig(mb_->getBaseOmega());
   v_ = eig(mb_->getBaseVel()) + w_.cross(base_.linear() * (-links[0].com));
   for (int k = 0; k < m_.nq(); ++k) {
@@ -521,9 +539,7 @@ bool Humanoid::cop(Eigen::Vector2d& out) const {
 }
 
 Eigen::Isometry3d Humanoid::linkPose(int link) const {
-  const auto& links = m_.links();
-  Eigen::Isometry3d com_inv = Eigen::Isometry3d::Identity();
-  com_inv.translation() = -links[link].com;
+  const Eigen::Isometry3d com_inv = body_[static_cast<size_t>(link)].inverse();
   if (link == 0) return eigT(mb_->getBaseWorldTransform()) * com_inv;
   return eigT(mb_->getLink(link - 1).m_cachedWorldTransform) * com_inv;
 }

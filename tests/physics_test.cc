@@ -260,5 +260,76 @@ TEST(Physics, ColladaMeshesKeepTheirZUpAndAYUpOneIsTurnedUpright) {
   }
 }
 
+// A body as CAD exports it: every link's inertia with products, its inertial frame turned and
+// off the joint, joint axes along none of them. Bullet takes a diagonal inertia in each link's
+// body frame (the principal axes); the robot must still move as its URDF says. In zero
+// gravity, from rest, one step of joint torques changes the generalised velocity by
+// dt M^-1 tau, M the model's mass matrix from the full tensors (walker::massMatrix, which
+// Bullet never sees). With the products dropped the same step misses by far more.
+// (boxes' inertias turned by some rpy: products up to 29% of the largest moment)
+std::string cadLinkUrdf(bool products) {
+  const auto inertial = [&](const char* xyz, const char* rpy, double mass, double ixx, double iyy, double izz,
+                            double ixy, double ixz, double iyz) {
+    char b[512];
+    if (!products) ixy = ixz = iyz = 0;
+    std::snprintf(b, sizeof b,
+                  "<inertial><origin xyz='%s' rpy='%s'/><mass value='%g'/><inertia ixx='%g' iyy='%g' izz='%g' "
+                  "ixy='%g' ixz='%g' iyz='%g'/></inertial>",
+                  xyz, rpy, mass, ixx, iyy, izz, ixy, ixz, iyz);
+    return std::string(b);
+  };
+  std::string u = "<robot name='cad'>";
+  u += "<link name='base'>" + inertial("0.02 -0.01 0.03", "0.3 -0.2 0.5", 4.0, 0.0445284, 0.0410853, 0.0427196, 0.00710945, 0.00384504, -0.00117523) + "</link>";
+  u += "<link name='thigh'>" + inertial("0.01 0.02 -0.15", "0 0 0", 2.0, 0.0219054, 0.0193247, 0.00506992, 0.000180918, -0.00115624, 0.00612149) + "</link>";
+  u += "<link name='shin'>" + inertial("-0.01 0.0 -0.12", "0.1 0.4 -0.3", 1.0, 0.00759088, 0.0070239, 0.0018019, -0.00043481, -0.00133429, -0.00220696) + "</link>";
+  u += "<link name='foot'>" + inertial("0.03 0 -0.02", "0 0 0.2", 0.5, 0.000892087, 0.00198226, 0.00249232, -0.000357033, -0.000430176, -0.0001868) + "</link>";
+  u += "<joint name='hip' type='revolute'><parent link='base'/><child link='thigh'/><origin xyz='0 0.1 -0.05' rpy='0.1 0 0.2'/>"
+       "<axis xyz='0.2 1 0.1'/><limit lower='-3' upper='3' effort='100' velocity='10'/></joint>";
+  u += "<joint name='knee' type='revolute'><parent link='thigh'/><child link='shin'/><origin xyz='0 0 -0.3'/>"
+       "<axis xyz='0 1 0'/><limit lower='-3' upper='3' effort='100' velocity='10'/></joint>";
+  u += "<joint name='ankle' type='revolute'><parent link='shin'/><child link='foot'/><origin xyz='0 0 -0.3' rpy='0 0.2 0'/>"
+       "<axis xyz='1 0 0.3'/><limit lower='-3' upper='3' effort='100' velocity='10'/></joint>";
+  return u + "</robot>";
+}
+
+TEST(Physics, ProductsOfInertiaMoveTheLinksAsTheModelsMassMatrixSays) {
+  const walker::RobotModel m = walker::RobotModel::fromUrdfString(cadLinkUrdf(true), "cad.urdf");
+  const walker::RobotModel diag = walker::RobotModel::fromUrdfString(cadLinkUrdf(false), "cad.urdf");
+  PhysicsParams p;
+  p.gravity = 0;
+  p.kp_leg = p.kd_leg = p.kp_other = p.kd_other = 0;
+  const int feet[2] = {3, 3};
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.linear() = Eigen::Quaterniond(0.9, 0.2, -0.3, 0.1).normalized().toRotationMatrix();
+  base.translation() = Eigen::Vector3d(0, 0, 3);
+  Eigen::VectorXd q0(3), tau(3);
+  q0 << 0.4, -0.7, 0.3;
+  tau << 2.0, -1.5, 0.5;
+  walker::RobotData d(m);
+  walker::forwardKinematics(m, base, q0, d);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(m.nv());
+  f.tail(3) = tau;
+  const Eigen::VectorXd expect = p.dt * walker::massMatrix(m, d).ldlt().solve(f);
+  const auto stepOnce = [&](const walker::RobotModel& model) {
+    Humanoid h(model, feet, p, base, q0);
+    h.setTargets(q0, Eigen::VectorXd::Zero(3), tau);
+    h.step();
+    Eigen::VectorXd nu(model.nv());
+    nu << h.baseLinearVelocity(), h.baseAngularVelocity(), h.dq();
+    return nu;
+  };
+  const Eigen::VectorXd got = stepOnce(m);
+  EXPECT_LT((got - expect).norm(), 1e-6 * expect.norm()) << "bullet " << got.transpose() << "\nmodel  " << expect.transpose();
+  // the check can fail: Bullet given the diagonals alone misses by percents
+  const Eigen::VectorXd wrong = stepOnce(diag);
+  EXPECT_GT((wrong - expect).norm(), 0.01 * expect.norm());
+  // and Bullet's link poses are the model's, the principal frames notwithstanding
+  Humanoid h(m, feet, p, base, q0);
+  for (size_t k = 0; k < m.links().size(); ++k) {
+    EXPECT_LT((h.linkPose(static_cast<int>(k)).matrix() - d.pose[k].matrix()).norm(), 1e-9) << m.links()[k].name;
+  }
+  EXPECT_LT((h.bulletCom() - walker::centerOfMass(m, d)).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace physics
