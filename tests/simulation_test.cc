@@ -200,10 +200,13 @@ class AcceptanceSink : public Sink {
 // nor contact:): no fall, the whole session, landings within 2 cm of their plan, the measured CoP
 // inside the stance sole on 98% of the single-support ticks, and never more than 1 cm outside
 // the soles that carry a load. Returns each session's run.json robot and params.
-std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string& robot) {
+// described: the description may tune the servo and contacts (else it must not).
+std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string& robot, bool described = false) {
   const std::string yaml = walksim_test::slurp(robot);
-  EXPECT_EQ(yaml.find("servo:"), std::string::npos);
-  EXPECT_EQ(yaml.find("contact:"), std::string::npos);
+  if (!described) {
+    EXPECT_EQ(yaml.find("servo:"), std::string::npos);
+    EXPECT_EQ(yaml.find("contact:"), std::string::npos);
+  }
   std::map<std::string, nlohmann::json> runs;
   for (const auto& e : std::filesystem::directory_iterator(std::string(WALKSIM_SOURCE_DIR) + "/assets/sessions")) {
     const std::string name = e.path().stem().string();
@@ -267,6 +270,21 @@ TEST(Robots, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
     EXPECT_EQ(r["joints"][2]["name"], "l_hip_yaw");
     EXPECT_NEAR(j["params"]["foot_trunk_angle_in"].get<double>(), 0.52 - 0.03, 1e-12);
   }
+}
+
+TEST(Robots, OursAsCadExportsItWithProductsOfInertiaOnEveryLinkWalksEveryShippedSession) {
+  // tests/assets/cad_humanoid: our humanoid with every link's inertia turned and written in its
+  // link frame, products up to 28% of the largest moment (physics refused such a robot before
+  // its bodies went along their principal axes). Its description is ours (servo and contact).
+  const std::string robot = std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/cad_humanoid.yaml";
+  const RobotDescription r = loadRobot(robot);
+  double worst = 0;
+  for (const walker::RobotLink& l : r.model.links()) {
+    const Eigen::Matrix3d off = l.inertia - Eigen::Matrix3d(l.inertia.diagonal().asDiagonal());
+    if (l.mass > 0) worst = std::max(worst, off.cwiseAbs().maxCoeff() / l.inertia.diagonal().maxCoeff());
+  }
+  EXPECT_GT(worst, 0.25);
+  EXPECT_GE(walkEveryShippedSession(robot, true).size(), 13u);  // each walks as the others do (above)
 }
 
 TEST(Robots, ASmallRobotOfOtherProportionsWithOnlyItsDescriptionWalksEveryShippedSession) {
