@@ -1,13 +1,47 @@
 #include "app/robot_info.h"
 
+#include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "walker/robot/description_reader.h"
 #include "walker/robot/description_writer.h"
+#include "walker/robot/mesh.h"
 
 namespace walksim {
 namespace {
+
+// The robot description of a URDF, as the README says it is found: ROBOT.yaml beside
+// ROBOT.urdf, else the one YAML file beside it whose `urdf:` names it; empty when none (or
+// when several do, which the bare URDF's message lists).
+std::filesystem::path descriptionBeside(const std::string& urdf, std::vector<std::string>* naming = nullptr) {
+  namespace fs = std::filesystem;
+  fs::path same(urdf);
+  same.replace_extension(".yaml");
+  if (fs::exists(same)) return same;
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(urdf, ec);
+  std::vector<fs::path> found;
+  for (const auto& e : fs::directory_iterator(fs::path(urdf).parent_path().empty() ? "." : fs::path(urdf).parent_path(), ec)) {
+    if (e.path().extension() != ".yaml") continue;
+    try {
+      const YAML::Node root = YAML::LoadFile(e.path().string());
+      if (!root.IsMap() || !root["urdf"] || !root["urdf"].IsScalar()) continue;
+      if (fs::weakly_canonical(e.path().parent_path() / root["urdf"].as<std::string>(), ec) == target) found.push_back(e.path());
+    } catch (const YAML::Exception&) {
+      continue;  // not a description
+    }
+  }
+  std::sort(found.begin(), found.end());
+  if (naming)
+    for (const auto& f : found) naming->push_back(f.string());
+  return found.size() == 1 ? found[0] : fs::path();
+}
 
 int bareUrdf(const std::string& path, bool describe) {
   const walker::RobotModel m = walker::RobotModel::fromUrdfFile(path);
@@ -16,7 +50,14 @@ int bareUrdf(const std::string& path, bool describe) {
     std::fputs(guess.c_str(), stdout);
     return 0;
   }
-  std::printf("robot %s (%s): no robot description beside it\n", m.name().c_str(), path.c_str());
+  std::vector<std::string> naming;
+  descriptionBeside(path, &naming);
+  std::filesystem::path same(path);
+  same.replace_extension(".yaml");
+  std::printf("robot %s (%s): no robot description beside it (%s, or the one .yaml there whose urdf: names %s)\n",
+              m.name().c_str(), path.c_str(), same.filename().string().c_str(),
+              std::filesystem::path(path).filename().string().c_str());
+  for (const auto& n : naming) std::printf("  %s names it: which one? run robot-info on that file\n", n.c_str());
   std::printf("links %zu, joints %zu, degrees of freedom %d actuated + 6 floating base\n", m.links().size(),
               m.joints().size(), m.nq());
   std::printf("mass %.3f kg\n\n%s\n", m.mass(), describeTree(m).c_str());
@@ -25,18 +66,52 @@ int bareUrdf(const std::string& path, bool describe) {
   return 0;
 }
 
+// The highest point of a visual at its link's pose: its bounding box's corners (a mesh's from
+// its vertices, scaled; one that cannot be read counts as its origin).
+double topOf(const walker::Geometry& g, const Eigen::Isometry3d& link, const walker::CollisionSetup& where) {
+  Eigen::Vector3d hi = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lo = hi;
+  switch (g.kind) {
+    case walker::Geometry::Kind::Box: hi = g.size / 2; break;
+    case walker::Geometry::Kind::Sphere: hi.setConstant(g.radius); break;
+    case walker::Geometry::Kind::Cylinder: hi = Eigen::Vector3d(g.radius, g.radius, g.length / 2); break;
+    case walker::Geometry::Kind::Mesh:
+      try {
+        const walker::TriangleMesh mesh = walker::loadMesh(walker::resolveMeshPath(g.mesh, where.urdf_path, where.packages));
+        lo.setConstant(INFINITY);
+        hi.setConstant(-INFINITY);
+        for (size_t v = 0; v + 2 < mesh.vertices.size(); v += 6) {
+          const Eigen::Vector3d p(mesh.vertices[v], mesh.vertices[v + 1], mesh.vertices[v + 2]);
+          lo = lo.cwiseMin(p.cwiseProduct(g.scale));
+          hi = hi.cwiseMax(p.cwiseProduct(g.scale));
+        }
+        if (!(lo.x() <= hi.x())) lo = hi = Eigen::Vector3d::Zero();  // no vertex
+      } catch (const walker::MeshError&) {
+        lo = hi = Eigen::Vector3d::Zero();
+      }
+      break;
+  }
+  if (g.kind != walker::Geometry::Kind::Mesh) lo = -hi;
+  double top = -INFINITY;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z());
+    top = std::max(top, (link * g.origin * corner).z());
+  }
+  return top;
+}
+
 }  // namespace
 
 int robotInfo(const std::string& path, bool describe) {
   std::filesystem::path yaml(path);
   if (yaml.extension() == ".urdf") {
-    yaml.replace_extension(".yaml");
-    if (!std::filesystem::exists(yaml) || describe) return bareUrdf(path, describe);
+    yaml = descriptionBeside(path);
+    if (yaml.empty() || describe) return bareUrdf(path, describe);
   } else if (describe) {
     const RobotDescription r = loadRobot(path);
     return bareUrdf(r.urdf_path, true);
   }
-  const RobotDescription r = loadRobot(path);
+  const RobotDescription r = loadRobot(yaml.string());
   const auto& m = r.model;
   walker::RobotData d(m);
   walker::forwardKinematics(m, r.half_sitting_base, r.half_sitting, d);
@@ -48,10 +123,7 @@ int robotInfo(const std::string& path, bool describe) {
   std::printf("half-sitting CoM (%.4f, %.4f, %.4f) m above the middle of the soles\n", com.x(), com.y(), com.z());
   double top = 0;
   for (size_t k = 0; k < m.links().size(); ++k)
-    for (const auto& g : m.links()[k].visuals) {
-      const Eigen::Vector3d c = d.pose[k] * g.origin.translation();
-      top = std::max(top, c.z() + (g.kind == walker::Geometry::Kind::Box ? g.size.z() / 2 : g.radius));
-    }
+    for (const auto& g : m.links()[k].visuals) top = std::max(top, topOf(g, d.pose[k], r.physics.collision));
   std::printf("height in half-sitting %.3f m\n", top);
   std::printf("trunk %s%s%s\n", r.trunk.c_str(), r.camera.empty() ? "" : ", camera ", r.camera.c_str());
   for (int f = 0; f < 2; ++f) {

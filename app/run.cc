@@ -83,20 +83,21 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
                                                          {!opt.foot_feedback, "--no-foot-feedback"},
                                                          {!opt.feedforward, "--no-feedforward"},
                                                          {opt.com_feedback, "--com-feedback"},
-                                                         {!opt.state_truth, "--state estimated"},
-                                                         {!opt.robot_path.empty(), "--robot"}};
+                                                         {!opt.state_truth, "--state estimated"}};
     for (const auto& [given, flag] : physics_only)
       if (given) throw std::invalid_argument(std::string(flag) + ": only with physics, not with --no-physics");
   }
   WalkerSetup w;
   std::set<std::string> keys, robot_keys;
-  if (opt.physics) {
+  // open loop with --robot: the walker plans for that robot (its CoM height, stance and soles)
+  // and nothing simulates it
+  if (opt.physics || !opt.robot_path.empty()) {
     w.robot = std::make_unique<RobotDescription>(loadRobot(opt.robot_path.empty() ? defaultRobotPath() : opt.robot_path));
     w.params = w.robot->walker;  // its walker: section on the defaults
     robot_keys = w.robot->walker_keys;
   }
   if (!opt.config_path.empty()) loadConfig(opt.config_path, w.params, &keys);
-  if (opt.physics) {
+  if (w.robot) {
     // the walker plans for the robot's CoM height, stance and soles unless the config or the
     // robot's walker section says otherwise; a value of that section unfit for the robot is the
     // robot file's fault
@@ -108,7 +109,7 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
       if (!robot_keys.count(e.field) || keys.count(e.field)) throw;
       throw walker::RobotModelError(w.robot->path + ": walker." + e.field + " does not suit this robot: " + e.what());
     }
-    if (std::abs(w.params.control_dt - w.robot->physics.dt) > 1e-12)
+    if (opt.physics && std::abs(w.params.control_dt - w.robot->physics.dt) > 1e-12)
       throw ConfigError(opt.config_path, 0, std::string("control_dt: expected ") + std::to_string(w.robot->physics.dt) +
                         " s in physics (the control tick is the physics step), got " + std::to_string(w.params.control_dt));
   }
@@ -149,7 +150,7 @@ int runSession(const RunOptions& opt) {
   const auto started = Outputs::Clock::now();
   const RunInputs in = readInputs(opt);
   const OutputFolder folder = makeOutputFolder(in.out);
-  Simulation sim(in.robot.get(), in.params, simulationOptions(opt));
+  Simulation sim(opt.physics ? in.robot.get() : nullptr, in.params, simulationOptions(opt));
   const int64_t ticks = std::llround(in.session.duration / in.params.control_dt);
   OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};

@@ -83,6 +83,29 @@ def mesh_name(size):
     return "box_" + "x".join(("%g" % s).replace(".", "p") for s in size)
 
 
+def yaw_after_pitch(urdf):
+    """The hip yaw after the hip pitch, as on many published humanoids: the first hip joint (on
+    the pelvis) becomes the pitch and the third (above the thigh) the yaw, names, axes and limits
+    swapped, so that in half-sitting the yaw axis tilts with the pitch."""
+    for side in ("l", "r"):
+        blocks = {}
+        for j in ("yaw", "pitch"):
+            m = re.search(rf'<joint name="{side}_hip_{j}" type="revolute">.*?</joint>', urdf, flags=re.S)
+            blocks[j] = m.group(0)
+        swapped = {}
+        for a, b in (("yaw", "pitch"), ("pitch", "yaw")):
+            text = blocks[a].replace(f'name="{side}_hip_{a}"', f'name="{side}_hip_{b}"')
+            for tag in ("axis", "limit"):
+                mine = re.search(rf"<{tag} [^>]*/>", blocks[a]).group(0)
+                theirs = re.search(rf"<{tag} [^>]*/>", blocks[b]).group(0)
+                text = text.replace(mine, theirs)
+            swapped[a] = text
+        for j in ("yaw", "pitch"):
+            urdf = urdf.replace(blocks[j], swapped[j])
+        urdf = urdf.replace(f"{side}_hip_yaw_link", f"{side}_hip_pitch_link")
+    return urdf
+
+
 def main():
     urdf = open(SRC).read()
     os.makedirs(os.path.join(OUT, "meshes"), exist_ok=True)
@@ -102,25 +125,7 @@ def main():
             part = re.sub(r'<box size="([^"]+)"/>', lambda m: to_mesh(m, "stl"), part)
         out.append(part)
     urdf = "".join(out).replace('name="walksim_humanoid"', f'name="{PKG}"')
-    # the hip yaw after the hip pitch, as on many published humanoids: the first hip joint
-    # (on the pelvis) becomes the pitch and the third (above the thigh) the yaw, names, axes
-    # and limits swapped, so that in half-sitting the yaw axis tilts with the pitch
-    for side in ("l", "r"):
-        blocks = {}
-        for j in ("yaw", "pitch"):
-            m = re.search(rf'<joint name="{side}_hip_{j}" type="revolute">.*?</joint>', urdf, flags=re.S)
-            blocks[j] = m.group(0)
-        swapped = {}
-        for a, b in (("yaw", "pitch"), ("pitch", "yaw")):
-            text = blocks[a].replace(f'name="{side}_hip_{a}"', f'name="{side}_hip_{b}"')
-            for tag in ("axis", "limit"):
-                mine = re.search(rf"<{tag} [^>]*/>", blocks[a]).group(0)
-                theirs = re.search(rf"<{tag} [^>]*/>", blocks[b]).group(0)
-                text = text.replace(mine, theirs)
-            swapped[a] = text
-        for j in ("yaw", "pitch"):
-            urdf = urdf.replace(blocks[j], swapped[j])
-        urdf = urdf.replace(f"{side}_hip_yaw_link", f"{side}_hip_pitch_link")
+    urdf = yaw_after_pitch(urdf)
     # narrower feet: 0.20 x 0.08 soles, the foot meshes to match
     urdf = urdf.replace("box_0p22x0p14x0p03", "box_0p2x0p08x0p03")
     sizes.discard((0.22, 0.14, 0.03))

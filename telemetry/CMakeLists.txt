@@ -16,6 +16,7 @@ add_library(telemetry STATIC
   trace_sink.cc
   footsteps_sink.cc
   plot_sink.cc
+  fall_leads.cc
   run_summary.cc
   timing_stats.cc
   progress_line.cc

@@ -28,6 +28,7 @@ void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tic
   if (sim.physics()) {
     ik_.add(tick.times.ik);
     physics_.add(tick.times.physics);
+    fall_.watch(sim);
   }
   if (tick.sample) {
     qp_.add(tick.times.qp);
@@ -97,6 +98,8 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
   if (physics) {
     j_["summary"]["fallen"] = sim.fallen();
     j_["summary"]["fall_time_s"] = sim.fallen() ? nlohmann::json(sim.fallTime()) : nlohmann::json(nullptr);
+    // what the run saw in the second before the fall: a lead for the user
+    if (sim.fallen()) j_["summary"]["fall_leads"] = fall_.leads(sim.fallTime());
     j_["summary"]["realtime_factor"] = sim_time / wall;
     j_["summary"]["physics_tick_us"] = physics_.json();
   }
@@ -118,6 +121,9 @@ void RunSummary::print(const std::string& name, const std::string& out_dir) cons
               name.c_str(), s["sim_time_s"].get<double>(), s["wall_time_s"].get<double>(),
               physics ? "physics" : "open loop", s["steps"].get<int>(), s["qp"]["failures"].get<int>(), ended,
               out_dir.c_str());
+  if (physics && s["fallen"].get<bool>() && s.contains("fall_leads") && !s["fall_leads"].empty())
+    std::fprintf(stderr, "walksim: the robot fell at %.3f s; in the second before it: %s\n", s["fall_time_s"].get<double>(),
+                 FallLeads::words(s["fall_leads"]).c_str());
   const auto& tu = s["tick_us"];
   std::printf("walksim: mean per tick: walker %.1f us", tu["mpc"]["mean"].get<double>());
   if (physics)

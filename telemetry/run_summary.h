@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/sink.h"
+#include "telemetry/fall_leads.h"
 #include "telemetry/timing_stats.h"
 
 namespace telemetry {
@@ -44,6 +45,7 @@ class RunSummary : public walksim::Sink {
   double T_ = 0.0;                             // the MPC's sample period [s]
   double max_violation_ = 0.0;
   std::string interrupted_;
+  FallLeads fall_;  // what the run saw before a fall
 };
 
 // The video's line on stdout (its run.json section).

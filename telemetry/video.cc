@@ -177,7 +177,7 @@ void VideoRecorder::offer(const FrameState& f, const std::vector<FrameStep>& ste
 nlohmann::json VideoRecorder::finish() {
   if (writer_) {
     if (last_fallen_ && !frame_.empty())
-      for (int k = 0; k < static_cast<int>(o_.fps); ++k) writer_->write(frame_);  // the fall stays a second on screen
+      for (int k = 0; k < static_cast<int>(o_.fps); ++k, ++frames_) writer_->write(frame_);  // the fall stays a second on screen
     const auto t0 = Clock::now();
     encode_ms_ = writer_->close();
     wait_ms_ += ms(t0, Clock::now());

@@ -269,9 +269,26 @@ TEST_F(Cli, AShoveNoStepCanCatchEndsTheRunAsAFallWithExitThree) {
   fs::create_directories(dir);
   std::ofstream(dir / "shove.yaml") << "duration: 4.0\nevents:\n  - {t: 0.0, set: {vx: 0.2}}\n"
                                        "  - {t: 2.0, push: {force: [400, 0, 0], duration: 0.2}}\n";
-  ASSERT_EQ(run("run " + (dir / "shove.yaml").string() + " --no-plots --out " + (dir / "out").string()), 3);
+  const auto [rc, err] =
+      walksim_test::runCapturing("run " + (dir / "shove.yaml").string() + " --no-plots --out " + (dir / "out").string());
+  ASSERT_EQ(rc, 3) << err;
   const auto j = nlohmann::json::parse(slurp(dir / "out" / "run.json"));
   EXPECT_TRUE(j["summary"]["fallen"].get<bool>());
+  // what the run saw in the second before the fall, earliest first, in run.json and on stderr:
+  // a shove forward tips the robot over its toes (the CoP at the stance sole's toe, the trunk)
+  const double fall = j["summary"]["fall_time_s"].get<double>();
+  const auto& leads = j["summary"]["fall_leads"];
+  ASSERT_FALSE(leads.empty()) << j["summary"];
+  double prev = -1;
+  std::string all;
+  for (const auto& l : leads) {
+    EXPECT_LE(l["t"].get<double>(), fall);
+    EXPECT_GE(l["t"].get<double>(), prev);
+    prev = l["t"].get<double>();
+    all += l["what"].get<std::string>() + "\n";
+  }
+  EXPECT_NE(all.find("the trunk tilted past 0.2 rad"), std::string::npos) << all;
+  EXPECT_NE(err.find("in the second before it: " + leads[0]["what"].get<std::string>()), std::string::npos) << err;
   const Trace tr(dir / "out" / "trace.csv");
   EXPECT_EQ(tr.rows.back()[tr.col("fallen")], "1");
   EXPECT_LT(tr.at(tr.rows.size() - 1, "t"), 4.0);  // it stopped at the fall
@@ -645,11 +662,14 @@ TEST_F(Cli, TheMeshRobotsBareUrdfGetsAStarterThatStands) {
   const std::string guess = slurp(yaml);
   EXPECT_NE(guess.find("{link: l_foot, sole_length: 0.2, sole_width: 0.08, sole_center: [0, 0, -0.105]}"), std::string::npos)
       << guess;
+  // soles 8 cm wide leave the default CoP margin (4 cm) no room: the starter writes the margin
+  // the run will use, and the run, unedited, has nothing to warn of
+  EXPECT_NE(guess.find("walker: {cop_margin: 0.02}"), std::string::npos) << guess;
   std::ofstream(dir / "stand.yaml") << "duration: 5\nevents: []\n";
-  EXPECT_EQ(run("run " + (dir / "stand.yaml").string() + " --no-plots --robot " + yaml.string() + " --out " +
-                (dir / "s").string()),
-            0)
-      << guess;
+  const auto [rc, err] = walksim_test::runCapturing("run " + (dir / "stand.yaml").string() + " --no-plots --robot " +
+                                                    yaml.string() + " --out " + (dir / "s").string());
+  EXPECT_EQ(rc, 0) << guess << err;
+  EXPECT_EQ(err.find("cop_margin"), std::string::npos) << err;
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "s" / "run.json"))["summary"]["fallen"], false);
 }
 
@@ -790,6 +810,13 @@ TEST_F(Cli, EveryBadInputIsExitTwoNamingTheCulprit) {
     EXPECT_EQ(rc, 2) << flag;
     EXPECT_NE(msg.find(std::string(flag) + ": only with physics"), std::string::npos) << msg;
   }
+  // --robot open loop: the plan for that robot, no physics
+  ASSERT_EQ(run("run " + session + " --no-physics --no-plots --robot " + kSrc + "/assets/robots/walksim_small.yaml --out " +
+                (dir / "small-open").string()),
+            0);
+  const auto small = nlohmann::json::parse(slurp(dir / "small-open" / "run.json"));
+  EXPECT_LT(small["params"]["com_height"].get<double>(), 0.35);  // ours: 0.81 m
+  EXPECT_EQ(small["mode"], "open_loop");
   // a state source that is neither
   std::tie(rc, msg) = error("run " + session + " --state guessed");
   EXPECT_EQ(rc, 2);
@@ -806,6 +833,52 @@ TEST_F(Cli, EveryBadInputIsExitTwoNamingTheCulprit) {
   EXPECT_NE(msg.find("--out"), std::string::npos) << msg;
   EXPECT_EQ(run("run " + session + " --bogus"), 2);
   EXPECT_EQ(run("run"), 2);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Cli, RobotInfosHeightIsTheTopOfTheMeshesNotOfTheirOrigins) {
+  // the mesh robot's head is a 0.16 x 0.14 x 0.2 m box mesh (COLLADA, centred on its origin),
+  // 0.12 m above the head link: the robot's top is 0.22 m above that link in half-sitting
+  const std::string yaml = kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml";
+  const auto [rc, out] = walksim_test::runCapturing("robot-info " + yaml, true);
+  ASSERT_EQ(rc, 0) << out;
+  const size_t at = out.find("height in half-sitting ");
+  ASSERT_NE(at, std::string::npos) << out;
+  const double height = std::stod(out.substr(at + 23));
+  const walksim::RobotDescription r = walksim::loadRobot(yaml);
+  walker::RobotData d(r.model);
+  walker::forwardKinematics(r.model, r.half_sitting_base, r.half_sitting, d);
+  const double head = d.pose[r.model.linkIndex("head")].translation().z();
+  EXPECT_NEAR(height, head + 0.12 + 0.1, 1e-3) << out;
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Cli, RobotInfoFindsTheDescriptionWhoseUrdfNamesItWhateverItsName) {
+  // the README's rule: ROBOT.yaml beside ROBOT.urdf, else the one .yaml beside it whose urdf:
+  // names it; two that do: neither is guessed, both are named
+  fs::create_directories(dir);
+  fs::copy_file(kSrc + "/tests/assets/mini_biped.urdf", dir / "mini_biped.urdf");
+  fs::copy_file(kSrc + "/tests/assets/mini_biped.yaml", dir / "biped-description.yaml");
+  std::ofstream(dir / "notes.yaml") << "todo: [walk]\n";  // another YAML file: not a description of it
+  auto [rc, out] = walksim_test::runCapturing("robot-info " + (dir / "mini_biped.urdf").string(), true);
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_EQ(out.find("no robot description beside it"), std::string::npos) << out;
+  EXPECT_NE(out.find("left foot"), std::string::npos) << out;  // the description's feet
+  fs::copy_file(dir / "biped-description.yaml", dir / "second.yaml");
+  std::tie(rc, out) = walksim_test::runCapturing("robot-info " + (dir / "mini_biped.urdf").string(), true);
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("no robot description beside it (mini_biped.yaml, or the one .yaml there whose urdf: names "
+                     "mini_biped.urdf)"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("biped-description.yaml names it"), std::string::npos) << out;
+  EXPECT_NE(out.find("second.yaml names it"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -245,6 +245,27 @@ TEST(FrameRenderer, EveryCameraFramesARobotAtItsSize) {
   }
 }
 
+TEST(Video, AFallsVideoHoldsItsLastFrameASecondAndRunJsonCountsThemAll) {
+  // a shove no step catches: the run ends at the fall, whose frame stays a second on screen;
+  // run.json's frame count is the file's
+  const fs::path dir = tempDir("fall-video");
+  const fs::path session = dir / "shove.yaml";
+  std::ofstream(session) << "duration: 4.0\nevents:\n  - {t: 0.0, set: {vx: 0.2}}\n"
+                            "  - {t: 1.0, push: {force: [400, 0, 0], duration: 0.2}}\n";
+  ASSERT_EQ(run("run " + session.string() + " --out " + (dir / "run").string() + " --video " + (dir / "fall.mp4").string() +
+                " --video-size 160x120 --fps 10 --no-plots"),
+            3);
+  cv::VideoCapture cap((dir / "fall.mp4").string());
+  ASSERT_TRUE(cap.isOpened());
+  int frames = 0;
+  for (cv::Mat m; cap.read(m);) ++frames;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "run" / "run.json"));
+  EXPECT_EQ(j["summary"]["video"]["frames"].get<int>(), frames);
+  const double fall = j["summary"]["fall_time_s"].get<double>();
+  EXPECT_EQ(frames, static_cast<int>(std::floor(fall * 10 + 1e-9)) + 1 + 10);  // 0, 0.1, ... up to the fall, then 1 s
+  fs::remove_all(dir);
+}
+
 TEST(Video, ReadsBackWithItsFramesSizeAndDurationAndReRendersToTheLiveFrames) {
   const fs::path dir = tempDir("video");
   const fs::path session = dir / "walk.yaml";

@@ -103,10 +103,11 @@ TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   // setStanding). Measured: 0.2-0.3 mm, against 6 cm before the legs' damping was solved soft.
   // The small robot (0.6 m, assets/robots/walksim_small.*) too: before the servo's gains were
   // capped by the rates of the robot's inertia matrix, its arms and its feet rang on their
-  // joints at 500 Hz, and it fell on its first step.
+  // joints at 500 Hz, and it fell on its first step. And the CAD-exported 33 kg one.
   const std::string src = WALKSIM_SOURCE_DIR;
   for (const std::string& path : {defaultRobotPath(), src + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml",
-                                  src + "/assets/robots/walksim_small.yaml"}) {
+                                  src + "/assets/robots/walksim_small.yaml",
+                                  src + "/assets/robots/walksim_cadbot/urdf/walksim_cadbot.yaml"}) {
     const std::string robot = std::filesystem::path(path).stem().string();
     const RobotDescription r = loadRobot(path);
     const walker::WalkerParams p = paramsFor(&r);
@@ -175,6 +176,12 @@ TEST(RunConfig, EachParameterSaysWhereItsValueCameFrom) {
   const WalkerSetup open = readWalkerSetup(o);
   EXPECT_EQ(open.sources["com_height"], "default");
   EXPECT_EQ(open.sources["alpha"], "config " + config);
+  // open loop with a robot: the walker plans for it (nothing simulates it)
+  o.robot_path = src + "/assets/robots/walksim_small.yaml";
+  const WalkerSetup planned = readWalkerSetup(o);
+  EXPECT_EQ(planned.sources["com_height"], "robot " + planned.robot->path + " (adapted to it)");
+  EXPECT_EQ(planned.params.com_height, w.params.com_height);
+  EXPECT_EQ(planned.params.foot_width, w.params.foot_width);
 }
 
 // What `walksim run SESSION --robot ROBOT` does, in-process through drive(), with the acceptance
@@ -272,19 +279,25 @@ TEST(Robots, AMeshRobotWithOnlyItsDescriptionWalksEveryShippedSession) {
   }
 }
 
-TEST(Robots, OursAsCadExportsItWithProductsOfInertiaOnEveryLinkWalksEveryShippedSession) {
-  // tests/assets/cad_humanoid: our humanoid with every link's inertia turned and written in its
-  // link frame, products up to 28% of the largest moment (physics refused such a robot before
-  // its bodies went along their principal axes). Its description is ours (servo and contact).
-  const std::string robot = std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/cad_humanoid.yaml";
+TEST(Robots, ARobotAsCadExportsItWithItsStarterDescriptionWalksEveryShippedSession) {
+  // assets/robots/walksim_cadbot (scripts/make-cadbot.py): 1.3 m and 33 kg, the hip pitch, roll
+  // and yaw in that order, every link's inertia with products (up to 28% of its largest moment:
+  // physics refused such a robot before its bodies went along their principal axes), binary STL
+  // meshes by paths relative to the URDF, no package.xml; its description the unedited starter
+  // of `robot-info --describe` (which writes the servo and contact out)
+  const std::string robot = std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_cadbot/urdf/walksim_cadbot.yaml";
   const RobotDescription r = loadRobot(robot);
   double worst = 0;
   for (const walker::RobotLink& l : r.model.links()) {
     const Eigen::Matrix3d off = l.inertia - Eigen::Matrix3d(l.inertia.diagonal().asDiagonal());
-    if (l.mass > 0) worst = std::max(worst, off.cwiseAbs().maxCoeff() / l.inertia.diagonal().maxCoeff());
+    ASSERT_GT(off.cwiseAbs().maxCoeff(), 0.01 * l.inertia.diagonal().maxCoeff()) << l.name;  // every link
+    worst = std::max(worst, off.cwiseAbs().maxCoeff() / l.inertia.diagonal().maxCoeff());
   }
   EXPECT_GT(worst, 0.25);
-  EXPECT_GE(walkEveryShippedSession(robot, true).size(), 13u);  // each walks as the others do (above)
+  EXPECT_NEAR(r.model.mass(), 33.0, 0.5);
+  EXPECT_EQ(r.model.qJoint(0).name, "l_hip_pitch");
+  EXPECT_EQ(r.model.qJoint(2).name, "l_hip_yaw");
+  for (const auto& [name, j] : walkEveryShippedSession(robot, true)) EXPECT_EQ(j["robot"]["dof"], 18) << name;
 }
 
 TEST(Robots, ASmallRobotOfOtherProportionsWithOnlyItsDescriptionWalksEveryShippedSession) {

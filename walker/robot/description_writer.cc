@@ -1,5 +1,7 @@
 #include "walker/robot/description_writer.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -133,6 +135,7 @@ std::string guessDescription(const RobotModel& m, const std::string& urdf_path) 
   std::ostringstream out;
   out << "# A starter description guessed by walksim robot-info from " << urdf_file_name << ": check every line.\n";
   out << "urdf: " << urdf_file_name << "\ntrunk: " << m.links()[0].name << "\nfeet:\n";
+  double side = INFINITY;  // the soles' smaller side
   for (int f = 0; f < 2; ++f) {
     // the sole: the link's lowest box, its bottom face; else a 0.2 x 0.1 m rectangle at the lowest point
     const auto& l = m.links()[foot[f]];
@@ -152,12 +155,19 @@ std::string guessDescription(const RobotModel& m, const std::string& urdf_path) 
       width = box->size.y();
       centre = box->origin * Eigen::Vector3d(0, 0, -box->size.z() / 2);
     }
+    side = std::min({side, length, width});
     out << "  " << (f == 0 ? "left:  " : "right: ") << "{link: " << l.name << ", sole_length: " << num(length)
         << ", sole_width: " << num(width) << ", sole_center: [" << num(centre.x()) << ", " << num(centre.y()) << ", "
         << num(centre.z()) << "]}" << (box ? (box == &from_mesh ? "   # the bottom of its mesh's bounding box" : "")
                 : "   # no box or mesh on this link: measure the sole")
         << "\n";
   }
+  // the CoP's margin the run will use (walksim::adaptToRobot): said here, so that the run has
+  // nothing to warn of and the user sees what to tune
+  const double margin = walker::WalkerParams{}.cop_margin;
+  if (!(2 * margin < side))
+    out << "walker: {cop_margin: " << num(side / 4) << "}   # a quarter of the soles' smaller side (the default "
+        << num(margin) << " m leaves the CoP no room in them)\n";
   // half-sitting: the pitch joints above each sole, from the ankle up
   out << "postures:\n  half_sitting:   # knees bent, sole and trunk level (joints not named are 0)\n";
   // as deep as our humanoid's (0.9 rad): a straighter knee leaves the legs little reach at the
