@@ -52,6 +52,24 @@ Eigen::Isometry3d eigT(const btTransform& t) {
 // on its own (impulse = the row's effective mass x kappa x the velocity error) whose
 // regularised rows have one solution: a row of effective inverse mass d gets compliance
 // r = d (1 - kappa) / kappa, i.e. 1/(d + r) = kappa / d and cfm (1 - kappa).
+// A joint's limits (Bullet's unilateral rows), made only while the joint is near one of them.
+// Bullet makes both rows every step, each with two articulated-body passes to find its response
+// (4 per joint, over every link: with 44 joints, 29% of the physics step); far from its limits
+// a row takes no impulse (it would only stop the joint crossing within the step), so leaving
+// it out changes nothing but the cost.
+class JointLimit : public btMultiBodyJointLimitConstraint {
+ public:
+  using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
+  static constexpr double kNear = 0.05;  // [rad or m], plus four steps at the joint's speed
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    const double q = m_bodyA->getJointPos(m_linkA), v = m_bodyA->getJointVel(m_linkA);
+    const double near = kNear + 4.0 * std::abs(v) * info.m_timeStep;
+    if (q - m_lowerBound > near && m_upperBound - q > near) return;
+    btMultiBodyJointLimitConstraint::createConstraintRows(rows, data, info);
+  }
+};
+
 class LegDamper : public btMultiBodyJointMotor {
  public:
   LegDamper(btMultiBody* mb, int link, double kappa, double max_impulse)
@@ -175,7 +193,7 @@ struct Humanoid::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::unique_ptr<btMultiBody> mb;
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<JointLimit>> limits;
   std::vector<std::unique_ptr<LegDamper>> motors;  // by q index; null where the damping is explicit
 };
 
@@ -266,7 +284,7 @@ void Humanoid::addBody() {
   // the URDF's joint limits, as unilateral constraints
   for (const auto& j : m.joints())
     if (j.q >= 0 && j.type != walker::RobotJoint::Type::Continuous && j.lower > -1e299 && j.upper < 1e299) {
-      W.limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(mb_, j.child - 1, j.lower, j.upper));
+      W.limits.push_back(std::make_unique<JointLimit>(mb_, j.child - 1, j.lower, j.upper));
       W.world.addMultiBodyConstraint(W.limits.back().get());
     }
   W.world.setGravity(btVector3(0, 0, -p.gravity));
@@ -556,12 +574,7 @@ Eigen::Vector3d Humanoid::bulletCom() const {
 
 const Eigen::Vector3d& Humanoid::comVelocity() {
   if (com_vel_step_ == steps_) return com_vel_;
-  walker::comJacobian(m_, data_);  // data_ holds the kinematics and CoM of the last readState
-  nu_.resize(m_.nv());
-  nu_.head<3>() = v_;
-  nu_.segment<3>(3) = w_;
-  nu_.tail(m_.nq()) = dq_;
-  com_vel_.noalias() = data_.Jcom * nu_;
+  com_vel_ = walker::comVelocity(m_, data_, v_, w_, dq_);  // data_: the kinematics of the last readState
   com_vel_step_ = steps_;
   return com_vel_;
 }

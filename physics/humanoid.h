@@ -114,7 +114,6 @@ class Humanoid {
   Eigen::Vector3d v_{0, 0, 0}, w_{0, 0, 0};
   FootSensor feet_[2];
   walker::RobotData data_;  // the model on the measured state (kinematics of the last step)
-  Eigen::VectorXd nu_;      // measured generalised velocity: base linear, base angular, dq
   Eigen::Vector3d com_{0, 0, 0};
   Eigen::Vector3d com_vel_{0, 0, 0};
   long com_vel_step_ = -1;  // the step com_vel_ belongs to

@@ -146,6 +146,28 @@ TEST(RobotModel, JacobiansMatchFiniteDifferences) {
   }
 }
 
+TEST(RobotModel, TheComVelocityOfOnePassIsTheComJacobianTimesTheVelocity) {
+  // comVelocity (linear in the links) against Jcom (checked by finite differences above) times
+  // (v, w, dq), on random states and twists, the 44-joint humanoid among them
+  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml",
+                                  kSrc + "/tests/assets/humanoid44.yaml"}) {
+    const walksim::RobotDescription r = walksim::loadRobot(path);
+    const RobotModel& m = r.model;
+    RobotData d(m);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> N(0, 1);
+    for (int trial = 0; trial < 5; ++trial) {
+      forwardKinematics(m, randomBase(rng), randomQ(m, rng), d);
+      centerOfMass(m, d);
+      comJacobian(m, d);
+      Eigen::VectorXd nu(m.nv());
+      for (int k = 0; k < m.nv(); ++k) nu[k] = N(rng);
+      const Eigen::Vector3d v = comVelocity(m, d, nu.head<3>(), nu.segment<3>(3), nu.tail(m.nq()));
+      EXPECT_LT((v - d.Jcom * nu).norm(), 1e-12 * (1 + v.norm())) << path;
+    }
+  }
+}
+
 TEST(RobotModel, MassMatrixIdentities) {
   for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/assets/robots/walksim_small.yaml"}) {
     const walksim::RobotDescription r = walksim::loadRobot(path);

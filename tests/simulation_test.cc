@@ -342,6 +342,33 @@ TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDampi
   }
 }
 
+TEST(Simulation, OurHumanoidWithFortyFourJointsWalksForwardSidewaysAndTurning) {
+  // tests/assets/humanoid44 (scripts/make_robot.py --many-joints): ours with a two-joint waist
+  // and neck, two-joint wrists and three three-joint fingers a hand, every finger at its lower
+  // limit (its joint-limit rows made every step). Forward 6 s, sideways 3 s, turning 3 s: no
+  // fall, every landing within 2 cm of its plan, no QP failure
+  const RobotDescription r = loadRobot(std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/humanoid44.yaml");
+  ASSERT_EQ(r.model.nq(), 44);
+  const walker::WalkerParams p = paramsFor(&r);
+  Simulation sim(&r, p);
+  int landings = 0;
+  for (int64_t n = 0; n <= 12000; ++n) {
+    const double t = sim.nextTime();
+    const walker::VelocityCommand c = t < 6.0   ? walker::VelocityCommand{0.2, 0.0, 0.0}
+                                      : t < 9.0 ? walker::VelocityCommand{0.0, 0.1, 0.0}
+                                                : walker::VelocityCommand{0.0, 0.0, 0.3};
+    const Tick& tick = sim.step(c);
+    ASSERT_FALSE(sim.fallen()) << "tick " << n;
+    for (size_t k = sim.walker().footsteps().size() - tick.landed; k < sim.walker().footsteps().size(); ++k) {
+      const walker::Footstep& planned = sim.walker().footsteps()[k];
+      EXPECT_LT(std::hypot(sim.landings()[k].x() - planned.x, sim.landings()[k].y() - planned.y), 0.02) << k;
+      ++landings;
+    }
+  }
+  EXPECT_GE(landings, 12);
+  EXPECT_EQ(sim.walker().qpFailures(), 0);
+}
+
 TEST(Simulation, FortyWildSessionsWalkInPhysicsWithoutAFallAndOnTheirIkTargets) {
   // the wild sessions of the open-loop property test (tests/wild_sessions.h), the first 40, with
   // our humanoid in physics: no fall, no QP failure, the IK on its targets within 1 mm

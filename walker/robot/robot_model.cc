@@ -242,7 +242,9 @@ RobotData::RobotData(const RobotModel& m)
     : pose(m.links().size(), Eigen::Isometry3d::Identity()),
       axis(m.joints().size(), Eigen::Vector3d::UnitX()),
       Jcom(3, m.nv()),
-      J(6, m.nv()) {}
+      J(6, m.nv()),
+      v(m.links().size(), Eigen::Vector3d::Zero()),
+      w(m.links().size(), Eigen::Vector3d::Zero()) {}
 
 void forwardKinematics(const RobotModel& m, const Eigen::Isometry3d& base, const Eigen::VectorXd& q, RobotData& d) {
   d.pose[0] = base;
@@ -298,6 +300,27 @@ void comJacobian(const RobotModel& m, RobotData& d) {
     frameJacobian(m, d, static_cast<int>(k), m.links()[k].com);
     d.Jcom += w * d.J.topRows<3>();
   }
+}
+
+Eigen::Vector3d comVelocity(const RobotModel& m, RobotData& d, const Eigen::Vector3d& v, const Eigen::Vector3d& w,
+                            const Eigen::VectorXd& dq) {
+  d.v[0] = v;
+  d.w[0] = w;
+  Eigen::Vector3d sum = m.links()[0].mass * (v + w.cross(d.pose[0].linear() * m.links()[0].com));
+  for (size_t k = 1; k < m.links().size(); ++k) {  // parents come first (forwardKinematics)
+    const int ji = m.links()[k].parent_joint;
+    const RobotJoint& j = m.joints()[ji];
+    const int p = j.parent;
+    d.w[k] = d.w[p];
+    d.v[k] = d.v[p] + d.w[p].cross(d.pose[k].translation() - d.pose[p].translation());
+    if (j.q >= 0) {  // the joint turns (or slides) at the child frame's origin
+      if (j.type == RobotJoint::Type::Prismatic) d.v[k] += d.axis[ji] * dq[j.q];
+      else d.w[k] += d.axis[ji] * dq[j.q];
+    }
+    const RobotLink& l = m.links()[k];
+    if (l.mass > 0) sum += l.mass * (d.v[k] + d.w[k].cross(d.pose[k].linear() * l.com));
+  }
+  return sum / m.mass();
 }
 
 Eigen::MatrixXd massMatrix(const RobotModel& m, RobotData& d) {

@@ -94,6 +94,7 @@ struct RobotData {
   Eigen::Vector3d com{0, 0, 0};
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;
+  std::vector<Eigen::Vector3d> v, w;  // each link frame origin's linear and angular velocity (comVelocity)
 };
 
 // World poses of every link for base pose `base` and joint positions q.
@@ -104,6 +105,11 @@ const Eigen::Vector3d& centerOfMass(const RobotModel& m, RobotData& d);
 void frameJacobian(const RobotModel& m, RobotData& d, int link, const Eigen::Vector3d& p_local);
 // d.Jcom: the CoM Jacobian (after FK and centerOfMass).
 void comJacobian(const RobotModel& m, RobotData& d);
+// The CoM's velocity for the base's twist (its frame origin's linear velocity and its angular
+// velocity, world frame) and joint rates dq, after FK: d.Jcom times (v, w, dq), by one pass
+// down the tree (linear in the links, where the Jacobian is quadratic).
+Eigen::Vector3d comVelocity(const RobotModel& m, RobotData& d, const Eigen::Vector3d& v, const Eigen::Vector3d& w,
+                            const Eigen::VectorXd& dq);
 // The joint-space inertia matrix (nv x nv, the floating base's 6 first) in the posture of the
 // last forwardKinematics: the sum over links of m Jv'Jv + Jw' I_world Jw at each link's CoM
 // (d.J is overwritten). Not for the control loop: it allocates and costs nv^2 per link.
