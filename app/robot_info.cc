@@ -150,6 +150,17 @@ int robotInfo(const std::string& path, bool describe) {
     std::printf("%-20s %-10s %9.3f %9.3f %8.1f %8.2f %9.3f\n", j.name.c_str(), type, j.lower, j.upper, j.effort,
                 j.velocity, r.half_sitting[k]);
   }
+  // what `run` makes of it: the walker adapted to the robot (or the error run would stop on),
+  // and the warnings it would print
+  walker::WalkerParams p = r.walker;
+  const std::vector<std::string> warnings = adaptToRobot(r, p, r.walker_keys);  // throws what run would
+  std::printf("\nthe walker for it (as run adapts it; a config or the walker: section may say otherwise):\n");
+  std::printf("  com_height %.4f m, feet_distance %.4f m, soles %.3f x %.3f m, cop_margin %.3f m\n", p.com_height,
+              p.feet_distance, p.foot_length, p.foot_width, p.cop_margin);
+  std::printf("  feet turned from the trunk at most %.3f rad inward, %.3f outward (31); steps reach %.3f m forward, "
+              "%.3f m sideways (placement polygon)\n",
+              p.foot_trunk_angle_in, p.foot_trunk_angle_out, p.placement_x.maxCoeff(), -p.placement_y.minCoeff());
+  for (const auto& w : warnings) std::printf("warning: %s\n", w.c_str());
   return 0;
 }
 

@@ -882,3 +882,31 @@ TEST_F(Cli, RobotInfoFindsTheDescriptionWhoseUrdfNamesItWhateverItsName) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Cli, RobotInfoSaysWhatRunWouldMakeOfTheRobotAndRefusesWhatRunWouldRefuse) {
+  // the walker adapted to the robot, and its warnings: the mesh robot's 8 cm soles leave the
+  // default CoP margin no room (its description has no walker: section)
+  auto [rc, out] = walksim_test::runCapturing("robot-info " + kSrc + "/assets/robots/walksim_meshbot/walksim_meshbot.yaml", true);
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("the walker for it"), std::string::npos) << out;
+  EXPECT_NE(out.find("cop_margin 0.020 m"), std::string::npos) << out;
+  EXPECT_NE(out.find("warning: "), std::string::npos) << out;
+  // our humanoid with straight legs in half-sitting: run refuses it, and so does robot-info, alike
+  fs::create_directories(dir);
+  fs::copy_file(kSrc + "/assets/robots/walksim_humanoid.urdf", dir / "walksim_humanoid.urdf");
+  std::string yaml = slurp(kSrc + "/assets/robots/walksim_humanoid.yaml");
+  for (const std::string v : {"-0.4991", "0.9038", "-0.4047"})
+    for (size_t at; (at = yaml.find(v)) != std::string::npos;) yaml.replace(at, v.size(), 1, '0');
+  std::ofstream(dir / "straight.yaml") << yaml;
+  std::tie(rc, out) = walksim_test::runCapturing("robot-info " + (dir / "straight.yaml").string(), true);
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_NE(out.find("half_sitting leaves the legs no reach"), std::string::npos) << out;
+  const auto [run_rc, run_err] = walksim_test::runCapturing("run " + kSrc + "/assets/sessions/stand.yaml --no-plots --robot " +
+                                                            (dir / "straight.yaml").string() + " --out " + (dir / "s").string());
+  EXPECT_EQ(run_rc, 2) << run_err;
+  EXPECT_NE(run_err.find("half_sitting leaves the legs no reach"), std::string::npos) << run_err;
+}
+
+}  // namespace
