@@ -416,6 +416,32 @@ TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInf
   EXPECT_EQ(cases, 13);
 }
 
+// The push map's grid at 20 N s (assets/sweeps/push-map.yaml: walking 0.2 m/s forward, a
+// 0.1 s push on the trunk at the start, middle or end of footstep 7's single support, 4.4-5.1 s),
+// every direction: survived, walking on to 10 s, and no translation QP fails (where no plan can
+// catch the push the capturability rows give way first, recorded). One direction a test.
+class PushGrid : public ::testing::TestWithParam<int> {};
+
+TEST_P(PushGrid, TwentyNewtonSecondsAreSurvivedAtEveryPhaseWithoutAQpFailure) {
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  const double a = GetParam() * M_PI / 180.0;
+  const Eigen::Vector3d f = 200.0 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+  for (const double t0 : {4.4, 4.7, 5.0}) {
+    SCOPED_TRACE(testing::Message() << GetParam() << " deg at " << t0 << " s");
+    Simulation sim(&humanoid(), p);
+    for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
+      if (n == std::llround(t0 / p.control_dt)) sim.push(humanoid().trunk_index, f, 0.1);
+      sim.step({0.2, 0.0, 0.0});
+    }
+    EXPECT_FALSE(sim.fallen()) << "fell at " << sim.fallTime() << " s";
+    EXPECT_EQ(sim.walker().qpFailures(), 0);
+    for (const auto& e : sim.walker().events())
+      EXPECT_EQ(e.what.find("following the previous plan"), std::string::npos) << e.t << ": " << e.what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryDirection, PushGrid, ::testing::Values(0, 45, 90, 135, 180, 225, 270, 315));
+
 // Every combination of saturated commands -- vx, vy and wz each at -max, 0 or +max, far beyond
 // the walker's limits (ReferenceLimits::saturate) -- held for 8 s, for every shipped robot in
 // physics: no fall, and the IK reaching its targets (full backward turning at full rate once
