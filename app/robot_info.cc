@@ -43,15 +43,14 @@ std::filesystem::path descriptionBeside(const std::string& urdf, std::vector<std
   return found.size() == 1 ? found[0] : fs::path();
 }
 
-int bareUrdf(const std::string& path, bool describe) {
+// naming: the descriptions beside it that name it, when more than one does (descriptionBeside)
+int bareUrdf(const std::string& path, bool describe, const std::vector<std::string>& naming = {}) {
   const walker::RobotModel m = walker::RobotModel::fromUrdfFile(path);
   const std::string guess = guessDescription(m, path);
   if (describe) {
     std::fputs(guess.c_str(), stdout);
     return 0;
   }
-  std::vector<std::string> naming;
-  descriptionBeside(path, &naming);
   std::filesystem::path same(path);
   same.replace_extension(".yaml");
   std::printf("robot %s (%s): no robot description beside it (%s, or the one .yaml there whose urdf: names %s)\n",
@@ -69,26 +68,19 @@ int bareUrdf(const std::string& path, bool describe) {
 // The highest point of a visual at its link's pose: its bounding box's corners (a mesh's from
 // its vertices, scaled; one that cannot be read counts as its origin).
 double topOf(const walker::Geometry& g, const Eigen::Isometry3d& link, const walker::CollisionSetup& where) {
-  Eigen::Vector3d hi = Eigen::Vector3d::Zero();
-  Eigen::Vector3d lo = hi;
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = lo;
   switch (g.kind) {
     case walker::Geometry::Kind::Box: hi = g.size / 2; break;
     case walker::Geometry::Kind::Sphere: hi.setConstant(g.radius); break;
     case walker::Geometry::Kind::Cylinder: hi = Eigen::Vector3d(g.radius, g.radius, g.length / 2); break;
     case walker::Geometry::Kind::Mesh:
       try {
-        const walker::TriangleMesh mesh = walker::loadMesh(walker::resolveMeshPath(g.mesh, where.urdf_path, where.packages));
-        lo.setConstant(INFINITY);
-        hi.setConstant(-INFINITY);
-        for (size_t v = 0; v + 2 < mesh.vertices.size(); v += 6) {
-          const Eigen::Vector3d p(mesh.vertices[v], mesh.vertices[v + 1], mesh.vertices[v + 2]);
-          lo = lo.cwiseMin(p.cwiseProduct(g.scale));
-          hi = hi.cwiseMax(p.cwiseProduct(g.scale));
-        }
-        if (!(lo.x() <= hi.x())) lo = hi = Eigen::Vector3d::Zero();  // no vertex
+        if (walker::meshBounds(walker::loadMesh(walker::resolveMeshPath(g.mesh, where.urdf_path, where.packages)),
+                               g.scale, lo, hi))
+          break;
       } catch (const walker::MeshError&) {
-        lo = hi = Eigen::Vector3d::Zero();
       }
+      lo = hi = Eigen::Vector3d::Zero();
       break;
   }
   if (g.kind != walker::Geometry::Kind::Mesh) lo = -hi;
@@ -105,8 +97,10 @@ double topOf(const walker::Geometry& g, const Eigen::Isometry3d& link, const wal
 int robotInfo(const std::string& path, bool describe) {
   std::filesystem::path yaml(path);
   if (yaml.extension() == ".urdf") {
-    yaml = descriptionBeside(path);
-    if (yaml.empty() || describe) return bareUrdf(path, describe);
+    if (describe) return bareUrdf(path, true);
+    std::vector<std::string> naming;
+    yaml = descriptionBeside(path, &naming);
+    if (yaml.empty()) return bareUrdf(path, false, naming);
   } else if (describe) {
     const RobotDescription r = loadRobot(path);
     return bareUrdf(r.urdf_path, true);

@@ -30,12 +30,9 @@ namespace {
 // Everything a run reads, checked before any output is written.
 struct RunInputs {
   Session session;
-  walker::WalkerParams params;
-  std::unique_ptr<RobotDescription> robot;  // null: open loop
-  int64_t every = 1;                        // control ticks per trace row
+  WalkerSetup setup;          // the walker's parameters, the robot, their warnings and sources
+  int64_t every = 1;          // control ticks per trace row
   std::filesystem::path out;
-  std::vector<std::string> warnings;        // readWalkerSetup's
-  nlohmann::json sources;                   // readWalkerSetup's
 };
 
 }  // namespace
@@ -55,17 +52,13 @@ namespace {
 RunInputs readInputs(const RunOptions& opt) {
   RunInputs in;
   in.session = loadSession(opt.session_path);
-  WalkerSetup setup = readWalkerSetup(opt);
-  in.params = setup.params;
-  in.robot = std::move(setup.robot);
-  in.warnings = setup.warnings;
-  in.sources = setup.sources;
-  if (in.robot)
+  in.setup = readWalkerSetup(opt);
+  if (in.setup.robot)
     for (const auto& e : in.session.events)
-      if (e.kind == SessionEvent::Kind::Push && !e.link.empty() && in.robot->model.linkIndex(e.link) < 0)
+      if (e.kind == SessionEvent::Kind::Push && !e.link.empty() && in.setup.robot->model.linkIndex(e.link) < 0)
         throw SessionError(in.session.path, e.line, std::string("push: no link '") + e.link +
-                           "' in the robot " + in.robot->model.name());
-  in.every = traceEvery(opt.trace_rate, in.params.control_dt);
+                           "' in the robot " + in.setup.robot->model.name());
+  in.every = traceEvery(opt.trace_rate, in.setup.params.control_dt);
   in.out = opt.out_dir.empty() ? std::filesystem::path("out") / in.session.name : std::filesystem::path(opt.out_dir);
   for (double t : opt.video.snapshots)
     if (!(t >= 0 && t <= in.session.duration))
@@ -140,7 +133,7 @@ namespace {
 RunOptions resolved(const RunOptions& opt, const RunInputs& in) {
   RunOptions o = opt;
   o.out_dir = in.out.string();
-  if (o.physics && o.robot_path.empty()) o.robot_path = in.robot->path;
+  if (o.physics && o.robot_path.empty()) o.robot_path = in.setup.robot->path;
   return o;
 }
 
@@ -150,20 +143,20 @@ int runSession(const RunOptions& opt) {
   const auto started = Outputs::Clock::now();
   const RunInputs in = readInputs(opt);
   const OutputFolder folder = makeOutputFolder(in.out);
-  Simulation sim(opt.physics ? in.robot.get() : nullptr, in.params, simulationOptions(opt));
-  const int64_t ticks = std::llround(in.session.duration / in.params.control_dt);
+  Simulation sim(simulatedRobot(in.setup, opt), in.setup.params, simulationOptions(opt));
+  const int64_t ticks = std::llround(in.session.duration / in.setup.params.control_dt);
   OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
-  for (const auto& w : in.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
+  for (const auto& w : in.setup.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
   Outputs out(oo, sim,
-              {{"session", toJson(in.session)}, {"params", toJson(in.params)}, {"params_source", in.sources},
-               {"warnings", in.warnings}, {"run_options", toJson(resolved(opt, in))}},
+              {{"session", toJson(in.session)}, {"params", toJson(in.setup.params)}, {"params_source", in.setup.sources},
+               {"warnings", in.setup.warnings}, {"run_options", toJson(resolved(opt, in))}},
               started);
 
   // the session's commands and pushes, one tick at a time, until its end, a fall, a non-finite
   // state or a stop signal
   const StopSignals signals;
-  SessionPlayer player(in.session, in.params.control_dt);
+  SessionPlayer player(in.session, in.setup.params.control_dt);
   DriveOptions d;
   d.last_tick = ticks;
   d.stop = [] { return StopSignals::received() != 0; };

@@ -46,7 +46,7 @@ struct RunOptions {
 // parameter neither set.
 struct WalkerSetup {
   walker::WalkerParams params;
-  std::unique_ptr<RobotDescription> robot;
+  std::unique_ptr<RobotDescription> robot;  // planned for (and simulated in physics); null: open loop without --robot
   std::vector<std::string> warnings;  // where a default stood in for what the robot did not say
   // where each parameter's value came from, by name: "default", "config FILE", "robot FILE
   // (walker:)" or "robot FILE (adapted to it)"; in run.json as params_source
@@ -56,6 +56,11 @@ WalkerSetup readWalkerSetup(const RunOptions& opt);
 // Control ticks per trace row at `rate` rows per second; std::invalid_argument unless a divisor.
 int64_t traceEvery(double rate, double control_dt);
 SimulationOptions simulationOptions(const RunOptions& opt);
+// The robot the run simulates: the setup's, in physics; none open loop (where the walker still
+// plans for it).
+inline const RobotDescription* simulatedRobot(const WalkerSetup& w, const RunOptions& opt) {
+  return opt.physics ? w.robot.get() : nullptr;
+}
 
 // Returns the process exit code; throws SessionError / ConfigError / std::runtime_error
 // for bad input.

@@ -109,7 +109,7 @@ int runTeleop(TeleopOptions opt) {
   const std::filesystem::path dir = opt.run.out_dir.empty() ? std::filesystem::path("out/teleop") : std::filesystem::path(opt.run.out_dir);
   RawTerminal term;  // before any output: no terminal, nothing written
   const OutputFolder folder = makeOutputFolder(dir);
-  Simulation sim(opt.run.physics ? setup.robot.get() : nullptr, setup.params, simulationOptions(opt.run));
+  Simulation sim(simulatedRobot(setup, opt.run), setup.params, simulationOptions(opt.run));
   OutputOptions oo{dir, "teleop", every, opt.run.plots, opt.run.video, opt.run.dump_qp, false, 0.0};
   Session none;
   none.name = "teleop";

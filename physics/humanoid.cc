@@ -246,9 +246,9 @@ void Humanoid::addBody() {
   const auto& links = m.links();
   const int nl = static_cast<int>(links.size()) - 1;
   body_.resize(links.size());
-  principal_.resize(links.size());
-  for (size_t k = 0; k < links.size(); ++k) principalAxes(links[k], body_[k], principal_[k]);
-  auto inertia = [&](int k) { return links[k].mass > 0 ? bt(principal_[k]) : btVector3(1e-8, 1e-8, 1e-8); };
+  std::vector<Eigen::Vector3d> moments(links.size());  // in body_'s axes
+  for (size_t k = 0; k < links.size(); ++k) principalAxes(links[k], body_[k], moments[k]);
+  auto inertia = [&](int k) { return links[k].mass > 0 ? bt(moments[k]) : btVector3(1e-8, 1e-8, 1e-8); };
   auto mass = [](const walker::RobotLink& l) { return l.mass > 0 ? l.mass : 1e-4; };
 
   W.mb = std::make_unique<btMultiBody>(nl, mass(links[0]), inertia(0), false, false);
@@ -355,7 +355,6 @@ void Humanoid::addGround() {
 Humanoid::Legs Humanoid::setInitialState(const Eigen::Isometry3d& base, const Eigen::VectorXd& q0) {
   const walker::RobotModel& m = m_;
   const PhysicsParams& p = p_;
-  const auto& links = m.links();
   // initial state
   mb_->setBaseWorldTransform(btT(base * body_[0]));
   const int nq = m.nq();

@@ -102,7 +102,6 @@ class Humanoid {
   // each link's body in Bullet, in its link frame: at its CoM, along the principal axes of its
   // inertia (a btMultiBody link takes a diagonal inertia; CAD exports products of inertia)
   std::vector<Eigen::Isometry3d> body_;
-  std::vector<Eigen::Vector3d> principal_;  // the principal moments, in body_'s axes
   PhysicsParams p_;
   int feet_link_[2];
   struct Impl;

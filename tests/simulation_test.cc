@@ -313,32 +313,42 @@ TEST(Robots, ASmallRobotOfOtherProportionsWithOnlyItsDescriptionWalksEveryShippe
   }
 }
 
+// Walks forward at 0.2 m/s until `sideways` s, sideways at vy until `turning` s, then turns at
+// 0.3 rad/s until `end` s: no fall (a fatal failure ends it), every landing within 2 cm of its
+// plan; `landings` counts them.
+void walkForwardSidewaysTurning(Simulation& sim, double sideways, double vy, double turning, double end, int& landings) {
+  landings = 0;
+  for (int64_t n = 0; n <= std::llround(end / sim.params().control_dt); ++n) {
+    const double t = sim.nextTime();
+    const walker::VelocityCommand c = t < sideways  ? walker::VelocityCommand{0.2, 0.0, 0.0}
+                                      : t < turning ? walker::VelocityCommand{0.0, vy, 0.0}
+                                                    : walker::VelocityCommand{0.0, 0.0, 0.3};
+    const Tick& tick = sim.step(c);
+    ASSERT_FALSE(sim.fallen()) << "tick " << n;
+    for (size_t k = sim.walker().footsteps().size() - tick.landed; k < sim.walker().footsteps().size(); ++k) {
+      const walker::Footstep& planned = sim.walker().footsteps()[k];
+      const Eigen::Vector3d& m = sim.landings()[k];
+      EXPECT_LT(std::hypot(m.x() - planned.x, m.y() - planned.y), 0.02) << "step " << k;
+      ++landings;
+    }
+  }
+}
+
 TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDamping) {
   // The 0.6 m robot (assets/robots/walksim_small.*), its legs' damping hard while walking (the
   // default) and soft (`servo: {walking_damping: soft}`). Forward at 0.2 m/s for 8 s,
   // sideways, turning, 4 s each: no fall, every landing within 2 cm of its plan.
   for (const bool soft : {false, true}) {
+    SCOPED_TRACE(testing::Message() << "soft " << soft);
     RobotDescription r = loadRobot(std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/walksim_small.yaml");
     r.physics.soft_walking_damping = soft;
     const walker::WalkerParams p = paramsFor(&r);
     Simulation sim(&r, p);
     int landings = 0;
-    for (int64_t n = 0; n <= 16000; ++n) {
-      const double t = sim.nextTime();
-      const walker::VelocityCommand c = t < 8.0 ? walker::VelocityCommand{0.2, 0.0, 0.0}
-                                        : t < 12.0 ? walker::VelocityCommand{0.0, 0.08, 0.0}
-                                                  : walker::VelocityCommand{0.0, 0.0, 0.3};
-      const Tick& tick = sim.step(c);
-      ASSERT_FALSE(sim.fallen()) << "soft " << soft << " tick " << n;
-      for (size_t k = sim.walker().footsteps().size() - tick.landed; k < sim.walker().footsteps().size(); ++k) {
-        const walker::Footstep& planned = sim.walker().footsteps()[k];
-        const Eigen::Vector3d& m = sim.landings()[k];
-        EXPECT_LT(std::hypot(m.x() - planned.x, m.y() - planned.y), 0.02) << "soft " << soft << " step " << k;
-        ++landings;
-      }
-    }
-    EXPECT_GE(landings, 18) << "soft " << soft;
-    EXPECT_GT(sim.measured().com.y(), 0.05) << "soft " << soft;  // it went sideways
+    walkForwardSidewaysTurning(sim, 8.0, 0.08, 12.0, 16.0, landings);
+    if (HasFatalFailure()) return;
+    EXPECT_GE(landings, 18);
+    EXPECT_GT(sim.measured().com.y(), 0.05);  // it went sideways
   }
 }
 
@@ -352,19 +362,8 @@ TEST(Simulation, OurHumanoidWithFortyFourJointsWalksForwardSidewaysAndTurning) {
   const walker::WalkerParams p = paramsFor(&r);
   Simulation sim(&r, p);
   int landings = 0;
-  for (int64_t n = 0; n <= 12000; ++n) {
-    const double t = sim.nextTime();
-    const walker::VelocityCommand c = t < 6.0   ? walker::VelocityCommand{0.2, 0.0, 0.0}
-                                      : t < 9.0 ? walker::VelocityCommand{0.0, 0.1, 0.0}
-                                                : walker::VelocityCommand{0.0, 0.0, 0.3};
-    const Tick& tick = sim.step(c);
-    ASSERT_FALSE(sim.fallen()) << "tick " << n;
-    for (size_t k = sim.walker().footsteps().size() - tick.landed; k < sim.walker().footsteps().size(); ++k) {
-      const walker::Footstep& planned = sim.walker().footsteps()[k];
-      EXPECT_LT(std::hypot(sim.landings()[k].x() - planned.x, sim.landings()[k].y() - planned.y), 0.02) << k;
-      ++landings;
-    }
-  }
+  walkForwardSidewaysTurning(sim, 6.0, 0.1, 9.0, 12.0, landings);
+  if (HasFatalFailure()) return;
   EXPECT_GE(landings, 12);
   EXPECT_EQ(sim.walker().qpFailures(), 0);
 }

@@ -99,13 +99,8 @@ namespace {
 // if the mesh cannot be read.
 bool meshBox(const Geometry& g, const std::string& urdf_path, Geometry& box) {
   try {
-    const walker::TriangleMesh mesh = walker::loadMesh(walker::resolveMeshPath(g.mesh, urdf_path));
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-    for (size_t v = 0; v + 2 < mesh.vertices.size(); v += 6) {
-      const Eigen::Vector3d p = Eigen::Vector3d(mesh.vertices[v], mesh.vertices[v + 1], mesh.vertices[v + 2]).cwiseProduct(g.scale);
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
+    Eigen::Vector3d lo, hi;
+    if (!walker::meshBounds(walker::loadMesh(walker::resolveMeshPath(g.mesh, urdf_path)), g.scale, lo, hi)) return false;
     box = g;
     box.kind = Geometry::Kind::Box;
     box.size = hi - lo;

@@ -117,4 +117,15 @@ TriangleMesh loadMesh(const std::string& path) {
   return out;
 }
 
+bool meshBounds(const TriangleMesh& mesh, const Eigen::Vector3d& scale, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  lo.setConstant(INFINITY);
+  hi.setConstant(-INFINITY);
+  for (size_t v = 0; v + 2 < mesh.vertices.size(); v += 6) {
+    const Eigen::Vector3d p = Eigen::Vector3d(mesh.vertices[v], mesh.vertices[v + 1], mesh.vertices[v + 2]).cwiseProduct(scale);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return lo.x() <= hi.x();
+}
+
 }  // namespace walker

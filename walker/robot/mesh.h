@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "walker/mpc/input_error.h"
 
 namespace walker {
@@ -30,5 +32,7 @@ struct TriangleMesh {
 // The mesh in its own frame, in metres (a COLLADA file's unit and up axis applied). Throws
 // MeshError naming the file.
 TriangleMesh loadMesh(const std::string& path);
+// The axis-aligned bounds of its vertices, each scaled by `scale`; false when it has none.
+bool meshBounds(const TriangleMesh& mesh, const Eigen::Vector3d& scale, Eigen::Vector3d& lo, Eigen::Vector3d& hi);
 
 }  // namespace walker
