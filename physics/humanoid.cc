@@ -82,10 +82,12 @@ class LegDamper : public btMultiBodyJointMotor {
     setVelocityTarget(velocity, soft ? 1.0 : kappa_);
   }
   // The row Bullet's btMultiBodyJointMotor makes (3.24: fillMultiBodyConstraint with the
-  // motor's rhs), but for one pass less. A joint motor names the same multibody on both sides,
-  // with the joint's unit Jacobian on side A and zeros on side B; Bullet runs an
-  // articulated-body pass for each side to find the rows' response, and the one for B's zeros
-  // is zeros: here it is written so. A fifth of Bullet's row setup, the same row.
+  // motor's rhs), for half its cost. A joint motor names the same multibody on both sides, with
+  // the joint's unit Jacobian on side A and zeros on side B; Bullet runs an articulated-body pass
+  // for each side to find the row's response, and in every solver iteration a dot product and an
+  // update over all the dofs for each side. B's are all zeros: here the row has side A alone, the
+  // same row (the velocity change is A's response times the impulse either way). Its reported
+  // constraint torques (+axis on the link, -axis on the same link for B) summed to zero: none.
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
     if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
@@ -97,26 +99,26 @@ class LegDamper : public btMultiBodyJointMotor {
         m_kp * (m_erp * (m_desiredPosition - q) / info.m_timeStep) + v + m_kd * (m_desiredVelocity - v), -m_rhsClamp,
         m_rhsClamp);
     btMultiBodySolverConstraint& c = rows.expandNonInitializing();
-    c.m_multiBodyA = c.m_multiBodyB = mb;
+    c.m_multiBodyA = mb;
+    c.m_multiBodyB = nullptr;
+    c.m_solverBodyIdA = c.m_solverBodyIdB = -1;
     c.m_linkA = m_linkA;
-    c.m_linkB = m_linkB;
+    c.m_linkB = -1;
     if (mb->getCompanionId() < 0) {
       mb->setCompanionId(data.m_deltaVelocities.size());
       data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
     }
-    c.m_deltaVelAindex = c.m_deltaVelBindex = mb->getCompanionId();
-    // side A: the joint's Jacobian and the robot's response to a unit impulse on it
+    c.m_deltaVelAindex = mb->getCompanionId();
+    c.m_deltaVelBindex = -1;
+    // the joint's Jacobian and the robot's response to a unit impulse on it
     c.m_jacAindex = data.m_jacobians.size();
+    c.m_jacBindex = -1;
     data.m_jacobians.resize(c.m_jacAindex + n);
     data.m_deltaVelocitiesUnitImpulse.resize(c.m_jacAindex + n);
     const btScalar* ja = jacobianA(0);
     for (int i = 0; i < n; ++i) data.m_jacobians[c.m_jacAindex + i] = ja[i];
     mb->calcAccelerationDeltasMultiDof(&data.m_jacobians[c.m_jacAindex], &data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex],
                                        data.scratch_r, data.scratch_v);
-    // side B: zeros, and so its response (resize fills with zeros)
-    c.m_jacBindex = data.m_jacobians.size();
-    data.m_jacobians.resize(c.m_jacBindex + n);
-    data.m_deltaVelocitiesUnitImpulse.resize(c.m_jacBindex + n);
     double d = 0, rel_vel = 0;
     for (int i = 0; i < n; ++i) {
       d += data.m_jacobians[c.m_jacAindex + i] * data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex + i];
@@ -133,20 +135,10 @@ class LegDamper : public btMultiBodyJointMotor {
     c.m_upperLimit = m_maxAppliedImpulse;
     c.m_orgConstraint = this;
     c.m_orgDofIndex = 0;
-    // the impulse acts as a torque (or force) about the joint's axis on the link, its reaction on the parent
-    const btMultibodyLink& link = mb->getLink(m_linkA);
-    const btQuaternion R = link.m_cachedWorldTransform.getRotation();
     c.m_contactNormal1.setZero();
     c.m_contactNormal2.setZero();
     c.m_relpos1CrossNormal.setZero();
     c.m_relpos2CrossNormal.setZero();
-    if (link.m_jointType == btMultibodyLink::ePrismatic) {
-      c.m_contactNormal1 = quatRotate(R, link.m_axes[0].m_bottomVec);
-      c.m_contactNormal2 = -c.m_contactNormal1;
-    } else {
-      c.m_relpos1CrossNormal = quatRotate(R, link.m_axes[0].m_topVec);
-      c.m_relpos2CrossNormal = -c.m_relpos1CrossNormal;
-    }
     if (soft_ && c.m_jacDiagABInv > 0) {
       c.m_jacDiagABInv *= kappa_;
       c.m_rhs *= kappa_;
@@ -197,11 +189,9 @@ struct Humanoid::Impl {
   std::vector<std::unique_ptr<LegDamper>> motors;  // by q index; null where the damping is explicit
 };
 
-namespace {
-// A link's body frame for Bullet: at its CoM, along the eigenvectors of its inertia (a right-
-// handed frame; any one for equal moments), and the principal moments. The model has checked
-// that the inertia is physical (robot_model.cc). Already diagonal: the link's own axes, so
-// that a robot without products of inertia is simulated exactly as it always was.
+// The model has checked that the inertia is physical (robot_model.cc). Already diagonal: the
+// link's own axes, so that a robot without products of inertia is simulated exactly as it
+// always was.
 void principalAxes(const walker::RobotLink& l, Eigen::Isometry3d& body, Eigen::Vector3d& moments) {
   body = Eigen::Isometry3d::Identity();
   body.translation() = l.com;
@@ -217,7 +207,6 @@ void principalAxes(const walker::RobotLink& l, Eigen::Isometry3d& body, Eigen::V
   body.linear() = R;
   moments = es.eigenvalues();
 }
-}  // namespace
 
 Humanoid::Humanoid(const walker::RobotModel& m, const int feet[2], const PhysicsParams& p,
                    const Eigen::Isometry3d& base, const Eigen::VectorXd& q0)

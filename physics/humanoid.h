@@ -19,6 +19,11 @@ class btMultiBodyDynamicsWorld;
 
 namespace physics {
 
+// A link's body frame for Bullet: at its CoM, along the eigenvectors of its inertia (a right-
+// handed frame; any one for equal moments), and the principal moments in that frame. A link
+// without products of inertia keeps its own axes.
+void principalAxes(const walker::RobotLink& l, Eigen::Isometry3d& body, Eigen::Vector3d& moments);
+
 struct ContactPoint {
   Eigen::Vector3d position{0, 0, 0};  // on the ground, world frame [m]
   Eigen::Vector3d force{0, 0, 0};     // on the robot, world frame [N]

@@ -1,6 +1,7 @@
 #include "telemetry/csv_writer.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <stdexcept>
 
@@ -57,16 +58,20 @@ void CsvWriter::close() {
 void CsvWriter::sep() {
   if (field_++) put(",", 1);
 }
+// std::to_chars: the same text as printf's "%.17g" (the standard defines it so), at a few
+// times the speed -- a trace row of a 44-joint robot is hundreds of numbers
 CsvWriter& CsvWriter::num(double v) {
   sep();
   char b[32];
-  put(b, static_cast<size_t>(std::snprintf(b, sizeof b, "%.17g", v)));
+  const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 17);
+  put(b, static_cast<size_t>(r.ptr - b));
   return *this;
 }
 CsvWriter& CsvWriter::integer(long long v) {
   sep();
   char b[32];
-  put(b, static_cast<size_t>(std::snprintf(b, sizeof b, "%lld", v)));
+  const auto r = std::to_chars(b, b + sizeof b, v);
+  put(b, static_cast<size_t>(r.ptr - b));
   return *this;
 }
 CsvWriter& CsvWriter::text(const char* s) {

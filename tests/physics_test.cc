@@ -292,6 +292,43 @@ std::string cadLinkUrdf(bool products) {
   return u + "</robot>";
 }
 
+TEST(Physics, ARotatedBoxsInertiaIsRecoveredAlongItsPrincipalAxes) {
+  // a box's diagonal inertia turned by random rotations (products of inertia, as CAD writes it):
+  // the body frame is a right-handed rotation, the moments are the box's, and the body frame and
+  // moments give back the tensor; two equal moments (a square box) and two within 1e-9 of each
+  // other too, and a diagonal tensor keeps the link's axes
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N(0, 1);
+  for (const Eigen::Vector3d D : {Eigen::Vector3d(0.02, 0.05, 0.06), Eigen::Vector3d(0.03, 0.03, 0.05),
+                                  Eigen::Vector3d(0.04, 0.04 * (1 + 1e-9), 0.07)}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::Matrix3d R = Eigen::Quaterniond(N(rng), N(rng), N(rng), N(rng)).normalized().toRotationMatrix();
+      walker::RobotLink l;
+      l.mass = 1.0;
+      l.com = Eigen::Vector3d(0.01, -0.02, 0.03);
+      l.inertia = R * D.asDiagonal() * R.transpose();
+      Eigen::Isometry3d body;
+      Eigen::Vector3d moments;
+      principalAxes(l, body, moments);
+      const Eigen::Matrix3d B = body.linear();
+      EXPECT_LT((B.transpose() * B - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+      EXPECT_NEAR(B.determinant(), 1.0, 1e-12);
+      EXPECT_LT((body.translation() - l.com).norm(), 1e-15);
+      Eigen::Vector3d sorted = moments;
+      std::sort(sorted.data(), sorted.data() + 3);
+      EXPECT_LT((sorted - D).norm(), 1e-12 * D.norm()) << moments.transpose();
+      EXPECT_LT((B * moments.asDiagonal() * B.transpose() - l.inertia).norm(), 1e-12 * D.norm());
+    }
+  }
+  walker::RobotLink l;
+  l.inertia = Eigen::Vector3d(0.02, 0.05, 0.06).asDiagonal();
+  Eigen::Isometry3d body;
+  Eigen::Vector3d moments;
+  principalAxes(l, body, moments);
+  EXPECT_TRUE(body.linear().isIdentity(0.0));
+  EXPECT_EQ(moments, l.inertia.diagonal());
+}
+
 TEST(Physics, ProductsOfInertiaMoveTheLinksAsTheModelsMassMatrixSays) {
   const walker::RobotModel m = walker::RobotModel::fromUrdfString(cadLinkUrdf(true), "cad.urdf");
   const walker::RobotModel diag = walker::RobotModel::fromUrdfString(cadLinkUrdf(false), "cad.urdf");

@@ -146,6 +146,31 @@ TEST(RobotModel, JacobiansMatchFiniteDifferences) {
   }
 }
 
+TEST(RobotModel, TheComJacobianOfOnePassIsTheMassWeightedMeanOfTheLinksJacobians) {
+  // comJacobian (one pass up the tree) against its definition, sum over links of m_k/M times
+  // the Jacobian of link k's CoM, on random states, the CAD robot (products of inertia, meshes)
+  // and the 44-joint humanoid among them
+  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml",
+                                  kSrc + "/tests/assets/humanoid44.yaml",
+                                  kSrc + "/assets/robots/walksim_cadbot/urdf/walksim_cadbot.yaml"}) {
+    const walksim::RobotDescription r = walksim::loadRobot(path);
+    const RobotModel& m = r.model;
+    RobotData d(m);
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 5; ++trial) {
+      forwardKinematics(m, randomBase(rng), randomQ(m, rng), d);
+      comJacobian(m, d);
+      const Eigen::MatrixXd Jcom = d.Jcom;
+      Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(3, m.nv());
+      for (size_t k = 0; k < m.links().size(); ++k) {
+        frameJacobian(m, d, static_cast<int>(k), m.links()[k].com);
+        sum += m.links()[k].mass / m.mass() * d.J.topRows<3>();
+      }
+      EXPECT_LT((Jcom - sum).cwiseAbs().maxCoeff(), 1e-12) << path;
+    }
+  }
+}
+
 TEST(RobotModel, TheComVelocityOfOnePassIsTheComJacobianTimesTheVelocity) {
   // comVelocity (linear in the links) against Jcom (checked by finite differences above) times
   // (v, w, dq), on random states and twists, the 44-joint humanoid among them

@@ -7,7 +7,9 @@
 
 #include <fstream>
 #include <map>
+#include <regex>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "walker/robot/description_reader.h"
@@ -334,6 +336,82 @@ void walkForwardSidewaysTurning(Simulation& sim, double sideways, double vy, dou
   }
 }
 
+// Our humanoid's URDF with every link's inertia turned (each by its own rotation R, the same
+// body otherwise), written two ways: as CAD exports it, the tensor R D R' with its products in
+// the link frame (products = true), or diagonalised, its principal moments D in an inertial
+// frame turned by R (rpy).
+std::string turnedInertias(const std::string& urdf, bool products) {
+  const std::regex inertial(R"re(<inertial><origin xyz="([^"]*)" rpy="0 0 0"/><mass value="([^"]*)"/><inertia ixx="([^"]*)" ixy="0" ixz="0" iyy="([^"]*)" iyz="0" izz="([^"]*)"/></inertial>)re");
+  std::string out;
+  size_t last = 0;
+  int k = 0;
+  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), inertial); it != std::sregex_iterator(); ++it, ++k) {
+    const std::smatch& mt = *it;
+    const Eigen::Vector3d rpy(0.3 + 0.11 * k, -0.4 + 0.07 * k, 0.9 - 0.13 * k);
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+    const Eigen::Vector3d D(std::stod(mt[3]), std::stod(mt[4]), std::stod(mt[5]));
+    const Eigen::Matrix3d I = products ? Eigen::Matrix3d(R * D.asDiagonal() * R.transpose()) : Eigen::Matrix3d(D.asDiagonal());
+    const Eigen::Vector3d frame = products ? Eigen::Vector3d::Zero() : rpy;
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "<inertial><origin xyz=\"%s\" rpy=\"%.17g %.17g %.17g\"/><mass value=\"%s\"/><inertia ixx=\"%.17g\" "
+                  "ixy=\"%.17g\" ixz=\"%.17g\" iyy=\"%.17g\" iyz=\"%.17g\" izz=\"%.17g\"/></inertial>",
+                  mt[1].str().c_str(), frame.x(), frame.y(), frame.z(), mt[2].str().c_str(), I(0, 0), I(0, 1), I(0, 2),
+                  I(1, 1), I(1, 2), I(2, 2));
+    out += urdf.substr(last, static_cast<size_t>(mt.position(0)) - last) + b;
+    last = static_cast<size_t>(mt.position(0) + mt.length(0));
+  }
+  EXPECT_GT(k, 10);  // every link of ours
+  return out + urdf.substr(last);
+}
+
+TEST(Robots, ProductsOfInertiaWalkTheSameAsTheDiagonalisedUrdf) {
+  // ours with its links' inertias turned (turnedInertias), once with products of inertia and
+  // once diagonalised: the model reads the same tensors from both (with products, in the link
+  // frame), and in physics (each body along its principal axes) the walk forward, sideways and
+  // turning is the same: every landing and the CoM at the end within 2 mm (measured: 0.95 and
+  // 0.55 mm, the two tensors' 1e-16 differences grown by the contacts over 8 s; the walking
+  // acceptance allows 2 cm)
+  const std::string src = std::string(WALKSIM_SOURCE_DIR) + "/assets/robots/";
+  std::vector<Eigen::Vector3d> landings[2];
+  Eigen::Vector3d com[2];
+  std::vector<Eigen::Matrix3d> inertia[2];
+  for (int w = 0; w < 2; ++w) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("walksim_turned_inertias_" + std::to_string(w));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "walksim_humanoid.urdf") << turnedInertias(walksim_test::slurp(src + "walksim_humanoid.urdf"), w == 0);
+    std::filesystem::copy_file(src + "walksim_humanoid.yaml", dir / "walksim_humanoid.yaml",
+                               std::filesystem::copy_options::overwrite_existing);
+    const RobotDescription r = loadRobot((dir / "walksim_humanoid.yaml").string());
+    std::filesystem::remove_all(dir);
+    for (const walker::RobotLink& l : r.model.links()) inertia[w].push_back(l.inertia);
+    const walker::WalkerParams p = paramsFor(&r);
+    Simulation sim(&r, p);
+    int n = 0;
+    walkForwardSidewaysTurning(sim, 4.0, 0.1, 6.0, 8.0, n);
+    if (HasFatalFailure()) return;
+    landings[w] = sim.landings();
+    com[w] = sim.measured().com;
+  }
+  for (size_t k = 0; k < inertia[0].size(); ++k) {
+    const Eigen::Matrix3d& I = inertia[0][k];
+    const Eigen::Matrix3d off = I - Eigen::Matrix3d(I.diagonal().asDiagonal());
+    const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+    if (moments.maxCoeff() - moments.minCoeff() > 0.01 * moments.maxCoeff())  // (a cube turned is a cube)
+      EXPECT_GT(off.cwiseAbs().maxCoeff(), 0.001 * I.diagonal().maxCoeff()) << k;  // products
+    EXPECT_LT((I - inertia[1][k]).norm(), 1e-12 * I.norm()) << k;
+  }
+  ASSERT_EQ(landings[0].size(), landings[1].size());
+  ASSERT_GE(landings[0].size(), 8u);
+  double worst = 0;
+  for (size_t k = 0; k < landings[0].size(); ++k) worst = std::max(worst, (landings[0][k] - landings[1][k]).head<2>().norm());
+  EXPECT_LT(worst, 2e-3);
+  EXPECT_LT((com[0] - com[1]).norm(), 2e-3);
+  testing::Test::RecordProperty("worst_landing_difference_m", std::to_string(worst));
+}
+
 TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDamping) {
   // The 0.6 m robot (assets/robots/walksim_small.*), its legs' damping hard while walking (the
   // default) and soft (`servo: {walking_damping: soft}`). Forward at 0.2 m/s for 8 s,
@@ -355,7 +433,7 @@ TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDampi
 TEST(Simulation, OurHumanoidWithFortyFourJointsWalksForwardSidewaysAndTurning) {
   // tests/assets/humanoid44 (scripts/make_robot.py --many-joints): ours with a two-joint waist
   // and neck, two-joint wrists and three three-joint fingers a hand, every finger at its lower
-  // limit (its joint-limit rows made every step). Forward 6 s, sideways 3 s, turning 3 s: no
+  // limit. Forward 6 s, sideways 3 s, turning 3 s: no
   // fall, every landing within 2 cm of its plan, no QP failure
   const RobotDescription r = loadRobot(std::string(WALKSIM_SOURCE_DIR) + "/tests/assets/humanoid44.yaml");
   ASSERT_EQ(r.model.nq(), 44);

@@ -244,7 +244,9 @@ RobotData::RobotData(const RobotModel& m)
       Jcom(3, m.nv()),
       J(6, m.nv()),
       v(m.links().size(), Eigen::Vector3d::Zero()),
-      w(m.links().size(), Eigen::Vector3d::Zero()) {}
+      w(m.links().size(), Eigen::Vector3d::Zero()),
+      sub_mass(m.links().size(), 0.0),
+      sub_moment(m.links().size(), Eigen::Vector3d::Zero()) {}
 
 void forwardKinematics(const RobotModel& m, const Eigen::Isometry3d& base, const Eigen::VectorXd& q, RobotData& d) {
   d.pose[0] = base;
@@ -293,12 +295,28 @@ void frameJacobian(const RobotModel& m, RobotData& d, int link, const Eigen::Vec
 }
 
 void comJacobian(const RobotModel& m, RobotData& d) {
+  const auto& links = m.links();
+  for (size_t k = 0; k < links.size(); ++k) {
+    d.sub_mass[k] = links[k].mass;
+    d.sub_moment[k] = links[k].mass * (d.pose[k] * links[k].com);
+  }
+  for (size_t k = links.size() - 1; k > 0; --k) {  // children come after their parents (forwardKinematics)
+    const int p = m.joints()[links[k].parent_joint].parent;
+    d.sub_mass[p] += d.sub_mass[k];
+    d.sub_moment[p] += d.sub_moment[k];
+  }
+  const double M = m.mass();
+  const Eigen::Vector3d r = d.sub_moment[0] / M - d.pose[0].translation();  // the CoM from the base
   d.Jcom.setZero();
-  for (size_t k = 0; k < m.links().size(); ++k) {
-    const double w = m.links()[k].mass / m.mass();
-    if (w == 0.0) continue;
-    frameJacobian(m, d, static_cast<int>(k), m.links()[k].com);
-    d.Jcom += w * d.J.topRows<3>();
+  d.Jcom.leftCols<3>().setIdentity();
+  d.Jcom.block<3, 3>(0, 3) << 0, r.z(), -r.y(), -r.z(), 0, r.x(), r.y(), -r.x(), 0;  // v = w x r: -[r]x
+  for (size_t ji = 0; ji < m.joints().size(); ++ji) {
+    const RobotJoint& j = m.joints()[ji];
+    if (j.q < 0) continue;
+    const Eigen::Vector3d& a = d.axis[ji];
+    const double ms = d.sub_mass[j.child];
+    if (j.type == RobotJoint::Type::Prismatic) d.Jcom.col(6 + j.q) = a * (ms / M);
+    else d.Jcom.col(6 + j.q) = a.cross(d.sub_moment[j.child] - ms * d.pose[j.child].translation()) / M;
   }
 }
 

@@ -95,6 +95,8 @@ struct RobotData {
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;
   std::vector<Eigen::Vector3d> v, w;  // each link frame origin's linear and angular velocity (comVelocity)
+  std::vector<double> sub_mass;                // the mass of each link's subtree (comJacobian)
+  std::vector<Eigen::Vector3d> sub_moment;     // its first moment, sum of m p over the subtree, world frame
 };
 
 // World poses of every link for base pose `base` and joint positions q.
@@ -103,7 +105,8 @@ void forwardKinematics(const RobotModel& m, const Eigen::Isometry3d& base, const
 const Eigen::Vector3d& centerOfMass(const RobotModel& m, RobotData& d);
 // d.J: [linear; angular] world-frame Jacobian of the point `p_local` of `link` (after FK).
 void frameJacobian(const RobotModel& m, RobotData& d, int link, const Eigen::Vector3d& p_local);
-// d.Jcom: the CoM Jacobian (after FK and centerOfMass).
+// d.Jcom: the CoM Jacobian (after FK), the mass-weighted mean of the links' CoM Jacobians, by
+// one pass up the tree: a joint moves the CoM as it moves its subtree's mass centre.
 void comJacobian(const RobotModel& m, RobotData& d);
 // The CoM's velocity for the base's twist (its frame origin's linear velocity and its angular
 // velocity, world frame) and joint rates dq, after FK: d.Jcom times (v, w, dq), by one pass
