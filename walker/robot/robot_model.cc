@@ -224,6 +224,9 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
   for (size_t k = 0; k < m.joints_.size(); ++k)
     if (m.joints_[k].q >= 0) m.qjoint_[m.joints_[k].q] = static_cast<int>(k);
   if (!(m.mass_ > 0)) throw RobotModelError(src, 0, "the robot has no mass (no link has an <inertial>)");
+  m.subtree_mass_.resize(m.links_.size());
+  for (size_t k = 0; k < m.links_.size(); ++k) m.subtree_mass_[k] = m.links_[k].mass;
+  for (size_t k = m.links_.size() - 1; k > 0; --k) m.subtree_mass_[m.parentLink(static_cast<int>(k))] += m.subtree_mass_[k];
   return m;
 }
 
@@ -245,7 +248,6 @@ RobotData::RobotData(const RobotModel& m)
       J(6, m.nv()),
       v(m.links().size(), Eigen::Vector3d::Zero()),
       w(m.links().size(), Eigen::Vector3d::Zero()),
-      sub_mass(m.links().size(), 0.0),
       sub_moment(m.links().size(), Eigen::Vector3d::Zero()) {}
 
 void forwardKinematics(const RobotModel& m, const Eigen::Isometry3d& base, const Eigen::VectorXd& q, RobotData& d) {
@@ -270,13 +272,21 @@ const Eigen::Vector3d& centerOfMass(const RobotModel& m, RobotData& d) {
   return d.com;
 }
 
+namespace {
+// -[r]x: the base's angular columns of a point's Jacobian, r from the base (v = v_base + w x r)
+Eigen::Matrix3d minusCross(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d S;
+  S << 0, r.z(), -r.y(), -r.z(), 0, r.x(), r.y(), -r.x(), 0;
+  return S;
+}
+}  // namespace
+
 void frameJacobian(const RobotModel& m, RobotData& d, int link, const Eigen::Vector3d& p_local) {
   d.J.setZero();
   const Eigen::Vector3d p = d.pose[link] * p_local;
   const Eigen::Vector3d r = p - d.pose[0].translation();
   d.J.block<3, 3>(0, 0).setIdentity();
-  // v = v_base + w x r  ->  the base angular columns are -[r]x
-  d.J.block<3, 3>(0, 3) << 0, r.z(), -r.y(), -r.z(), 0, r.x(), r.y(), -r.x(), 0;
+  d.J.block<3, 3>(0, 3) = minusCross(r);
   d.J.block<3, 3>(3, 3).setIdentity();
   for (int l = link; m.links()[l].parent_joint >= 0;) {
     const int ji = m.links()[l].parent_joint;
@@ -296,25 +306,18 @@ void frameJacobian(const RobotModel& m, RobotData& d, int link, const Eigen::Vec
 
 void comJacobian(const RobotModel& m, RobotData& d) {
   const auto& links = m.links();
-  for (size_t k = 0; k < links.size(); ++k) {
-    d.sub_mass[k] = links[k].mass;
-    d.sub_moment[k] = links[k].mass * (d.pose[k] * links[k].com);
-  }
-  for (size_t k = links.size() - 1; k > 0; --k) {  // children come after their parents (forwardKinematics)
-    const int p = m.joints()[links[k].parent_joint].parent;
-    d.sub_mass[p] += d.sub_mass[k];
-    d.sub_moment[p] += d.sub_moment[k];
-  }
+  for (size_t k = 0; k < links.size(); ++k) d.sub_moment[k] = links[k].mass * (d.pose[k] * links[k].com);
+  for (size_t k = links.size() - 1; k > 0; --k)  // children come after their parents (forwardKinematics)
+    d.sub_moment[m.parentLink(static_cast<int>(k))] += d.sub_moment[k];
   const double M = m.mass();
-  const Eigen::Vector3d r = d.sub_moment[0] / M - d.pose[0].translation();  // the CoM from the base
   d.Jcom.setZero();
   d.Jcom.leftCols<3>().setIdentity();
-  d.Jcom.block<3, 3>(0, 3) << 0, r.z(), -r.y(), -r.z(), 0, r.x(), r.y(), -r.x(), 0;  // v = w x r: -[r]x
+  d.Jcom.block<3, 3>(0, 3) = minusCross(d.sub_moment[0] / M - d.pose[0].translation());  // the CoM from the base
   for (size_t ji = 0; ji < m.joints().size(); ++ji) {
     const RobotJoint& j = m.joints()[ji];
     if (j.q < 0) continue;
     const Eigen::Vector3d& a = d.axis[ji];
-    const double ms = d.sub_mass[j.child];
+    const double ms = m.subtreeMass(j.child);
     if (j.type == RobotJoint::Type::Prismatic) d.Jcom.col(6 + j.q) = a * (ms / M);
     else d.Jcom.col(6 + j.q) = a.cross(d.sub_moment[j.child] - ms * d.pose[j.child].translation()) / M;
   }

@@ -68,6 +68,8 @@ class RobotModel {
   int nq() const { return nq_; }
   int nv() const { return 6 + nq_; }
   double mass() const { return mass_; }
+  // The mass of a link and of everything that hangs from it.
+  double subtreeMass(int link) const { return subtree_mass_[link]; }
   int linkIndex(const std::string& name) const;   // -1 if absent
   int jointIndex(const std::string& name) const;  // -1 if absent
   // The actuated joint of q entry k.
@@ -85,6 +87,7 @@ class RobotModel {
   std::vector<int> qjoint_;
   int nq_ = 0;
   double mass_ = 0;
+  std::vector<double> subtree_mass_;
 };
 
 struct RobotData {
@@ -95,8 +98,7 @@ struct RobotData {
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;
   std::vector<Eigen::Vector3d> v, w;  // each link frame origin's linear and angular velocity (comVelocity)
-  std::vector<double> sub_mass;                // the mass of each link's subtree (comJacobian)
-  std::vector<Eigen::Vector3d> sub_moment;     // its first moment, sum of m p over the subtree, world frame
+  std::vector<Eigen::Vector3d> sub_moment;  // each link's subtree's first moment, sum of m p, world frame (comJacobian)
 };
 
 // World poses of every link for base pose `base` and joint positions q.
