@@ -64,6 +64,10 @@ struct Trace {
 struct Acceptance {
   double worst_landing = 0, worst_landing_yaw = 0;  // [m], [rad]
   double cop_inside = 1.0;                          // fraction of single-support ticks
+  // the same over the single-support ticks where the stance sole alone carries a load (not a
+  // swing sole still unloading or already touching down), within Bullet's contact scatter
+  double cop_inside_alone = 1.0;
+  int alone_ticks = 0;
   double cop_outside = 0;                           // farthest the CoP went out of the stance sole [m]
   double cop_outside_support = 0;  // farthest it went out of the soles in contact, every tick [m]
   double worst_ik_residual = 0;
@@ -104,6 +108,10 @@ inline AcceptanceTick acceptanceTick(const walksim::FrameState& f) {
 // files and for a run watched in-process.
 class AcceptanceMeter {
  public:
+  // How far Bullet's contact points lie off a sole's nominal rectangle: it finds a flat box's
+  // points on a plane by tilting the box slightly (btConvexPlaneCollisionAlgorithm's
+  // perturbation), so a CoP on the sole's edge is measured up to this beyond it
+  static inline const double kContactScatter = getenv("SCATTER") ? atof(getenv("SCATTER")) : 1.5e-3;
   AcceptanceMeter(double foot_length, double foot_width) : half_l_(foot_length / 2), half_w_(foot_width / 2) {}
 
   // a landing, the measured sole less its plan
@@ -141,18 +149,23 @@ class AcceptanceMeter {
     a_.cop_outside = std::max(a_.cop_outside, std::hypot(std::max(std::abs(p.x()) - half_l_, 0.0),
                                                          std::max(std::abs(p.y()) - half_w_, 0.0)));
     ++a_.single_ticks;
+    if (t.fz[t.phase == walker::Phase::Left ? 1 : 0] < 1.0) {
+      inside_alone_ += std::abs(p.x()) <= half_l_ + kContactScatter && std::abs(p.y()) <= half_w_ + kContactScatter;
+      ++a_.alone_ticks;
+    }
   }
 
   Acceptance result() const {
     Acceptance a = a_;
     if (a.single_ticks > 0) a.cop_inside = static_cast<double>(inside_) / a.single_ticks;
+    if (a.alone_ticks > 0) a.cop_inside_alone = static_cast<double>(inside_alone_) / a.alone_ticks;
     return a;
   }
 
  private:
   double half_l_, half_w_;
   Acceptance a_;
-  int inside_ = 0, in_air_ = 0;
+  int inside_ = 0, inside_alone_ = 0, in_air_ = 0;
 };
 
 // The acceptance of a finished run, from its files (its trace at 1 kHz for every tick).

@@ -50,8 +50,8 @@ void decimateTo10Hz(const fs::path& from, const fs::path& to) {
 // In physics, the same run is also the walking acceptance: the whole of the session at 1 kHz,
 // walker -> IK -> Bullet with the DCM stabiliser and the foot feedback: no fall; every landed
 // foot within 2 cm and 3 degrees of its planned landing; the measured CoP inside the stance
-// sole on at least 95% of the single-support ticks and never more than 1 cm outside it; the
-// Fig. 3 run at its reference speed and ending standing still in double support, the feet side
+// sole on at least 95% of the single-support ticks, on 99.9% of those where it alone is loaded,
+// and never more than 1 cm outside it; the Fig. 3 run at its reference speed and ending standing still in double support, the feet side
 // by side. (One run for both: the trace at 1 kHz, its 10 Hz rows against the golden.)
 void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   const auto j = nlohmann::json::parse(slurp(out / "run.json"));
@@ -61,6 +61,9 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   EXPECT_LT(a.worst_landing, 0.02) << name;
   EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
   EXPECT_GE(a.cop_inside, 0.95) << name << " (" << a.single_ticks << " single-support ticks)";
+  // where the stance sole alone carries a load, within Bullet's contact scatter (acceptance.h)
+  EXPECT_GE(a.cop_inside_alone, 0.999) << name << " (" << a.alone_ticks << " single-support ticks on one sole)";
+  testing::Test::RecordProperty("cop_inside_alone_" + name, std::to_string(a.cop_inside_alone));
   EXPECT_LE(a.cop_outside, 0.01) << name;
   // the state estimator, from the robot's IMU, encoders and contact forces, on the truth
   // (measured: 7-8 mm and 2-3 cm/s at worst, on the 20 and 40 s tours)

@@ -207,8 +207,9 @@ class AcceptanceSink : public Sink {
 
 // Every shipped session in physics for a robot given by its description alone (neither servo:
 // nor contact:): no fall, the whole session, landings within 2 cm of their plan, the measured CoP
-// inside the stance sole on 98% of the single-support ticks, and never more than 1 cm outside
-// the soles that carry a load. Returns each session's run.json robot and params.
+// inside the stance sole on 98% of the single-support ticks and on 99% of those where that sole
+// alone is loaded, and never more than 1 cm outside the soles that carry a load. Returns each
+// session's run.json robot and params.
 // described: the description may tune the servo and contacts (else it must not).
 std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string& robot, bool described = false) {
   const std::string yaml = walksim_test::slurp(robot);
@@ -240,6 +241,7 @@ std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string&
     }
     EXPECT_LT(a.worst_landing, 0.02) << name;
     EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
+    EXPECT_GE(a.cop_inside_alone, 0.99) << name << " (" << a.alone_ticks << " single-support ticks on one sole)";
     EXPECT_LT(a.cop_outside_support, 0.01) << name;
     // ticks of contact chatter at a landing, not a hop (tens of milliseconds in the air); the
     // most, measured: the small robot's Fig. 5, 33 ticks over 14 landings, 11 in a row once
