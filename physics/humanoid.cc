@@ -43,15 +43,57 @@ Eigen::Isometry3d eigT(const btTransform& t) {
   return T;
 }
 
-// The implicit damping of a leg joint: a velocity motor whose row removes the fraction
-// `motor_damping` of the joint's velocity error each step. Hard, the rows of all the leg
-// joints are met exactly together with the contacts; that settles the load transfer at a
-// lift-off, but with both feet down the two legs close a chain through the ground, the rows
-// are redundant, and the solver trades impulses between them (the measured CoP jumps by
-// centimetres from one step to the next). Soft, each row becomes a damper with the same rate
-// on its own (impulse = the row's effective mass x kappa x the velocity error) whose
-// regularised rows have one solution: a row of effective inverse mass d gets compliance
-// r = d (1 - kappa) / kappa, i.e. 1/(d + r) = kappa / d and cfm (1 - kappa).
+// A constraint row on one link of the robot alone (the ground, or nothing, on the other side):
+// its Jacobian `jac` (the robot's dofs, base first), the robot's response to a unit impulse on
+// it (one articulated-body pass), and the impulse that brings J v to `target` within
+// [lower, upper], as Bullet's rows are set up (3.24's btMultiBodyConstraint::fillMultiBodyConstraint
+// without a side B, a position error or a compliance).
+btMultiBodySolverConstraint& oneSidedRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                                         btMultiBody* mb, int link, const btScalar* jac, double target,
+                                         double lower, double upper, btMultiBodyConstraint* org) {
+  const int n = mb->getNumDofs() + 6;
+  btMultiBodySolverConstraint& c = rows.expandNonInitializing();
+  c.m_multiBodyA = mb;
+  c.m_multiBodyB = nullptr;
+  c.m_solverBodyIdA = c.m_solverBodyIdB = -1;
+  c.m_linkA = link;
+  c.m_linkB = -1;
+  if (mb->getCompanionId() < 0) {
+    mb->setCompanionId(data.m_deltaVelocities.size());
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
+  }
+  c.m_deltaVelAindex = mb->getCompanionId();
+  c.m_deltaVelBindex = -1;
+  c.m_jacAindex = data.m_jacobians.size();
+  c.m_jacBindex = -1;
+  data.m_jacobians.resize(c.m_jacAindex + n);
+  data.m_deltaVelocitiesUnitImpulse.resize(c.m_jacAindex + n);
+  for (int i = 0; i < n; ++i) data.m_jacobians[c.m_jacAindex + i] = jac[i];
+  mb->calcAccelerationDeltasMultiDof(&data.m_jacobians[c.m_jacAindex], &data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex],
+                                     data.scratch_r, data.scratch_v);
+  double d = 0, rel_vel = 0;
+  for (int i = 0; i < n; ++i) {
+    d += data.m_jacobians[c.m_jacAindex + i] * data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex + i];
+    rel_vel += mb->getVelocityVector()[i] * data.m_jacobians[c.m_jacAindex + i];
+  }
+  c.m_jacDiagABInv = d > SIMD_EPSILON ? 1.0 / d : 0.0;
+  c.m_friction = 0;
+  c.m_appliedImpulse = 0;
+  c.m_appliedPushImpulse = 0;
+  c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
+  c.m_rhsPenetration = 0;
+  c.m_cfm = 0;
+  c.m_lowerLimit = lower;
+  c.m_upperLimit = upper;
+  c.m_orgConstraint = org;
+  c.m_orgDofIndex = 0;
+  c.m_contactNormal1.setZero();
+  c.m_contactNormal2.setZero();
+  c.m_relpos1CrossNormal.setZero();
+  c.m_relpos2CrossNormal.setZero();
+  return c;
+}
+
 // A joint's limits (Bullet's unilateral rows), made only while the joint is near one of them.
 // Bullet makes both rows every step, each with two articulated-body passes to find its response
 // (4 per joint, over every link: with 44 joints, 29% of the physics step); far from its limits
@@ -70,6 +112,15 @@ class JointLimit : public btMultiBodyJointLimitConstraint {
   }
 };
 
+// The implicit damping of a leg joint: a velocity motor whose row removes the fraction
+// `motor_damping` of the joint's velocity error each step. Hard, the rows of all the leg
+// joints are met exactly together with the contacts; that settles the load transfer at a
+// lift-off, but with both feet down the two legs close a chain through the ground, the rows
+// are redundant, and the solver trades impulses between them (the measured CoP jumps by
+// centimetres from one step to the next). Soft, each row becomes a damper with the same rate
+// on its own (impulse = the row's effective mass x kappa x the velocity error) whose
+// regularised rows have one solution: a row of effective inverse mass d gets compliance
+// r = d (1 - kappa) / kappa, i.e. 1/(d + r) = kappa / d and cfm (1 - kappa).
 class LegDamper : public btMultiBodyJointMotor {
  public:
   LegDamper(btMultiBody* mb, int link, double kappa, double max_impulse)
@@ -92,53 +143,12 @@ class LegDamper : public btMultiBodyJointMotor {
                             const btContactSolverInfo& info) override {
     if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
     if (m_numDofsFinalized != m_jacSizeBoth || m_maxAppliedImpulse == 0) return;
-    btMultiBody* mb = m_bodyA;
-    const int n = mb->getNumDofs() + 6;
-    const double q = mb->getJointPosMultiDof(m_linkA)[0], v = mb->getJointVelMultiDof(m_linkA)[0];
+    const double q = m_bodyA->getJointPosMultiDof(m_linkA)[0], v = m_bodyA->getJointVelMultiDof(m_linkA)[0];
     const double target = std::clamp(
         m_kp * (m_erp * (m_desiredPosition - q) / info.m_timeStep) + v + m_kd * (m_desiredVelocity - v), -m_rhsClamp,
         m_rhsClamp);
-    btMultiBodySolverConstraint& c = rows.expandNonInitializing();
-    c.m_multiBodyA = mb;
-    c.m_multiBodyB = nullptr;
-    c.m_solverBodyIdA = c.m_solverBodyIdB = -1;
-    c.m_linkA = m_linkA;
-    c.m_linkB = -1;
-    if (mb->getCompanionId() < 0) {
-      mb->setCompanionId(data.m_deltaVelocities.size());
-      data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
-    }
-    c.m_deltaVelAindex = mb->getCompanionId();
-    c.m_deltaVelBindex = -1;
-    // the joint's Jacobian and the robot's response to a unit impulse on it
-    c.m_jacAindex = data.m_jacobians.size();
-    c.m_jacBindex = -1;
-    data.m_jacobians.resize(c.m_jacAindex + n);
-    data.m_deltaVelocitiesUnitImpulse.resize(c.m_jacAindex + n);
-    const btScalar* ja = jacobianA(0);
-    for (int i = 0; i < n; ++i) data.m_jacobians[c.m_jacAindex + i] = ja[i];
-    mb->calcAccelerationDeltasMultiDof(&data.m_jacobians[c.m_jacAindex], &data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex],
-                                       data.scratch_r, data.scratch_v);
-    double d = 0, rel_vel = 0;
-    for (int i = 0; i < n; ++i) {
-      d += data.m_jacobians[c.m_jacAindex + i] * data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex + i];
-      rel_vel += mb->getVelocityVector()[i] * data.m_jacobians[c.m_jacAindex + i];
-    }
-    c.m_jacDiagABInv = d > SIMD_EPSILON ? 1.0 / d : 0.0;
-    c.m_friction = 0;
-    c.m_appliedImpulse = 0;
-    c.m_appliedPushImpulse = 0;
-    c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
-    c.m_rhsPenetration = 0;
-    c.m_cfm = 0;
-    c.m_lowerLimit = -m_maxAppliedImpulse;
-    c.m_upperLimit = m_maxAppliedImpulse;
-    c.m_orgConstraint = this;
-    c.m_orgDofIndex = 0;
-    c.m_contactNormal1.setZero();
-    c.m_contactNormal2.setZero();
-    c.m_relpos1CrossNormal.setZero();
-    c.m_relpos2CrossNormal.setZero();
+    btMultiBodySolverConstraint& c =
+        oneSidedRow(rows, data, m_bodyA, m_linkA, jacobianA(0), target, -m_maxAppliedImpulse, m_maxAppliedImpulse, this);
     if (soft_ && c.m_jacDiagABInv > 0) {
       c.m_jacDiagABInv *= kappa_;
       c.m_rhs *= kappa_;
@@ -149,6 +159,103 @@ class LegDamper : public btMultiBodyJointMotor {
  private:
   double kappa_;
   bool soft_ = false;
+};
+
+// A sole's friction against spinning about the ground's normal: one row on the foot's angular
+// velocity about z, bounded by spinning_friction times the sole's normal impulse (SoleSolver keeps
+// the bound on the normal rows as they are solved). Bullet makes a torsional row per contact point
+// instead (4 on a flat sole), each bounded by its own point's normal impulse; all four have the
+// same Jacobian (the foot's rotation about the normal), so together they are this one row bounded
+// by their sum. Each row costs a pass over every link to set up, and a dot product and an update
+// over every dof in each solver iteration: with 44 joints the per-point rows were 14% of the step.
+constexpr int kSoleSpinType = MAX_MULTIBODY_CONSTRAINT_TYPE + 1;
+
+class SoleSpin : public btMultiBodyConstraint {
+ public:
+  SoleSpin(btMultiBody* mb, int link, double spinning_friction, btDispatcher* dispatcher)
+      : btMultiBodyConstraint(mb, mb, link, link, 1, false, kSoleSpinType),
+        mu_(spinning_friction),
+        dispatcher_(dispatcher) {}
+  void finalizeMultiDof() override {
+    allocateJacobiansMultiDof();
+    m_numDofsFinalized = m_jacSizeBoth;
+  }
+  int getIslandIdA() const override {
+    const btMultiBodyLinkCollider* c = m_bodyA->getLink(m_linkA).m_collider;
+    return c ? c->getIslandTag() : -1;
+  }
+  int getIslandIdB() const override { return getIslandIdA(); }
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo&) override {
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    active_ = touching();
+    if (!active_) return;
+    const int n = m_bodyA->getNumDofs() + 6;
+    jac_.resize(n);
+    m_bodyA->fillConstraintJacobianMultiDof(m_linkA, btVector3(0, 0, 0), btVector3(0, 0, 1), btVector3(0, 0, 0),
+                                            jac_.data(), data.scratch_r, data.scratch_v, data.scratch_m);
+    // no torque until the solver has the sole's normal impulses (SoleSolver)
+    oneSidedRow(rows, data, m_bodyA, m_linkA, jac_.data(), 0.0, 0.0, 0.0, this).m_friction = mu_;
+  }
+  void debugDraw(btIDebugDraw*) override {}
+  // the impulse the last step's row took (Bullet writes it back), 0 if it had none
+  double impulse() { return active_ ? getAppliedImpulse(0) : 0.0; }
+
+ private:
+  // the sole has contact points this step
+  bool touching() const {
+    const btCollisionObject* sole = m_bodyA->getLink(m_linkA).m_collider;
+    for (int i = 0; i < dispatcher_->getNumManifolds(); ++i) {
+      const btPersistentManifold* m = dispatcher_->getManifoldByIndexInternal(i);
+      if ((m->getBody0() == sole || m->getBody1() == sole) && m->getNumContacts() > 0) return true;
+    }
+    return false;
+  }
+  double mu_;
+  bool active_ = false;
+  btDispatcher* dispatcher_;
+  std::vector<btScalar> jac_;
+};
+
+// Bullet's multibody solver, with the soles' spinning rows (SoleSpin) bounded by spinning_friction
+// times the sum of their sole's normal contact impulses as they are solved, as Bullet bounds each
+// point's torsional row by that point's. Bullet solves the non-contact rows first in an
+// iteration, then the contacts and their friction, and its torsional rows last: a spinning row
+// solved only first leaves the lateral friction's last updates spinning the sole (our soles slid
+// 0.11 rad in yaw over the 40 s tour, 4x as much as with the rows solved last), so each is solved
+// again at the end of every iteration.
+class SoleSolver : public btMultiBodyConstraintSolver {
+ public:
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                                int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                                const btContactSolverInfo& info, btIDebugDraw* draw) override {
+    boundSpins();
+    const btScalar r = btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds,
+                                                                         numManifolds, constraints, numConstraints, info, draw);
+    boundSpins();
+    for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
+      btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
+      if (c.m_orgConstraint->getConstraintType() == kSoleSpinType) resolveSingleConstraintRowGeneric(c);
+    }
+    return r;
+  }
+
+ private:
+  void boundSpins() {
+    for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
+      btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
+      if (c.m_orgConstraint->getConstraintType() != kSoleSpinType) continue;
+      double normal = 0;
+      for (int k = 0; k < m_multiBodyNormalContactConstraints.size(); ++k) {
+        const btMultiBodySolverConstraint& n = m_multiBodyNormalContactConstraints[k];
+        if ((n.m_multiBodyA == c.m_multiBodyA && n.m_linkA == c.m_linkA) ||
+            (n.m_multiBodyB == c.m_multiBodyA && n.m_linkB == c.m_linkA))
+          normal += n.m_appliedImpulse;
+      }
+      c.m_upperLimit = c.m_friction * std::max(normal, 0.0);  // m_friction: the row's spinning_friction
+      c.m_lowerLimit = -c.m_upperLimit;
+    }
+  }
 };
 
 // The largest rate dt M^-1 Kd (or dt^2 M^-1 Kp) the explicit servo off the legs may have: half of
@@ -178,7 +285,7 @@ struct Humanoid::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  SoleSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   btStaticPlaneShape plane{btVector3(0, 0, 1), 0};
   std::unique_ptr<btRigidBody> ground;
@@ -187,6 +294,7 @@ struct Humanoid::Impl {
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<JointLimit>> limits;
   std::vector<std::unique_ptr<LegDamper>> motors;  // by q index; null where the damping is explicit
+  std::unique_ptr<SoleSpin> spin[2];                // per foot; null without spinning friction
 };
 
 // The model has checked that the inertia is physical (robot_model.cc). Already diagonal: the
@@ -318,7 +426,7 @@ void Humanoid::addColliders() {
     col->setCollisionShape(compound.get());
     col->setFriction(p.friction);
     col->setRollingFriction(0.0);
-    col->setSpinningFriction(p.spinning_friction);
+    col->setSpinningFriction(0.0);  // the soles' is SoleSpin's (see addGround)
     if (p.contact_stiffness > 0) col->setContactStiffnessAndDamping(p.contact_stiffness, p.contact_damping);
     W.shapes.push_back(std::move(compound));
     W.world.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
@@ -336,8 +444,16 @@ void Humanoid::addGround() {
   btRigidBody::btRigidBodyConstructionInfo gi(0.0, nullptr, &W.plane);
   W.ground = std::make_unique<btRigidBody>(gi);
   W.ground->setFriction(p.friction);
-  W.ground->setSpinningFriction(p.spinning_friction > 0 ? 1.0 : 0.0);  // combined: the product
+  // No torsional rows of Bullet's: 3.24 combines a pair's spinning friction as
+  // spin_a mu_b + spin_b mu_a, not as a product, so the ground's 1 (for a product) made the soles'
+  // 0.01 m a 1.01 m per contact point, and each point a row. The soles' is one row each (SoleSpin).
+  W.ground->setSpinningFriction(0.0);
   W.world.addRigidBody(W.ground.get(), btBroadphaseProxy::StaticFilter, btBroadphaseProxy::AllFilter);
+  if (p.spinning_friction > 0)
+    for (int f = 0; f < 2; ++f) {
+      W.spin[f] = std::make_unique<SoleSpin>(mb_, feet_link_[f] - 1, p.spinning_friction, &W.dispatcher);
+      W.world.addMultiBodyConstraint(W.spin[f].get());
+    }
 }
 
 // The robot at rest at `base` and `q0`, the servo holding it there; which joints are the legs'.
@@ -439,6 +555,8 @@ Humanoid::~Humanoid() {
   for (auto& l : W.limits) W.world.removeMultiBodyConstraint(l.get());
   for (auto& mo : W.motors)
     if (mo) W.world.removeMultiBodyConstraint(mo.get());
+  for (auto& sp : W.spin)
+    if (sp) W.world.removeMultiBodyConstraint(sp.get());
   for (auto& c : W.colliders) W.world.removeCollisionObject(c.get());
   W.world.removeRigidBody(W.ground.get());
   W.world.removeMultiBody(mb_);
@@ -531,8 +649,10 @@ void Humanoid::readState() {
       ++feet_[f].points;
     }
   }
-  for (int f = 0; f < 2; ++f)
+  for (int f = 0; f < 2; ++f) {
     if (feet_[f].force.z() > 1e-9) feet_[f].cop = (moment[f] / feet_[f].force.z()).head<2>();
+    if (W.spin[f]) feet_[f].spin_torque = W.spin[f]->impulse() / p_.dt;
+  }
   walker::forwardKinematics(m_, base_, q_, data_);
   com_ = walker::centerOfMass(m_, data_);
 }

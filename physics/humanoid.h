@@ -34,6 +34,7 @@ struct FootSensor {
   Eigen::Vector3d force{0, 0, 0};  // total contact force on the sole, world frame [N]
   Eigen::Vector2d cop{0, 0};       // centre of pressure on the ground (valid when force.z() > 0)
   int points = 0;                  // contact points carrying force (the first kMaxPoints are kept)
+  double spin_torque = 0;          // the ground's torque on the sole about z from its spinning friction [N m]
   ContactPoint point[kMaxPoints];
 };
 

@@ -154,8 +154,10 @@ for side, s in (("l", 1), ("r", -1)):
             for n in range(3):
                 name = f"{side}_finger{k + 1}_{n + 1}"
                 link(name, 0.02, (0.015, 0.015, 0.025), (0, 0, -0.0125), "joint")
+                # open at rest, 0.3 rad short of the limit of their bending back (a finger held
+                # at a limit keeps its limit rows in every physics step)
                 joint(f"{name}_joint", "revolute", parent, name, (0, y, -0.08) if n == 0 else (0, 0, -0.025),
-                      (1, 0, 0), (0.0, 1.4, 2, 4.0))
+                      (1, 0, 0), (-0.3, 1.4, 2, 4.0))
                 parent = name
 out.append('</robot>')
 print("\n".join(out))

@@ -150,6 +150,57 @@ TEST(Physics, APushMovesTheRobotAndContactsReportIt) {
 }
 
 
+TEST(Physics, ASolesSpinningFrictionHoldsItWithinItsBound) {
+  // ours standing, twisted about the vertical by a couple on its forearms (150 N forward on the
+  // left, backward on the right, 0.5 s): the ground's torque on each sole about z from its
+  // spinning friction (one row per sole) stays within spinning_friction x the sole's normal force
+  // on every step, and reaches it (the twist turns the soles)
+  Robot rb(walksim::defaultRobotPath());
+  const auto& m = rb.r.model;
+  ASSERT_GT(rb.params.spinning_friction, 0);
+  Humanoid h(m, rb.feet, rb.params, rb.r.half_sitting_base, rb.r.half_sitting);
+  for (int n = 0; n < 2000; ++n) h.step();
+  h.push(m.linkIndex("l_forearm"), Eigen::Vector3d(150, 0, 0), 0.5);
+  h.push(m.linkIndex("r_forearm"), Eigen::Vector3d(-150, 0, 0), 0.5);
+  double most = 0;  // the largest torque as a fraction of its bound
+  for (int n = 0; n < 600; ++n) {
+    h.step();
+    for (int f = 0; f < 2; ++f) {
+      const FootSensor& s = h.foot(f);
+      const double bound = rb.params.spinning_friction * std::max(s.force.z(), 0.0);
+      EXPECT_LE(std::abs(s.spin_torque), bound * (1 + 1e-9) + 1e-9) << "step " << n << ", foot " << f;
+      if (bound > 1.0) most = std::max(most, std::abs(s.spin_torque) / bound);
+    }
+  }
+  EXPECT_GT(most, 0.99);
+}
+
+// A limit holds also where the joint's link has no collider (a Bullet constraint's island is its
+// link collider's, none there; Bullet solves it with the robot all the same): ours standing, its
+// shoulders' pitch (the shoulder links have no collider) servoed 0.5 rad past their upper limit
+// stay at it.
+TEST(Physics, AJointsLimitHoldsWhereItsLinkHasNoCollider) {
+  Robot rb(walksim::defaultRobotPath());
+  const auto& m = rb.r.model;
+  Humanoid h(m, rb.feet, rb.params, rb.r.half_sitting_base, rb.r.half_sitting);
+  Eigen::VectorXd q = rb.r.half_sitting;
+  std::vector<int> shoulders;
+  for (int k = 0; k < m.nq(); ++k) {
+    const walker::RobotJoint& j = m.qJoint(k);
+    if (j.name.find("shoulder_pitch") == std::string::npos) continue;
+    ASSERT_TRUE(h.collisionShapes()[j.child].empty()) << j.name;
+    shoulders.push_back(k);
+    q[k] = j.upper + 0.5;
+  }
+  ASSERT_EQ(shoulders.size(), 2u);
+  h.setTargets(q, Eigen::VectorXd::Zero(m.nq()));
+  for (int n = 0; n < 1000; ++n) h.step();
+  for (int k : shoulders) {
+    EXPECT_LT(h.q()[k], m.qJoint(k).upper + 0.01) << m.qJoint(k).name;
+    EXPECT_GT(h.q()[k], m.qJoint(k).upper - 0.05) << m.qJoint(k).name;  // pressed against it
+  }
+}
+
 TEST(Physics, ServoGainsOffTheLegsAreCappedToWhatALightLoadTakes) {
   // our humanoid: every gain as its description says (the caps change nothing there)
   const Robot ours(kSrc + "/assets/robots/walksim_humanoid.yaml");
@@ -299,7 +350,7 @@ TEST(Physics, ARotatedBoxsInertiaIsRecoveredAlongItsPrincipalAxes) {
   // other too, and a diagonal tensor keeps the link's axes
   std::mt19937 rng(11);
   std::normal_distribution<double> N(0, 1);
-  for (const Eigen::Vector3d D : {Eigen::Vector3d(0.02, 0.05, 0.06), Eigen::Vector3d(0.03, 0.03, 0.05),
+  for (const Eigen::Vector3d& D : {Eigen::Vector3d(0.02, 0.05, 0.06), Eigen::Vector3d(0.03, 0.03, 0.05),
                                   Eigen::Vector3d(0.04, 0.04 * (1 + 1e-9), 0.07)}) {
     for (int trial = 0; trial < 20; ++trial) {
       const Eigen::Matrix3d R = Eigen::Quaterniond(N(rng), N(rng), N(rng), N(rng)).normalized().toRotationMatrix();

@@ -27,7 +27,7 @@ contact:          # the robot's contacts with the ground: a stiff rubber sole th
   friction: 1.0
   stiffness: 2.0e6  # per contact point [N/m]: the standing robot sinks about 0.1 mm (0: rigid)
   damping: 2.0e4    # [Ns/m]
-  spinning_friction: 0.01  # [m]: torque about the normal up to this times the normal force, even on one corner
+  spinning_friction: 0.03  # [m]: torque about the normal up to this times the sole's normal force (a 4.5 cm rubber patch: 2/3 mu a)
 stabilizer:       # DCM stabiliser (walker/control/dcm_stabilizer.h); --no-stabilizer switches it off
   dcm_gain: 0.6
   velocity_filter: 0.01

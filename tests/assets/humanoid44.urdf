@@ -162,7 +162,7 @@
   <joint name="l_finger1_1_joint" type="revolute">
     <parent link="l_hand"/><child link="l_finger1_1"/><origin xyz="0 0.03 -0.08" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="l_finger1_2">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -171,7 +171,7 @@
   <joint name="l_finger1_2_joint" type="revolute">
     <parent link="l_finger1_1"/><child link="l_finger1_2"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="l_finger1_3">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -180,7 +180,7 @@
   <joint name="l_finger1_3_joint" type="revolute">
     <parent link="l_finger1_2"/><child link="l_finger1_3"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="l_finger2_1">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -189,7 +189,7 @@
   <joint name="l_finger2_1_joint" type="revolute">
     <parent link="l_hand"/><child link="l_finger2_1"/><origin xyz="0 0 -0.08" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="l_finger2_2">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -198,7 +198,7 @@
   <joint name="l_finger2_2_joint" type="revolute">
     <parent link="l_finger2_1"/><child link="l_finger2_2"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="l_finger2_3">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -207,7 +207,7 @@
   <joint name="l_finger2_3_joint" type="revolute">
     <parent link="l_finger2_2"/><child link="l_finger2_3"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="l_finger3_1">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -216,7 +216,7 @@
   <joint name="l_finger3_1_joint" type="revolute">
     <parent link="l_hand"/><child link="l_finger3_1"/><origin xyz="0 -0.03 -0.08" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="l_finger3_2">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -225,7 +225,7 @@
   <joint name="l_finger3_2_joint" type="revolute">
     <parent link="l_finger3_1"/><child link="l_finger3_2"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="l_finger3_3">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -234,7 +234,7 @@
   <joint name="l_finger3_3_joint" type="revolute">
     <parent link="l_finger3_2"/><child link="l_finger3_3"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_hip_yaw_link">
     <inertial><origin xyz="0 0 -0.03" rpy="0 0 0"/><mass value="0.6"/><inertia ixx="0.000425" ixy="0" ixz="0" iyy="0.000425" iyz="0" izz="0.00049"/></inertial>
@@ -347,7 +347,7 @@
   <joint name="r_finger1_1_joint" type="revolute">
     <parent link="r_hand"/><child link="r_finger1_1"/><origin xyz="0 0.03 -0.08" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_finger1_2">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -356,7 +356,7 @@
   <joint name="r_finger1_2_joint" type="revolute">
     <parent link="r_finger1_1"/><child link="r_finger1_2"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_finger1_3">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -365,7 +365,7 @@
   <joint name="r_finger1_3_joint" type="revolute">
     <parent link="r_finger1_2"/><child link="r_finger1_3"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_finger2_1">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -374,7 +374,7 @@
   <joint name="r_finger2_1_joint" type="revolute">
     <parent link="r_hand"/><child link="r_finger2_1"/><origin xyz="0 0 -0.08" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_finger2_2">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -383,7 +383,7 @@
   <joint name="r_finger2_2_joint" type="revolute">
     <parent link="r_finger2_1"/><child link="r_finger2_2"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_finger2_3">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -392,7 +392,7 @@
   <joint name="r_finger2_3_joint" type="revolute">
     <parent link="r_finger2_2"/><child link="r_finger2_3"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_finger3_1">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -401,7 +401,7 @@
   <joint name="r_finger3_1_joint" type="revolute">
     <parent link="r_hand"/><child link="r_finger3_1"/><origin xyz="0 -0.03 -0.08" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_finger3_2">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -410,7 +410,7 @@
   <joint name="r_finger3_2_joint" type="revolute">
     <parent link="r_finger3_1"/><child link="r_finger3_2"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
   <link name="r_finger3_3">
     <inertial><origin xyz="0 0 -0.0125" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.41667e-06" ixy="0" ixz="0" iyy="1.41667e-06" iyz="0" izz="7.5e-07"/></inertial>
@@ -419,6 +419,6 @@
   <joint name="r_finger3_3_joint" type="revolute">
     <parent link="r_finger3_2"/><child link="r_finger3_3"/><origin xyz="0 0 -0.025" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="2" velocity="4"/>
+    <limit lower="-0.3" upper="1.4" effort="2" velocity="4"/>
   </joint>
 </robot>

@@ -34,8 +34,10 @@ struct PhysicsParams {
   // point; 0: Bullet's rigid contact
   double contact_stiffness = 0.0;
   double contact_damping = 0.0;
-  // torsional friction of a contact point [m]: the largest torque about the normal is this
-  // times the normal force (a sole's contact patch resists spinning even on one corner)
+  // a sole's friction against spinning [m]: the largest torque about the ground's normal is this
+  // times the sole's normal force, whatever its contact points (a rubber sole's patch resists
+  // spinning even on one corner: (2/3) mu a for a patch of radius a under even pressure, 0.03
+  // for 4.5 cm at mu = 1). Simulated as one row per sole (SoleSpin, physics/humanoid.cc).
   double spinning_friction = 0.0;
   // per-joint overrides
   struct JointGain {

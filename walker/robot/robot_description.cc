@@ -70,7 +70,7 @@ physics::PhysicsParams physicsFor(double mass) {
   p.friction = 1.0;
   p.contact_stiffness = 2.0e6 * s;  // the same sinking (about 0.1 mm standing) whatever the mass
   p.contact_damping = 2.0e4 * s;
-  p.spinning_friction = 0.01;
+  p.spinning_friction = 0.03;  // a sole's rubber patch of 4.5 cm: (2/3) mu a (physics_params.h)
   return p;
 }
 

@@ -15,4 +15,4 @@ postures:
 # servo and contact: without these sections a description gets the same, our humanoid's
 # scaled by the mass (32.84 kg); edit them here
 servo: {kp_leg: 8400, kd_leg: 33.6, kp_other: 168, kd_other: 3.36, motor_damping: 0.2}
-contact: {friction: 1, stiffness: 1.12e+06, damping: 1.12e+04, spinning_friction: 0.01}
+contact: {friction: 1, stiffness: 1.12e+06, damping: 1.12e+04, spinning_friction: 0.03}
