@@ -73,6 +73,9 @@ struct Acceptance {
   double worst_ik_residual = 0;
   double worst_com = 0;                             // measured CoM off the planned one [m]
   double worst_estimate = 0, worst_estimate_vel = 0;  // the state estimator's CoM off the truth [m], [m/s]
+  // the measured CoP off the measured CoM's ground projection after the first second, in double
+  // support [m] (standing, it holds the CoM over its CoP)
+  double worst_standing_cop = 0;
   int single_ticks = 0;
   int airborne_ticks = 0;  // no sole carried a load: no CoP (the robot's reports its CoM's projection)
   int longest_airborne = 0;  // the most such ticks in a row (a hop, where it is more than a few)
@@ -87,6 +90,8 @@ struct AcceptanceTick {
   walker::Phase phase = walker::Phase::Double;
   double ik_residual = 0, com_error = 0;
   double estimate_error = 0, estimate_vel_error = 0;
+  double t = 0;
+  Eigen::Vector2d meas_com{0, 0};  // the measured CoM's ground projection
 };
 
 inline AcceptanceTick acceptanceTick(const walksim::FrameState& f) {
@@ -101,6 +106,8 @@ inline AcceptanceTick acceptanceTick(const walksim::FrameState& f) {
   t.com_error = (f.meas_com.head<2>() - f.com.head<2>()).norm();
   t.estimate_error = f.est_com_error;
   t.estimate_vel_error = f.est_com_vel_error;
+  t.t = f.t;
+  t.meas_com = f.meas_com.head<2>();
   return t;
 }
 
@@ -140,6 +147,8 @@ class AcceptanceMeter {
       return;
     }
     in_air_ = 0;
+    if (t.t >= 1.0 && t.phase == walker::Phase::Double)
+      a_.worst_standing_cop = std::max(a_.worst_standing_cop, (t.cop - t.meas_com).norm());
     a_.cop_outside_support = std::max(a_.cop_outside_support, walker::convexHull(corners).violation(t.cop));
     if (t.phase == walker::Phase::Double) return;
     const Eigen::Vector4d& s = t.sole[t.phase == walker::Phase::Left ? 0 : 1];
@@ -192,6 +201,8 @@ inline Acceptance measure(const std::filesystem::path& out) {
     t.com_error = std::hypot(tr.at(r, "meas_com_x") - tr.at(r, "com_x"), tr.at(r, "meas_com_y") - tr.at(r, "com_y"));
     t.estimate_error = tr.at(r, "est_com_error");
     t.estimate_vel_error = tr.at(r, "est_com_vel_error");
+    t.t = tr.at(r, "t");
+    t.meas_com = {tr.at(r, "meas_com_x"), tr.at(r, "meas_com_y")};
     meter.tick(t);
   }
   return meter.result();

@@ -65,6 +65,10 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   EXPECT_GE(a.cop_inside_alone, 0.999) << name << " (" << a.alone_ticks << " single-support ticks on one sole)";
   testing::Test::RecordProperty("cop_inside_alone_" + name, std::to_string(a.cop_inside_alone));
   EXPECT_LE(a.cop_outside, 0.01) << name;
+  // standing the 30 s: the measured CoP within 5 mm of the CoM's projection after the first second
+  if (name == "stand") {
+    EXPECT_LT(a.worst_standing_cop, 0.005) << name;
+  }
   // the state estimator, from the robot's IMU, encoders and contact forces, on the truth
   // (measured: 7-8 mm and 2-3 cm/s at worst, on the 20 and 40 s tours)
   EXPECT_LT(a.worst_estimate, 0.01) << name;

@@ -238,6 +238,11 @@ std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string&
     const walksim_test::Acceptance a = sink.result();
     if (name != "stand") {
       EXPECT_GT(a.landings, 2) << name;  // it walked: the landings are measured
+    } else {
+      // it stands the 30 s, its measured CoP within 5 mm of its CoM's projection on every tick
+      // after the first second
+      EXPECT_LT(a.worst_standing_cop, 0.005) << name;
+      testing::Test::RecordProperty("standing_cop_m", std::to_string(a.worst_standing_cop));
     }
     EXPECT_LT(a.worst_landing, 0.02) << name;
     EXPECT_GE(a.cop_inside, 0.98) << name << " (" << a.single_ticks << " single-support ticks)";
