@@ -94,14 +94,28 @@ btMultiBodySolverConstraint& oneSidedRow(btMultiBodyConstraintArray& rows, btMul
   return c;
 }
 
+// The simulation island of a robot: btMultiBodyDynamicsWorld joins all its colliders in one; -1
+// without any. Bullet 3.24 gives a joint limit the island of its link's collider, else of its
+// parent link's, and solves no constraint without an island: the limits of a joint whose link and
+// parent link both have no collider were never enforced (our hip roll, between the hip yaw and
+// hip pitch links: servoed past its 0.6 rad limit it went to 1.29 rad).
+int robotIsland(const btMultiBody* mb) {
+  if (mb->getBaseCollider()) return mb->getBaseCollider()->getIslandTag();
+  for (int i = 0; i < mb->getNumLinks(); ++i)
+    if (mb->getLink(i).m_collider) return mb->getLink(i).m_collider->getIslandTag();
+  return -1;
+}
+
 // A joint's limits (Bullet's unilateral rows), made only while the joint is near one of them.
 // Bullet makes both rows every step, each with two articulated-body passes to find its response
 // (4 per joint, over every link: with 44 joints, 29% of the physics step); far from its limits
 // a row takes no impulse (it would only stop the joint crossing within the step), so leaving
-// it out changes nothing but the cost.
+// it out changes nothing but the cost. Its island is the robot's (robotIsland).
 class JointLimit : public btMultiBodyJointLimitConstraint {
  public:
   using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
+  int getIslandIdA() const override { return robotIsland(m_bodyA); }
+  int getIslandIdB() const override { return robotIsland(m_bodyA); }
   static constexpr double kNear = 0.05;  // [rad or m], plus four steps at the joint's speed
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {

@@ -175,29 +175,39 @@ TEST(Physics, ASolesSpinningFrictionHoldsItWithinItsBound) {
   EXPECT_GT(most, 0.99);
 }
 
-// A limit holds also where the joint's link has no collider (a Bullet constraint's island is its
-// link collider's, none there; Bullet solves it with the robot all the same): ours standing, its
-// shoulders' pitch (the shoulder links have no collider) servoed 0.5 rad past their upper limit
-// stay at it.
+// A limit holds also where neither the joint's link nor its parent link has a collider (Bullet
+// gave such a joint's limit no island, and solved it never): ours standing, its hip roll (between
+// the hip yaw and hip pitch links, neither colliding) and its shoulder pitch (the shoulder link
+// has none, the trunk has) servoed 0.3 rad past their upper limits stay at them (the hip roll
+// went to 1.29 rad of its 0.6).
 TEST(Physics, AJointsLimitHoldsWhereItsLinkHasNoCollider) {
   Robot rb(walksim::defaultRobotPath());
   const auto& m = rb.r.model;
   Humanoid h(m, rb.feet, rb.params, rb.r.half_sitting_base, rb.r.half_sitting);
+  for (int n = 0; n < 500; ++n) h.step();
   Eigen::VectorXd q = rb.r.half_sitting;
-  std::vector<int> shoulders;
+  std::vector<int> pushed;
   for (int k = 0; k < m.nq(); ++k) {
     const walker::RobotJoint& j = m.qJoint(k);
-    if (j.name.find("shoulder_pitch") == std::string::npos) continue;
+    if (j.name != "l_hip_roll" && j.name != "l_shoulder_pitch") continue;
     ASSERT_TRUE(h.collisionShapes()[j.child].empty()) << j.name;
-    shoulders.push_back(k);
-    q[k] = j.upper + 0.5;
+    if (j.name == "l_hip_roll") {
+      ASSERT_TRUE(h.collisionShapes()[m.parentLink(j.child)].empty());
+    }
+    pushed.push_back(k);
+    q[k] = j.upper + 0.3;
   }
-  ASSERT_EQ(shoulders.size(), 2u);
+  ASSERT_EQ(pushed.size(), 2u);
   h.setTargets(q, Eigen::VectorXd::Zero(m.nq()));
-  for (int n = 0; n < 1000; ++n) h.step();
-  for (int k : shoulders) {
-    EXPECT_LT(h.q()[k], m.qJoint(k).upper + 0.01) << m.qJoint(k).name;
-    EXPECT_GT(h.q()[k], m.qJoint(k).upper - 0.05) << m.qJoint(k).name;  // pressed against it
+  std::vector<double> most(m.nq(), -1e9);
+  for (int n = 0; n < 300; ++n) {
+    h.step();
+    for (int k : pushed) most[k] = std::max(most[k], h.q()[k]);
+  }
+  for (int k : pushed) {
+    // within the overshoot of Bullet's limit row (it closes 0.2 of the error a step)
+    EXPECT_LT(most[k], m.qJoint(k).upper + 0.02) << m.qJoint(k).name;
+    EXPECT_GT(most[k], m.qJoint(k).upper - 0.05) << m.qJoint(k).name;  // pressed against it
   }
 }
 
