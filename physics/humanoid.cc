@@ -235,9 +235,9 @@ class SoleSpin : public btMultiBodyConstraint {
 // times the sum of their sole's normal contact impulses as they are solved, as Bullet bounds each
 // point's torsional row by that point's. Bullet solves the non-contact rows first in an
 // iteration, then the contacts and their friction, and its torsional rows last: a spinning row
-// solved only first leaves the lateral friction's last updates spinning the sole (our soles slid
-// 0.11 rad in yaw over the 40 s tour, 4x as much as with the rows solved last), so each is solved
-// again at the end of every iteration.
+// solved only first leaves the lateral friction's last updates spinning the sole (at 0.01 m our
+// soles turned 0.11 rad in all over the 40 s tour, against 0.054 with the rows solved last), so
+// each is solved again at the end of every iteration.
 class SoleSolver : public btMultiBodyConstraintSolver {
  public:
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
