@@ -493,8 +493,14 @@ TEST_F(Cli, AKilledRunLeavesWholeRowsAndTheStepsItMade) {
   for (const char* f : {"trace.csv", "footsteps.csv", "timings.csv"}) {
     const std::string text = slurp(out / f);
     ASSERT_FALSE(text.empty()) << f;
-    EXPECT_EQ(text.back(), '\n') << f << " ends mid-row";
-    const auto rows = lines(out / f);
+    auto rows = lines(out / f);
+    // The writer writes whole rows only, but a kill can cut a write(2) short: Linux copies a
+    // write into the file a page at a time and stops between two pages for a fatal signal. So
+    // the file ends with a line break, or, cut there, at a page boundary inside the last row.
+    if (text.back() != '\n') {
+      EXPECT_EQ(text.size() % 4096, 0u) << f << " ends mid-row, not at a page boundary";
+      rows.pop_back();
+    }
     const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
     for (size_t r = 1; r < rows.size(); ++r) ASSERT_EQ(fields(rows[r]), fields(rows[0])) << f << " row " << r;
   }
