@@ -194,11 +194,8 @@ class SoleSpin : public btMultiBodyConstraint {
     allocateJacobiansMultiDof();
     m_numDofsFinalized = m_jacSizeBoth;
   }
-  int getIslandIdA() const override {
-    const btMultiBodyLinkCollider* c = m_bodyA->getLink(m_linkA).m_collider;
-    return c ? c->getIslandTag() : -1;
-  }
-  int getIslandIdB() const override { return getIslandIdA(); }
+  int getIslandIdA() const override { return robotIsland(m_bodyA); }
+  int getIslandIdB() const override { return robotIsland(m_bodyA); }
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo&) override {
     if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
@@ -243,19 +240,16 @@ class SoleSolver : public btMultiBodyConstraintSolver {
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
                                 int numManifolds, btTypedConstraint** constraints, int numConstraints,
                                 const btContactSolverInfo& info, btIDebugDraw* draw) override {
-    boundSpins();
+    spinRows(false);
     const btScalar r = btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds,
                                                                          numManifolds, constraints, numConstraints, info, draw);
-    boundSpins();
-    for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
-      btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
-      if (c.m_orgConstraint->getConstraintType() == kSoleSpinType) resolveSingleConstraintRowGeneric(c);
-    }
+    spinRows(true);
     return r;
   }
 
  private:
-  void boundSpins() {
+  // each spinning row bounded by its sole's normal impulses so far, and solved again if `solve`
+  void spinRows(bool solve) {
     for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
       btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[i];
       if (c.m_orgConstraint->getConstraintType() != kSoleSpinType) continue;
@@ -268,6 +262,7 @@ class SoleSolver : public btMultiBodyConstraintSolver {
       }
       c.m_upperLimit = c.m_friction * std::max(normal, 0.0);  // m_friction: the row's spinning_friction
       c.m_lowerLimit = -c.m_upperLimit;
+      if (solve) resolveSingleConstraintRowGeneric(c);
     }
   }
 };

@@ -115,10 +115,13 @@ inline AcceptanceTick acceptanceTick(const walksim::FrameState& f) {
 // files and for a run watched in-process.
 class AcceptanceMeter {
  public:
-  // How far Bullet's contact points lie off a sole's nominal rectangle: it finds a flat box's
-  // points on a plane by tilting the box slightly (btConvexPlaneCollisionAlgorithm's
-  // perturbation), so a CoP on the sole's edge is measured up to this beyond it
-  static inline const double kContactScatter = getenv("SCATTER") ? atof(getenv("SCATTER")) : 1.5e-3;
+  // How far a CoP on the edge of a sole that alone carries the robot (rolling on that edge) is
+  // measured beyond the sole's nominal rectangle: Bullet's contact points lie up to the colliders'
+  // margin (1 mm, physics/humanoid.cc) outside a convex hull, a box's points on a plane are found
+  // by tilting the box slightly (btConvexPlaneCollisionAlgorithm's perturbation), and a sole
+  // tilted on its edge projects a shorter rectangle. Measured: at 0.1 mm the small robot's CoP
+  // was outside on 5% of those ticks, at 1 mm on none of any robot's.
+  static constexpr double kContactScatter = 1e-3;
   AcceptanceMeter(double foot_length, double foot_width) : half_l_(foot_length / 2), half_w_(foot_width / 2) {}
 
   // a landing, the measured sole less its plan

@@ -36,6 +36,22 @@ Eigen::VectorXd randomQ(const RobotModel& m, std::mt19937& rng) {
   return q;
 }
 
+// f(path, model, data, rng) on `trials` random states (base and joints) of each robot, the
+// kinematics done (forwardKinematics), one random stream a robot
+template <class F>
+void onRandomStates(const std::vector<std::string>& paths, unsigned seed, int trials, F f) {
+  for (const std::string& path : paths) {
+    const walksim::RobotDescription r = walksim::loadRobot(path);
+    const RobotModel& m = r.model;
+    RobotData d(m);
+    std::mt19937 rng(seed);
+    for (int trial = 0; trial < trials; ++trial) {
+      forwardKinematics(m, randomBase(rng), randomQ(m, rng), d);
+      f(path, m, d, rng);
+    }
+  }
+}
+
 // exp map of a world-frame rotation vector, applied on the left
 Eigen::Isometry3d perturbBase(const Eigen::Isometry3d& T, int k, double h) {
   Eigen::Isometry3d P = T;
@@ -150,47 +166,33 @@ TEST(RobotModel, TheComJacobianOfOnePassIsTheMassWeightedMeanOfTheLinksJacobians
   // comJacobian (one pass up the tree) against its definition, sum over links of m_k/M times
   // the Jacobian of link k's CoM, on random states, the CAD robot (products of inertia, meshes)
   // and the 44-joint humanoid among them
-  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml",
-                                  kSrc + "/tests/assets/humanoid44.yaml",
-                                  kSrc + "/assets/robots/walksim_cadbot/urdf/walksim_cadbot.yaml"}) {
-    const walksim::RobotDescription r = walksim::loadRobot(path);
-    const RobotModel& m = r.model;
-    RobotData d(m);
-    std::mt19937 rng(7);
-    for (int trial = 0; trial < 5; ++trial) {
-      forwardKinematics(m, randomBase(rng), randomQ(m, rng), d);
-      comJacobian(m, d);
-      const Eigen::MatrixXd Jcom = d.Jcom;
-      Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(3, m.nv());
-      for (size_t k = 0; k < m.links().size(); ++k) {
-        frameJacobian(m, d, static_cast<int>(k), m.links()[k].com);
-        sum += m.links()[k].mass / m.mass() * d.J.topRows<3>();
-      }
-      EXPECT_LT((Jcom - sum).cwiseAbs().maxCoeff(), 1e-12) << path;
-    }
-  }
+  onRandomStates({walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml", kSrc + "/tests/assets/humanoid44.yaml",
+                  kSrc + "/assets/robots/walksim_cadbot/urdf/walksim_cadbot.yaml"},
+                 7, 5, [](const std::string& path, const RobotModel& m, RobotData& d, std::mt19937&) {
+                   comJacobian(m, d);
+                   const Eigen::MatrixXd Jcom = d.Jcom;
+                   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(3, m.nv());
+                   for (size_t k = 0; k < m.links().size(); ++k) {
+                     frameJacobian(m, d, static_cast<int>(k), m.links()[k].com);
+                     sum += m.links()[k].mass / m.mass() * d.J.topRows<3>();
+                   }
+                   EXPECT_LT((Jcom - sum).cwiseAbs().maxCoeff(), 1e-12) << path;
+                 });
 }
 
 TEST(RobotModel, TheComVelocityOfOnePassIsTheComJacobianTimesTheVelocity) {
   // comVelocity (linear in the links) against Jcom (checked by finite differences above) times
   // (v, w, dq), on random states and twists, the 44-joint humanoid among them
-  for (const std::string& path : {walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml",
-                                  kSrc + "/tests/assets/humanoid44.yaml"}) {
-    const walksim::RobotDescription r = walksim::loadRobot(path);
-    const RobotModel& m = r.model;
-    RobotData d(m);
-    std::mt19937 rng(5);
-    std::normal_distribution<double> N(0, 1);
-    for (int trial = 0; trial < 5; ++trial) {
-      forwardKinematics(m, randomBase(rng), randomQ(m, rng), d);
-      centerOfMass(m, d);
-      comJacobian(m, d);
-      Eigen::VectorXd nu(m.nv());
-      for (int k = 0; k < m.nv(); ++k) nu[k] = N(rng);
-      const Eigen::Vector3d v = comVelocity(m, d, nu.head<3>(), nu.segment<3>(3), nu.tail(m.nq()));
-      EXPECT_LT((v - d.Jcom * nu).norm(), 1e-12 * (1 + v.norm())) << path;
-    }
-  }
+  onRandomStates({walksim::defaultRobotPath(), kSrc + "/tests/assets/mini_biped.yaml", kSrc + "/tests/assets/humanoid44.yaml"},
+                 5, 5, [](const std::string& path, const RobotModel& m, RobotData& d, std::mt19937& rng) {
+                   std::normal_distribution<double> N(0, 1);
+                   centerOfMass(m, d);
+                   comJacobian(m, d);
+                   Eigen::VectorXd nu(m.nv());
+                   for (int k = 0; k < m.nv(); ++k) nu[k] = N(rng);
+                   const Eigen::Vector3d v = comVelocity(m, d, nu.head<3>(), nu.segment<3>(3), nu.tail(m.nq()));
+                   EXPECT_LT((v - d.Jcom * nu).norm(), 1e-12 * (1 + v.norm())) << path;
+                 });
 }
 
 TEST(RobotModel, MassMatrixIdentities) {
