@@ -12,6 +12,7 @@
 #include "app/render.h"
 #include "app/run.h"
 #include "app/run_options.h"
+#include "app/serve.h"
 #include "app/teleop.h"
 #include "app/robot_info.h"
 #include "app/session.h"
@@ -84,21 +85,47 @@ CLI::App* addRun(CLI::App& app, walksim::RunOptions& opt, RunFlags& f) {
   return run;
 }
 
+// The key layout and the bounds and ramp of the target it steps (teleop's, serve's).
+void addKeyOptions(CLI::App* cmd, walksim::TeleopParams& k) {
+  cmd->add_option("--keys", k.keys, "Key layout besides the arrows: ros (teleop_twist_keyboard) or wasd")
+      ->check(CLI::IsMember({"ros", "wasd"}))
+      ->capture_default_str();
+  cmd->add_option("--max-vx", k.max_vx, "Forward speed bound [m/s]")->capture_default_str();
+  cmd->add_option("--max-vy", k.max_vy, "Sideways speed bound [m/s]")->capture_default_str();
+  cmd->add_option("--max-wz", k.max_wz, "Turning rate bound [rad/s]")->capture_default_str();
+  cmd->add_option("--accel", k.accel_linear, "The command's ramp [m/s^2]")->capture_default_str();
+}
+
 CLI::App* addTeleop(CLI::App& app, walksim::TeleopOptions& opt, RunFlags& f) {
   CLI::App* t = app.add_subcommand("teleop", "Drive the robot from the keyboard, paced to real time");
   addSimulationFlags(t, opt.run, f);
-  t->add_option("--keys", opt.keys.keys, "Key layout besides the arrows: ros (teleop_twist_keyboard) or wasd")
-      ->check(CLI::IsMember({"ros", "wasd"}))
-      ->capture_default_str();
-  t->add_option("--max-vx", opt.keys.max_vx, "Forward speed bound [m/s]")->capture_default_str();
-  t->add_option("--max-vy", opt.keys.max_vy, "Sideways speed bound [m/s]")->capture_default_str();
-  t->add_option("--max-wz", opt.keys.max_wz, "Turning rate bound [rad/s]")->capture_default_str();
-  t->add_option("--accel", opt.keys.accel_linear, "The command's ramp [m/s^2]")->capture_default_str();
+  addKeyOptions(t, opt.keys);
   t->add_option("--record", opt.record, "Write the keystrokes as a session that walksim run replays");
   t->add_flag("--live", opt.live, "A window with the 3-D view (needs a display)");
   t->add_option("--max-duration", opt.max_duration, "End the session by itself after this long [s]")
       ->capture_default_str();
   return t;
+}
+
+CLI::App* addServe(CLI::App& app, walksim::ServeOptions& opt, RunFlags& f) {
+  CLI::App* s = app.add_subcommand("serve", "Serve the simulation paced to real time: a browser console and a WebSocket API");
+  addSimulationFlags(s, opt.run, f);
+  s->add_option("--session", opt.session_path, "Start from this session: its events play at their times")
+      ->check(CLI::ExistingFile);
+  s->add_option("--record", opt.record, "Write what the driver did as a session that walksim run replays");
+  s->add_option("--max-duration", opt.max_duration, "End by itself after this long [s]")->capture_default_str();
+  s->add_option("--listen", opt.listen, "ADDRESS:PORT to serve on (port 0: any free one)")->capture_default_str();
+  s->add_option("--token", opt.token, "A token every client must give (?token=...); auto: make one. Required "
+                                      "off the loopback address");
+  s->add_option("--allow-origin", opt.origins, "A browser page origin allowed besides the server's own (repeatable)")
+      ->take_all();
+  s->add_option("--deadman", opt.deadman, "A driver silent this long brings the command to zero [s]")
+      ->capture_default_str();
+  s->add_option("--rate-limit", opt.rate_limit, "Messages per second taken from each client")->capture_default_str();
+  s->add_option("--stream-size", opt.stream_size, "The streamed frames' size WIDTHxHEIGHT")->capture_default_str();
+  s->add_option("--jpeg-quality", opt.jpeg_quality, "The streamed frames' JPEG quality (1-100)")->capture_default_str();
+  addKeyOptions(s, opt.keys);
+  return s;
 }
 
 // The video options `run` and `render` share; the size is parsed after the command line.
@@ -249,12 +276,15 @@ int main(int argc, char** argv) {
   walksim::TeleopOptions topt;
   walksim::RenderOptions ropt;
   walksim::DiffCommand dc;
-  RunFlags f, tf;
-  std::string run_size = "1280x720", render_size = "1280x720", teleop_size = "1280x720", plot_dir;
+  RunFlags f, tf, sf;
+  walksim::ServeOptions sopt;
+  std::string run_size = "1280x720", render_size = "1280x720", teleop_size = "1280x720", serve_size = "1280x720", plot_dir;
   CLI::App* run_cmd = addRun(app, opt, f);
   addVideoOptions(run_cmd, opt.video, run_size);
   CLI::App* teleop = addTeleop(app, topt, tf);
   addVideoOptions(teleop, topt.run.video, teleop_size);
+  CLI::App* serve = addServe(app, sopt, sf);
+  addVideoOptions(serve, sopt.run.video, serve_size);
   CLI::App* render = app.add_subcommand("render", "Re-render a finished run's video and stills from its files");
   addRunFolder(render, ropt.dir);
   addVideoOptions(render, ropt.video, render_size);
@@ -286,7 +316,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "walksim: %s\nRun with --help for more information.\n", e.what());
     return walksim::kExitBadInput;
   }
-  if ((f.hold && f.drive) || (tf.hold && tf.drive)) {
+  if ((f.hold && f.drive) || (tf.hold && tf.drive) || (sf.hold && sf.drive)) {
     std::fprintf(stderr, "walksim: --hold and --drive-robot: expected one of them, not both\n");
     return walksim::kExitBadInput;
   }
@@ -306,6 +336,12 @@ int main(int argc, char** argv) {
       applyFlags(tf, topt.run);
       telemetry::parseVideoSize(teleop_size, topt.run.video.view.width, topt.run.video.view.height);
       return walksim::runTeleop(topt);
+    });
+  if (serve->parsed())
+    return dispatch([&] {
+      applyFlags(sf, sopt.run);
+      telemetry::parseVideoSize(serve_size, sopt.run.video.view.width, sopt.run.video.view.height);
+      return walksim::runServe(sopt);
     });
   applyFlags(f, opt);
   return dispatch([&] {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -114,20 +115,23 @@ void readKey(const std::string& path, const YAML::Node& k, const SessionEvent& a
 void readEvent(const std::string& path, const YAML::Node& e, double duration, const KeyTeleop& keys,
                std::vector<SessionEvent>& out) {
   if (!e.IsMap()) fail(path, e, "event: expected a mapping like {t: 0.0, set: {vx: 0.2}}");
-  onlyKeys(path, e, {"t", "set", "stop", "push", "key"}, "an event");
+  onlyKeys(path, e, {"t", "set", "stop", "push", "key", "command"}, "an event");
   SessionEvent ev;
   ev.line = e.Mark().line + 1;
   if (!e["t"]) fail(path, e, "event: missing 't' (seconds from the start)");
   ev.t = number(path, e["t"], "t");
   if (ev.t < 0) fail(path, e["t"], "t: expected a time >= 0");
   if (ev.t > duration) fail(path, e["t"], "t: this event comes after the session's duration");
-  const int kinds = (e["set"] ? 1 : 0) + (e["stop"] ? 1 : 0) + (e["push"] ? 1 : 0) + (e["key"] ? 1 : 0);
-  if (kinds != 1) fail(path, e, "event: expected exactly one of 'set', 'stop', 'push' or 'key'");
+  const int kinds = (e["set"] ? 1 : 0) + (e["stop"] ? 1 : 0) + (e["push"] ? 1 : 0) + (e["key"] ? 1 : 0) +
+                    (e["command"] ? 1 : 0);
+  if (kinds != 1) fail(path, e, "event: expected exactly one of 'set', 'command', 'stop', 'push' or 'key'");
   if (const YAML::Node key = e["key"]) return readKey(path, key, ev, keys, duration, out);
-  if (const YAML::Node set = e["set"]) {
-    ev.kind = SessionEvent::Kind::Set;
-    if (!set.IsMap()) fail(path, set, "set: expected a mapping like {vx: 0.25, vy: 0.0, wz: 0.0}");
-    onlyKeys(path, set, {"vx", "vy", "wz"}, "'set'");
+  const YAML::Node set = e["set"] ? e["set"] : e["command"];
+  if (set) {
+    const char* what = e["set"] ? "set" : "command";
+    ev.kind = e["set"] ? SessionEvent::Kind::Set : SessionEvent::Kind::Command;
+    if (!set.IsMap()) fail(path, set, std::string(what) + ": expected a mapping like {vx: 0.25, vy: 0.0, wz: 0.0}");
+    onlyKeys(path, set, {"vx", "vy", "wz"}, std::string("'") + what + "'");
     // far beyond what any walker reaches (it saturates well below): a typo, or a unit error
     auto speed = [&](const char* k, double bound, const char* unit) {
       const double v = number(path, set[k], k);
@@ -139,6 +143,11 @@ void readEvent(const std::string& path, const YAML::Node& e, double duration, co
     if (set["vx"]) ev.vx = speed("vx", 5, "m/s");
     if (set["vy"]) ev.vy = speed("vy", 5, "m/s");
     if (set["wz"]) ev.wz = speed("wz", 10, "rad/s");
+    if (ev.kind == SessionEvent::Kind::Command) {  // a joystick's whole target: what it omits is zero
+      ev.vx = ev.vx.value_or(0.0);
+      ev.vy = ev.vy.value_or(0.0);
+      ev.wz = ev.wz.value_or(0.0);
+    }
   } else if (const YAML::Node stop = e["stop"]) {
     ev.kind = SessionEvent::Kind::Stop;
     if (!(stop.IsNull() || (stop.IsMap() && stop.size() == 0)))
@@ -147,7 +156,13 @@ void readEvent(const std::string& path, const YAML::Node& e, double duration, co
     const YAML::Node push = e["push"];
     ev.kind = SessionEvent::Kind::Push;
     if (!push.IsMap()) fail(path, push, "push: expected {force: [fx, fy, fz], duration: s, link: name}");
-    onlyKeys(path, push, {"force", "force_per_kg", "duration", "link"}, "'push'");
+    onlyKeys(path, push, {"force", "force_per_kg", "duration", "link", "frame"}, "'push'");
+    if (const YAML::Node fr = push["frame"]) {
+      const std::string f = fr.IsScalar() ? fr.Scalar() : "";
+      if (f != "world" && f != "heading")
+        fail(path, fr, "frame: expected world (the default) or heading (x the robot's forward, z up)");
+      ev.heading_frame = f == "heading";
+    }
     // in newtons, or per kilogram of the robot (the same push for a 5 kg robot as for a 60 kg one)
     ev.per_kg = static_cast<bool>(push["force_per_kg"]);
     if (ev.per_kg && push["force"]) fail(path, push, "push: expected one of 'force' [N] or 'force_per_kg' [N/kg], not both");
@@ -209,6 +224,8 @@ const walker::VelocityCommand& SessionPlayer::commandAt(double t) {
       if (e.vy) v.vy = *e.vy;
       if (e.wz) v.wz = *e.wz;
       keys_.set(v);
+    } else if (e.kind == SessionEvent::Kind::Command) {
+      keys_.setTarget({e.vx.value_or(0.0), e.vy.value_or(0.0), e.wz.value_or(0.0)});
     } else if (e.kind == SessionEvent::Kind::Stop) {
       keys_.set({});
     } else if (e.kind == SessionEvent::Kind::Key) {
@@ -224,6 +241,7 @@ void SessionPlayer::next(double t, const Simulation&, TickCommand& out) {
     p.link = e->link;
     p.force = Eigen::Vector3d(e->force[0], e->force[1], e->force[2]);
     p.per_kg = e->per_kg;
+    p.heading_frame = e->heading_frame;
     p.duration = e->push_duration;
     out.pushes.push_back(p);
   }
@@ -241,18 +259,19 @@ nlohmann::json toJson(const Session& s) {
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : s.events) {
     nlohmann::json x = {{"t", e.t}};
-    if (e.kind == SessionEvent::Kind::Set) {
+    if (e.kind == SessionEvent::Kind::Set || e.kind == SessionEvent::Kind::Command) {
       nlohmann::json set;
       if (e.vx) set["vx"] = *e.vx;
       if (e.vy) set["vy"] = *e.vy;
       if (e.wz) set["wz"] = *e.wz;
-      x["set"] = set;
+      x[e.kind == SessionEvent::Kind::Set ? "set" : "command"] = set;
     } else if (e.kind == SessionEvent::Kind::Stop) {
       x["stop"] = nlohmann::json::object();
     } else if (e.kind == SessionEvent::Kind::Key) {
       x["key"] = e.key;
     } else {
-      x["push"] = {{e.per_kg ? "force_per_kg" : "force", e.force}, {"duration", e.push_duration}, {"link", e.link}};
+      x["push"] = {{e.per_kg ? "force_per_kg" : "force", e.force}, {"duration", e.push_duration}, {"link", e.link},
+                   {"frame", e.heading_frame ? "heading" : "world"}};
     }
     ev.push_back(x);
   }
@@ -272,6 +291,56 @@ Session parseSession(const std::string& text, const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw SessionError(path, e.mark.line + 1, e.msg);
   }
+}
+
+void writeSession(const std::string& path, const Session& s, const std::string& header) {
+  std::ofstream f(path);
+  char buf[512];
+  f << "# " << header << "\n";
+  std::snprintf(buf, sizeof buf, "duration: %.17g\n", s.duration);
+  f << buf;
+  const TeleopParams& k = s.teleop;
+  std::snprintf(buf, sizeof buf,
+                "teleop: {keys: %s, step_vx: %.17g, step_vy: %.17g, step_wz: %.17g, max_vx: %.17g, max_vy: %.17g, ",
+                k.keys.c_str(), k.step_vx, k.step_vy, k.step_wz, k.max_vx, k.max_vy);
+  f << buf;
+  std::snprintf(buf, sizeof buf,
+                "max_wz: %.17g, accel_linear: %.17g, accel_angular: %.17g, repeat: %.17g, push_impulse: %.17g, "
+                "push_duration: %.17g}\n",
+                k.max_wz, k.accel_linear, k.accel_angular, k.repeat, k.push_impulse, k.push_duration);
+  f << buf << "events:\n";
+  for (const SessionEvent& e : s.events) {
+    int n = std::snprintf(buf, sizeof buf, "  - {t: %.17g, ", e.t);
+    switch (e.kind) {
+      case SessionEvent::Kind::Key:
+        n += std::snprintf(buf + n, sizeof buf - n, "key: \"%s\"}", e.key == "\"" ? "\\\"" : e.key.c_str());
+        break;
+      case SessionEvent::Kind::Stop:
+        n += std::snprintf(buf + n, sizeof buf - n, "stop: {}}");
+        break;
+      case SessionEvent::Kind::Set:
+      case SessionEvent::Kind::Command: {
+        n += std::snprintf(buf + n, sizeof buf - n, "%s: {", e.kind == SessionEvent::Kind::Set ? "set" : "command");
+        const char* sep = "";
+        for (const auto& [name, v] : {std::pair{"vx", e.vx}, std::pair{"vy", e.vy}, std::pair{"wz", e.wz}})
+          if (v) {
+            n += std::snprintf(buf + n, sizeof buf - n, "%s%s: %.17g", sep, name, *v);
+            sep = ", ";
+          }
+        n += std::snprintf(buf + n, sizeof buf - n, "}}");
+        break;
+      }
+      case SessionEvent::Kind::Push:
+        n += std::snprintf(buf + n, sizeof buf - n, "push: {%s: [%.17g, %.17g, %.17g], duration: %.17g, frame: %s",
+                           e.per_kg ? "force_per_kg" : "force", e.force[0], e.force[1], e.force[2], e.push_duration,
+                           e.heading_frame ? "heading" : "world");
+        if (!e.link.empty()) n += std::snprintf(buf + n, sizeof buf - n, ", link: \"%s\"", e.link.c_str());
+        n += std::snprintf(buf + n, sizeof buf - n, "}}");
+        break;
+    }
+    f << buf << "\n";
+  }
+  if (!f) throw std::runtime_error(path + ": cannot write the recorded session");
 }
 
 Session loadSession(const std::string& path) {

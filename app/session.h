@@ -8,6 +8,9 @@
 //     - {t: 17.0, stop: {}}                           # every reference back to zero
 //     - {t: 3.0, key: up}                             # a key press, as on the teleop keyboard
 //     - {t: 4.0, key: {name: j, hold: 0.5}}           # a key held: auto-repeated
+//     - {t: 5.0, command: {vx: 0.2, wz: -0.3}}        # a joystick's target: clamped to the teleop
+//                                                     # bounds, the command ramps to it (omitted: 0)
+//     - {t: 7.0, push: {force: [150, 0, 0], duration: 0.1, frame: heading}}  # x: the robot's forward
 //   teleop: {keys: ros, step_vx: 0.05, ...}           # the keyboard's layout and ramps (sim/teleop.h)
 // Bad input throws SessionError with "file:line: what was expected".
 #include <array>
@@ -30,14 +33,15 @@ struct SessionError : walker::InputError {  // bad input (walker/mpc/input_error
 };
 
 struct SessionEvent {
-  enum class Kind { Set, Stop, Push, Key } kind = Kind::Set;
+  enum class Kind { Set, Stop, Push, Key, Command } kind = Kind::Set;
   double t = 0.0;
   int line = 0;  // 1-based line in the session file
-  std::optional<double> vx, vy, wz;  // Set
+  std::optional<double> vx, vy, wz;  // Set, Command (Command: all three given)
   std::array<double, 3> force{0, 0, 0};  // Push [N], world frame; [N/kg] with per_kg
   bool per_kg = false;                   // Push: given as force_per_kg, times the robot's mass
   double push_duration = 0.0;            // Push [s]
   std::string link;                      // Push: empty = the trunk
+  bool heading_frame = false;            // Push: the force in the measured trunk's heading frame
   std::string key;                       // Key: its name (a held key is one event per repeat)
 };
 
@@ -70,6 +74,10 @@ class SessionPlayer : public CommandSource {
 };
 
 Session loadSession(const std::string& path);
+// Writes a session that loadSession reads back to the same events (times and numbers printed
+// to read back to the same doubles, so that a recorded session replays to the identical
+// trace); `header` is its first comment line. Throws std::runtime_error when it cannot write.
+void writeSession(const std::string& path, const Session& s, const std::string& header);
 // The session as run.json has it: name, path, duration and its events.
 nlohmann::json toJson(const Session& s);
 Session parseSession(const std::string& text, const std::string& path);

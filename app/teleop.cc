@@ -24,27 +24,19 @@ struct Press {
 };
 
 // The recorded keystrokes as a session: replayed by `walksim run`, the same ticks see the
-// same presses (times printed so that they read back to the same doubles).
+// same presses.
 void writeRecord(const std::string& path, const TeleopParams& k, double duration, const std::vector<Press>& presses) {
-  std::ofstream f(path);
-  char buf[512];
-  f << "# recorded by walksim teleop: replay with walksim run " << path << "\n";
-  std::snprintf(buf, sizeof buf, "duration: %.17g\n", duration);
-  f << buf;
-  std::snprintf(buf, sizeof buf,
-                "teleop: {keys: %s, step_vx: %.17g, step_vy: %.17g, step_wz: %.17g, max_vx: %.17g, max_vy: %.17g, ",
-                k.keys.c_str(), k.step_vx, k.step_vy, k.step_wz, k.max_vx, k.max_vy);
-  f << buf;
-  std::snprintf(buf, sizeof buf,
-                "max_wz: %.17g, accel_linear: %.17g, accel_angular: %.17g, repeat: %.17g, push_impulse: %.17g, "
-                "push_duration: %.17g}\n",
-                k.max_wz, k.accel_linear, k.accel_angular, k.repeat, k.push_impulse, k.push_duration);
-  f << buf << "events:\n";
+  Session s;
+  s.duration = duration;
+  s.teleop = k;
   for (const Press& p : presses) {
-    std::snprintf(buf, sizeof buf, "  - {t: %.17g, key: \"%s\"}\n", p.t, p.key == "\"" ? "\\\"" : p.key.c_str());
-    f << buf;
+    SessionEvent e;
+    e.kind = SessionEvent::Kind::Key;
+    e.t = p.t;
+    e.key = p.key;
+    s.events.push_back(e);
   }
-  if (!f) throw std::runtime_error(path + ": cannot write the recorded session");
+  writeSession(path, s, "recorded by walksim teleop: replay with walksim run " + path);
 }
 
 // The keyboard as a command source: each tick the keys typed since the last (recorded, for the

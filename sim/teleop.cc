@@ -94,6 +94,11 @@ void KeyTeleop::press(std::string_view key) {
 }
 
 void KeyTeleop::set(const walker::VelocityCommand& v) { target_ = cmd_ = v; }
+void KeyTeleop::setTarget(const walker::VelocityCommand& v) {
+  target_.vx = std::clamp(v.vx, -0.5 * p_.max_vx, p_.max_vx);
+  target_.vy = std::clamp(v.vy, -p_.max_vy, p_.max_vy);
+  target_.wz = std::clamp(v.wz, -p_.max_wz, p_.max_wz);
+}
 
 const walker::VelocityCommand& KeyTeleop::step(double dt) {
   cmd_.vx = towards(cmd_.vx, target_.vx, p_.accel_linear * dt);

@@ -41,6 +41,9 @@ class KeyTeleop {
   void press(std::string_view key);
   // Both the target and the command set at once (a session's `set` and `stop`).
   void set(const walker::VelocityCommand& v);
+  // The target alone, clamped to the bounds as key presses are; the command ramps towards it
+  // (a session's `command`, a joystick's or a network client's analogue command).
+  void setTarget(const walker::VelocityCommand& v);
   // The command after one control tick of ramping towards the target.
   const walker::VelocityCommand& step(double dt);
   // The push a push key asked for since the last call, if one did (then true).

@@ -46,7 +46,7 @@ target_link_libraries(telemetry PUBLIC sim nlohmann_json::nlohmann_json
 # when a run asks for them (telemetry/media.h), put beside the walksim binary.
 add_library(walksim_media MODULE media/opencv_media.cc)
 target_include_directories(walksim_media PRIVATE ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(walksim_media PRIVATE opencv_core opencv_videoio opencv_highgui)
+target_link_libraries(walksim_media PRIVATE opencv_core opencv_imgcodecs opencv_videoio opencv_highgui)
 set_target_properties(walksim_media PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)
 add_dependencies(telemetry walksim_media)
 set_source_files_properties(media.cc PROPERTIES

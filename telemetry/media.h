@@ -1,11 +1,12 @@
 #pragma once
 // What walksim borrows from OpenCV's video and window libraries: the H.264 encoder (videoio,
-// through FFmpeg) and the live window (highgui). They are a module of their own,
+// through FFmpeg), the live window (highgui) and JPEG (imgcodecs, for `walksim serve`'s frames). They are a module of their own,
 // libwalksim_media.so beside the walksim binary (telemetry/media/), loaded the first time a
 // run asks for a video or a window: linked into walksim they would load 240 libraries
 // (GStreamer, FFmpeg, Qt, GDAL, ...) at every start, a fifth of a second each time.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -26,6 +27,8 @@ class Media {
   // Shows the image in the window of that name, opening it the first time.
   virtual void show(const std::string& window, const cv::Mat& bgr_image) = 0;
   virtual void closeWindow(const std::string& window) = 0;
+  // The image as a JPEG file's bytes (quality 0..100) into `out`; false when it cannot.
+  virtual bool encodeJpeg(const cv::Mat& bgr_image, int quality, std::vector<unsigned char>& out) = 0;
 };
 
 // The module, loaded once (and kept); throws RenderError naming the file and why when it

@@ -23,6 +23,7 @@ walksim_test(polygon_test walker_mpc)
 walksim_test(support_fsm_test walker_mpc)
 walksim_test(walker_properties_test walksim_app)
 walksim_test(session_config_test walksim_app)
+walksim_test(serve_api_test walksim_app)
 walksim_test(cli_test walksim_app slow)
 add_dependencies(cli_test walksim)
 
@@ -75,3 +76,15 @@ set_tests_properties(SlurmSweep.AOneNodeClusterGivesTheLocalSweepsResults PROPER
 add_test(NAME Layers.EachFolderIncludesOnlyItsOwnHeadersAndThoseBelowIt
          COMMAND ${PROJECT_SOURCE_DIR}/tests/layers_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(Layers.EachFolderIncludesOnlyItsOwnHeadersAndThoseBelowIt PROPERTIES LABELS unit)
+# `walksim serve` from outside: a Python client through the WebSocket API alone (Debian's
+# python3-websockets), and the browser console in Debian's chromium, headless, driven by
+# npm's puppeteer-core (tests/serve/node_modules: scripts/install-deps.sh installs both)
+add_test(NAME Serve.APythonClientWalksTheRobotThroughTheApiAloneAndTheDoorHolds
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/serve/api_client_test.py $<TARGET_FILE:walksim>
+                 ${CMAKE_CURRENT_BINARY_DIR}/serve-api)
+add_test(NAME Serve.AHeadlessChromiumDrivesTheConsoleWithKeysAGamepadAndAPushButton
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/serve/console_test.js $<TARGET_FILE:walksim>
+                 ${CMAKE_CURRENT_BINARY_DIR}/serve-console)
+set_tests_properties(Serve.APythonClientWalksTheRobotThroughTheApiAloneAndTheDoorHolds
+                     Serve.AHeadlessChromiumDrivesTheConsoleWithKeysAGamepadAndAPushButton
+                     PROPERTIES TIMEOUT 300 LABELS slow)

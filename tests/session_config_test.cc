@@ -50,7 +50,7 @@ TEST(Session, ErrorsNameFileLineAndWhatWasExpected) {
   EXPECT_EQ(sessionError("duration: -2\n"), "s.yaml:1: duration: expected a positive number of seconds, at most 1e6 (11 days)");
   EXPECT_EQ(sessionError("events: []\n"), "s.yaml:1: missing 'duration' (simulated seconds)");
   EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vx: 1}, stop: {}}\n"),
-            "s.yaml:3: event: expected exactly one of 'set', 'stop', 'push' or 'key'");
+            "s.yaml:3: event: expected exactly one of 'set', 'command', 'stop', 'push' or 'key'");
   EXPECT_NE(sessionError("duration: [1\n").find("s.yaml:"), std::string::npos);
   EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, push: {force: [1, 2], duration: 0.1}}\n"),
             "s.yaml:3: force: expected [fx, fy, fz] in newtons");

@@ -1,6 +1,7 @@
 // libwalksim_media.so: the H.264 encoder and the live window, by OpenCV's videoio and highgui
 // (see telemetry/media.h for why they are a module).
 #include <opencv2/highgui.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "telemetry/media.h"
@@ -34,6 +35,9 @@ class OpenCvMedia : public Media {
   void closeWindow(const std::string& window) override {
     if (window == open_) cv::destroyWindow(window);
     open_.clear();
+  }
+  bool encodeJpeg(const cv::Mat& image, int quality, std::vector<unsigned char>& out) override {
+    return cv::imencode(".jpg", image, out, {cv::IMWRITE_JPEG_QUALITY, quality});
   }
 
  private:
