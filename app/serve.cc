@@ -319,6 +319,7 @@ class Console : public CommandSource, public Sink {
         {"states_dropped", s.texts_dropped},
         {"frames_sent", s.frames},
         {"frames_dropped", s.frames_dropped},
+        {"realtime_factor", realtime_factor_},
         {"late_ticks", late_ticks_},
         {"worst_lateness_ms", worst_late_ms_},
     };
@@ -327,7 +328,9 @@ class Console : public CommandSource, public Sink {
 
   // After every tick: how late it finished against its wall-clock due time.
   void paced(const Simulation& sim) {
-    const double late = std::chrono::duration<double>(Clock::now() - t0_).count() - (sim.last().n + 1) * sim.params().control_dt;
+    const double wall = std::chrono::duration<double>(Clock::now() - t0_).count();
+    const double late = wall - (sim.last().n + 1) * sim.params().control_dt;
+    realtime_factor_ = (sim.last().n + 1) * sim.params().control_dt / wall;
     if (late > sim.params().control_dt) ++late_ticks_;
     worst_late_ms_ = std::max(worst_late_ms_, 1e3 * late);
   }
@@ -541,7 +544,7 @@ class Console : public CommandSource, public Sink {
   // statistics
   int clients_seen_ = 0, clients_most_ = 0, driver_events_ = 0, deadman_stops_ = 0;
   int64_t late_ticks_ = 0;
-  double worst_late_ms_ = 0;
+  double worst_late_ms_ = 0, realtime_factor_ = NAN;
 };
 
 // ADDR:PORT, [IPv6]:PORT.

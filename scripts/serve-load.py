@@ -55,17 +55,15 @@ def run(watchers):
     p = subprocess.Popen([args.walksim, "serve", "--listen", "127.0.0.1:0", "--out", out, "--no-plots"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     addr = re.search(r"http://([0-9.]+:\d+)/", p.stdout.readline()).group(1)
-    t0 = time.monotonic()
     fps = asyncio.run(session(addr, watchers, args.seconds))
     p.send_signal(signal.SIGINT)
     stdout, _ = p.communicate()
-    wall = time.monotonic() - t0
-    j = json.load(open(os.path.join(out, "run.json")))
-    s = j["summary"]
-    serve = s["serve"]
+    serve = json.load(open(os.path.join(out, "run.json")))["summary"]["serve"]
     per_tick = re.search(r"mean per tick: (.*)", stdout)
-    print(f"{watchers} watchers: {s.get('simulated_s', float('nan'))} s simulated; late ticks {serve['late_ticks']}, "
-          f"worst lateness {serve['worst_lateness_ms']:.1f} ms; frames a second per watcher "
+    simulated = float(re.search(r"serve: ([0-9.]+) s simulated", stdout).group(1))
+    print(f"{watchers} watchers: real-time factor {serve['realtime_factor']:.4f}; {serve['late_ticks']} of "
+          f"{round(simulated / 0.001)} ticks finished more than a tick late, the worst by "
+          f"{serve['worst_lateness_ms']:.1f} ms; frames a second per watcher "
           f"{', '.join(f'{f:.1f}' for f in fps) or '-'}; frames rendered {serve.get('frames_rendered', 0)}, "
           f"skipped while drawing {serve.get('frames_skipped_busy', 0)}, dropped for slow clients {serve['frames_dropped']}; "
           f"render {serve.get('frame_render_ms_mean', float('nan')):.1f} ms, JPEG {serve.get('frame_encode_ms_mean', float('nan')):.1f} ms "

@@ -11,6 +11,7 @@ import asyncio
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -172,7 +173,8 @@ async def door(addr, token):
 
 
 def main():
-    os.makedirs(OUT, exist_ok=True)
+    shutil.rmtree(OUT, ignore_errors=True)
+    os.makedirs(OUT)
     served, record = os.path.join(OUT, "served"), os.path.join(OUT, "record.yaml")
     p, addr = start("--listen", "127.0.0.1:0", "--out", served, "--record", record, "--max-duration", "120")
     try:

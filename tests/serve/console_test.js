@@ -49,13 +49,17 @@ function readTrace(file) {
 }
 
 async function main() {
+  fs.rmSync(out, { recursive: true, force: true });
   fs.mkdirSync(out, { recursive: true });
   const served = path.join(out, 'served'), record = path.join(out, 'record.yaml');
   const { p, url } = await startServer(served, record);
+  process.on('exit', () => { if (p.exitCode === null) p.kill('SIGKILL'); });  // never left behind
   const browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--window-size=1100,820'],
+    // as root, and quiet: no connection to the outside (this machine's network is closed)
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+           '--disable-component-update', '--disable-sync', '--window-size=1100,820'],
   });
   let stats;
   try {
