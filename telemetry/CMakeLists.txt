@@ -39,7 +39,7 @@ target_include_directories(telemetry PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(telemetry PUBLIC ${OpenCV_INCLUDE_DIRS})
 find_package(PNG REQUIRED)
 target_link_libraries(telemetry PUBLIC sim nlohmann_json::nlohmann_json
-  opencv_core opencv_imgproc PNG::PNG ${CMAKE_DL_LIBS}
+  opencv_core opencv_imgproc opencv_aruco PNG::PNG ${CMAKE_DL_LIBS}
   OpenGL::OpenGL OpenGL::EGL assimp::assimp Threads::Threads)
 
 # The H.264 encoder and the live window (OpenCV's videoio and highgui) as a module loaded only

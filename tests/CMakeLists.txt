@@ -46,6 +46,8 @@ walksim_test(sinks_test telemetry)
 walksim_test(trace_schema_test telemetry)
 walksim_test(timing_stats_test telemetry)
 walksim_test(png_test telemetry)
+walksim_test(vision_test vision)
+target_link_libraries(vision_test PRIVATE telemetry)  # renders the frames it reads
 walksim_test(state_estimator_test sim)
 walksim_test(swing_trajectory_test walker_mpc)
 target_include_directories(sinks_test PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -28,7 +28,8 @@ check walker/control "walker/mpc walker/robot walker/control"      "yaml-cpp|ass
 check physics        "walker/mpc walker/robot physics"             "opencv|GL/|EGL/|yaml-cpp"
 check sim            "walker physics sim"                          "opencv|GL/|EGL/|yaml-cpp"
 check telemetry      "walker physics sim telemetry"                "yaml-cpp"
-check app            "walker physics sim telemetry app"            ""
+check vision         "vision"                                      "yaml-cpp|urdf|assimp|nlohmann|GL/|EGL/|GLES|Bullet|btBullet"
+check app            "walker physics sim telemetry vision app"     ""
 # OpenCV's codecs, video and window libraries only in the module loaded when asked for
 # (telemetry/media.h): linked into walksim they cost a fifth of a second at every start
 while IFS= read -r hit; do

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <opencv2/aruco.hpp>
+
 #include "telemetry/render/overlay.h"
 
 namespace telemetry {
@@ -27,7 +29,7 @@ double angleTo(double a, double b) { return std::atan2(std::sin(b - a), std::cos
 }  // namespace
 
 bool FrameRenderer::knownCamera(const std::string& name) {
-  return name == "follow" || name == "side" || name == "top" || name == "camera";
+  return name == "follow" || name == "side" || name == "top" || name == "camera" || name == "fixed";
 }
 
 FrameRenderer::FrameRenderer(const ViewOptions& o, const walksim::RobotDescription* robot, double foot_length,
@@ -74,6 +76,8 @@ void FrameRenderer::placeCamera(const FrameState& f) {
   } else if (o_.camera == "top") {
     const Eigen::Vector3d ground(target_.x(), target_.y(), 0.0);
     cam_.pose = lookAt(ground + k * Eigen::Vector3d(0, 0, 6.0), ground, Eigen::Vector3d::UnitX());
+  } else if (o_.camera == "fixed") {
+    cam_.pose = o_.pose;
   } else {  // the head camera: its link's x forward and z up, as an optical frame
     const Eigen::Isometry3d T = data_->pose[robot_->model.linkIndex(robot_->camera)];
     Eigen::Matrix3d optical;
@@ -82,6 +86,54 @@ void FrameRenderer::placeCamera(const FrameState& f) {
     optical.col(2) = T.linear().col(0);
     cam_.pose.linear() = optical;
     cam_.pose.translation() = T.translation();
+  }
+}
+
+// A marker: its black cells (OpenCV's own drawing of it, a cell a pixel) just before a white
+// board with a quiet zone of a quarter of its size all round, on a grey post to the ground.
+void FrameRenderer::worldItems() {
+  if (!world_) return;
+  const cv::Ptr<cv::aruco::Dictionary> dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  cv::Mat cells;
+  for (const walksim::Marker& m : world_->markers) {
+    const Eigen::Isometry3d T = m.pose();
+    const Eigen::Vector3d n = T.linear().col(2);
+    SceneItem board;
+    board.pose = T;
+    board.pose.translation() -= 0.006 * n;
+    board.scale = Eigen::Vector3d(1.5 * m.size, 1.5 * m.size, 0.01);
+    board.rgba = Eigen::Vector4f(0.97f, 0.97f, 0.97f, 1.0f);
+    solid_.push_back(board);
+    const double bottom = m.centre.z() - 0.75 * m.size;
+    if (bottom > 0.01) {
+      SceneItem post;
+      post.pose = Eigen::Isometry3d::Identity();
+      post.pose.linear() = T.linear();
+      post.pose.translation() = Eigen::Vector3d(m.centre.x(), m.centre.y(), 0.5 * bottom) - 0.03 * n;
+      post.scale = Eigen::Vector3d(0.04, bottom, 0.04);
+      post.rgba = Eigen::Vector4f(0.45f, 0.45f, 0.48f, 1.0f);
+      solid_.push_back(post);
+    }
+    cv::aruco::drawMarker(dict, m.id, 6, cells, 1);
+    const double cell = m.size / 6.0;
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) {
+        if (cells.at<unsigned char>(r, c) > 127) continue;
+        SceneItem it;
+        it.pose = T;
+        it.pose.translation() = T * Eigen::Vector3d((c + 0.5) * cell - 0.5 * m.size, 0.5 * m.size - (r + 0.5) * cell, 0.0005);
+        it.scale = Eigen::Vector3d(cell, cell, 0.001);
+        it.rgba = Eigen::Vector4f(0.02f, 0.02f, 0.02f, 1.0f);
+        it.shadow = false;
+        solid_.push_back(it);
+      }
+  }
+  for (const walksim::Box& b : world_->boxes) {
+    SceneItem it;
+    it.pose = flatPose(b.centre.x(), b.centre.y(), b.centre.z(), b.yaw);
+    it.scale = b.size;
+    it.rgba = Eigen::Vector4f(0.62f, 0.50f, 0.38f, 1.0f);
+    solid_.push_back(it);
   }
 }
 
@@ -104,6 +156,7 @@ void FrameRenderer::sceneItems(const FrameState& f, const std::vector<FrameStep>
     it.rgba = k == 0 ? Eigen::Vector4f(1.0f, 0.55f, 0.05f, 0.60f) : Eigen::Vector4f(1.0f, 0.80f, 0.30f, 0.40f);
     flat_.push_back(it);
   }
+  worldItems();
   if (visuals_) {
     visuals_->items(data_->pose, solid_);
     return;
@@ -136,9 +189,11 @@ void FrameRenderer::draw(const FrameState& f, const FrameHistory& history, const
   const auto t1 = Clock::now();
   gl_.readBack(out);
   const auto t2 = Clock::now();
-  drawGroundOverlay(out, cam_, f, history, steps, foot_length_, foot_width_);
-  drawTopView(out, f, history, steps, foot_length_, foot_width_);
-  drawHud(out, f);
+  if (o_.overlays) {
+    drawGroundOverlay(out, cam_, f, history, steps, foot_length_, foot_width_);
+    drawTopView(out, f, history, steps, foot_length_, foot_width_);
+    drawHud(out, f);
+  }
   const auto t3 = Clock::now();
   times_.render += ms(t0, t1);
   times_.readback += ms(t1, t2);

@@ -2,13 +2,16 @@
 // One video frame: the 3-D view of the robot (or, open loop, of the planned soles and CoM)
 // from a camera rig, with the overlays drawn on it through the same camera model, the HUD and
 // a picture-in-picture top view. Cameras: follow (a smoothed three-quarter view), side, top,
-// and `camera`, the robot description's head camera link (x forward, z up).
+// and `camera`, the robot description's head camera link (x forward, z up); `fixed` stands
+// where it is put. Markers and boxes of the world are drawn too (a marker on a white board on
+// a post, its cells from OpenCV's ArUco dictionary).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "sim/world.h"
 #include "walker/robot/robot_description.h"
 #include "telemetry/render/camera.h"
 #include "telemetry/render/frame.h"
@@ -20,8 +23,10 @@ namespace telemetry {
 struct ViewOptions {
   int width = 1280, height = 720;
   double fov_deg = 50.0;           // vertical field of view
-  std::string camera = "follow";  // follow, side, top, camera
+  std::string camera = "follow";  // follow, side, top, camera, or fixed (at `pose`)
   int samples = 1;                 // multisampling (anti-aliasing) per pixel
+  bool overlays = true;            // false: the 3-D view alone, as a camera sensor sees it
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // the fixed camera's optical frame
 };
 
 // Wall time of a frame's parts [ms], summed over the frames rendered.
@@ -38,6 +43,8 @@ class FrameRenderer {
   FrameRenderer(const ViewOptions& o, const walksim::RobotDescription* robot, double foot_length, double foot_width);
   ~FrameRenderer();
 
+  // What stands in the world (markers, boxes), drawn in every frame from now on; null: nothing.
+  void setWorld(const walksim::World* world) { world_ = world; }
   // Draws frame f into `out` (BGR). The follow camera is smoothed over the frames drawn before.
   void draw(const FrameState& f, const FrameHistory& history, const std::vector<FrameStep>& steps, cv::Mat& out);
   // The camera of the last frame drawn.
@@ -52,7 +59,9 @@ class FrameRenderer {
   void sceneItems(const FrameState& f, const std::vector<FrameStep>& steps);
 
   ViewOptions o_;
+  void worldItems();
   const walksim::RobotDescription* robot_;
+  const walksim::World* world_ = nullptr;
   double foot_length_, foot_width_;
   GlContext gl_;
   SceneRenderer scene_;

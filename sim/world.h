@@ -1,0 +1,44 @@
+#pragma once
+// What stands in the world besides the robot and the ground (a session's `world:`): ArUco
+// markers printed on white boards, to be seen by the robot's camera, and plain boxes. The
+// renderer draws them in the video and in the camera's frames.
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace walksim {
+
+struct Marker {
+  int id = 0;                 // in the dictionary (OpenCV's DICT_4X4_50)
+  double size = 0.2;          // the printed black square's side [m]
+  Eigen::Vector3d centre{0, 0, 1};
+  double yaw = 0;             // the direction its printed face looks [rad], about z
+
+  // The marker's frame as OpenCV's ArUco has it: origin at the centre, x to the right and y up
+  // as one facing it sees them, z out of the printed face.
+  Eigen::Isometry3d pose() const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    T.linear().col(0) = Eigen::Vector3d(-s, c, 0);
+    T.linear().col(1) = Eigen::Vector3d::UnitZ();
+    T.linear().col(2) = Eigen::Vector3d(c, s, 0);
+    T.translation() = centre;
+    return T;
+  }
+};
+
+struct Box {
+  Eigen::Vector3d size{0.5, 0.5, 1.0};  // [m]
+  Eigen::Vector3d centre{0, 0, 0.5};
+  double yaw = 0;  // [rad]
+};
+
+struct World {
+  std::vector<Marker> markers;
+  std::vector<Box> boxes;
+  bool empty() const { return markers.empty() && boxes.empty(); }
+};
+
+}  // namespace walksim
