@@ -15,6 +15,7 @@ add_library(walksim_app STATIC
   serve_api.cc
   web_server.cc
   serve.cc
+  visual_servo.cc
   ${CMAKE_CURRENT_BINARY_DIR}/console_files.cc
 )
 # The browser console's files, built into the binary (app/console_files.h).
@@ -28,7 +29,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 target_compile_definitions(walksim_app PUBLIC WALKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(walksim_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(walksim_app PUBLIC sim telemetry yaml-cpp nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
+target_link_libraries(walksim_app PUBLIC sim telemetry vision yaml-cpp nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
 
 add_executable(walksim main.cc)
 target_link_libraries(walksim PRIVATE walksim_app CLI11::CLI11)

@@ -82,6 +82,8 @@ CLI::App* addRun(CLI::App& app, walksim::RunOptions& opt, RunFlags& f) {
                   "Run what this file says (a run's run.json, or the options.json a sweep gives each run): its "
                   "session, robot, config and flags; beside it only --out, --quiet and the video options");
   run->add_flag("--quiet", opt.quiet, "No progress line on stderr (it shows only on a terminal)");
+  run->add_option("--camera-video", opt.camera_video,
+                  "A servo session: write an H.264 MP4 of what the robot's camera saw, the detection and the goal drawn");
   return run;
 }
 

@@ -20,6 +20,7 @@
 #include "walker/robot/params_reader.h"
 #include "walker/robot/description_reader.h"
 #include "app/outputs.h"
+#include "app/visual_servo.h"
 #include "app/signals.h"
 #include "sim/driver.h"
 #include "sim/simulation.h"
@@ -147,6 +148,7 @@ int runSession(const RunOptions& opt) {
   const int64_t ticks = std::llround(in.session.duration / in.setup.params.control_dt);
   OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
+  oo.video.world = &in.session.world;
   for (const auto& w : in.setup.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
   Outputs out(oo, sim,
               {{"session", toJson(in.session)}, {"params", toJson(in.setup.params)}, {"params_source", in.setup.sources},
@@ -157,10 +159,15 @@ int runSession(const RunOptions& opt) {
   // state or a stop signal
   const StopSignals signals;
   SessionPlayer player(in.session, in.setup.params.control_dt);
+  std::unique_ptr<VisualServo> servo;
+  if (!opt.camera_video.empty() && !in.session.servo)
+    throw std::invalid_argument("--camera-video " + opt.camera_video + ": the session has no servo, so nothing looks through the camera");
+  if (in.session.servo)
+    out.sinks().add(*(servo = std::make_unique<VisualServo>(in.session, sim, (in.out / "servo.csv").string(), opt.camera_video)));
   DriveOptions d;
   d.last_tick = ticks;
   d.stop = [] { return StopSignals::received() != 0; };
-  drive(sim, player, out.sinks(), d);
+  drive(sim, servo ? static_cast<CommandSource&>(*servo) : player, out.sinks(), d);
   const int signal = StopSignals::received();
   if (signal) out.summary().interrupted(signal == SIGINT ? "SIGINT" : "SIGTERM");
   out.end(sim);

@@ -38,6 +38,7 @@ struct RunOptions {
   std::string robot_path;    // empty: the default humanoid
   bool quiet = false;        // no progress line on a terminal
   telemetry::VideoOptions video;  // path empty and no snapshots: no rendering
+  std::string camera_video;  // a servo session: an MP4 of what the robot's camera saw; empty: none
 };
 
 

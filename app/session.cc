@@ -182,6 +182,100 @@ void readEvent(const std::string& path, const YAML::Node& e, double duration, co
   out.push_back(ev);
 }
 
+// [x, y, z, yaw_deg]
+void readPose(const std::string& path, const YAML::Node& n, const std::string& what, Eigen::Vector3d& at, double& yaw) {
+  if (!n || !n.IsSequence() || n.size() != 4) fail(path, n ? n : YAML::Node(), what + ": expected [x, y, z, yaw_deg]");
+  for (int k = 0; k < 3; ++k) at[k] = number(path, n[k], what);
+  yaw = number(path, n[3], what) * M_PI / 180.0;
+}
+
+World readWorld(const std::string& path, const YAML::Node& w) {
+  World world;
+  if (!w.IsMap()) fail(path, w, "world: expected a mapping with markers and boxes");
+  onlyKeys(path, w, {"markers", "boxes"}, "'world'");
+  if (const YAML::Node ms = w["markers"]) {
+    if (!ms.IsSequence()) fail(path, ms, "markers: expected a list like [{id: 7, size: 0.3, pose: [3, 0, 1.2, 180]}]");
+    for (const auto& m : ms) {
+      if (!m.IsMap()) fail(path, m, "marker: expected {id, size, pose}");
+      onlyKeys(path, m, {"id", "size", "pose"}, "a marker");
+      Marker k;
+      if (!m["id"]) fail(path, m, "marker: missing 'id' (0 to 49, OpenCV's DICT_4X4_50)");
+      const double id = number(path, m["id"], "id");
+      if (!(id >= 0 && id <= 49) || id != std::floor(id))
+        fail(path, m["id"], "id: expected a whole number from 0 to 49 (OpenCV's DICT_4X4_50)");
+      k.id = static_cast<int>(id);
+      for (const Marker& o : world.markers)
+        if (o.id == k.id) fail(path, m["id"], "id: marker " + std::to_string(k.id) + " is placed twice");
+      if (!m["size"]) fail(path, m, "marker: missing 'size' (its printed side [m])");
+      k.size = number(path, m["size"], "size");
+      if (!(k.size > 0 && k.size <= 5)) fail(path, m["size"], "size: expected a printed side of more than 0 and at most 5 m");
+      readPose(path, m["pose"], "pose", k.centre, k.yaw);
+      world.markers.push_back(k);
+    }
+  }
+  if (const YAML::Node bs = w["boxes"]) {
+    if (!bs.IsSequence()) fail(path, bs, "boxes: expected a list like [{size: [0.4, 0.4, 1], pose: [1.5, 0.6, 0.5, 0]}]");
+    for (const auto& b : bs) {
+      if (!b.IsMap()) fail(path, b, "box: expected {size, pose}");
+      onlyKeys(path, b, {"size", "pose"}, "a box");
+      Box box;
+      const YAML::Node sz = b["size"];
+      if (!sz || !sz.IsSequence() || sz.size() != 3) fail(path, sz ? sz : b, "size: expected [x, y, z] [m]");
+      for (int k = 0; k < 3; ++k) {
+        box.size[k] = number(path, sz[k], "size");
+        if (!(box.size[k] > 0 && box.size[k] <= 100)) fail(path, sz[k], "size: expected sides of more than 0 and at most 100 m");
+      }
+      readPose(path, b["pose"], "pose", box.centre, box.yaw);
+      world.boxes.push_back(box);
+    }
+  }
+  return world;
+}
+
+ServoParams readServo(const std::string& path, const YAML::Node& n, const World& world) {
+  ServoParams s;
+  s.line = n.Mark().line + 1;
+  if (!n.IsMap()) fail(path, n, "servo: expected a mapping like {marker: 7, goal: {distance: 1.0}}");
+  onlyKeys(path, n,
+           {"marker", "goal", "gain", "yaw_gain", "max_vx", "max_vy", "max_wz", "tolerance", "yaw_tolerance",
+            "search_rate", "lost_timeout", "sway_cancel"},
+           "'servo'");
+  if (!n["marker"]) fail(path, n, "servo: missing 'marker' (the id of a marker of world.markers)");
+  const double id = number(path, n["marker"], "marker");
+  std::string ids;
+  bool placed = false;
+  for (const Marker& m : world.markers) {
+    ids += (ids.empty() ? "" : ", ") + std::to_string(m.id);
+    placed = placed || m.id == id;
+  }
+  if (!placed)
+    fail(path, n["marker"], "marker: no marker " + n["marker"].Scalar() + " in world.markers (" +
+                                (ids.empty() ? std::string("none placed") : "placed: " + ids) + ")");
+  s.marker = static_cast<int>(id);
+  if (const YAML::Node g = n["goal"]) {
+    if (!g.IsMap()) fail(path, g, "goal: expected {distance: D}");
+    onlyKeys(path, g, {"distance"}, "'goal'");
+    if (g["distance"]) s.distance = number(path, g["distance"], "distance");
+    if (!(s.distance >= 0.3 && s.distance <= 20))
+      fail(path, g["distance"], "distance: expected 0.3 to 20 m in front of the marker");
+  }
+  const std::pair<const char*, double*> fields[] = {
+      {"gain", &s.gain},         {"yaw_gain", &s.yaw_gain},   {"max_vx", &s.max_vx},
+      {"max_vy", &s.max_vy},     {"max_wz", &s.max_wz},       {"tolerance", &s.tolerance},
+      {"yaw_tolerance", &s.yaw_tolerance}, {"search_rate", &s.search_rate}, {"lost_timeout", &s.lost_timeout}};
+  for (const auto& [name, dst] : fields)
+    if (n[name]) {
+      *dst = number(path, n[name], name);
+      if (!(*dst > 0 && *dst <= 100)) fail(path, n[name], std::string(name) + ": expected a positive number (at most 100)");
+    }
+  if (const YAML::Node sc = n["sway_cancel"]) {
+    if (!sc.IsScalar() || (sc.Scalar() != "true" && sc.Scalar() != "false"))
+      fail(path, sc, "sway_cancel: expected true or false");
+    s.sway_cancel = sc.Scalar() == "true";
+  }
+  return s;
+}
+
 }  // namespace
 
 static Session parseSessionYaml(const std::string& text, const std::string& path) {
@@ -198,12 +292,14 @@ static Session parseSessionYaml(const std::string& text, const std::string& path
   const auto dot = base.find_last_of('.');
   s.name = dot == std::string::npos ? base : base.substr(0, dot);
   if (!root.IsMap()) throw SessionError(path, 1, "expected a mapping with 'duration' and 'events'");
-  onlyKeys(path, root, {"duration", "events", "teleop"}, "the session");
+  onlyKeys(path, root, {"duration", "events", "teleop", "world", "servo"}, "the session");
   if (!root["duration"]) throw SessionError(path, 1, "missing 'duration' (simulated seconds)");
   s.duration = number(path, root["duration"], "duration");
   if (s.duration <= 0 || s.duration > 1e6)
     fail(path, root["duration"], "duration: expected a positive number of seconds, at most 1e6 (11 days)");
   if (root["teleop"]) s.teleop = readTeleop(path, root["teleop"]);
+  if (root["world"]) s.world = readWorld(path, root["world"]);
+  if (root["servo"]) s.servo = readServo(path, root["servo"], s.world);
   const YAML::Node events = root["events"];
   if (events && !events.IsNull()) {
     if (!events.IsSequence()) fail(path, events, "events: expected a list");
@@ -281,7 +377,24 @@ nlohmann::json toJson(const Session& s) {
                                  {"max_wz", k.max_wz}, {"accel_linear", k.accel_linear},
                                  {"accel_angular", k.accel_angular}, {"repeat", k.repeat},
                                  {"push_impulse", k.push_impulse}, {"push_duration", k.push_duration}};
-  return {{"name", s.name}, {"path", s.path}, {"duration", s.duration}, {"events", ev}, {"teleop", teleop}};
+  nlohmann::json j = {{"name", s.name}, {"path", s.path}, {"duration", s.duration}, {"events", ev}, {"teleop", teleop}};
+  if (!s.world.empty()) {
+    nlohmann::json markers = nlohmann::json::array(), boxes = nlohmann::json::array();
+    const double deg = 180.0 / M_PI;
+    for (const Marker& m : s.world.markers)
+      markers.push_back({{"id", m.id}, {"size", m.size}, {"pose", {m.centre.x(), m.centre.y(), m.centre.z(), m.yaw * deg}}});
+    for (const Box& b : s.world.boxes)
+      boxes.push_back({{"size", {b.size.x(), b.size.y(), b.size.z()}}, {"pose", {b.centre.x(), b.centre.y(), b.centre.z(), b.yaw * deg}}});
+    j["world"] = {{"markers", markers}, {"boxes", boxes}};
+  }
+  if (s.servo) {
+    const ServoParams& v = *s.servo;
+    j["servo"] = {{"marker", v.marker}, {"goal", {{"distance", v.distance}}}, {"gain", v.gain}, {"yaw_gain", v.yaw_gain},
+                  {"max_vx", v.max_vx}, {"max_vy", v.max_vy}, {"max_wz", v.max_wz}, {"tolerance", v.tolerance},
+                  {"yaw_tolerance", v.yaw_tolerance}, {"search_rate", v.search_rate}, {"lost_timeout", v.lost_timeout},
+                  {"sway_cancel", v.sway_cancel}};
+  }
+  return j;
 }
 
 // yaml-cpp's own errors (a wrong type where a name was expected) with the file and line

@@ -12,6 +12,10 @@
 //                                                     # bounds, the command ramps to it (omitted: 0)
 //     - {t: 7.0, push: {force: [150, 0, 0], duration: 0.1, frame: heading}}  # x: the robot's forward
 //   teleop: {keys: ros, step_vx: 0.05, ...}           # the keyboard's layout and ramps (sim/teleop.h)
+//   world:                                            # what stands about (sim/world.h)
+//     markers: [{id: 7, size: 0.3, pose: [3.0, 0.0, 1.2, 180]}]   # centre [m], yaw [deg]: where its face looks
+//     boxes: [{size: [0.4, 0.4, 1.0], pose: [1.5, 0.6, 0.5, 0]}]
+//   servo: {marker: 7, goal: {distance: 1.0}}         # walk to it by the camera (app/visual_servo.h)
 // Bad input throws SessionError with "file:line: what was expected".
 #include <array>
 #include <optional>
@@ -23,6 +27,7 @@
 
 #include "walker/mpc/input_error.h"
 #include "sim/teleop.h"
+#include "sim/world.h"
 #include "walker/mpc/types.h"
 
 namespace walksim {
@@ -45,12 +50,30 @@ struct SessionEvent {
   std::string key;                       // Key: its name (a held key is one event per repeat)
 };
 
+// A visual servo's task and tuning (app/visual_servo.h): walk to where the feet are centred
+// `distance` in front of marker `marker`, along the direction its face looks, facing it.
+struct ServoParams {
+  int marker = -1;
+  int line = 0;                 // of `servo:` in the session file
+  double distance = 1.0;        // [m]
+  double gain = 1.0;            // of the position error [1/s]
+  double yaw_gain = 1.5;        // of the heading error [1/s]
+  double max_vx = 0.3, max_vy = 0.1, max_wz = 0.5;  // the command's bounds (and the walker's own)
+  double tolerance = 0.01;      // the goal is reached within this [m] ...
+  double yaw_tolerance = 1.0;   // ... and this [deg]
+  double search_rate = 0.3;     // turning towards where the marker was last seen [rad/s]
+  double lost_timeout = 6.0;    // [s] without the marker, then it stops
+  bool sway_cancel = true;      // servo a sway-less virtual camera (the walker knows its sway)
+};
+
 struct Session {
   std::string name;  // file name without extension
   std::string path;
   double duration = 0.0;
   std::vector<SessionEvent> events;  // sorted by t (stable)
   TeleopParams teleop;               // how key events move the command
+  World world;                       // markers and boxes
+  std::optional<ServoParams> servo;  // walk by the camera instead of the events' commands
 };
 
 // Plays a session's velocity events forward in time, one control tick (dt) per call: `set` and

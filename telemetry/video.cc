@@ -128,6 +128,7 @@ double AsyncVideoWriter::close() {
 VideoRecorder::VideoRecorder(const VideoOptions& o, const walksim::RobotDescription* robot, double foot_length,
                              double foot_width)
     : o_(o), renderer_(o.view, robot, foot_length, foot_width) {
+  renderer_.setWorld(o.world);
   if (!(o_.fps > 0 && o_.fps <= 240)) throw walker::OptionError("fps", "", "expected a rate above 0 and at most 240 frames per second, got " + std::to_string(o_.fps));
   std::sort(o_.snapshots.begin(), o_.snapshots.end());
   if (!o_.snapshots.empty()) checkWritable((std::filesystem::path(o_.snapshot_dir) / "snapshot.png").string(), "snapshot");

@@ -30,6 +30,7 @@ struct VideoOptions {
   ViewOptions view;
   std::vector<double> snapshots;  // times of the stills [s]
   std::string snapshot_dir;       // where they go, as snapshot-<t>.png
+  const walksim::World* world = nullptr;  // markers and boxes to draw; null: none
 };
 
 // Parses "WxH" (e.g. 1280x720); throws std::invalid_argument saying what was expected.

@@ -24,7 +24,10 @@ struct MarkerDetector::Impl {
   cv::Mat grey;
   std::vector<int> ids;
   std::vector<std::vector<cv::Point2f>> corners, rejected;
-  Impl() { params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX; }
+  Impl() {
+    params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+    params->minMarkerDistanceRate = 0.02;  // the board's edge, a quiet zone away, is another candidate
+  }
 };
 
 MarkerDetector::MarkerDetector() : impl_(new Impl) {}

@@ -90,7 +90,8 @@ void FrameRenderer::placeCamera(const FrameState& f) {
 }
 
 // A marker: its black cells (OpenCV's own drawing of it, a cell a pixel) just before a white
-// board with a quiet zone of a quarter of its size all round, on a grey post to the ground.
+// board with a quiet zone of 0.4 of its size all round (a narrower one, dark against the sky,
+// is taken for the marker by the detector), on a grey post to the ground.
 void FrameRenderer::worldItems() {
   if (!world_) return;
   const cv::Ptr<cv::aruco::Dictionary> dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
@@ -101,10 +102,10 @@ void FrameRenderer::worldItems() {
     SceneItem board;
     board.pose = T;
     board.pose.translation() -= 0.006 * n;
-    board.scale = Eigen::Vector3d(1.5 * m.size, 1.5 * m.size, 0.01);
+    board.scale = Eigen::Vector3d(1.8 * m.size, 1.8 * m.size, 0.01);
     board.rgba = Eigen::Vector4f(0.97f, 0.97f, 0.97f, 1.0f);
     solid_.push_back(board);
-    const double bottom = m.centre.z() - 0.75 * m.size;
+    const double bottom = m.centre.z() - 0.9 * m.size;
     if (bottom > 0.01) {
       SceneItem post;
       post.pose = Eigen::Isometry3d::Identity();

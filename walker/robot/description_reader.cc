@@ -214,6 +214,44 @@ void readImu(const YAML::Node& s, RobotDescription& r) {
                " Hz)");
 }
 
+// camera: LINK, or {link: LINK, width, height, hfov_deg, rate, noise, latency_frames}
+void readCamera(const YAML::Node& c, RobotDescription& r) {
+  const std::string& p = r.path;
+  if (c.IsScalar()) {
+    r.camera = c.as<std::string>();
+    namedLink(r, c, "camera", r.camera);
+    return;
+  }
+  if (!c.IsMap() || !c["link"]) failAt(p, c, "camera: expected a link name, or {link: LINK, width, height, hfov_deg, rate}");
+  walker::CameraParams& k = r.camera_params;
+  double width = k.width, height = k.height, latency = k.latency_frames;
+  for (const auto& kv : c) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "link") {
+      r.camera = kv.second.as<std::string>();
+      namedLink(r, kv.second, "camera.link", r.camera);
+    } else {
+      readNumber(p, "camera", kv.first, kv.second,
+                 {{"width", &width}, {"height", &height}, {"hfov_deg", &k.hfov_deg}, {"rate", &k.rate},
+                  {"noise", &k.noise}, {"latency_frames", &latency}},
+                 "link");
+    }
+  }
+  auto whole = [&](const char* name, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi) || v != std::floor(v))
+      failAt(p, c[name] ? c[name] : c, std::string("camera.") + name + ": expected a whole number from " +
+                                           std::to_string(static_cast<int>(lo)) + " to " + std::to_string(static_cast<int>(hi)));
+    return static_cast<int>(v);
+  };
+  k.width = whole("width", width, 16, 4096);
+  k.height = whole("height", height, 16, 4096);
+  k.latency_frames = whole("latency_frames", latency, 0, 30);
+  if (!(k.hfov_deg > 1 && k.hfov_deg < 170)) failAt(p, c["hfov_deg"], "camera.hfov_deg: expected 1 to 170 degrees");
+  if (!(k.rate > 0 && k.rate <= 1.0 / r.walker.control_dt))
+    failAt(p, c["rate"], "camera.rate: expected a positive number of frames a second, at most the control rate");
+  if (!(k.noise >= 0 && k.noise <= 100)) failAt(p, c["noise"], "camera.noise: expected 0 to 100 grey levels");
+}
+
 void readSensors(const YAML::Node& s, RobotDescription& r) {
   const std::string& p = r.path;
   if (!s.IsMap()) failAt(p, s, "sensors: expected a map (imu, encoder_noise, seed)");
@@ -282,10 +320,7 @@ static RobotDescription loadRobotYaml(const std::string& given) {
   }
   r.trunk = root["trunk"].as<std::string>();
   r.trunk_index = namedLink(r, root["trunk"], "trunk", r.trunk);
-  if (root["camera"]) {
-    r.camera = root["camera"].as<std::string>();
-    namedLink(r, root["camera"], "camera", r.camera);
-  }
+  if (const YAML::Node c = root["camera"]) readCamera(c, r);
   readFeet(root["feet"], r);
   for (int f = 0; f < 2; ++f) r.physics.collision.soles[f] = {r.feet[f].length, r.feet[f].width, r.feet[f].center};
   try {  // every collision and visual mesh read now, so that a bad one is bad input, named

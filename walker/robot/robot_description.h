@@ -36,6 +36,7 @@ struct RobotDescription {
   std::string trunk;
   int trunk_index = -1;
   std::string camera;     // may be empty
+  walker::CameraParams camera_params;  // its intrinsics and rate
   SoleDescription feet[2];  // left, right
   Eigen::VectorXd half_sitting;  // q of the "half_sitting" posture
   Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();  // soles flat on z = 0, centred on the origin

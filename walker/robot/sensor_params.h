@@ -19,6 +19,17 @@ struct ImuParams {
   Eigen::Vector3d accel_bias{0, 0, 0};  // [m/s^2]
 };
 
+// The head camera (`camera: {link, width, height, hfov_deg, rate, noise, latency_frames}`, or
+// `camera: LINK` for these defaults): a pinhole without distortion, its frames rendered from the
+// link's pose in physics (x forward, z up) at `rate` a second.
+struct CameraParams {
+  int width = 640, height = 480;     // [px]
+  double hfov_deg = 60.0;            // horizontal field of view
+  double rate = 30.0;                // frames per second
+  double noise = 0.0;                // white noise of each pixel's grey level, standard deviation
+  int latency_frames = 0;            // a frame reaches its user this many frames late
+};
+
 struct SensorParams {
   ImuParams imu;
   double encoder_noise = 0.0;        // white noise of each joint's position [rad or m]

@@ -1,0 +1,254 @@
+#include "app/visual_servo.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "walker/mpc/reference_limits.h"
+#include "walker/robot/robot_model.h"
+
+namespace walksim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+telemetry::ViewOptions cameraView(const walker::CameraParams& c, const vision::Intrinsics& k) {
+  telemetry::ViewOptions v;
+  v.width = c.width;
+  v.height = c.height;
+  v.fov_deg = k.verticalFov() * 180.0 / M_PI;
+  v.camera = "camera";
+  v.overlays = false;
+  v.samples = 4;  // a camera integrates each pixel: edges grey in proportion, corners to a fraction of a pixel
+  return v;
+}
+
+const RobotDescription& robotOf(const Session& s, const Simulation& sim) {
+  if (!sim.robot()) throw SessionError(s.path, s.servo->line, "servo: the visual servo needs the robot in physics (not --no-physics)");
+  const RobotDescription& r = sim.robot()->description();
+  if (r.camera.empty())
+    throw SessionError(s.path, s.servo->line, "servo: the robot (" + r.path + ") has no camera: its description names no 'camera:' link");
+  return r;
+}
+
+const Marker& markerOf(const Session& s) {
+  for (const Marker& m : s.world.markers)
+    if (m.id == s.servo->marker) return m;
+  throw SessionError(s.path, s.servo->line, "servo: no marker " + std::to_string(s.servo->marker) + " in world.markers");
+}
+
+// The link's frame (x forward, z up) as an optical frame (x right, y down, z forward).
+Eigen::Isometry3d optical(const Eigen::Isometry3d& link) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = -link.linear().col(1);
+  T.linear().col(1) = -link.linear().col(2);
+  T.linear().col(2) = link.linear().col(0);
+  T.translation() = link.translation();
+  return T;
+}
+
+Eigen::Isometry3d planar(double x, double y, double yaw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, 0);
+  return T;
+}
+
+}  // namespace
+
+VisualServo::VisualServo(const Session& s, const Simulation& sim, const std::string& servo_csv, const std::string& camera_video)
+    : session_(s),
+      p_(*s.servo),
+      marker_(markerOf(s)),
+      player_(s, sim.params().control_dt),
+      k_(vision::Intrinsics::fromHorizontalFov(robotOf(s, sim).camera_params.width, robotOf(s, sim).camera_params.height,
+                                              robotOf(s, sim).camera_params.hfov_deg * M_PI / 180.0)),
+      camera_(cameraView(robotOf(s, sim).camera_params, k_), &sim.robot()->description(), sim.params().foot_length,
+              sim.params().foot_width),
+      data_(std::make_unique<walker::RobotData>(sim.robot()->description().model)),
+      rng_(sim.robot()->description().sensors.seed),
+      period_(1.0 / robotOf(s, sim).camera_params.rate) {
+  camera_.setWorld(&s.world);
+  if (!camera_video.empty())
+    video_ = std::make_unique<telemetry::AsyncVideoWriter>(camera_video, 1.0 / period_, cv::Size(k_.width, k_.height));
+  csv_.open(servo_csv, {"t", "visible", "err_x", "err_y", "err_yaw", "cmd_vx", "cmd_vy", "cmd_wz", "reached",
+                        "true_err_x", "true_err_y", "true_err_yaw"});
+}
+
+VisualServo::~VisualServo() {
+  if (video_) video_->close();
+}
+
+void VisualServo::event(double t, const std::string& what) {
+  events_.push_back({{"t", t}, {"event", what}});
+  std::fprintf(stderr, "walksim: servo at %.2f s: %s\n", t, what.c_str());
+}
+
+// A frame of the head camera as it is in physics, and what the robot knows of where it was.
+void VisualServo::capture(const Simulation& sim, double t) {
+  const auto t0 = Clock::now();
+  const FrameState& f = sim.record();
+  Frame fr;
+  fr.t = t;
+  static const std::vector<FrameStep> none;
+  camera_.draw(f, telemetry::FrameHistory{}, none, fr.image);
+  const walker::CameraParams& c = sim.robot()->description().camera_params;
+  if (c.noise > 0) {
+    cv::Mat noise(fr.image.size(), CV_32FC3);
+    std::normal_distribution<float> n(0.0f, static_cast<float>(c.noise));
+    for (auto it = noise.begin<cv::Vec3f>(); it != noise.end<cv::Vec3f>(); ++it) {
+      const float g = n(rng_);
+      *it = cv::Vec3f(g, g, g);
+    }
+    cv::Mat img;
+    fr.image.convertTo(img, CV_32FC3);
+    img += noise;
+    img.convertTo(fr.image, CV_8UC3);
+  }
+  // the camera by the robot's own knowledge: its joints' forward kinematics from its estimated trunk
+  const RobotDescription& r = sim.robot()->description();
+  walker::forwardKinematics(r.model, Eigen::Isometry3d::Identity(), f.q, *data_);
+  const Eigen::Isometry3d base_T_camera = optical(data_->pose[r.model.linkIndex(r.camera)]);
+  fr.world_T_camera = sim.estimate().base * base_T_camera;
+  // where the feet's middle would be if the robot stopped now: beside the last foot landed,
+  // where the walker puts the other one (it neither sways nor swings)
+  const walker::Footstep& stance = sim.walker().footsteps().back();
+  const double side = stance.foot == walker::Foot::Left ? -0.5 : 0.5;
+  fr.world_T_feet = planar(stance.x, stance.y, stance.yaw);
+  fr.world_T_feet.translate(Eigen::Vector3d(0, side * sim.params().feet_distance, 0));
+  if (!have_start_) {
+    feet_T_camera_start_ = fr.world_T_feet.inverse() * fr.world_T_camera;
+    have_start_ = true;
+  }
+  render_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  pipeline_.push_back(std::move(fr));
+}
+
+// The delivered frame: the marker, the goal's error and the command.
+void VisualServo::perceive(const Frame& f, const Simulation& sim) {
+  const auto t0 = Clock::now();
+  bool found = false;
+  vision::MarkerSighting s;
+  detector_.detect(f.image, k_, marker_.size, sightings_);
+  for (const auto& x : sightings_)
+    if (x.id == marker_.id) {
+      s = x;
+      found = true;
+    }
+  detect_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  const walker::ReferenceLimits lim = walker::ReferenceLimits::of(sim.params());
+  walker::VelocityCommand& cmd = state_.command;
+  const double t = sim.nextTime();
+  if (found) {
+    if (!seen_once_) event(t, "marker " + std::to_string(marker_.id) + " found");
+    else if (!state_.visible) event(t, "marker " + std::to_string(marker_.id) + " seen again");
+    seen_once_ = true;
+    last_seen_t_ = t;
+    // the marker in the sway-less frame of the planned feet
+    const Eigen::Isometry3d feet_T_camera =
+        p_.sway_cancel ? f.world_T_feet.inverse() * f.world_T_camera : feet_T_camera_start_;
+    const Eigen::Isometry3d m = feet_T_camera * s.camera_T_marker;
+    Eigen::Vector3d n = m.linear().col(2);
+    n.z() = 0;
+    n.normalize();
+    const Eigen::Vector2d goal = m.translation().head<2>() + p_.distance * n.head<2>();
+    const double goal_yaw = std::atan2(-n.y(), -n.x());
+    const double bearing = std::atan2(m.translation().y(), m.translation().x());
+    state_.error = Eigen::Vector3d(goal.x(), goal.y(), goal_yaw);
+    last_bearing_ = bearing;
+    const double dist = goal.norm(), yaw_err = std::abs(goal_yaw);
+    if (state_.reached && (dist > 3 * p_.tolerance || yaw_err > 3 * p_.yaw_tolerance * M_PI / 180.0)) state_.reached = false;
+    if (!state_.reached && dist < p_.tolerance && yaw_err < p_.yaw_tolerance * M_PI / 180.0) {
+      state_.reached = true;
+      event(t, "goal reached: the feet within " + std::to_string(dist) + " m of it by the camera");
+    }
+    if (state_.reached) {
+      cmd = {};
+    } else {
+      // face the marker on the way (it stays in view); at the goal facing it is facing along -n
+      const double heading = dist > 0.3 ? bearing : goal_yaw;
+      cmd.vx = std::clamp(p_.gain * goal.x(), -std::min(p_.max_vx, lim.vx_backward), std::min(p_.max_vx, lim.vx_forward));
+      cmd.vy = std::clamp(p_.gain * goal.y(), -std::min(p_.max_vy, lim.vy), std::min(p_.max_vy, lim.vy));
+      cmd.wz = std::clamp(p_.yaw_gain * heading, -std::min(p_.max_wz, lim.wz), std::min(p_.max_wz, lim.wz));
+    }
+    gave_up_ = false;
+  } else {
+    if (state_.visible) event(t, "marker " + std::to_string(marker_.id) + " lost");
+    const double since = last_seen_t_ < 0 ? t : t - last_seen_t_;
+    if (since > p_.lost_timeout) {
+      if (!gave_up_)
+        event(t, seen_once_ ? "marker not seen again within " + std::to_string(p_.lost_timeout) + " s: stopped"
+                            : "marker " + std::to_string(marker_.id) + " never seen: standing");
+      gave_up_ = true;
+      cmd = {};
+    } else if (seen_once_ && !state_.reached) {  // turn towards where it was
+      cmd = {0.0, 0.0, std::copysign(std::min(p_.search_rate, lim.wz), last_bearing_)};
+    } else if (!seen_once_) {  // never seen yet: look about, 45 degrees left, then right
+      const double rate = std::min(p_.search_rate, lim.wz), sweep = (M_PI / 4) / rate;
+      cmd = {0.0, 0.0, t < sweep ? rate : -rate};
+    }
+  }
+  state_.visible = found;
+  if (video_) {  // what it saw: the marker's outline, its axes and the goal's error, as it knows them
+    f.image.copyTo(shown_);
+    const cv::Scalar green(60, 200, 60), red(40, 40, 230);
+    if (found) {
+      std::vector<cv::Point> poly;
+      for (const auto& c : s.corners) poly.emplace_back(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y())));
+      cv::polylines(shown_, poly, true, green, 2, cv::LINE_AA);
+      cv::circle(shown_, poly[0], 4, red, -1, cv::LINE_AA);
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "t %.2f s  marker %d %s", f.t, marker_.id, found ? "seen" : "NOT SEEN");
+    cv::putText(shown_, line, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, found ? green : red, 2, cv::LINE_AA);
+    std::snprintf(line, sizeof line, "goal %+.3f %+.3f m %+.1f deg%s", state_.error.x(), state_.error.y(),
+                  state_.error.z() * 180 / M_PI, state_.reached ? "  REACHED" : "");
+    cv::putText(shown_, line, {10, 48}, cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
+    std::snprintf(line, sizeof line, "cmd vx %+.3f vy %+.3f wz %+.3f", cmd.vx, cmd.vy, cmd.wz);
+    cv::putText(shown_, line, {10, 72}, cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
+    video_->write(shown_);
+  }
+  // the ground truth, for the telemetry only: the goal from the real feet
+  const FrameState& rec = sim.record();
+  const Eigen::Isometry3d truth = marker_.pose();
+  Eigen::Vector3d nt = truth.linear().col(2);
+  const Eigen::Vector2d goal_w = truth.translation().head<2>() + p_.distance * nt.head<2>().normalized();
+  const Eigen::Vector2d mid = 0.5 * (rec.meas_sole[0].head<2>() + rec.meas_sole[1].head<2>());
+  const double yaw = std::atan2(std::sin(rec.meas_sole[0][3]) + std::sin(rec.meas_sole[1][3]),
+                                std::cos(rec.meas_sole[0][3]) + std::cos(rec.meas_sole[1][3]));
+  const Eigen::Vector2d et = Eigen::Rotation2Dd(-yaw) * (goal_w - mid);
+  csv_.num(f.t).integer(found).num(state_.error.x()).num(state_.error.y()).num(state_.error.z());
+  csv_.num(cmd.vx).num(cmd.vy).num(cmd.wz).integer(state_.reached);
+  csv_.num(et.x()).num(et.y()).num(wrap(std::atan2(-nt.y(), -nt.x()) - yaw));
+  csv_.endRow();
+}
+
+void VisualServo::next(double t, const Simulation& sim, TickCommand& out) {
+  player_.next(t, sim, out);  // the session's pushes
+  if (sim.nextTick() > 0 && t >= next_frame_ - 1e-9) {
+    capture(sim, t);
+    next_frame_ += period_;
+    const size_t latency = static_cast<size_t>(sim.robot()->description().camera_params.latency_frames);
+    if (pipeline_.size() > latency) {
+      perceive(pipeline_.front(), sim);
+      pipeline_.pop_front();
+    }
+    ++frames_;
+  }
+  out.velocity = state_.command;
+}
+
+void VisualServo::report(nlohmann::json& summary) const {
+  summary["servo"] = {{"events", events_},
+          {"frames", frames_},
+          {"render_ms_per_frame", frames_ ? render_ms_ / frames_ : NAN},
+          {"detect_ms_per_frame", frames_ ? detect_ms_ / frames_ : NAN},
+          {"reached", state_.reached},
+          {"ever_seen", seen_once_}};
+}
+
+}  // namespace walksim

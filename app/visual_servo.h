@@ -1,0 +1,99 @@
+#pragma once
+// A visual servo as the command source of a run (a session's `servo:`): the robot's head
+// camera renders what it sees in physics at its rate (the walking sway included), OpenCV finds
+// the marker and its pose (vision/marker_detector.h), and a position-based servo law turns the
+// goal's error into (vx, vy, wz) for the walker, within its limits:
+//   the goal: the feet's middle `distance` in front of the marker, along the direction its face
+//   looks, the trunk facing it; the error in the frame of the feet's middle-to-be
+//   v = gain * (position error), wz = yaw_gain * (the marker's bearing), both saturated, and
+//   zero once within tolerance (the walker stops in double support).
+// Sway cancellation (Dune et al., IROS 2010, the paper's ref. [5]): the servo works with a
+// virtual camera fixed to where the feet's middle would be if the robot stopped now (beside
+// the last foot landed, where the walker puts the other), which does not sway: the marker seen by
+// the real camera is carried into that frame by the robot's own kinematics (its encoders and
+// its estimated trunk), so the camera's sway at the step frequency does not reach the error.
+// Without it, the camera is taken as fixed to that frame where it was at the start, and its
+// sway and tilt become the error's.
+// The marker lost: the servo turns towards where it last saw it at `search_rate`, and stops
+// after `lost_timeout` without it; not seen at the start, it looks about in place (45 degrees to
+// the left, then to the right) as long, then stands and says so. Each is an event.
+#include <deque>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "app/session.h"
+#include "sim/driver.h"
+#include "sim/sink.h"
+#include "walker/robot/robot_model.h"
+#include "telemetry/csv_writer.h"
+#include "telemetry/render/frame_renderer.h"
+#include "telemetry/video.h"
+#include "vision/marker_detector.h"
+
+namespace walksim {
+
+// What the servo knew at its last frame.
+struct ServoState {
+  bool visible = false;
+  Eigen::Vector3d error{0, 0, 0};   // the goal's estimated position and heading error, feet frame [m, m, rad]
+  walker::VelocityCommand command;
+  bool reached = false;
+};
+
+class VisualServo : public CommandSource, public Sink {
+ public:
+  // Throws SessionError (at the servo's line) when the robot has no camera or the run no physics.
+  // camera_video: an MP4 of the frames the servo got, what it found and the goal drawn (empty: none).
+  VisualServo(const Session& s, const Simulation& sim, const std::string& servo_csv, const std::string& camera_video = "");
+  ~VisualServo() override;
+  void next(double t, const Simulation& sim, TickCommand& out) override;
+  const ServoState& state() const { return state_; }
+  // run.json's summary.servo: the events (found, lost, reached, stopped) and the perception's
+  // cost per frame.
+  void onTick(const Simulation&, const Tick&) override {}
+  void report(nlohmann::json& summary) const override;
+  // Whether the marker was ever seen.
+  bool everSeen() const { return seen_once_; }
+
+ private:
+  struct Frame {
+    cv::Mat image;
+    Eigen::Isometry3d world_T_camera;    // by the robot's own kinematics and estimate (what the servo may know)
+    Eigen::Isometry3d world_T_feet;      // the planned feet's middle at capture
+    double t = 0;
+  };
+  void capture(const Simulation& sim, double t);
+  void perceive(const Frame& f, const Simulation& sim);
+  void event(double t, const std::string& what);
+
+  const Session& session_;
+  const ServoParams p_;
+  const Marker marker_;
+  SessionPlayer player_;  // the session's pushes
+  vision::Intrinsics k_;
+  telemetry::FrameRenderer camera_;
+  vision::MarkerDetector detector_;
+  std::unique_ptr<walker::RobotData> data_;  // the servo's own forward kinematics
+  std::vector<vision::MarkerSighting> sightings_;
+  std::deque<Frame> pipeline_;  // frames taken, delivered latency_frames later
+  std::mt19937_64 rng_;
+  double period_, next_frame_ = 0;
+  int64_t frames_ = 0;
+  Eigen::Isometry3d feet_T_camera_start_ = Eigen::Isometry3d::Identity();  // without sway cancellation
+  bool have_start_ = false, seen_once_ = false;
+  double last_seen_t_ = -1, last_bearing_ = 0;
+  ServoState state_;
+  bool gave_up_ = false;
+  nlohmann::json events_ = nlohmann::json::array();
+  double render_ms_ = 0, detect_ms_ = 0;
+  telemetry::CsvWriter csv_;
+  std::unique_ptr<telemetry::AsyncVideoWriter> video_;
+  cv::Mat shown_;
+};
+
+}  // namespace walksim
