@@ -162,8 +162,11 @@ int runSession(const RunOptions& opt) {
   std::unique_ptr<VisualServo> servo;
   if (!opt.camera_video.empty() && !in.session.servo)
     throw std::invalid_argument("--camera-video " + opt.camera_video + ": the session has no servo, so nothing looks through the camera");
-  if (in.session.servo)
-    out.sinks().add(*(servo = std::make_unique<VisualServo>(in.session, sim, (in.out / "servo.csv").string(), opt.camera_video)));
+  std::optional<RobotDescription> camera_robot;  // open loop without --robot: the default one's camera
+  if (in.session.servo) {
+    const RobotDescription& r = in.setup.robot ? *in.setup.robot : camera_robot.emplace(loadRobot(defaultRobotPath()));
+    out.sinks().add(*(servo = std::make_unique<VisualServo>(in.session, sim, r, (in.out / "servo.csv").string(), opt.camera_video)));
+  }
   DriveOptions d;
   d.last_tick = ticks;
   d.stop = [] { return StopSignals::received() != 0; };

@@ -16,20 +16,18 @@ using Clock = std::chrono::steady_clock;
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-telemetry::ViewOptions cameraView(const walker::CameraParams& c, const vision::Intrinsics& k) {
+telemetry::ViewOptions cameraView(const walker::CameraParams& c, const vision::Intrinsics& k, bool physics) {
   telemetry::ViewOptions v;
   v.width = c.width;
   v.height = c.height;
   v.fov_deg = k.verticalFov() * 180.0 / M_PI;
-  v.camera = "camera";
+  v.camera = physics ? "camera" : "fixed";
   v.overlays = false;
   v.samples = 4;  // a camera integrates each pixel: edges grey in proportion, corners to a fraction of a pixel
   return v;
 }
 
-const RobotDescription& robotOf(const Session& s, const Simulation& sim) {
-  if (!sim.robot()) throw SessionError(s.path, s.servo->line, "servo: the visual servo needs the robot in physics (not --no-physics)");
-  const RobotDescription& r = sim.robot()->description();
+const RobotDescription& robotOf(const Session& s, const RobotDescription& r) {
   if (r.camera.empty())
     throw SessionError(s.path, s.servo->line, "servo: the robot (" + r.path + ") has no camera: its description names no 'camera:' link");
   return r;
@@ -60,18 +58,27 @@ Eigen::Isometry3d planar(double x, double y, double yaw) {
 
 }  // namespace
 
-VisualServo::VisualServo(const Session& s, const Simulation& sim, const std::string& servo_csv, const std::string& camera_video)
+VisualServo::VisualServo(const Session& s, const Simulation& sim, const RobotDescription& robot, const std::string& servo_csv,
+                         const std::string& camera_video)
     : session_(s),
+      robot_(robotOf(s, robot)),
       p_(*s.servo),
       marker_(markerOf(s)),
       player_(s, sim.params().control_dt),
-      k_(vision::Intrinsics::fromHorizontalFov(robotOf(s, sim).camera_params.width, robotOf(s, sim).camera_params.height,
-                                              robotOf(s, sim).camera_params.hfov_deg * M_PI / 180.0)),
-      camera_(cameraView(robotOf(s, sim).camera_params, k_), &sim.robot()->description(), sim.params().foot_length,
-              sim.params().foot_width),
-      data_(std::make_unique<walker::RobotData>(sim.robot()->description().model)),
-      rng_(sim.robot()->description().sensors.seed),
-      period_(1.0 / robotOf(s, sim).camera_params.rate) {
+      k_(vision::Intrinsics::fromHorizontalFov(robot_.camera_params.width, robot_.camera_params.height,
+                                              robot_.camera_params.hfov_deg * M_PI / 180.0)),
+      camera_(cameraView(robot_.camera_params, k_, sim.physics()), sim.physics() ? &robot_ : nullptr,
+              sim.params().foot_length, sim.params().foot_width),
+      data_(std::make_unique<walker::RobotData>(robot_.model)),
+      rng_(robot_.sensors.seed),
+      period_(1.0 / robot_.camera_params.rate) {
+  // open loop: the camera where half-sitting puts it, from the CoM's point on the ground
+  const walker::RobotModel& m = robot_.model;
+  walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), robot_.half_sitting, *data_);
+  const Eigen::Vector3d com = walker::centerOfMass(m, *data_);
+  const double sole_z = (data_->pose[robot_.feet[0].link_index] * robot_.feet[0].center).z();
+  ground_T_camera_ = optical(data_->pose[m.linkIndex(robot_.camera)]);
+  ground_T_camera_.translation() -= Eigen::Vector3d(com.x(), com.y(), sole_z);
   camera_.setWorld(&s.world);
   if (!camera_video.empty())
     video_ = std::make_unique<telemetry::AsyncVideoWriter>(camera_video, 1.0 / period_, cv::Size(k_.width, k_.height));
@@ -95,8 +102,11 @@ void VisualServo::capture(const Simulation& sim, double t) {
   Frame fr;
   fr.t = t;
   static const std::vector<FrameStep> none;
+  // open loop: the camera rides the planned trunk; in physics it is the head's, where physics has it
+  const Eigen::Isometry3d planned_camera = planar(f.com.x(), f.com.y(), f.trunk_yaw) * ground_T_camera_;
+  if (!sim.physics()) camera_.setFixedPose(planned_camera);
   camera_.draw(f, telemetry::FrameHistory{}, none, fr.image);
-  const walker::CameraParams& c = sim.robot()->description().camera_params;
+  const walker::CameraParams& c = robot_.camera_params;
   if (c.noise > 0) {
     cv::Mat noise(fr.image.size(), CV_32FC3);
     std::normal_distribution<float> n(0.0f, static_cast<float>(c.noise));
@@ -110,10 +120,13 @@ void VisualServo::capture(const Simulation& sim, double t) {
     img.convertTo(fr.image, CV_8UC3);
   }
   // the camera by the robot's own knowledge: its joints' forward kinematics from its estimated trunk
-  const RobotDescription& r = sim.robot()->description();
-  walker::forwardKinematics(r.model, Eigen::Isometry3d::Identity(), f.q, *data_);
-  const Eigen::Isometry3d base_T_camera = optical(data_->pose[r.model.linkIndex(r.camera)]);
-  fr.world_T_camera = sim.estimate().base * base_T_camera;
+  if (sim.physics()) {
+    walker::forwardKinematics(robot_.model, Eigen::Isometry3d::Identity(), f.q, *data_);
+    const Eigen::Isometry3d base_T_camera = optical(data_->pose[robot_.model.linkIndex(robot_.camera)]);
+    fr.world_T_camera = sim.estimate().base * base_T_camera;
+  } else {
+    fr.world_T_camera = planned_camera;
+  }
   // where the feet's middle would be if the robot stopped now: beside the last foot landed,
   // where the walker puts the other one (it neither sways nor swings)
   const walker::Footstep& stance = sim.walker().footsteps().back();
@@ -217,9 +230,11 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
   const Eigen::Isometry3d truth = marker_.pose();
   Eigen::Vector3d nt = truth.linear().col(2);
   const Eigen::Vector2d goal_w = truth.translation().head<2>() + p_.distance * nt.head<2>().normalized();
-  const Eigen::Vector2d mid = 0.5 * (rec.meas_sole[0].head<2>() + rec.meas_sole[1].head<2>());
-  const double yaw = std::atan2(std::sin(rec.meas_sole[0][3]) + std::sin(rec.meas_sole[1][3]),
-                                std::cos(rec.meas_sole[0][3]) + std::cos(rec.meas_sole[1][3]));
+  Eigen::Vector4d sole[2];  // the real soles in physics, the planned ones open loop
+  for (int k = 0; k < 2; ++k)
+    sole[k] = rec.measured ? rec.meas_sole[k] : Eigen::Vector4d(rec.foot[k].x, rec.foot[k].y, rec.foot[k].z, rec.foot[k].yaw);
+  const Eigen::Vector2d mid = 0.5 * (sole[0].head<2>() + sole[1].head<2>());
+  const double yaw = std::atan2(std::sin(sole[0][3]) + std::sin(sole[1][3]), std::cos(sole[0][3]) + std::cos(sole[1][3]));
   const Eigen::Vector2d et = Eigen::Rotation2Dd(-yaw) * (goal_w - mid);
   csv_.num(f.t).integer(found).num(state_.error.x()).num(state_.error.y()).num(state_.error.z());
   csv_.num(cmd.vx).num(cmd.vy).num(cmd.wz).integer(state_.reached);
@@ -232,7 +247,7 @@ void VisualServo::next(double t, const Simulation& sim, TickCommand& out) {
   if (sim.nextTick() > 0 && t >= next_frame_ - 1e-9) {
     capture(sim, t);
     next_frame_ += period_;
-    const size_t latency = static_cast<size_t>(sim.robot()->description().camera_params.latency_frames);
+    const size_t latency = static_cast<size_t>(robot_.camera_params.latency_frames);
     if (pipeline_.size() > latency) {
       perceive(pipeline_.front(), sim);
       pipeline_.pop_front();

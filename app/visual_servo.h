@@ -47,9 +47,12 @@ struct ServoState {
 
 class VisualServo : public CommandSource, public Sink {
  public:
-  // Throws SessionError (at the servo's line) when the robot has no camera or the run no physics.
-  // camera_video: an MP4 of the frames the servo got, what it found and the goal drawn (empty: none).
-  VisualServo(const Session& s, const Simulation& sim, const std::string& servo_csv, const std::string& camera_video = "");
+  // robot: the one the walker plans for (simulated in physics; open loop, its camera rides the
+  // planned trunk at its half-sitting place). Throws SessionError (at the servo's line) when
+  // it has no camera. camera_video: an MP4 of the frames the servo got, what it found and the
+  // goal drawn (empty: none).
+  VisualServo(const Session& s, const Simulation& sim, const RobotDescription& robot, const std::string& servo_csv,
+              const std::string& camera_video = "");
   ~VisualServo() override;
   void next(double t, const Simulation& sim, TickCommand& out) override;
   const ServoState& state() const { return state_; }
@@ -72,6 +75,7 @@ class VisualServo : public CommandSource, public Sink {
   void event(double t, const std::string& what);
 
   const Session& session_;
+  const RobotDescription& robot_;
   const ServoParams p_;
   const Marker marker_;
   SessionPlayer player_;  // the session's pushes
@@ -85,6 +89,7 @@ class VisualServo : public CommandSource, public Sink {
   double period_, next_frame_ = 0;
   int64_t frames_ = 0;
   Eigen::Isometry3d feet_T_camera_start_ = Eigen::Isometry3d::Identity();  // without sway cancellation
+  Eigen::Isometry3d ground_T_camera_;  // open loop: the camera from the CoM's ground point, half-sitting
   bool have_start_ = false, seen_once_ = false;
   double last_seen_t_ = -1, last_bearing_ = 0;
   ServoState state_;

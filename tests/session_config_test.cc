@@ -46,7 +46,7 @@ TEST(Session, ErrorsNameFileLineAndWhatWasExpected) {
   EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vx: fast}}\n"),
             "s.yaml:3: vx: expected a number, got 'fast'");
   EXPECT_EQ(sessionError("duration: 5\nspeed: 3\n"),
-            "s.yaml:2: unknown key 'speed' in the session (expected one of: duration, events, teleop)");
+            "s.yaml:2: unknown key 'speed' in the session (expected one of: duration, events, teleop, world, servo)");
   EXPECT_EQ(sessionError("duration: -2\n"), "s.yaml:1: duration: expected a positive number of seconds, at most 1e6 (11 days)");
   EXPECT_EQ(sessionError("events: []\n"), "s.yaml:1: missing 'duration' (simulated seconds)");
   EXPECT_EQ(sessionError("duration: 5\nevents:\n  - {t: 1, set: {vx: 1}, stop: {}}\n"),

@@ -16,6 +16,7 @@
 #include "app/run.h"
 #include "walker/robot/params_reader.h"
 #include "app/session.h"
+#include "app/visual_servo.h"
 #include "tests/wild_sessions.h"
 #include "tests/acceptance.h"
 #include "tests/sim_helpers.h"
@@ -225,12 +226,16 @@ std::map<std::string, nlohmann::json> walkEveryShippedSession(const std::string&
     o.robot_path = robot;
     const WalkerSetup w = readWalkerSetup(o);
     const Session session = loadSession(o.session_path);
+    if (session.servo && w.robot->camera.empty()) continue;  // no camera to servo with (the CAD robot's starter)
     Simulation sim(w.robot.get(), w.params, simulationOptions(o));
     SessionPlayer player(session, w.params.control_dt);
+    std::unique_ptr<VisualServo> servo;  // a servo session: walked by the robot's own camera
+    if (session.servo)
+      servo = std::make_unique<VisualServo>(session, sim, *w.robot, testing::TempDir() + "walksim-" + name + "-servo.csv");
     AcceptanceSink sink(w.params);
     DriveOptions d;
     d.last_tick = std::llround(session.duration / w.params.control_dt);
-    drive(sim, player, sink, d);
+    drive(sim, servo ? static_cast<CommandSource&>(*servo) : player, sink, d);
     sink.onEnd(sim);  // as the run's outputs are told, after drive()
     EXPECT_EQ(exitCode(sim, 0), kExitOk) << name;
     EXPECT_FALSE(sim.fallen()) << name;

@@ -45,6 +45,8 @@ class FrameRenderer {
 
   // What stands in the world (markers, boxes), drawn in every frame from now on; null: nothing.
   void setWorld(const walksim::World* world) { world_ = world; }
+  // Where the fixed camera (camera: fixed) stands from now on (its optical frame).
+  void setFixedPose(const Eigen::Isometry3d& pose) { o_.pose = pose; }
   // Draws frame f into `out` (BGR). The follow camera is smoothed over the frames drawn before.
   void draw(const FrameState& f, const FrameHistory& history, const std::vector<FrameStep>& steps, cv::Mat& out);
   // The camera of the last frame drawn.
