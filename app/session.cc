@@ -217,7 +217,7 @@ World readWorld(const std::string& path, const YAML::Node& w) {
     if (!bs.IsSequence()) fail(path, bs, "boxes: expected a list like [{size: [0.4, 0.4, 1], pose: [1.5, 0.6, 0.5, 0]}]");
     for (const auto& b : bs) {
       if (!b.IsMap()) fail(path, b, "box: expected {size, pose}");
-      onlyKeys(path, b, {"size", "pose"}, "a box");
+      onlyKeys(path, b, {"size", "pose", "velocity"}, "a box");
       Box box;
       const YAML::Node sz = b["size"];
       if (!sz || !sz.IsSequence() || sz.size() != 3) fail(path, sz ? sz : b, "size: expected [x, y, z] [m]");
@@ -226,6 +226,13 @@ World readWorld(const std::string& path, const YAML::Node& w) {
         if (!(box.size[k] > 0 && box.size[k] <= 100)) fail(path, sz[k], "size: expected sides of more than 0 and at most 100 m");
       }
       readPose(path, b["pose"], "pose", box.centre, box.yaw);
+      if (const YAML::Node v = b["velocity"]) {
+        if (!v.IsSequence() || v.size() != 2) fail(path, v, "velocity: expected [vx, vy] along the ground [m/s]");
+        for (int k = 0; k < 2; ++k) {
+          box.velocity[k] = number(path, v[k], "velocity");
+          if (!(std::abs(box.velocity[k]) <= 10)) fail(path, v[k], "velocity: expected at most 10 m/s");
+        }
+      }
       world.boxes.push_back(box);
     }
   }
@@ -384,7 +391,8 @@ nlohmann::json toJson(const Session& s) {
     for (const Marker& m : s.world.markers)
       markers.push_back({{"id", m.id}, {"size", m.size}, {"pose", {m.centre.x(), m.centre.y(), m.centre.z(), m.yaw * deg}}});
     for (const Box& b : s.world.boxes)
-      boxes.push_back({{"size", {b.size.x(), b.size.y(), b.size.z()}}, {"pose", {b.centre.x(), b.centre.y(), b.centre.z(), b.yaw * deg}}});
+      boxes.push_back({{"size", {b.size.x(), b.size.y(), b.size.z()}}, {"pose", {b.centre.x(), b.centre.y(), b.centre.z(), b.yaw * deg}},
+                       {"velocity", {b.velocity.x(), b.velocity.y()}}});
     j["world"] = {{"markers", markers}, {"boxes", boxes}};
   }
   if (s.servo) {

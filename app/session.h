@@ -14,7 +14,7 @@
 //   teleop: {keys: ros, step_vx: 0.05, ...}           # the keyboard's layout and ramps (sim/teleop.h)
 //   world:                                            # what stands about (sim/world.h)
 //     markers: [{id: 7, size: 0.3, pose: [3.0, 0.0, 1.2, 180]}]   # centre [m], yaw [deg]: where its face looks
-//     boxes: [{size: [0.4, 0.4, 1.0], pose: [1.5, 0.6, 0.5, 0]}]
+//     boxes: [{size: [0.4, 0.4, 1.0], pose: [1.5, 0.6, 0.5, 0], velocity: [0, -0.5]}]  # drawn, not solid
 //   servo: {marker: 7, goal: {distance: 1.0}}         # walk to it by the camera (app/visual_servo.h)
 // Bad input throws SessionError with "file:line: what was expected".
 #include <array>
@@ -61,7 +61,7 @@ struct ServoParams {
   double max_vx = 0.3, max_vy = 0.1, max_wz = 0.5;  // the command's bounds (and the walker's own)
   double tolerance = 0.01;      // the goal is reached within this [m] ...
   double yaw_tolerance = 1.0;   // ... and this [deg]
-  double search_rate = 0.3;     // turning towards where the marker was last seen [rad/s]
+  double search_rate = 0.45;    // turning to look for the marker [rad/s] (at most the walker's own limit)
   double lost_timeout = 6.0;    // [s] without the marker, then it stops
   bool sway_cancel = true;      // servo a sway-less virtual camera (the walker knows its sway)
 };

@@ -16,6 +16,8 @@ using Clock = std::chrono::steady_clock;
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
+constexpr double kNear = 0.1;  // [m] from the goal: the error from where the feet will stop
+
 telemetry::ViewOptions cameraView(const walker::CameraParams& c, const vision::Intrinsics& k, bool physics) {
   telemetry::ViewOptions v;
   v.width = c.width;
@@ -56,7 +58,35 @@ Eigen::Isometry3d planar(double x, double y, double yaw) {
   return T;
 }
 
+double mid(double a, double b) { return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b)); }
+
 }  // namespace
+
+// Where the feet's middle ends if the walker stops now: beside the last foot landed, where the
+// walker puts the other one.
+Eigen::Isometry3d stopFrame(const Simulation& sim) {
+  const walker::Footstep& stance = sim.walker().footsteps().back();
+  Eigen::Isometry3d T = planar(stance.x, stance.y, stance.yaw);
+  T.translate(Eigen::Vector3d(0, (stance.foot == walker::Foot::Left ? -0.5 : 0.5) * sim.params().feet_distance, 0));
+  return T;
+}
+
+// The robot's place without its sway: the middle of the two feet it stands on, moving
+// straight to the middle of the next two over the step (the stance foot and the landing the
+// MPC previews), as the walker plans it.
+Eigen::Isometry3d walkingFrame(const Simulation& sim) {
+  const auto& fs = sim.walker().footsteps();
+  const walker::Footstep &a = fs[fs.size() - 2], &b = fs.back();
+  const Eigen::Vector3d from(0.5 * (a.x + b.x), 0.5 * (a.y + b.y), mid(a.yaw, b.yaw));
+  const auto& next = sim.walker().previewedSteps();
+  if (next.empty() || sim.command().vx == 0 && sim.command().vy == 0 && sim.command().wz == 0 &&
+                          sim.reference().phase == walker::Phase::Double)
+    return planar(from.x(), from.y(), from.z());
+  const Eigen::Vector3d to(0.5 * (b.x + next[0].x), 0.5 * (b.y + next[0].y), mid(b.yaw, next[0].yaw));
+  const double s = std::clamp((sim.nextTime() - b.t_touchdown) / sim.params().step_period, 0.0, 1.0);
+  return planar(from.x() + s * (to.x() - from.x()), from.y() + s * (to.y() - from.y()),
+                from.z() + s * wrap(to.z() - from.z()));
+}
 
 VisualServo::VisualServo(const Session& s, const Simulation& sim, const RobotDescription& robot, const std::string& servo_csv,
                          const std::string& camera_video)
@@ -70,7 +100,7 @@ VisualServo::VisualServo(const Session& s, const Simulation& sim, const RobotDes
       camera_(cameraView(robot_.camera_params, k_, sim.physics()), sim.physics() ? &robot_ : nullptr,
               sim.params().foot_length, sim.params().foot_width),
       data_(std::make_unique<walker::RobotData>(robot_.model)),
-      rng_(robot_.sensors.seed),
+      noise_rng_(robot_.sensors.seed),
       period_(1.0 / robot_.camera_params.rate) {
   // open loop: the camera where half-sitting puts it, from the CoM's point on the ground
   const walker::RobotModel& m = robot_.model;
@@ -107,17 +137,15 @@ void VisualServo::capture(const Simulation& sim, double t) {
   if (!sim.physics()) camera_.setFixedPose(planned_camera);
   camera_.draw(f, telemetry::FrameHistory{}, none, fr.image);
   const walker::CameraParams& c = robot_.camera_params;
-  if (c.noise > 0) {
-    cv::Mat noise(fr.image.size(), CV_32FC3);
-    std::normal_distribution<float> n(0.0f, static_cast<float>(c.noise));
-    for (auto it = noise.begin<cv::Vec3f>(); it != noise.end<cv::Vec3f>(); ++it) {
-      const float g = n(rng_);
-      *it = cv::Vec3f(g, g, g);
-    }
+  if (c.noise > 0) {  // the same noise on the three channels: a grey level's
+    noise_.create(fr.image.rows, fr.image.cols, CV_16SC1);
+    noise_rng_.fill(noise_, cv::RNG::NORMAL, 0.0, c.noise);
+    cv::Mat grey_noise;
+    cv::merge(std::vector<cv::Mat>{noise_, noise_, noise_}, grey_noise);
     cv::Mat img;
-    fr.image.convertTo(img, CV_32FC3);
-    img += noise;
-    img.convertTo(fr.image, CV_8UC3);
+    fr.image.convertTo(img, CV_16SC3);
+    img += grey_noise;
+    img.convertTo(fr.image, CV_8UC3);  // saturated to 0..255
   }
   // the camera by the robot's own knowledge: its joints' forward kinematics from its estimated trunk
   if (sim.physics()) {
@@ -127,12 +155,8 @@ void VisualServo::capture(const Simulation& sim, double t) {
   } else {
     fr.world_T_camera = planned_camera;
   }
-  // where the feet's middle would be if the robot stopped now: beside the last foot landed,
-  // where the walker puts the other one (it neither sways nor swings)
-  const walker::Footstep& stance = sim.walker().footsteps().back();
-  const double side = stance.foot == walker::Foot::Left ? -0.5 : 0.5;
-  fr.world_T_feet = planar(stance.x, stance.y, stance.yaw);
-  fr.world_T_feet.translate(Eigen::Vector3d(0, side * sim.params().feet_distance, 0));
+  fr.world_T_feet = walkingFrame(sim);
+  fr.world_T_stop = stopFrame(sim);
   if (!have_start_) {
     feet_T_camera_start_ = fr.world_T_feet.inverse() * fr.world_T_camera;
     have_start_ = true;
@@ -156,6 +180,7 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
   const walker::ReferenceLimits lim = walker::ReferenceLimits::of(sim.params());
   walker::VelocityCommand& cmd = state_.command;
   const double t = sim.nextTime();
+  if (found && !seen_once_ && gave_up_) found = false;  // it gave up looking: it stands
   if (found) {
     if (!seen_once_) event(t, "marker " + std::to_string(marker_.id) + " found");
     else if (!state_.visible) event(t, "marker " + std::to_string(marker_.id) + " seen again");
@@ -164,7 +189,10 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
     // the marker in the sway-less frame of the planned feet
     const Eigen::Isometry3d feet_T_camera =
         p_.sway_cancel ? f.world_T_feet.inverse() * f.world_T_camera : feet_T_camera_start_;
-    const Eigen::Isometry3d m = feet_T_camera * s.camera_T_marker;
+    Eigen::Isometry3d m = feet_T_camera * s.camera_T_marker;
+    // near the goal, where the feet will stop counts: the error from there (the steps are small
+    // by then, and the two frames all but the same)
+    if (p_.sway_cancel && state_.error.head<2>().norm() < kNear && seen_once_) m = f.world_T_stop.inverse() * f.world_T_camera * s.camera_T_marker;
     Eigen::Vector3d n = m.linear().col(2);
     n.z() = 0;
     n.normalize();
@@ -173,6 +201,7 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
     const double bearing = std::atan2(m.translation().y(), m.translation().x());
     state_.error = Eigen::Vector3d(goal.x(), goal.y(), goal_yaw);
     last_bearing_ = bearing;
+    yaw_at_seen_ = sim.record().trunk_yaw;
     const double dist = goal.norm(), yaw_err = std::abs(goal_yaw);
     if (state_.reached && (dist > 3 * p_.tolerance || yaw_err > 3 * p_.yaw_tolerance * M_PI / 180.0)) state_.reached = false;
     if (!state_.reached && dist < p_.tolerance && yaw_err < p_.yaw_tolerance * M_PI / 180.0) {
@@ -182,8 +211,12 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
     if (state_.reached) {
       cmd = {};
     } else {
-      // face the marker on the way (it stays in view); at the goal facing it is facing along -n
-      const double heading = dist > 0.3 ? bearing : goal_yaw;
+      // on the way, face the goal as far as the marker stays 20 degrees inside the view (walking
+      // forward is faster than sideways); nearing it, turn to face the marker along -n, as the goal wants
+      constexpr double kKeepInView = 20.0 * M_PI / 180.0;
+      const double towards = bearing + std::clamp(wrap(std::atan2(goal.y(), goal.x()) - bearing), -kKeepInView, kKeepInView);
+      const double w = std::clamp((dist - 0.3) / 0.7, 0.0, 1.0);  // from a metre on, turn to the goal's heading
+      const double heading = goal_yaw + w * wrap(towards - goal_yaw);
       cmd.vx = std::clamp(p_.gain * goal.x(), -std::min(p_.max_vx, lim.vx_backward), std::min(p_.max_vx, lim.vx_forward));
       cmd.vy = std::clamp(p_.gain * goal.y(), -std::min(p_.max_vy, lim.vy), std::min(p_.max_vy, lim.vy));
       cmd.wz = std::clamp(p_.yaw_gain * heading, -std::min(p_.max_wz, lim.wz), std::min(p_.max_wz, lim.wz));
@@ -192,17 +225,23 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
   } else {
     if (state_.visible) event(t, "marker " + std::to_string(marker_.id) + " lost");
     const double since = last_seen_t_ < 0 ? t : t - last_seen_t_;
-    if (since > p_.lost_timeout) {
-      if (!gave_up_)
-        event(t, seen_once_ ? "marker not seen again within " + std::to_string(p_.lost_timeout) + " s: stopped"
-                            : "marker " + std::to_string(marker_.id) + " never seen: standing");
+    // never seen yet: look about in place, 45 degrees to the left, then to the right, then stand
+    const double rate = std::min(p_.search_rate, lim.wz), sweep = (M_PI / 4) / rate;
+    if (!seen_once_) {
+      if (t < 3 * sweep) {
+        cmd = {0.0, 0.0, t < sweep ? rate : -rate};
+      } else {
+        if (!gave_up_) event(t, "marker " + std::to_string(marker_.id) + " never seen (looked 45 degrees either way): standing");
+        gave_up_ = true;
+        cmd = {};
+      }
+    } else if (since > p_.lost_timeout) {
+      if (!gave_up_) event(t, "marker not seen again within " + std::to_string(p_.lost_timeout) + " s: stopped");
       gave_up_ = true;
       cmd = {};
-    } else if (seen_once_ && !state_.reached) {  // turn towards where it was
-      cmd = {0.0, 0.0, std::copysign(std::min(p_.search_rate, lim.wz), last_bearing_)};
-    } else if (!seen_once_) {  // never seen yet: look about, 45 degrees left, then right
-      const double rate = std::min(p_.search_rate, lim.wz), sweep = (M_PI / 4) / rate;
-      cmd = {0.0, 0.0, t < sweep ? rate : -rate};
+    } else if (!state_.reached) {  // turn towards where it was, at most search_rate
+      const double left = wrap(last_bearing_ - (sim.record().trunk_yaw - yaw_at_seen_));
+      cmd = {0.0, 0.0, std::clamp(p_.yaw_gain * left, -rate, rate)};
     }
   }
   state_.visible = found;

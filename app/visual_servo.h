@@ -4,12 +4,12 @@
 // the marker and its pose (vision/marker_detector.h), and a position-based servo law turns the
 // goal's error into (vx, vy, wz) for the walker, within its limits:
 //   the goal: the feet's middle `distance` in front of the marker, along the direction its face
-//   looks, the trunk facing it; the error in the frame of the feet's middle-to-be
+//   looks, the trunk facing it; the error in the walking frame
 //   v = gain * (position error), wz = yaw_gain * (the marker's bearing), both saturated, and
 //   zero once within tolerance (the walker stops in double support).
 // Sway cancellation (Dune et al., IROS 2010, the paper's ref. [5]): the servo works with a
-// virtual camera fixed to where the feet's middle would be if the robot stopped now (beside
-// the last foot landed, where the walker puts the other), which does not sway: the marker seen by
+// virtual camera fixed to the walking frame (walkingFrame: the feet's middle, moving on to the
+// next two's as the step goes), which does not sway: the marker seen by
 // the real camera is carried into that frame by the robot's own kinematics (its encoders and
 // its estimated trunk), so the camera's sway at the step frequency does not reach the error.
 // Without it, the camera is taken as fixed to that frame where it was at the start, and its
@@ -19,7 +19,6 @@
 // the left, then to the right) as long, then stands and says so. Each is an event.
 #include <deque>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -45,6 +44,13 @@ struct ServoState {
   bool reached = false;
 };
 
+// The robot's place without its sway (z up, x its heading): the middle of the feet it stands
+// on, moving straight to the middle of the next two as the step goes (the landing the MPC previews).
+Eigen::Isometry3d walkingFrame(const Simulation& sim);
+// Where the feet's middle ends if the walker stops now: beside the last foot landed (near the
+// goal the error is taken from there, so that the robot stops where it meant to).
+Eigen::Isometry3d stopFrame(const Simulation& sim);
+
 class VisualServo : public CommandSource, public Sink {
  public:
   // robot: the one the walker plans for (simulated in physics; open loop, its camera rides the
@@ -67,7 +73,8 @@ class VisualServo : public CommandSource, public Sink {
   struct Frame {
     cv::Mat image;
     Eigen::Isometry3d world_T_camera;    // by the robot's own kinematics and estimate (what the servo may know)
-    Eigen::Isometry3d world_T_feet;      // the planned feet's middle at capture
+    Eigen::Isometry3d world_T_feet;      // the walking frame at capture
+    Eigen::Isometry3d world_T_stop;      // where the feet's middle ends if the walker stops now
     double t = 0;
   };
   void capture(const Simulation& sim, double t);
@@ -85,13 +92,14 @@ class VisualServo : public CommandSource, public Sink {
   std::unique_ptr<walker::RobotData> data_;  // the servo's own forward kinematics
   std::vector<vision::MarkerSighting> sightings_;
   std::deque<Frame> pipeline_;  // frames taken, delivered latency_frames later
-  std::mt19937_64 rng_;
+  cv::RNG noise_rng_;  // the pixels' noise, seeded from the robot's sensors: a run stays a pure function of its inputs
+  cv::Mat noise_;
   double period_, next_frame_ = 0;
   int64_t frames_ = 0;
   Eigen::Isometry3d feet_T_camera_start_ = Eigen::Isometry3d::Identity();  // without sway cancellation
   Eigen::Isometry3d ground_T_camera_;  // open loop: the camera from the CoM's ground point, half-sitting
   bool have_start_ = false, seen_once_ = false;
-  double last_seen_t_ = -1, last_bearing_ = 0;
+  double last_seen_t_ = -1, last_bearing_ = 0, yaw_at_seen_ = 0;  // the marker's bearing then, and the trunk's yaw
   ServoState state_;
   bool gave_up_ = false;
   nlohmann::json events_ = nlohmann::json::array();

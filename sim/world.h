@@ -1,6 +1,7 @@
 #pragma once
 // What stands in the world besides the robot and the ground (a session's `world:`): ArUco
-// markers printed on white boards, to be seen by the robot's camera, and plain boxes. The
+// markers printed on white boards, to be seen by the robot's camera, and plain boxes (drawn
+// only: nothing collides with them). The
 // renderer draws them in the video and in the camera's frames.
 #include <cmath>
 #include <vector>
@@ -31,8 +32,10 @@ struct Marker {
 
 struct Box {
   Eigen::Vector3d size{0.5, 0.5, 1.0};  // [m]
-  Eigen::Vector3d centre{0, 0, 0.5};
+  Eigen::Vector3d centre{0, 0, 0.5};    // at t = 0
   double yaw = 0;  // [rad]
+  Eigen::Vector2d velocity{0, 0};       // it slides along the ground [m/s] (an occluder crossing the view)
+  Eigen::Vector3d centreAt(double t) const { return centre + Eigen::Vector3d(velocity.x(), velocity.y(), 0) * t; }
 };
 
 struct World {

@@ -24,6 +24,8 @@ walksim_test(support_fsm_test walker_mpc)
 walksim_test(walker_properties_test walksim_app)
 walksim_test(session_config_test walksim_app)
 walksim_test(serve_api_test walksim_app)
+walksim_test(servo_test walksim_app slow)
+add_dependencies(servo_test walksim)
 walksim_test(cli_test walksim_app slow)
 add_dependencies(cli_test walksim)
 

@@ -92,7 +92,7 @@ void FrameRenderer::placeCamera(const FrameState& f) {
 // A marker: its black cells (OpenCV's own drawing of it, a cell a pixel) just before a white
 // board with a quiet zone of 0.4 of its size all round (a narrower one, dark against the sky,
 // is taken for the marker by the detector), on a grey post to the ground.
-void FrameRenderer::worldItems() {
+void FrameRenderer::worldItems(double t) {
   if (!world_) return;
   const cv::Ptr<cv::aruco::Dictionary> dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
   cv::Mat cells;
@@ -131,7 +131,8 @@ void FrameRenderer::worldItems() {
   }
   for (const walksim::Box& b : world_->boxes) {
     SceneItem it;
-    it.pose = flatPose(b.centre.x(), b.centre.y(), b.centre.z(), b.yaw);
+    const Eigen::Vector3d c = b.centreAt(t);
+    it.pose = flatPose(c.x(), c.y(), c.z(), b.yaw);
     it.scale = b.size;
     it.rgba = Eigen::Vector4f(0.62f, 0.50f, 0.38f, 1.0f);
     solid_.push_back(it);
@@ -157,7 +158,7 @@ void FrameRenderer::sceneItems(const FrameState& f, const std::vector<FrameStep>
     it.rgba = k == 0 ? Eigen::Vector4f(1.0f, 0.55f, 0.05f, 0.60f) : Eigen::Vector4f(1.0f, 0.80f, 0.30f, 0.40f);
     flat_.push_back(it);
   }
-  worldItems();
+  worldItems(f.t);
   if (visuals_) {
     visuals_->items(data_->pose, solid_);
     return;

@@ -61,7 +61,7 @@ class FrameRenderer {
   void sceneItems(const FrameState& f, const std::vector<FrameStep>& steps);
 
   ViewOptions o_;
-  void worldItems();
+  void worldItems(double t);
   const walksim::RobotDescription* robot_;
   const walksim::World* world_ = nullptr;
   double foot_length_, foot_width_;

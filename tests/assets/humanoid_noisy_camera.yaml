@@ -1,0 +1,35 @@
+# The walksim humanoid with a noisy, late head camera (the visual servo's tests): every pixel's
+# grey level with white noise of 2 levels, each frame delivered two frames late.
+urdf: ../../assets/robots/walksim_humanoid.urdf
+trunk: torso
+camera: {link: camera, noise: 2, latency_frames: 2}
+feet:
+  left:  {link: l_foot, sole_length: 0.22, sole_width: 0.14, sole_center: [0, 0, -0.105]}
+  right: {link: r_foot, sole_length: 0.22, sole_width: 0.14, sole_center: [0, 0, -0.105]}
+postures:
+  half_sitting:   # knees bent, CoM 0.81 m above the middle of the soles; joints not named are 0
+    l_hip_pitch: -0.4991
+    l_knee: 0.9038
+    l_ankle_pitch: -0.4047
+    r_hip_pitch: -0.4991
+    r_knee: 0.9038
+    r_ankle_pitch: -0.4047
+    l_shoulder_roll: 0.1
+    r_shoulder_roll: -0.1
+    l_elbow: -0.3
+    r_elbow: -0.3
+servo:            # torque PD gains of the joint servo [Nm/rad, Nms/rad], and implicit damping
+  kp_leg: 15000
+  kd_leg: 60
+  kp_other: 300
+  kd_other: 6
+  motor_damping: 0.2  # implicit damping (a velocity motor per leg joint solved with the contacts): no contact chatter
+contact:          # the robot's contacts with the ground: a stiff rubber sole that resists spinning
+  friction: 1.0
+  stiffness: 2.0e6  # per contact point [N/m]: the standing robot sinks about 0.1 mm (0: rigid)
+  damping: 2.0e4    # [Ns/m]
+  spinning_friction: 0.03  # [m]: torque about the normal up to this times the sole's normal force (a 4.5 cm rubber patch: 2/3 mu a)
+stabilizer:       # DCM stabiliser (walker/control/dcm_stabilizer.h); --no-stabilizer switches it off
+  dcm_gain: 0.6
+  velocity_filter: 0.01
+  max_offset: 0.05
