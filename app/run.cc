@@ -165,7 +165,8 @@ int runSession(const RunOptions& opt) {
   std::optional<RobotDescription> camera_robot;  // open loop without --robot: the default one's camera
   if (in.session.servo) {
     const RobotDescription& r = in.setup.robot ? *in.setup.robot : camera_robot.emplace(loadRobot(defaultRobotPath()));
-    out.sinks().add(*(servo = std::make_unique<VisualServo>(in.session, sim, r, (in.out / "servo.csv").string(), opt.camera_video)));
+    out.sinks().add(*(servo = std::make_unique<VisualServo>(in.session, sim, r, (in.out / "servo.csv").string(), opt.camera_video,
+                                                            opt.plots ? in.out.string() : "")));
   }
   DriveOptions d;
   d.last_tick = ticks;

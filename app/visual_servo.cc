@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "telemetry/plots.h"
 #include "walker/mpc/reference_limits.h"
 #include "walker/robot/robot_model.h"
 
@@ -17,6 +18,7 @@ using Clock = std::chrono::steady_clock;
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 constexpr double kNear = 0.1;  // [m] from the goal: the error from where the feet will stop
+constexpr double kAccel = 0.5, kYawAccel = 1.0;  // the command's ramp [m/s^2], [rad/s^2], the teleop's
 
 telemetry::ViewOptions cameraView(const walker::CameraParams& c, const vision::Intrinsics& k, bool physics) {
   telemetry::ViewOptions v;
@@ -89,8 +91,9 @@ Eigen::Isometry3d walkingFrame(const Simulation& sim) {
 }
 
 VisualServo::VisualServo(const Session& s, const Simulation& sim, const RobotDescription& robot, const std::string& servo_csv,
-                         const std::string& camera_video)
+                         const std::string& camera_video, const std::string& figures_dir)
     : session_(s),
+      figures_dir_(figures_dir),
       robot_(robotOf(s, robot)),
       p_(*s.servo),
       marker_(markerOf(s)),
@@ -113,11 +116,61 @@ VisualServo::VisualServo(const Session& s, const Simulation& sim, const RobotDes
   if (!camera_video.empty())
     video_ = std::make_unique<telemetry::AsyncVideoWriter>(camera_video, 1.0 / period_, cv::Size(k_.width, k_.height));
   csv_.open(servo_csv, {"t", "visible", "err_x", "err_y", "err_yaw", "cmd_vx", "cmd_vy", "cmd_wz", "reached",
-                        "true_err_x", "true_err_y", "true_err_yaw"});
+                        "true_err_x", "true_err_y", "true_err_yaw", "blind_err_x", "blind_err_y", "blind_err_yaw"});
 }
 
 VisualServo::~VisualServo() {
   if (video_) video_->close();
+}
+
+// The run's servo figures: its error against time with the sway cancelled (what it servoed) and
+// as a servo blind to the sway would have taken it, on the same frames; and the top view with
+// the marker, the goal, and the feet's path and landings.
+void VisualServo::onEnd(const Simulation& sim) {
+  if (figures_dir_.empty()) return;
+  const char* names[3] = {"forward", "sideways", "heading"};
+  const unsigned char colour[3][3] = {{200, 80, 20}, {40, 140, 40}, {30, 30, 200}};  // BGR
+  std::vector<telemetry::Series> lines;
+  for (int c = 0; c < 3; ++c) {
+    telemetry::Series with = plot_[c], blind = plot_[3 + c];
+    with.b = colour[c][0], with.g = colour[c][1], with.r = colour[c][2];
+    with.label = std::string(names[c]) + ", sway cancelled";
+    blind.b = static_cast<unsigned char>(155 + colour[c][0] / 3), blind.g = static_cast<unsigned char>(155 + colour[c][1] / 3),
+    blind.r = static_cast<unsigned char>(155 + colour[c][2] / 3);
+    blind.label = std::string(names[c]) + ", blind to sway";
+    blind.thickness = 1;
+    lines.push_back(blind);
+    lines.push_back(with);
+  }
+  telemetry::Series truth = truth_[0];
+  truth.label = "distance, the truth";
+  truth.thickness = 3;
+  lines.push_back(truth);
+  telemetry::plotLines(figures_dir_ + "/servo-error.png", session_.name + ": the goal's error as the servo sees it", "t [s]",
+                       "cm / deg", lines);
+  // top view
+  std::vector<telemetry::Series> top;
+  telemetry::Series path = path_;
+  path.r = 220, path.label = "the feet's middle";
+  top.push_back(path);
+  const Eigen::Isometry3d M = marker_.pose();
+  const Eigen::Vector3d a = M * Eigen::Vector3d(-marker_.size, 0, 0), b = M * Eigen::Vector3d(marker_.size, 0, 0);
+  const Eigen::Vector3d n = M.linear().col(2);
+  telemetry::Series board, facing, goal;
+  board.x = {a.x(), b.x()}, board.y = {a.y(), b.y()}, board.thickness = 5, board.label = "marker " + std::to_string(marker_.id);
+  facing.x = {M.translation().x(), M.translation().x() + p_.distance * n.x()};
+  facing.y = {M.translation().y(), M.translation().y() + p_.distance * n.y()};
+  facing.b = 160, facing.g = 160, facing.r = 160, facing.thickness = 1, facing.label = "where it looks";
+  const Eigen::Vector2d g = M.translation().head<2>() + p_.distance * n.head<2>().normalized();
+  goal.x = {g.x() - 0.05, g.x() + 0.05, g.x(), g.x(), g.x()};
+  goal.y = {g.y(), g.y(), g.y(), g.y() - 0.05, g.y() + 0.05};
+  goal.g = 150, goal.label = "the goal";
+  top.push_back(board), top.push_back(facing), top.push_back(goal);
+  std::vector<telemetry::FootRect> feet;
+  for (const FrameStep& st : steps_) feet.push_back({st.measured ? st.meas_x : st.x, st.measured ? st.meas_y : st.y,
+                                                     st.measured ? st.meas_yaw : st.yaw, st.left, false});
+  telemetry::plotTopView(figures_dir_ + "/servo-topview.png", session_.name + ": to the marker by the camera", top, feet,
+                         sim.params().foot_length, sim.params().foot_width);
 }
 
 void VisualServo::event(double t, const std::string& what) {
@@ -171,11 +224,7 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
   bool found = false;
   vision::MarkerSighting s;
   detector_.detect(f.image, k_, marker_.size, sightings_);
-  for (const auto& x : sightings_)
-    if (x.id == marker_.id) {
-      s = x;
-      found = true;
-    }
+  found = vision::pick(sightings_, marker_.id, s);
   detect_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   const walker::ReferenceLimits lim = walker::ReferenceLimits::of(sim.params());
   walker::VelocityCommand& cmd = state_.command;
@@ -187,19 +236,37 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
     seen_once_ = true;
     last_seen_t_ = t;
     // the marker in the sway-less frame of the planned feet
+    // of IPPE's two poses, the one whose face looks where the marker's did (it does not turn),
+    // unless it fits the corners much worse
+    if (have_normal_ && s.alternative_reprojection_px < 3 * s.reprojection_px + 0.5) {
+      const Eigen::Vector3d a = (f.world_T_camera * s.camera_T_marker).linear().col(2);
+      const Eigen::Vector3d b = (f.world_T_camera * s.alternative).linear().col(2);
+      if (b.dot(world_normal_) > a.dot(world_normal_)) std::swap(s.camera_T_marker, s.alternative);
+    }
+    world_normal_ = (f.world_T_camera * s.camera_T_marker).linear().col(2);
+    have_normal_ = true;
     const Eigen::Isometry3d feet_T_camera =
         p_.sway_cancel ? f.world_T_feet.inverse() * f.world_T_camera : feet_T_camera_start_;
     Eigen::Isometry3d m = feet_T_camera * s.camera_T_marker;
     // near the goal, where the feet will stop counts: the error from there (the steps are small
     // by then, and the two frames all but the same)
     if (p_.sway_cancel && state_.error.head<2>().norm() < kNear && seen_once_) m = f.world_T_stop.inverse() * f.world_T_camera * s.camera_T_marker;
-    Eigen::Vector3d n = m.linear().col(2);
-    n.z() = 0;
-    n.normalize();
-    const Eigen::Vector2d goal = m.translation().head<2>() + p_.distance * n.head<2>();
-    const double goal_yaw = std::atan2(-n.y(), -n.x());
+    // the goal (x, y, heading) from the marker's pose in a frame on the ground
+    const auto goalFrom = [&](const Eigen::Isometry3d& marker) {
+      Eigen::Vector3d n = marker.linear().col(2);
+      n.z() = 0;
+      n.normalize();
+      const Eigen::Vector2d g = marker.translation().head<2>() + p_.distance * n.head<2>();
+      return Eigen::Vector3d(g.x(), g.y(), std::atan2(-n.y(), -n.x()));
+    };
+    const Eigen::Vector3d e = goalFrom(m);
+    const Eigen::Vector2d goal = e.head<2>();
+    const double goal_yaw = e.z();
     const double bearing = std::atan2(m.translation().y(), m.translation().x());
-    state_.error = Eigen::Vector3d(goal.x(), goal.y(), goal_yaw);
+    state_.error = e;
+    // what a servo blind to the sway would take the error for, from the same frame: the camera
+    // fixed where it was at the start
+    blind_error_ = goalFrom(feet_T_camera_start_ * s.camera_T_marker);
     last_bearing_ = bearing;
     yaw_at_seen_ = sim.record().trunk_yaw;
     const double dist = goal.norm(), yaw_err = std::abs(goal_yaw);
@@ -277,8 +344,23 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
   const Eigen::Vector2d et = Eigen::Rotation2Dd(-yaw) * (goal_w - mid);
   csv_.num(f.t).integer(found).num(state_.error.x()).num(state_.error.y()).num(state_.error.z());
   csv_.num(cmd.vx).num(cmd.vy).num(cmd.wz).integer(state_.reached);
-  csv_.num(et.x()).num(et.y()).num(wrap(std::atan2(-nt.y(), -nt.x()) - yaw));
+  const double true_yaw = wrap(std::atan2(-nt.y(), -nt.x()) - yaw);
+  csv_.num(et.x()).num(et.y()).num(true_yaw);
+  csv_.num(blind_error_.x()).num(blind_error_.y()).num(blind_error_.z());
   csv_.endRow();
+  if (found) {
+    const double k[3] = {100, 100, 180 / M_PI};  // cm, cm, degrees
+    for (int c = 0; c < 3; ++c) {
+      plot_[c].x.push_back(f.t), plot_[c].y.push_back(k[c] * state_.error[c]);
+      plot_[3 + c].x.push_back(f.t), plot_[3 + c].y.push_back(k[c] * blind_error_[c]);
+    }
+  }
+  truth_[0].x.push_back(f.t), truth_[0].y.push_back(100 * et.norm());
+  path_.x.push_back(mid.x()), path_.y.push_back(mid.y());
+}
+
+void VisualServo::onTick(const Simulation& sim, const Tick& tick) {
+  if (tick.landed > 0) stepsOf(sim, steps_);
 }
 
 void VisualServo::next(double t, const Simulation& sim, TickCommand& out) {
@@ -293,7 +375,14 @@ void VisualServo::next(double t, const Simulation& sim, TickCommand& out) {
     }
     ++frames_;
   }
-  out.velocity = state_.command;
+  // the servo's command ramped as a joystick's is (sim/teleop.h's accelerations): a marker lost
+  // or found changes it at once, the walker's reference should not
+  const double dt = sim.params().control_dt;
+  const auto towards = [](double v, double to, double step) { return v + std::clamp(to - v, -step, step); };
+  ramped_.vx = towards(ramped_.vx, state_.command.vx, kAccel * dt);
+  ramped_.vy = towards(ramped_.vy, state_.command.vy, kAccel * dt);
+  ramped_.wz = towards(ramped_.wz, state_.command.wz, kYawAccel * dt);
+  out.velocity = ramped_;
 }
 
 void VisualServo::report(nlohmann::json& summary) const {

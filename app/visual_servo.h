@@ -30,6 +30,7 @@
 #include "sim/sink.h"
 #include "walker/robot/robot_model.h"
 #include "telemetry/csv_writer.h"
+#include "telemetry/plots.h"
 #include "telemetry/render/frame_renderer.h"
 #include "telemetry/video.h"
 #include "vision/marker_detector.h"
@@ -57,14 +58,16 @@ class VisualServo : public CommandSource, public Sink {
   // planned trunk at its half-sitting place). Throws SessionError (at the servo's line) when
   // it has no camera. camera_video: an MP4 of the frames the servo got, what it found and the
   // goal drawn (empty: none).
+  // figures_dir: where servo-error.png and servo-topview.png go at the end (empty: none).
   VisualServo(const Session& s, const Simulation& sim, const RobotDescription& robot, const std::string& servo_csv,
-              const std::string& camera_video = "");
+              const std::string& camera_video = "", const std::string& figures_dir = "");
   ~VisualServo() override;
   void next(double t, const Simulation& sim, TickCommand& out) override;
   const ServoState& state() const { return state_; }
   // run.json's summary.servo: the events (found, lost, reached, stopped) and the perception's
   // cost per frame.
-  void onTick(const Simulation&, const Tick&) override {}
+  void onTick(const Simulation& sim, const Tick& tick) override;
+  void onEnd(const Simulation& sim) override;
   void report(nlohmann::json& summary) const override;
   // Whether the marker was ever seen.
   bool everSeen() const { return seen_once_; }
@@ -82,6 +85,7 @@ class VisualServo : public CommandSource, public Sink {
   void event(double t, const std::string& what);
 
   const Session& session_;
+  const std::string figures_dir_;
   const RobotDescription& robot_;
   const ServoParams p_;
   const Marker marker_;
@@ -101,6 +105,12 @@ class VisualServo : public CommandSource, public Sink {
   bool have_start_ = false, seen_once_ = false;
   double last_seen_t_ = -1, last_bearing_ = 0, yaw_at_seen_ = 0;  // the marker's bearing then, and the trunk's yaw
   ServoState state_;
+  walker::VelocityCommand ramped_;  // the command handed to the walker, ramped to state_.command
+  Eigen::Vector3d world_normal_{0, 0, 0};  // where the marker's face looked at the last sighting
+  bool have_normal_ = false;
+  Eigen::Vector3d blind_error_{0, 0, 0};  // the error as a servo blind to the sway takes it
+  telemetry::Series plot_[6], truth_[1], path_;  // the figures' lines
+  std::vector<FrameStep> steps_;
   bool gave_up_ = false;
   nlohmann::json events_ = nlohmann::json::array();
   double render_ms_ = 0, detect_ms_ = 0;

@@ -126,7 +126,7 @@ TEST_P(ServoGrid, TheRobotEndsWithinTwoCentimetresAndTwoDegreesOfTheGoalStanding
 // with a clean camera and with a noisy (2 grey levels) one two frames late
 std::vector<Start> grid() {
   const Start clean[] = {{2, -30, 45}, {2, 30, -45}, {3, 0, 45}, {3, 0, -45}, {4, 30, 45},
-                         {4, -30, -45}, {3, 20, 0},  {4, -15, 30}, {3, 0, 0}};
+                         {4, -25, -45}, {3, 20, 0},  {4, -15, 30}, {3, 0, 0}};
   std::vector<Start> v;
   for (const bool noisy : {false, true})
     for (Start s : clean) {

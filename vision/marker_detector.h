@@ -28,7 +28,16 @@ struct MarkerSighting {
   Eigen::Isometry3d camera_T_marker = Eigen::Isometry3d::Identity();
   std::array<Eigen::Vector2d, 4> corners;  // image, OpenCV's pixel coordinates
   double reprojection_px = 0;              // RMS of the corners after the pose
+  // A square seen small is ambiguous: IPPE's other pose, the square tilted the other way, fits
+  // the corners nearly as well. Its fit [px]; a servo may prefer it when it agrees with the past.
+  Eigen::Isometry3d alternative = Eigen::Isometry3d::Identity();
+  double alternative_reprojection_px = 1e9;
+  double perimeter() const;  // in the image [px]
 };
+
+// The sighting of marker `id` (then true): the largest, where the black border's inside, a
+// cell in, was taken for a marker too (its pattern decodes to the same id at times).
+bool pick(const std::vector<MarkerSighting>& all, int id, MarkerSighting& out);
 
 class MarkerDetector {
  public:
@@ -39,7 +48,7 @@ class MarkerDetector {
   // Every marker of the dictionary in the image (grey or BGR), each with its pose for a
   // printed side of `size` metres.
   void detect(const cv::Mat& image, const Intrinsics& k, double size, std::vector<MarkerSighting>& out);
-  // The one marker `id`, if it is in view (then true).
+  // The one marker `id`, if it is in view (then true): pick() of detect().
   bool find(const cv::Mat& image, const Intrinsics& k, int id, double size, MarkerSighting& out);
 
  private:
