@@ -198,9 +198,7 @@ TEST(Servo, SwayCancellationHalvesTheErrorsSwayComponents) {
   }
   const char* what[] = {"sideways at 0.625 Hz", "forward at 1.25 Hz", "heading at 0.625 Hz"};
   for (int k = 0; k < 3; ++k) {
-    // the sway (sideways, and the heading it turns the camera by) halved at least; forward the
-    // walking frame keeps some of the step's rhythm (measured 0.67 of it), reported only
-    if (k != 1) EXPECT_LE(with[k], 0.5 * without[k]) << what[k] << ": " << with[k] << " with, " << without[k] << " without";
+    EXPECT_LE(with[k], 0.5 * without[k]) << what[k] << ": " << with[k] << " with, " << without[k] << " without";
     std::printf("sway cancellation, the servo's error %s: %.2f with, %.2f without [mm or mrad]\n", what[k], 1e3 * with[k],
                 1e3 * without[k]);
     testing::Test::RecordProperty(std::string("with_") + std::to_string(k), std::to_string(with[k]));
