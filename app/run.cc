@@ -149,6 +149,8 @@ int runSession(const RunOptions& opt) {
   OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
   oo.video.world = &in.session.world;
+  std::unique_ptr<VisualServo> servo;  // a servo session's command source (below); its camera in the video's corner
+  oo.video.inset = [&servo]() -> const cv::Mat* { return servo ? servo->lastFrame() : nullptr; };
   for (const auto& w : in.setup.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());
   Outputs out(oo, sim,
               {{"session", toJson(in.session)}, {"params", toJson(in.setup.params)}, {"params_source", in.setup.sources},
@@ -159,7 +161,6 @@ int runSession(const RunOptions& opt) {
   // state or a stop signal
   const StopSignals signals;
   SessionPlayer player(in.session, in.setup.params.control_dt);
-  std::unique_ptr<VisualServo> servo;
   if (!opt.camera_video.empty() && !in.session.servo)
     throw std::invalid_argument("--camera-video " + opt.camera_video + ": the session has no servo, so nothing looks through the camera");
   std::optional<RobotDescription> camera_robot;  // open loop without --robot: the default one's camera

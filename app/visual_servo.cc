@@ -312,7 +312,7 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
     }
   }
   state_.visible = found;
-  if (video_) {  // what it saw: the marker's outline, its axes and the goal's error, as it knows them
+  {  // what it saw: the marker's outline and the goal's error, as it knows them (the videos')
     f.image.copyTo(shown_);
     const cv::Scalar green(60, 200, 60), red(40, 40, 230);
     if (found) {
@@ -329,7 +329,7 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
     cv::putText(shown_, line, {10, 48}, cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
     std::snprintf(line, sizeof line, "cmd vx %+.3f vy %+.3f wz %+.3f", cmd.vx, cmd.vy, cmd.wz);
     cv::putText(shown_, line, {10, 72}, cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
-    video_->write(shown_);
+    if (video_) video_->write(shown_);
   }
   // the ground truth, for the telemetry only: the goal from the real feet
   const FrameState& rec = sim.record();

@@ -69,6 +69,8 @@ class VisualServo : public CommandSource, public Sink {
   void onTick(const Simulation& sim, const Tick& tick) override;
   void onEnd(const Simulation& sim) override;
   void report(nlohmann::json& summary) const override;
+  // The last frame the servo got, as --camera-video draws it (empty before the first).
+  const cv::Mat* lastFrame() const { return &shown_; }
   // Whether the marker was ever seen.
   bool everSeen() const { return seen_once_; }
 

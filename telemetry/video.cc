@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "telemetry/csv_writer.h"
 #include "telemetry/png.h"
 
@@ -144,11 +146,28 @@ VideoRecorder::VideoRecorder(const VideoOptions& o, const walksim::RobotDescript
 
 VideoRecorder::~VideoRecorder() = default;
 
+// The inset, a quarter of the frame's width, at its top right with a white rim.
+void VideoRecorder::drawInset() {
+  const cv::Mat* in = o_.inset ? o_.inset() : nullptr;
+  if (!in || in->empty()) return;
+  const int w = frame_.cols / 4, h = w * in->rows / in->cols, m = 10;
+  if (w < 16 || h + 2 * m > frame_.rows) return;
+  const cv::Rect where(frame_.cols - w - m, m, w, h);
+  cv::resize(*in, inset_, where.size(), 0, 0, cv::INTER_AREA);
+  inset_.copyTo(frame_(where));
+  cv::rectangle(frame_, where, cv::Scalar(255, 255, 255), 2);
+  cv::putText(frame_, "robot's camera", {where.x + 6, where.y + h - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+}
+
 void VideoRecorder::offer(const FrameState& f, const std::vector<FrameStep>& steps) {
   history_.add(f);
   bool drawn = false;
   auto draw = [&] {
-    if (!drawn) renderer_.draw(f, history_, steps, frame_);
+    if (!drawn) {
+      renderer_.draw(f, history_, steps, frame_);
+      drawInset();
+    }
     drawn = true;
   };
   // each frame time at the first row at or after it (a sparse trace repeats a frame)

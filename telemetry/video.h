@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ struct VideoOptions {
   std::vector<double> snapshots;  // times of the stills [s]
   std::string snapshot_dir;       // where they go, as snapshot-<t>.png
   const walksim::World* world = nullptr;  // markers and boxes to draw; null: none
+  // a picture in the picture, top right (what the robot's camera saw); null or empty: none
+  std::function<const cv::Mat*()> inset;
 };
 
 // Parses "WxH" (e.g. 1280x720); throws std::invalid_argument saying what was expected.
@@ -71,6 +74,8 @@ class VideoRecorder {
   int frames() const { return frames_; }
 
  private:
+  void drawInset();
+  cv::Mat inset_;
   VideoOptions o_;
   FrameRenderer renderer_;
   std::unique_ptr<AsyncVideoWriter> writer_;
