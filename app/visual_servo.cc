@@ -81,8 +81,9 @@ Eigen::Isometry3d walkingFrame(const Simulation& sim) {
   const walker::Footstep &a = fs[fs.size() - 2], &b = fs.back();
   const Eigen::Vector3d from(0.5 * (a.x + b.x), 0.5 * (a.y + b.y), mid(a.yaw, b.yaw));
   const auto& next = sim.walker().previewedSteps();
-  if (next.empty() || sim.command().vx == 0 && sim.command().vy == 0 && sim.command().wz == 0 &&
-                          sim.reference().phase == walker::Phase::Double)
+  const bool standing = sim.command().vx == 0 && sim.command().vy == 0 && sim.command().wz == 0 &&
+                        sim.reference().phase == walker::Phase::Double;
+  if (next.empty() || standing)
     return planar(from.x(), from.y(), from.z());
   const Eigen::Vector3d to(0.5 * (b.x + next[0].x), 0.5 * (b.y + next[0].y), mid(b.yaw, next[0].yaw));
   const double s = std::clamp((sim.nextTime() - b.t_touchdown) / sim.params().step_period, 0.0, 1.0);
