@@ -59,11 +59,20 @@ class Door : public web::Handler {
 
   void onOpen(int client, const std::string& peer) override {
     buckets_[client] = {2 * rate_, Clock::now(), {}, 0};
-    push({Inbound::Kind::Open, client, {}, Clock::now(), peer});
+    Inbound in;
+    in.kind = Inbound::Kind::Open;
+    in.client = client;
+    in.at = Clock::now();
+    in.peer = peer;
+    push(std::move(in));
   }
   void onClose(int client) override {
     buckets_.erase(client);
-    push({Inbound::Kind::Close, client, {}, Clock::now(), {}});
+    Inbound in;
+    in.kind = Inbound::Kind::Close;
+    in.client = client;
+    in.at = Clock::now();
+    push(std::move(in));
   }
   void onMessage(int client, std::string_view data, bool is_text) override {
     const auto now = Clock::now();
@@ -87,7 +96,11 @@ class Door : public web::Handler {
     api::ClientMessage m;
     const std::string why = api::parse(data, limits_, m);
     if (!why.empty()) return refuse(client, why, aboutOf(why));
-    push({Inbound::Kind::Message, client, m, now, {}});
+    Inbound in;
+    in.client = client;
+    in.msg = std::move(m);
+    in.at = now;
+    push(std::move(in));
   }
 
   // The simulation thread: what came since the last call (out's storage is reused).
