@@ -141,13 +141,19 @@ async function main() {
   check(pm !== null, 'the record has the push');
   if (pm) {
     const tp = Number(pm[1]);
-    // the sideways (heading frame) CoM velocity's jump across the push, against the same span a step earlier
-    const side = (r) => -Math.sin(r.meas_trunk_yaw) * r.meas_com_vx + Math.cos(r.meas_trunk_yaw) * r.meas_com_vy;
+    // the push in the measured CoM velocity against the planned one (the walker does not see
+    // it): their difference sideways, in the heading frame, jumps across the push
+    const side = (r) => {
+      const dx = r.meas_com_vx - r.com_vx, dy = r.meas_com_vy - r.com_vy;
+      return -Math.sin(r.meas_trunk_yaw) * dx + Math.cos(r.meas_trunk_yaw) * dy;
+    };
     const at = (t) => rows.reduce((a, r) => (Math.abs(r.t - t) < Math.abs(a.t - t) ? r : a));
-    const jump = side(at(tp + 0.12)) - side(at(tp - 0.01));
-    const before = side(at(tp - 0.8 + 0.12)) - side(at(tp - 0.8 - 0.01));
-    check(jump - before > 0.1, `the trace shows the push: the sideways CoM velocity jumps ${jump.toFixed(3)} m/s ` +
-                               `(${before.toFixed(3)} over the same phase a step before; 10 N s on 58.65 kg is 0.17)`);
+    const gain = (t) => side(at(t + 0.1)) - side(at(t - 0.01));
+    const jump = gain(tp), before = Math.max(...[0.8, 1.6, 2.4].map((d) => Math.abs(gain(tp - d))));
+    check(jump > 0.05 && jump > 3 * before,
+          `the trace shows the push: the measured CoM's sideways velocity gains ${jump.toFixed(3)} m/s on the planned ` +
+          `one across it (10 N s on 58.65 kg is 0.17; the stabiliser takes some back), at most ${before.toFixed(3)} ` +
+          'over the same spans one to three steps before');
   }
   const last = rows[rows.length - 1];
   check(Math.hypot(last.meas_com_vx, last.meas_com_vy) < 0.05 && last.ref_vx === 0 && !last.fallen,
