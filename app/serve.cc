@@ -332,6 +332,7 @@ class Console : public CommandSource, public Sink {
         {"states_dropped", s.texts_dropped},
         {"frames_sent", s.frames},
         {"frames_dropped", s.frames_dropped},
+        {"bytes_sent", s.bytes},
         {"realtime_factor", realtime_factor_},
         {"late_ticks", late_ticks_},
         {"worst_lateness_ms", worst_late_ms_},

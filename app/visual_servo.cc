@@ -43,16 +43,6 @@ const Marker& markerOf(const Session& s) {
   throw SessionError(s.path, s.servo->line, "servo: no marker " + std::to_string(s.servo->marker) + " in world.markers");
 }
 
-// The link's frame (x forward, z up) as an optical frame (x right, y down, z forward).
-Eigen::Isometry3d optical(const Eigen::Isometry3d& link) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = -link.linear().col(1);
-  T.linear().col(1) = -link.linear().col(2);
-  T.linear().col(2) = link.linear().col(0);
-  T.translation() = link.translation();
-  return T;
-}
-
 Eigen::Isometry3d planar(double x, double y, double yaw) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -111,7 +101,7 @@ VisualServo::VisualServo(const Session& s, const Simulation& sim, const RobotDes
   walker::forwardKinematics(m, Eigen::Isometry3d::Identity(), robot_.half_sitting, *data_);
   const Eigen::Vector3d com = walker::centerOfMass(m, *data_);
   const double sole_z = (data_->pose[robot_.feet[0].link_index] * robot_.feet[0].center).z();
-  ground_T_camera_ = optical(data_->pose[m.linkIndex(robot_.camera)]);
+  ground_T_camera_ = telemetry::opticalFromLink(data_->pose[m.linkIndex(robot_.camera)]);
   ground_T_camera_.translation() -= Eigen::Vector3d(com.x(), com.y(), sole_z);
   camera_.setWorld(&s.world);
   if (!camera_video.empty())
@@ -204,7 +194,7 @@ void VisualServo::capture(const Simulation& sim, double t) {
   // the camera by the robot's own knowledge: its joints' forward kinematics from its estimated trunk
   if (sim.physics()) {
     walker::forwardKinematics(robot_.model, Eigen::Isometry3d::Identity(), f.q, *data_);
-    const Eigen::Isometry3d base_T_camera = optical(data_->pose[robot_.model.linkIndex(robot_.camera)]);
+    const Eigen::Isometry3d base_T_camera = telemetry::opticalFromLink(data_->pose[robot_.model.linkIndex(robot_.camera)]);
     fr.world_T_camera = sim.estimate().base * base_T_camera;
   } else {
     fr.world_T_camera = planned_camera;

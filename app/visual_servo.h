@@ -71,8 +71,6 @@ class VisualServo : public CommandSource, public Sink {
   void report(nlohmann::json& summary) const override;
   // The last frame the servo got, as --camera-video draws it (empty before the first).
   const cv::Mat* lastFrame() const { return &shown_; }
-  // Whether the marker was ever seen.
-  bool everSeen() const { return seen_once_; }
 
  private:
   struct Frame {

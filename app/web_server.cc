@@ -333,15 +333,6 @@ void WebServer::sendFrame(int client, std::shared_ptr<const std::string> announc
   });
 }
 
-void WebServer::close(int client) {
-  Impl& s = *impl_;
-  net::post(s.ioc, [&s, client] {
-    const auto it = s.sessions.find(client);
-    if (it == s.sessions.end()) return;
-    if (auto p = it->second.lock()) p->closeGently();
-  });
-}
-
 SendStats WebServer::stats() const {
   const Impl& s = *impl_;
   return {s.texts, s.texts_dropped, s.frames, s.frames_dropped, s.bytes};

@@ -60,8 +60,6 @@ class WebServer {
   // A binary frame with the text that announces it (sent just before it); replaces a frame
   // of that client still waiting.
   void sendFrame(int client, std::shared_ptr<const std::string> announce, std::shared_ptr<const std::string> bytes);
-  // Closes the connection (after what is queued).
-  void close(int client);
   SendStats stats() const;
 
   struct Impl;

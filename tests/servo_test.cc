@@ -28,7 +28,7 @@ using walksim_test::kSrc;
 
 struct Start {
   double distance, bearing_deg, marker_yaw_deg;  // the marker from the robot's start; its turn from facing it
-  bool noisy;                                    // the camera with 2 grey levels of noise, 2 frames late
+  bool noisy = false;                            // the camera with 2 grey levels of noise, 2 frames late
 };
 
 std::string nameOf(const ::testing::TestParamInfo<Start>& i) {

@@ -24,6 +24,15 @@ Eigen::Matrix4f PinholeCamera::projectionMatrix() const {
   return P.cast<float>();
 }
 
+Eigen::Isometry3d opticalFromLink(const Eigen::Isometry3d& link) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = -link.linear().col(1);  // right
+  T.linear().col(1) = -link.linear().col(2);  // down
+  T.linear().col(2) = link.linear().col(0);   // forward
+  T.translation() = link.translation();
+  return T;
+}
+
 Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
   const Eigen::Vector3d z = (target - eye).normalized();  // forward
   Eigen::Vector3d x = z.cross(up);                         // right

@@ -25,6 +25,9 @@ struct PinholeCamera {
   Eigen::Matrix4f projectionMatrix() const;
 };
 
+// A camera link's frame (x forward, z up, as URDFs have it) as the optical frame it carries.
+Eigen::Isometry3d opticalFromLink(const Eigen::Isometry3d& link);
+
 // The camera at `eye` looking at `target`, the image's up along `up` (projected).
 Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                          const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());

@@ -79,13 +79,7 @@ void FrameRenderer::placeCamera(const FrameState& f) {
   } else if (o_.camera == "fixed") {
     cam_.pose = o_.pose;
   } else {  // the head camera: its link's x forward and z up, as an optical frame
-    const Eigen::Isometry3d T = data_->pose[robot_->model.linkIndex(robot_->camera)];
-    Eigen::Matrix3d optical;
-    optical.col(0) = -T.linear().col(1);
-    optical.col(1) = -T.linear().col(2);
-    optical.col(2) = T.linear().col(0);
-    cam_.pose.linear() = optical;
-    cam_.pose.translation() = T.translation();
+    cam_.pose = opticalFromLink(data_->pose[robot_->model.linkIndex(robot_->camera)]);
   }
 }
 
