@@ -15,7 +15,7 @@ std::unique_ptr<telemetry::VideoSink> makeVideo(const OutputOptions& o, const Si
 Outputs::Outputs(const OutputOptions& o, const Simulation& sim, nlohmann::json head, Clock::time_point started)
     : o_(o),
       video_(makeVideo(o, sim)),
-      trace_((o.dir / "trace.csv").string(), sim, o.every),
+      trace_((o.dir / "trace.csv").string(), sim, o.every, o.servo),
       footsteps_((o.dir / "footsteps.csv").string(), sim),
       summary_((o.dir / "run.json").string(), std::move(head), started),
       sinks_(summary_),

@@ -30,6 +30,7 @@ struct OutputOptions {
   std::string dump_qp;
   bool progress = false;       // a progress line on stderr
   double duration = 0;         // for the progress line (<= 0: unknown)
+  bool servo = false;          // a visual servo drives the run: the trace has its columns
 };
 
 class Outputs {

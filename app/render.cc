@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/session.h"
+#include "app/visual_servo.h"
 #include "walker/robot/description_reader.h"
 #include "telemetry/run_summary.h"
 #include "telemetry/figures.h"
@@ -57,10 +59,29 @@ int renderRun(RenderOptions opt) {
   const CsvTable timings = have_timings ? CsvTable::load((dir / "timings.csv").string()) : CsvTable();
   if (!opt.video_given && opt.video.snapshots.empty()) opt.video.path = (dir / "video.mp4").string();
   opt.video.snapshot_dir = dir.string();
+  // the session's markers and boxes; a servo's run in physics: its head camera in the corner,
+  // drawn again from the traced robot (the run's frames had the camera's noise and blur), with
+  // what the servo knew written on it
+  const World world = worldFromJson(files.run["session"]);
+  opt.video.world = &world;
+  telemetry::FrameState f;
+  std::unique_ptr<telemetry::FrameRenderer> head;
+  cv::Mat seen;
+  const int marker = files.run["session"].contains("servo") ? files.run["session"]["servo"]["marker"].get<int>() : -1;
+  if (robot && marker >= 0 && !robot->camera.empty()) {
+    head = std::make_unique<telemetry::FrameRenderer>(headCameraView(robot->camera_params, true), robot.get(),
+                                                      files.param("foot_length"), files.param("foot_width"));
+    head->setWorld(&world);
+    opt.video.inset = [&]() -> const cv::Mat* {
+      static const std::vector<telemetry::FrameStep> none;
+      head->draw(f, telemetry::FrameHistory{}, none, seen);
+      if (f.servo.active) drawServoState(seen, f.t, marker, f.servo);
+      return &seen;
+    };
+  }
   telemetry::VideoRecorder rec(opt.video, robot.get(), files.param("foot_length"), files.param("foot_width"));
   const std::vector<telemetry::FrameStep> steps = telemetry::readSteps(files.footsteps);
   const telemetry::TraceRows frames(trace, robot ? &robot->model : nullptr);
-  telemetry::FrameState f;
   size_t timing = 0;  // the last timings row at or before the frame
   for (size_t r = 0; r < trace.rows(); ++r) {
     frames.read(r, f);

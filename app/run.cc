@@ -144,11 +144,14 @@ int runSession(const RunOptions& opt) {
   const auto started = Outputs::Clock::now();
   const RunInputs in = readInputs(opt);
   const OutputFolder folder = makeOutputFolder(in.out);
-  Simulation sim(simulatedRobot(in.setup, opt), in.setup.params, simulationOptions(opt));
+  SimulationOptions so = simulationOptions(opt);
+  so.world = &in.session.world;
+  Simulation sim(simulatedRobot(in.setup, opt), in.setup.params, so);
   const int64_t ticks = std::llround(in.session.duration / in.setup.params.control_dt);
   OutputOptions oo{in.out, in.session.name, in.every, opt.plots, opt.video, opt.dump_qp,
                    !opt.quiet && telemetry::ProgressLine::isTerminal(stderr), in.session.duration};
   oo.video.world = &in.session.world;
+  oo.servo = in.session.servo.has_value();
   std::unique_ptr<VisualServo> servo;  // a servo session's command source (below); its camera in the video's corner
   oo.video.inset = [&servo]() -> const cv::Mat* { return servo ? servo->lastFrame() : nullptr; };
   for (const auto& w : in.setup.warnings) std::fprintf(stderr, "walksim: warning: %s\n", w.c_str());

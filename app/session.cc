@@ -405,6 +405,26 @@ nlohmann::json toJson(const Session& s) {
   return j;
 }
 
+World worldFromJson(const nlohmann::json& session) {
+  World w;
+  if (!session.contains("world")) return w;
+  const nlohmann::json& j = session["world"];
+  const double rad = M_PI / 180.0;
+  for (const auto& m : j.value("markers", nlohmann::json::array())) {
+    const auto& p = m.at("pose");
+    w.markers.push_back({m.at("id").get<int>(), m.at("size").get<double>(),
+                         {p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()}, p.at(3).get<double>() * rad});
+  }
+  for (const auto& b : j.value("boxes", nlohmann::json::array())) {
+    const auto &p = b.at("pose"), &s = b.at("size"), &v = b.at("velocity");
+    w.boxes.push_back({{s.at(0).get<double>(), s.at(1).get<double>(), s.at(2).get<double>()},
+                       {p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()},
+                       p.at(3).get<double>() * rad,
+                       {v.at(0).get<double>(), v.at(1).get<double>()}});
+  }
+  return w;
+}
+
 // yaml-cpp's own errors (a wrong type where a name was expected) with the file and line
 Session parseSession(const std::string& text, const std::string& path) {
   try {

@@ -14,7 +14,7 @@
 //   teleop: {keys: ros, step_vx: 0.05, ...}           # the keyboard's layout and ramps (sim/teleop.h)
 //   world:                                            # what stands about (sim/world.h)
 //     markers: [{id: 7, size: 0.3, pose: [3.0, 0.0, 1.2, 180]}]   # centre [m], yaw [deg]: where its face looks
-//     boxes: [{size: [0.4, 0.4, 1.0], pose: [1.5, 0.6, 0.5, 0], velocity: [0, -0.5]}]  # drawn, not solid
+//     boxes: [{size: [0.4, 0.4, 1.0], pose: [1.5, 0.6, 0.5, 0], velocity: [0, -0.5]}]  # solid in physics
 //   servo: {marker: 7, goal: {distance: 1.0}}         # walk to it by the camera (app/visual_servo.h)
 // Bad input throws SessionError with "file:line: what was expected".
 #include <array>
@@ -103,6 +103,8 @@ Session loadSession(const std::string& path);
 void writeSession(const std::string& path, const Session& s, const std::string& header);
 // The session as run.json has it: name, path, duration and its events.
 nlohmann::json toJson(const Session& s);
+// The world of a session as toJson wrote it (run.json's session.world; absent: an empty one).
+World worldFromJson(const nlohmann::json& session);
 Session parseSession(const std::string& text, const std::string& path);
 
 }  // namespace walksim

@@ -20,16 +20,36 @@ double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 constexpr double kNear = 0.1;  // [m] from the goal: the error from where the feet will stop
 constexpr double kAccel = 0.5, kYawAccel = 1.0;  // the command's ramp [m/s^2], [rad/s^2], the teleop's
 
-telemetry::ViewOptions cameraView(const walker::CameraParams& c, const vision::Intrinsics& k, bool physics) {
+vision::Intrinsics intrinsicsOf(const walker::CameraParams& c) {
+  return vision::Intrinsics::fromHorizontalFov(c.width, c.height, c.hfov_deg * M_PI / 180.0);
+}
+
+}  // namespace
+
+telemetry::ViewOptions headCameraView(const walker::CameraParams& c, bool physics) {
   telemetry::ViewOptions v;
   v.width = c.width;
   v.height = c.height;
-  v.fov_deg = k.verticalFov() * 180.0 / M_PI;
+  v.fov_deg = intrinsicsOf(c).verticalFov() * 180.0 / M_PI;
   v.camera = physics ? "camera" : "fixed";
   v.overlays = false;
   v.samples = 4;  // a camera integrates each pixel: edges grey in proportion, corners to a fraction of a pixel
   return v;
 }
+
+void drawServoState(cv::Mat& image, double t, int marker, const ServoRecord& s) {
+  const cv::Scalar green(60, 200, 60), red(40, 40, 230);
+  char line[160];
+  std::snprintf(line, sizeof line, "t %.2f s  marker %d %s", t, marker, s.visible ? "seen" : "NOT SEEN");
+  cv::putText(image, line, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, s.visible ? green : red, 2, cv::LINE_AA);
+  std::snprintf(line, sizeof line, "goal %+.3f %+.3f m %+.1f deg%s", s.error.x(), s.error.y(), s.error.z() * 180 / M_PI,
+                s.reached ? "  REACHED" : "");
+  cv::putText(image, line, {10, 48}, cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
+  std::snprintf(line, sizeof line, "cmd vx %+.3f vy %+.3f wz %+.3f", s.command.x(), s.command.y(), s.command.z());
+  cv::putText(image, line, {10, 72}, cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
+}
+
+namespace {
 
 const RobotDescription& robotOf(const Session& s, const RobotDescription& r) {
   if (r.camera.empty())
@@ -89,9 +109,8 @@ VisualServo::VisualServo(const Session& s, const Simulation& sim, const RobotDes
       p_(*s.servo),
       marker_(markerOf(s)),
       player_(s, sim.params().control_dt),
-      k_(vision::Intrinsics::fromHorizontalFov(robot_.camera_params.width, robot_.camera_params.height,
-                                              robot_.camera_params.hfov_deg * M_PI / 180.0)),
-      camera_(cameraView(robot_.camera_params, k_, sim.physics()), sim.physics() ? &robot_ : nullptr,
+      k_(intrinsicsOf(robot_.camera_params)),
+      camera_(headCameraView(robot_.camera_params, sim.physics()), sim.physics() ? &robot_ : nullptr,
               sim.params().foot_length, sim.params().foot_width),
       data_(std::make_unique<walker::RobotData>(robot_.model)),
       noise_rng_(robot_.sensors.seed),
@@ -169,18 +188,47 @@ void VisualServo::event(double t, const std::string& what) {
   std::fprintf(stderr, "walksim: servo at %.2f s: %s\n", t, what.c_str());
 }
 
+// What the head camera sees now, into image; returns the camera's pose open loop (where it
+// rides the planned trunk; in physics it is the head's, where physics has it).
+Eigen::Isometry3d VisualServo::view(const Simulation& sim, cv::Mat& image) {
+  static const std::vector<FrameStep> none;
+  const FrameState& f = sim.record();
+  const Eigen::Isometry3d planned_camera = planar(f.com.x(), f.com.y(), f.trunk_yaw) * ground_T_camera_;
+  if (!sim.physics()) camera_.setFixedPose(planned_camera);
+  camera_.draw(f, telemetry::FrameHistory{}, none, image);
+  return planned_camera;
+}
+
+// One of a blurred frame's renders before its last.
+void VisualServo::exposeSample(const Simulation& sim) {
+  const auto t0 = Clock::now();
+  const walker::CameraParams& c = robot_.camera_params;
+  if (exposed_.empty()) exposed_ = cv::Mat::zeros(c.height, c.width, CV_32FC3);
+  cv::Mat image;
+  view(sim, image);
+  image.convertTo(sample_, CV_32FC3);
+  exposed_ += sample_;
+  ++exposure_k_;
+  render_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
 // A frame of the head camera as it is in physics, and what the robot knows of where it was.
 void VisualServo::capture(const Simulation& sim, double t) {
   const auto t0 = Clock::now();
   const FrameState& f = sim.record();
   Frame fr;
   fr.t = t;
-  static const std::vector<FrameStep> none;
-  // open loop: the camera rides the planned trunk; in physics it is the head's, where physics has it
-  const Eigen::Isometry3d planned_camera = planar(f.com.x(), f.com.y(), f.trunk_yaw) * ground_T_camera_;
-  if (!sim.physics()) camera_.setFixedPose(planned_camera);
-  camera_.draw(f, telemetry::FrameHistory{}, none, fr.image);
+  const Eigen::Isometry3d planned_camera = view(sim, fr.image);
   const walker::CameraParams& c = robot_.camera_params;
+  if (c.exposure > 0) {  // motion blur: the mean of the exposure's renders, this one the last
+    if (exposed_.empty()) exposed_ = cv::Mat::zeros(c.height, c.width, CV_32FC3);
+    fr.image.copyTo(sharp_);
+    fr.image.convertTo(sample_, CV_32FC3);
+    exposed_ += sample_;
+    exposed_.convertTo(fr.image, CV_8UC3, 1.0 / (exposure_k_ + 1));
+    exposed_.setTo(0);
+    exposure_k_ = 0;
+  }
   if (c.noise > 0) {  // the same noise on the three channels: a grey level's
     noise_.create(fr.image.rows, fr.image.cols, CV_16SC1);
     noise_rng_.fill(noise_, cv::RNG::NORMAL, 0.0, c.noise);
@@ -206,6 +254,7 @@ void VisualServo::capture(const Simulation& sim, double t) {
     have_start_ = true;
   }
   render_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  last_capture_ = fr.image;
   pipeline_.push_back(std::move(fr));
 }
 
@@ -312,14 +361,7 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
       cv::polylines(shown_, poly, true, green, 2, cv::LINE_AA);
       cv::circle(shown_, poly[0], 4, red, -1, cv::LINE_AA);
     }
-    char line[160];
-    std::snprintf(line, sizeof line, "t %.2f s  marker %d %s", f.t, marker_.id, found ? "seen" : "NOT SEEN");
-    cv::putText(shown_, line, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, found ? green : red, 2, cv::LINE_AA);
-    std::snprintf(line, sizeof line, "goal %+.3f %+.3f m %+.1f deg%s", state_.error.x(), state_.error.y(),
-                  state_.error.z() * 180 / M_PI, state_.reached ? "  REACHED" : "");
-    cv::putText(shown_, line, {10, 48}, cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
-    std::snprintf(line, sizeof line, "cmd vx %+.3f vy %+.3f wz %+.3f", cmd.vx, cmd.vy, cmd.wz);
-    cv::putText(shown_, line, {10, 72}, cv::FONT_HERSHEY_SIMPLEX, 0.6, green, 2, cv::LINE_AA);
+    drawServoState(shown_, f.t, marker_.id, {true, found, state_.reached, state_.error, {cmd.vx, cmd.vy, cmd.wz}});
     if (video_) video_->write(shown_);
   }
   // the ground truth, for the telemetry only: the goal from the real feet
@@ -356,6 +398,12 @@ void VisualServo::onTick(const Simulation& sim, const Tick& tick) {
 
 void VisualServo::next(double t, const Simulation& sim, TickCommand& out) {
   player_.next(t, sim, out);  // the session's pushes
+  // motion blur: the exposure's renders before the frame's own, evenly from its opening
+  const walker::CameraParams& c = robot_.camera_params;
+  if (c.exposure > 0 && sim.nextTick() > 0)
+    while (exposure_k_ < c.exposure_samples - 1 &&
+           t >= next_frame_ - c.exposure * (1.0 - static_cast<double>(exposure_k_) / (c.exposure_samples - 1)) - 1e-9)
+      exposeSample(sim);
   if (sim.nextTick() > 0 && t >= next_frame_ - 1e-9) {
     capture(sim, t);
     next_frame_ += period_;
@@ -374,6 +422,11 @@ void VisualServo::next(double t, const Simulation& sim, TickCommand& out) {
   ramped_.vy = towards(ramped_.vy, state_.command.vy, kAccel * dt);
   ramped_.wz = towards(ramped_.wz, state_.command.wz, kYawAccel * dt);
   out.velocity = ramped_;
+  out.servo.active = true;
+  out.servo.visible = state_.visible;
+  out.servo.reached = state_.reached;
+  out.servo.error = state_.error;
+  out.servo.command = {state_.command.vx, state_.command.vy, state_.command.wz};
 }
 
 void VisualServo::report(nlohmann::json& summary) const {

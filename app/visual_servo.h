@@ -52,6 +52,13 @@ Eigen::Isometry3d walkingFrame(const Simulation& sim);
 // goal the error is taken from there, so that the robot stops where it meant to).
 Eigen::Isometry3d stopFrame(const Simulation& sim);
 
+// The head camera's view for the renderer: its intrinsics, from the robot's camera link in
+// physics (open loop: a fixed pose, set frame by frame), without the overlays.
+telemetry::ViewOptions headCameraView(const walker::CameraParams& c, bool physics);
+// What the servo knew at time t, written on a camera frame (the videos' lines): the marker seen
+// or not, the goal's estimated error, reached, and the command.
+void drawServoState(cv::Mat& image, double t, int marker, const ServoRecord& s);
+
 class VisualServo : public CommandSource, public Sink {
  public:
   // robot: the one the walker plans for (simulated in physics; open loop, its camera rides the
@@ -71,6 +78,11 @@ class VisualServo : public CommandSource, public Sink {
   void report(nlohmann::json& summary) const override;
   // The last frame the servo got, as --camera-video draws it (empty before the first).
   const cv::Mat* lastFrame() const { return &shown_; }
+  // The frames taken so far; the last one as the camera gave it (its blur and noise), and, with
+  // motion blur, the sharp render at its instant (the exposure's last).
+  int64_t frames() const { return frames_; }
+  const cv::Mat& lastCapture() const { return last_capture_; }
+  const cv::Mat& lastSharp() const { return sharp_; }
 
  private:
   struct Frame {
@@ -80,6 +92,8 @@ class VisualServo : public CommandSource, public Sink {
     Eigen::Isometry3d world_T_stop;      // where the feet's middle ends if the walker stops now
     double t = 0;
   };
+  Eigen::Isometry3d view(const Simulation& sim, cv::Mat& image);
+  void exposeSample(const Simulation& sim);
   void capture(const Simulation& sim, double t);
   void perceive(const Frame& f, const Simulation& sim);
   void event(double t, const std::string& what);
@@ -98,6 +112,9 @@ class VisualServo : public CommandSource, public Sink {
   std::deque<Frame> pipeline_;  // frames taken, delivered latency_frames later
   cv::RNG noise_rng_;  // the pixels' noise, seeded from the robot's sensors: a run stays a pure function of its inputs
   cv::Mat noise_;
+  cv::Mat exposed_, sample_, sharp_;  // motion blur: the exposure's renders summed, one as floats, the last
+  int exposure_k_ = 0;        // renders summed for the next frame
+  cv::Mat last_capture_;      // the last frame taken (shares its pixels with the pipeline's)
   double period_, next_frame_ = 0;
   int64_t frames_ = 0;
   Eigen::Isometry3d feet_T_camera_start_ = Eigen::Isometry3d::Identity();  // without sway cancellation

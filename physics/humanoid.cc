@@ -17,6 +17,7 @@
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <LinearMath/btDefaultMotionState.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -304,6 +305,14 @@ struct Humanoid::Impl {
   std::vector<std::unique_ptr<JointLimit>> limits;
   std::vector<std::unique_ptr<LegDamper>> motors;  // by q index; null where the damping is explicit
   std::unique_ptr<SoleSpin> spin[2];                // per foot; null without spinning friction
+  struct Obstacle {
+    std::unique_ptr<btBoxShape> shape;
+    std::unique_ptr<btDefaultMotionState> motion;  // a moving one's pose, set before each step
+    std::unique_ptr<btRigidBody> body;
+    Eigen::Isometry3d pose;                        // at t = 0
+    Eigen::Vector3d velocity;
+  };
+  std::vector<Obstacle> obstacles;
 };
 
 // The model has checked that the inertia is physical (robot_model.cc). Already diagonal: the
@@ -568,6 +577,7 @@ Humanoid::~Humanoid() {
     if (sp) W.world.removeMultiBodyConstraint(sp.get());
   for (auto& c : W.colliders) W.world.removeCollisionObject(c.get());
   W.world.removeRigidBody(W.ground.get());
+  for (auto& o : W.obstacles) W.world.removeRigidBody(o.body.get());
   W.world.removeMultiBody(mb_);
 }
 
@@ -593,6 +603,30 @@ void Humanoid::push(int link, const Eigen::Vector3d& force, double duration) {
   pushes_.push_back({link, force, steps_ + whole, rest > 1e-9 ? rest : 0.0});
 }
 
+void Humanoid::addObstacle(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose, const Eigen::Vector3d& velocity) {
+  auto& W = *w_impl_;
+  Impl::Obstacle o;
+  o.pose = pose;
+  o.velocity = velocity;
+  o.shape = std::make_unique<btBoxShape>(bt(size / 2));
+  o.shape->setMargin(0.001);
+  const bool moves = velocity.squaredNorm() > 0;
+  if (moves) o.motion = std::make_unique<btDefaultMotionState>(btT(pose));
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, o.motion.get(), o.shape.get());
+  info.m_startWorldTransform = btT(pose);
+  o.body = std::make_unique<btRigidBody>(info);
+  o.body->setFriction(p_.friction);
+  o.body->setSpinningFriction(0.0);
+  if (moves) {  // kinematic: Bullet takes its velocity from the poses of consecutive steps
+    o.body->setCollisionFlags(o.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    o.body->setActivationState(DISABLE_DEACTIVATION);
+  }
+  // in the ground's group, which the robot's links collide with (addColliders); against the robot
+  // only: the ground and other boxes move nothing of it
+  W.world.addRigidBody(o.body.get(), btBroadphaseProxy::StaticFilter, btBroadphaseProxy::DefaultFilter);
+  W.obstacles.push_back(std::move(o));
+}
+
 void Humanoid::step() {
   // torque PD, within the effort limits, re-applied every step; with the damping motors the
   // damping is theirs, solved with the contacts
@@ -610,6 +644,12 @@ void Humanoid::step() {
       const Eigen::Vector3d f = steps_ < ps.until ? ps.force : Eigen::Vector3d(ps.force * ps.last_fraction);
       if (ps.link == 0) mb_->addBaseForce(bt(f));
       else mb_->addLinkForce(ps.link - 1, bt(f));
+    }
+  for (Impl::Obstacle& o : w_impl_->obstacles)  // the moving ones where they are at the step's end
+    if (o.motion) {
+      Eigen::Isometry3d T = o.pose;
+      T.translation() += o.velocity * (static_cast<double>(steps_ + 1) * p_.dt);
+      o.motion->setWorldTransform(btT(T));
     }
   w_impl_->world.stepSimulation(p_.dt, 0);  // maxSubSteps = 0: exactly one step of dt
   ++steps_;

@@ -1,7 +1,7 @@
 #pragma once
 // The humanoid simulated by Bullet: a btMultiBodyDynamicsWorld with a floating-base
 // btMultiBody built from walker::RobotModel (same masses, inertias, axes, limits), a ground
-// plane with friction, a fixed 1 ms step, a torque PD servo re-applied every step within the
+// plane with friction, solid boxes, a fixed 1 ms step, a torque PD servo re-applied every step within the
 // URDF's effort limits, sensors that report what a real robot's would, and pushes.
 #include <memory>
 #include <string>
@@ -57,6 +57,10 @@ class Humanoid {
   // impulses from one step to the next (contact chatter); walking, it is solved hard, with the
   // contacts (see LegDamper in humanoid.cc). Held until changed; false at the start.
   void setStanding(bool standing) { standing_ = standing; }
+  // A solid box in the world (size: its sides; pose: its centre's at t = 0), sliding at a
+  // constant velocity (world frame [m/s]; zero: it stands), whatever pushes on it: the robot
+  // collides with it as with the ground.
+  void addObstacle(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose, const Eigen::Vector3d& velocity);
   // A force at the CoM of `link`, world frame, for `duration` seconds from now.
   void push(int link, const Eigen::Vector3d& force, double duration);
   // One physics step: servo torques, pushes, Bullet, then the sensors.

@@ -10,6 +10,7 @@ G=tests/golden/sessions
 TMP=$(mktemp -d)
 WALKER=t,phase,ref_vx,ref_vy,ref_wz,com_x,com_y,com_vx,com_vy,trunk_yaw,cop_x,cop_y,lfoot_x,lfoot_y,lfoot_yaw,rfoot_x,rfoot_y,rfoot_yaw,lcontact,rcontact,qp_status
 MEASURED=meas_com_x,meas_com_y,meas_cop_x,meas_cop_y,meas_trunk_yaw,fallen
+SERVO=servo_visible,servo_reached,servo_err_x,servo_err_y,servo_err_yaw,servo_vx,servo_vy,servo_wz  # a servo's run
 # the named columns of a CSV, in that order
 cut_columns() {
   awk -F, -v want="$1" 'NR == 1 { n = split(want, w, ","); for (i = 1; i <= NF; i++) idx[$i] = i;
@@ -25,6 +26,7 @@ for s in assets/sessions/*.yaml; do
     if [ "$mode" = open-loop ]; then flags+=(--no-physics); cols=$WALKER; fi
     out="$TMP/$name-$mode"
     "$W" run "$s" "${flags[@]}" --out "$out/run" > /dev/null || true  # a fall (exit 3) is recorded as it is
+    if head -1 "$out/run/trace.csv" | grep -q servo_visible; then cols=$cols,$SERVO; fi
     mkdir -p "$out/golden"
     cut_columns "$cols" "$out/run/trace.csv" > "$out/golden/trace.csv"
     cp "$out/run/footsteps.csv" "$out/golden/footsteps.csv"

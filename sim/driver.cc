@@ -42,6 +42,7 @@ DriveEnd drive(Simulation& sim, CommandSource& source, Sink& sink, const DriveOp
     source.next(sim.nextTime(), sim, cmd);
     if (n > 0 && source.done()) return DriveEnd::Stopped;
     applyPushes(sim, cmd.pushes);
+    sim.noteServo(cmd.servo);
     sink.onTick(sim, sim.step(cmd.velocity));
     if (sim.diverged()) return DriveEnd::Diverged;
     if (sim.fallen()) return DriveEnd::Fell;

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "sim/sink.h"
+#include "sim/tick_record.h"
 
 namespace walksim {
 
@@ -28,6 +29,7 @@ struct PushCommand {
 struct TickCommand {
   walker::VelocityCommand velocity;
   std::vector<PushCommand> pushes;  // due on this tick
+  ServoRecord servo;                // a visual servo's view of the tick (for the trace)
 };
 
 class CommandSource {

@@ -38,6 +38,10 @@ class SimulatedRobot {
   void setStanding(bool standing) { h_->setStanding(standing); }
   // A force at the CoM of `link`, world frame, for `duration` seconds from the next step.
   void push(int link, const Eigen::Vector3d& force, double duration) { h_->push(link, force, duration); }
+  // A solid box (physics::Humanoid::addObstacle).
+  void addObstacle(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose, const Eigen::Vector3d& velocity) {
+    h_->addObstacle(size, pose, velocity);
+  }
   // One physics step, then the measurement.
   void step();
 

@@ -26,6 +26,13 @@ Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams
     : p_(params), o_(o) {
   if (robot) {
     robot_ = std::make_unique<SimulatedRobot>(*robot, p_.g, p_.control_dt);
+    if (o_.world)
+      for (const Box& b : o_.world->boxes) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = Eigen::AngleAxisd(b.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        pose.translation() = b.centre;
+        robot_->addObstacle(b.size, pose, Eigen::Vector3d(b.velocity.x(), b.velocity.y(), 0));
+      }
     controller_ = std::make_unique<WholeBodyController>(*robot, p_, o_.control);
     estimator_ = std::make_unique<StateEstimator>(*robot, p_.g, p_.control_dt);
     estimator_->reset(robot_->humanoid().basePose(), robot_->humanoid().q());

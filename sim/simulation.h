@@ -22,6 +22,7 @@
 #include "walker/control/state_estimator.h"
 #include "sim/robot.h"
 #include "sim/tick_record.h"
+#include "sim/world.h"
 #include "walker/mpc/pattern_generator.h"
 
 namespace walksim {
@@ -36,6 +37,7 @@ struct SimulationOptions {
   bool drive_robot = true;  // walker -> IK -> servo targets; false: the servo holds half-sitting
   ControllerOptions control;
   StateSource state = StateSource::Truth;
+  const World* world = nullptr;  // its boxes stand (or slide) in physics as solid obstacles; must outlive it
 };
 
 // The robot's state as the controller and the walker see it: the estimate's or the truth's.
@@ -75,6 +77,10 @@ class Simulation {
   // A force at the CoM of `link` (world frame [N]) for `duration` seconds from the next tick;
   // ignored open loop.
   void push(int link, const Eigen::Vector3d& force, double duration);
+  // What the command source's visual servo knew at the next step, for its record (the walker
+  // never reads it).
+  void noteServo(const ServoRecord& s) { servo_ = s; }
+  const ServoRecord& servo() const { return servo_; }
   // Advance one control tick under this velocity command (trunk frame); the first step is t = 0.
   const Tick& step(const walker::VelocityCommand& cmd);
 
@@ -134,6 +140,7 @@ class Simulation {
   int64_t fall_tick_ = -1;
   int64_t diverge_tick_ = -1;
   Tick tick_;
+  ServoRecord servo_;
   mutable FrameState record_;
   mutable int64_t record_at_ = -1;  // nextTick() when record_ was made
 };

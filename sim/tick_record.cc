@@ -25,6 +25,7 @@ void fillRecord(const Simulation& sim, FrameState& f) {
   f.trunk_yaw = r.trunk_yaw;
   f.trunk_rate = r.trunk_rate;
   for (int k = 0; k < 2; ++k) f.foot[k] = {r.foot[k].x, r.foot[k].y, r.foot[k].z, r.foot[k].yaw, r.foot[k].contact};
+  f.servo = sim.servo();
   f.qp_iters = s.iterations;
   f.qp_active = s.active;
   f.qp_status = walker::toString(s.status);

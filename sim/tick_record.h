@@ -21,6 +21,16 @@ struct FrameFoot {
   bool contact = true;
 };
 
+// What a visual servo knew on a tick (app/visual_servo.h), for the trace; inactive when no
+// servo drives the run.
+struct ServoRecord {
+  bool active = false;               // a servo is the run's command source
+  bool visible = false;              // the marker found in the last frame the servo was handed
+  bool reached = false;              // the goal reached (within tolerance): it commands a stop
+  Eigen::Vector3d error{0, 0, 0};    // the goal's estimated error, feet frame [m, m, rad]
+  Eigen::Vector3d command{0, 0, 0};  // the servo law's output (vx, vy, wz), before its ramp
+};
+
 struct FrameStep {  // a footstep on the ground
   bool left = true;
   double t_touchdown = 0;
@@ -67,6 +77,7 @@ struct FrameState {
   double est_com_error = 0, est_com_vel_error = 0, est_tilt_error = 0;
   bool state_truth = false;
   double com_correction = 0;  // how far the MPC moved its CoM to the robot's at the last sample [m]
+  ServoRecord servo;          // the command source's servo, if one drives
   // timings of the last MPC sample (timings.csv; NaN where unknown)
   double qp_us = NAN, realtime_factor = NAN;
 

@@ -1,8 +1,8 @@
 #pragma once
 // What stands in the world besides the robot and the ground (a session's `world:`): ArUco
-// markers printed on white boards, to be seen by the robot's camera, and plain boxes (drawn
-// only: nothing collides with them). The
-// renderer draws them in the video and in the camera's frames.
+// markers printed on white boards, to be seen by the robot's camera, and plain boxes: solid
+// obstacles in physics (standing, or sliding at their velocity whatever they meet; the markers'
+// boards are not solid). The renderer draws them in the video and in the camera's frames.
 #include <cmath>
 #include <vector>
 

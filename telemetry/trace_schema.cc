@@ -102,7 +102,13 @@ const std::vector<TraceColumn> kSchema = {
     NUM(G::Estimated, "est_base_pitch", "rad", est_base_rpy.y()), NUM(G::Estimated, "est_base_yaw", "rad", est_base_rpy.z()),
     NUM(G::Estimated, "est_com_error", "m", est_com_error), NUM(G::Estimated, "est_com_vel_error", "m/s", est_com_vel_error),
     NUM(G::Estimated, "est_base_tilt_error", "rad", est_tilt_error), INT(G::Estimated, "state_truth", state_truth),
-    NUM(G::Estimated, "mpc_com_correction", "m", com_correction)};
+    NUM(G::Estimated, "mpc_com_correction", "m", com_correction),
+    // a visual servo's (app/visual_servo.h): the marker in its last frame, the goal reached, the goal's error it
+    // estimated in the feet's frame, and its command before the ramp (ref_* is after)
+    INT(G::Servo, "servo_visible", servo.visible), INT(G::Servo, "servo_reached", servo.reached), NUM(G::Servo, "servo_err_x", "m", servo.error.x()),
+    NUM(G::Servo, "servo_err_y", "m", servo.error.y()), NUM(G::Servo, "servo_err_yaw", "rad", servo.error.z()),
+    NUM(G::Servo, "servo_vx", "m/s", servo.command.x()), NUM(G::Servo, "servo_vy", "m/s", servo.command.y()),
+    NUM(G::Servo, "servo_wz", "rad/s", servo.command.z())};
 
 #undef NUM
 #undef INT
@@ -119,11 +125,12 @@ bool jointsAfter(size_t i) {
 
 const std::vector<TraceColumn>& traceSchema() { return kSchema; }
 
-std::vector<std::string> traceHeader(const walker::RobotModel* model) {
+std::vector<std::string> traceHeader(const walker::RobotModel* model, bool servo) {
   std::vector<std::string> h;
   for (size_t i = 0; i < kSchema.size(); ++i) {
     const TraceColumn& c = kSchema[i];
     if ((c.group == G::Measured || c.group == G::Estimated) && !model) continue;
+    if (c.group == G::Servo && !servo) continue;
     h.push_back(c.name);
     if (jointsAfter(i))
       for (int k = 0; k < model->nq(); ++k) h.push_back("q_" + model->qJoint(k).name);
@@ -135,6 +142,7 @@ void writeTraceRow(const FrameState& f, CsvWriter& w) {
   for (size_t i = 0; i < kSchema.size(); ++i) {
     const TraceColumn& c = kSchema[i];
     if ((c.group == G::Measured || c.group == G::Estimated) && !f.measured) continue;
+    if (c.group == G::Servo && !f.servo.active) continue;
     c.write(f, w);
     if (jointsAfter(i))
       for (int k = 0; k < f.q.size(); ++k) w.num(f.q[k]);
@@ -145,8 +153,10 @@ void writeTraceRow(const FrameState& f, CsvWriter& w) {
 TraceRows::TraceRows(const CsvTable& c, const walker::RobotModel* model) : c_(c) {
   measured_ = c.has("meas_com_x");
   walk_ = c.has("walk_vx");
+  servo_ = c.has("servo_visible");
   for (const TraceColumn& col : kSchema) {
     if ((col.group == G::Measured || col.group == G::Estimated) && !measured_) continue;
+    if (col.group == G::Servo && !servo_) continue;
     const bool optional = col.group == G::Preview || col.group == G::Walking || col.group == G::Estimated;
     if (optional && !c.has(col.name)) continue;
     cols_.emplace_back(&col, c.column(col.name));  // throws naming a missing one
@@ -159,6 +169,7 @@ void TraceRows::read(size_t row, FrameState& f) const {
   f.next_count = 0;
   for (const auto& [col, k] : cols_) col->read(f, c_, row, k);
   if (!walk_) f.walk = f.ref;  // older traces: their walk is their ref
+  f.servo.active = servo_;
   f.measured = measured_;
   if (!measured_) return;
   f.q.resize(static_cast<int>(q_.size()));

@@ -103,7 +103,38 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
 // walker's plan open loop, the measured robot in physics): the servo approach within 10 cm of its
 // goal (3, 1) and facing it as seen from the start, standing; the tour standing. Standing: both
 // feet down, the planned CoM still but for the slow creep of a stopped walker (2 mm/s).
+// The visual servo's sessions, by their trace's servo columns: the marker in view at the end, the
+// goal's estimated error within 2 cm and 2 degrees (it stops within 1 cm and 1 degree, and the
+// robot settles after) and its command zero (reached); the
+// occluded marker out of view for a while, then seen again.
+void expectServoEndsAsMeant(const std::string& session, const Trace& tr) {
+  const size_t last = tr.rows.size() - 1;
+  EXPECT_EQ(tr.rows[last][tr.col("servo_visible")], "1") << session;
+  EXPECT_EQ(tr.rows[last][tr.col("servo_reached")], "1") << session;
+  EXPECT_LT(std::hypot(tr.at(last, "servo_err_x"), tr.at(last, "servo_err_y")), 0.02) << session;
+  EXPECT_LT(std::abs(tr.at(last, "servo_err_yaw")), 2 * M_PI / 180) << session;
+  for (const char* c : {"servo_vx", "servo_vy", "servo_wz", "ref_vx", "ref_vy", "ref_wz"}) EXPECT_EQ(tr.at(last, c), 0.0) << session << " " << c;
+  double hidden_from = -1, seen_again = -1, hidden = 0;  // the first time out of view after the marker was seen; in all
+  bool seen = false;
+  for (size_t r = 1; r < tr.rows.size(); ++r) {
+    const bool was = tr.rows[r - 1][tr.col("servo_visible")] == "1", is = tr.rows[r][tr.col("servo_visible")] == "1";
+    seen = seen || is;
+    if (seen && !is) hidden += tr.at(r, "t") - tr.at(r - 1, "t");
+    if (was && !is && hidden_from < 0) hidden_from = tr.at(r, "t");
+    if (!was && is && hidden_from >= 0 && seen_again < 0) seen_again = tr.at(r, "t");
+  }
+  if (session == "servo-marker-lost") {  // the box hides it from about 1.5 to 2.5 s
+    EXPECT_GT(hidden_from, 1.0) << session;
+    EXPECT_LT(hidden_from, 2.0) << session;
+    EXPECT_GT(seen_again, 2.0) << session;
+    EXPECT_LT(seen_again, 4.0) << session;
+  } else {  // at most a glimpse lost as it turns to face the marker at the end
+    EXPECT_LT(hidden, 0.5) << session << ": the marker out of view " << hidden << " s in all";
+  }
+}
+
 void expectEndsAsMeant(const std::string& session, const fs::path& trace, bool physics) {
+  if (session.rfind("servo-marker", 0) == 0) return expectServoEndsAsMeant(session, Trace(trace));
   if (session != "servo-approach" && session != "teleop-tour") return;
   const Trace tr(trace);
   const size_t last = tr.rows.size() - 1;

@@ -304,6 +304,39 @@ TEST(Video, ReadsBackWithItsFramesSizeAndDurationAndReRendersToTheLiveFrames) {
   fs::remove_all(dir);
 }
 
+// A servo's run re-rendered: its world drawn as in the run (the marker's board in view), and its
+// camera in the corner drawn again from the traced robot, with what the servo knew (the run's
+// trace columns): the same still outside that corner, to the pixel, and within it close to the
+// frame the servo got (which has the detection's outline drawn on it besides).
+TEST(Video, AServosRunReRendersWithItsWorldAndItsCameraInTheCorner) {
+  const fs::path dir = tempDir("video-servo");
+  const fs::path session = dir / "servo.yaml";
+  std::ofstream(session) << "duration: 1.5\nworld:\n  markers:\n    - {id: 7, size: 0.3, pose: [2.0, 0.4, 1.4, 180]}\n"
+                            "  boxes:\n    - {size: [0.3, 0.3, 0.6], pose: [1.2, -0.8, 0.3, 20]}\n"
+                            "servo: {marker: 7, goal: {distance: 1.0}}\n";
+  ASSERT_EQ(run("run " + session.string() + " --out " + (dir / "run").string() + " --video-size 640x360 --snapshot 1.0 --no-plots --quiet"), 0);
+  const cv::Mat live = telemetry::readPng((dir / "run" / "snapshot-1.png").string());
+  ASSERT_FALSE(live.empty());
+  fs::rename(dir / "run" / "snapshot-1.png", dir / "live.png");
+  ASSERT_EQ(run("render " + (dir / "run").string() + " --video-size 640x360 --snapshot 1.0"), 0);
+  const cv::Mat again = telemetry::readPng((dir / "run" / "snapshot-1.png").string());
+  ASSERT_EQ(again.size(), live.size());
+  // the corner: a quarter of the width, 10 px in, with its rim (telemetry/video.cc)
+  const int w = live.cols / 4, h = w * 480 / 640;
+  const cv::Rect corner(live.cols - w - 10 - 2, 10 - 2, w + 4, h + 4);
+  cv::Mat outside_live = live.clone(), outside_again = again.clone();
+  outside_live(corner).setTo(0);
+  outside_again(corner).setTo(0);
+  EXPECT_EQ(cv::norm(outside_live, outside_again, cv::NORM_INF), 0.0) << "the main view differs from the run's";
+  const cv::Rect inner(corner.x + 4, corner.y + 4, corner.width - 8, corner.height - 8);
+  const double mean_diff = cv::norm(live(inner), again(inner), cv::NORM_L1) / (inner.area() * 3.0);
+  EXPECT_LT(mean_diff, 6.0) << "the camera's corner far from the frame the servo got";
+  EXPECT_GT(cv::norm(again(inner), again(cv::Rect(inner.x - inner.width - 20, inner.y, inner.width, inner.height)), cv::NORM_L1) /
+                (inner.area() * 3.0),
+            6.0) << "no camera drawn in the corner";
+  fs::remove_all(dir);
+}
+
 TEST(Video, OntoAFullDiskItIsAnErrorNotATruncatedFile) {
   // a 64 KiB file system (tmpfs, as root) that the video outgrows (a small one: 130 KiB at
   // 320x180): exit 1 naming the file, for the live video and for render (the encoder's failure

@@ -479,5 +479,47 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
   }
 }
 
+TEST(RobotDescription, ItsCameraIsReadAndItsErrorsNameTheFileLineAndKey) {
+  const MiniBiped mb("walksim_robot_camera_section");
+  // a link alone: the defaults (640x480, 60 degrees across, 30 Hz, clean, on time, sharp)
+  const walksim::RobotDescription plain = mb.load("camera: hips\n");
+  EXPECT_EQ(plain.camera, "hips");
+  EXPECT_EQ(plain.camera_params.width, 640);
+  EXPECT_EQ(plain.camera_params.height, 480);
+  EXPECT_EQ(plain.camera_params.hfov_deg, 60.0);
+  EXPECT_EQ(plain.camera_params.rate, 30.0);
+  EXPECT_EQ(plain.camera_params.exposure, 0.0);
+  const walksim::RobotDescription r = mb.load(
+      "camera: {link: hips, width: 320, height: 240, hfov_deg: 90, rate: 20, noise: 2, latency_frames: 3,\n"
+      "         exposure: 0.02, exposure_samples: 6}\n");
+  EXPECT_EQ(r.camera_params.width, 320);
+  EXPECT_EQ(r.camera_params.height, 240);
+  EXPECT_EQ(r.camera_params.hfov_deg, 90.0);
+  EXPECT_EQ(r.camera_params.rate, 20.0);
+  EXPECT_EQ(r.camera_params.noise, 2.0);
+  EXPECT_EQ(r.camera_params.latency_frames, 3);
+  EXPECT_EQ(r.camera_params.exposure, 0.02);
+  EXPECT_EQ(r.camera_params.exposure_samples, 6);
+  const std::pair<std::string, std::string> bad[] = {
+      {"camera: nowhere\n", "camera: no link 'nowhere'"},
+      {"camera: {width: 320}\n", "camera: expected a link name, or {link: LINK"},
+      {"camera: {link: hips, width: 10}\n", "camera.width: expected a whole number from 16 to 4096"},
+      {"camera: {link: hips, latency_frames: 1.5}\n", "camera.latency_frames: expected a whole number from 0 to 30"},
+      {"camera: {link: hips, hfov_deg: 180}\n", "camera.hfov_deg: expected 1 to 170 degrees"},
+      {"camera: {link: hips, rate: 0}\n", "camera.rate: expected a positive number of frames a second"},
+      {"camera: {link: hips, noise: -1}\n", "camera.noise: expected a finite number >= 0"},
+      {"camera: {link: hips, noise: 300}\n", "camera.noise: expected 0 to 100 grey levels"},
+      {"camera: {link: hips, exposure: 0.05}\n", "camera.exposure: expected 0 (no motion blur) or seconds shorter than a frame"},
+      {"camera: {link: hips, exposure: -0.01}\n", "camera.exposure: expected a finite number >= 0"},
+      {"camera: {link: hips, exposure: 0.01, exposure_samples: 1}\n", "camera.exposure_samples: expected a whole number from 2 to 16"},
+      {"camera: {link: hips, shutter: 1}\n", "unknown key 'shutter'"},
+  };
+  for (const auto& [section, message] : bad) {
+    const std::string e = mb.error(section);
+    EXPECT_NE(e.find(message), std::string::npos) << section << " gave: " << e;
+    EXPECT_NE(e.find("m.yaml:6"), std::string::npos) << e;
+  }
+}
+
 }  // namespace
 }  // namespace walker

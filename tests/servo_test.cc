@@ -5,14 +5,17 @@
 // again, one never seen leaves the robot standing; bad world: and servo: input is refused
 // naming the file, line and field.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "app/run.h"
 #include "app/session.h"
@@ -55,15 +58,27 @@ struct Outcome {
   std::vector<std::string> events;
 };
 
-Outcome runServo(const std::string& yaml, const std::string& robot, bool physics = true, double duration = -1) {
+// The servo.csv of the running test (its own: ctest runs tests side by side).
+std::string servoCsv() {
+  std::string name = testing::UnitTest::GetInstance()->current_test_info()->name();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return testing::TempDir() + "walksim-servo-" + name + ".csv";
+}
+
+// watch: called after every tick.
+Outcome runServo(const std::string& yaml, const std::string& robot, bool physics = true, double duration = -1,
+                 const std::function<void(const Simulation&, const VisualServo&)>& watch = {}) {
   Session session = parseSession(yaml, "servo-test.yaml");
   if (duration > 0) session.duration = duration;
   RunOptions o;
   o.robot_path = robot.empty() ? kSrc + "/assets/robots/walksim_humanoid.yaml" : robot;
   o.physics = physics;
   const WalkerSetup w = readWalkerSetup(o);
-  Simulation sim(physics ? w.robot.get() : nullptr, w.params, simulationOptions(o));
-  VisualServo servo(session, sim, *w.robot, testing::TempDir() + "walksim-servo-test.csv");
+  SimulationOptions so = simulationOptions(o);
+  so.world = &session.world;
+  Simulation sim(physics ? w.robot.get() : nullptr, w.params, so);
+  VisualServo servo(session, sim, *w.robot, servoCsv());
   DriveOptions d;
   d.last_tick = std::llround(session.duration / w.params.control_dt);
   // done once the goal has been held reached for 3 s (the robot has stopped by then), or at the session's end
@@ -73,10 +88,15 @@ Outcome runServo(const std::string& yaml, const std::string& robot, bool physics
     else if (reached < 0) reached = sim.last().t;
     return reached >= 0 && sim.last().t > reached + 3.0;
   };
-  struct None : Sink {
-    void onTick(const Simulation&, const Tick&) override {}
-  } none;
-  drive(sim, servo, none, d);
+  struct Watch : Sink {
+    const VisualServo& servo;
+    const std::function<void(const Simulation&, const VisualServo&)>& watch;
+    Watch(const VisualServo& s, const std::function<void(const Simulation&, const VisualServo&)>& w) : servo(s), watch(w) {}
+    void onTick(const Simulation& sim, const Tick&) override {
+      if (watch) watch(sim, servo);
+    }
+  } watcher(servo, watch);
+  drive(sim, servo, watcher, d);
   Outcome out;
   out.fell = sim.fallen();
   nlohmann::json j;
@@ -184,7 +204,7 @@ double amplitude(const std::string& csv, const std::string& column, double f, do
 
 TEST(Servo, SwayCancellationHalvesTheErrorsSwayComponents) {
   const std::string ahead = walksim_test::slurp(kSrc + "/assets/sessions/servo-marker-ahead.yaml");
-  const std::string csv = testing::TempDir() + "walksim-servo-test.csv";
+  const std::string csv = servoCsv();
   double with[3], without[3];
   for (const bool cancel : {true, false}) {
     std::string yaml = ahead;
@@ -235,6 +255,60 @@ TEST(Servo, AMarkerNeverSeenLeavesTheRobotStandingAndSaysSo) {
   const auto [rc, err] = walksim_test::runCapturing("run " + file + " --no-plots --quiet --out " + testing::TempDir() + "walksim-never-seen");
   EXPECT_EQ(rc, 0) << err;
   EXPECT_NE(err.find("never seen"), std::string::npos) << err;
+}
+
+// The default robot with its camera's shutter open `exposure` seconds before each frame (motion
+// blur, 4 renders), as a description file in the test's folder.
+std::string blurredRobot(double exposure) {
+  std::string y = walksim_test::slurp(kSrc + "/tests/assets/humanoid_noisy_camera.yaml");
+  const auto swap = [&y](const std::string& from, const std::string& to) {
+    const size_t at = y.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) y.replace(at, from.size(), to);
+  };
+  swap("camera: {link: camera, noise: 2, latency_frames: 2}", "camera: {link: camera, exposure: " + std::to_string(exposure) + "}");
+  swap("urdf: ../../assets/", "urdf: " + kSrc + "/assets/");
+  const std::string file = testing::TempDir() + "walksim-blurred-camera.yaml";
+  std::ofstream(file) << y;
+  return file;
+}
+
+// An image's sharpness: the variance of its grey levels' Laplacian.
+double sharpness(const cv::Mat& bgr) {
+  cv::Mat grey, lap;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::Laplacian(grey, lap, CV_64F);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(lap, mean, sd);
+  return sd[0] * sd[0];
+}
+
+// Motion blur (camera.exposure): a frame is the mean of renders over its exposure. Still, it is
+// the sharp render itself; walking, the camera moves and sways over the exposure, and the frame
+// is less sharp than the render at its instant; and the servo still walks to its goal.
+TEST(Servo, AMotionBlurredCameraBlursWhileItMovesAndTheServoStillReachesTheGoal) {
+  int64_t frames = 0;
+  double first_difference = -1, sharp = 0, blurred = 0;
+  int walking = 0;
+  const Outcome r = runServo(walksim_test::slurp(kSrc + "/assets/sessions/servo-marker-ahead.yaml"), blurredRobot(0.03), true, -1,
+                             [&](const Simulation& sim, const VisualServo& servo) {
+                               if (servo.frames() == frames) return;
+                               frames = servo.frames();
+                               const cv::Mat &img = servo.lastCapture(), &at = servo.lastSharp();
+                               ASSERT_EQ(img.size(), at.size());
+                               if (frames == 1) first_difference = cv::norm(img, at, cv::NORM_INF);
+                               const double t = sim.last().t;
+                               if (t > 2.0 && t < 7.0) sharp += sharpness(at), blurred += sharpness(img), ++walking;
+                             });
+  EXPECT_EQ(first_difference, 0.0) << "the first frame, the robot still: the blurred frame is the sharp one";
+  ASSERT_GT(walking, 100);
+  std::printf("walking, a 30 ms exposure: sharpness (Laplacian variance) %.1f blurred, %.1f sharp (%.0f%%)\n",
+              blurred / walking, sharp / walking, 100 * blurred / sharp);
+  EXPECT_LT(blurred, 0.9 * sharp);
+  EXPECT_TRUE(r.reached);
+  EXPECT_FALSE(r.fell);
+  EXPECT_LT(r.error, 0.02);
+  EXPECT_LT(r.yaw_error_deg, 2.0);
 }
 
 TEST(Servo, BadWorldAndServoInputExitsTwoNamingTheFileLineAndField) {

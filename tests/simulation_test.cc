@@ -99,6 +99,37 @@ TEST(Simulation, InPhysicsTheRobotWalksOnThePlanAndLandsWhereItIsMeasured) {
   EXPECT_LT(sim.measured().com.y(), -0.02);
 }
 
+// A session's boxes are solid in physics (sim/world.h): walking forward at a wall, the robot gets
+// no further than it (it may fall on it), where without the wall it walks on past; a box sliding
+// into the standing robot pushes it back, where without it the robot stands still.
+TEST(Simulation, TheWorldsBoxesAreSolidObstaclesInPhysics) {
+  const walker::WalkerParams p = paramsFor(&humanoid());
+  World wall, slider;
+  wall.boxes.push_back({{0.3, 2.0, 1.5}, {0.9, 0.0, 0.75}, 0.0, {0, 0}});  // its face at x = 0.75
+  slider.boxes.push_back({{0.3, 1.0, 1.2}, {0.6, 0.0, 0.6}, 0.0, {-0.3, 0}});
+  const auto run = [&](const World* world, double vx, double seconds) {
+    SimulationOptions o;
+    o.world = world;
+    Simulation sim(&humanoid(), p, o);
+    double most_x = -1e9;
+    while (sim.nextTime() < seconds && !sim.fallen()) {
+      sim.step({vx, 0.0, 0.0});
+      EXPECT_FALSE(sim.diverged());
+      most_x = std::max(most_x, sim.measured().com.x());
+    }
+    return std::make_pair(most_x, sim.measured().com.x());
+  };
+  const double start = run(nullptr, 0.0, 0.01).second;
+  EXPECT_GT(run(nullptr, 0.25, 8.0).first, 1.2) << "walking on where no wall stands";
+  const double at_wall = run(&wall, 0.25, 8.0).first;
+  EXPECT_LT(at_wall, 0.75) << "the CoM through the wall";
+  EXPECT_NEAR(run(nullptr, 0.0, 3.0).second, start, 0.01) << "standing, nothing pushing";
+  const double pushed = run(&slider, 0.0, 3.0).second;
+  EXPECT_LT(pushed, start - 0.05) << "the sliding box did not push the robot";
+  std::printf("walking at a wall 0.75 m ahead: the CoM got to x = %.3f m; a box sliding at 0.3 m/s pushed it %.3f m back\n",
+              at_wall, start - pushed);
+}
+
 TEST(Simulation, StandingTheMeasuredCopStaysUnderTheComAlsoAfterAStop) {
   // Standing from the start, and again once a walk has stopped, the measured CoP stays within
   // 5 mm of the measured CoM's ground projection on every tick (from the first second; after

@@ -1,6 +1,7 @@
 // The trace's one column table (telemetry/trace_schema.h): its header has each name once, in
 // its groups' order, and a row written from a tick's FrameState reads back into the very same
-// values, every field, open loop and in physics, with the next steps previewed or not.
+// values, every field, open loop and in physics, with the next steps previewed or not, with a
+// servo's columns or without.
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -24,6 +25,13 @@ TEST(TraceSchema, EachColumnOnceInItsGroupsOrderWithTheJointsAfterTheMeasuredOne
   EXPECT_EQ(physics.back(), "mpc_com_correction");
   EXPECT_EQ(open.front(), "t");
   EXPECT_EQ(open.back(), "short_vy");
+  const auto servo = traceHeader(&model, true), open_servo = traceHeader(nullptr, true);
+  EXPECT_EQ(servo.size(), physics.size() + 8);
+  EXPECT_EQ(open_servo.size(), open.size() + 8);
+  EXPECT_TRUE(std::equal(physics.begin(), physics.end(), servo.begin()));  // the servo's last
+  EXPECT_EQ(servo[physics.size()], "servo_visible");
+  EXPECT_EQ(servo.back(), "servo_wz");
+  EXPECT_EQ(open_servo[open.size()], "servo_visible");
   const size_t q0 = std::find(physics.begin(), physics.end(), "q_" + model.qJoint(0).name) - physics.begin();
   EXPECT_EQ(physics[q0 - 1], "ik_residual");
   EXPECT_EQ(physics[q0 + model.nq()], "next1_foot");
@@ -34,7 +42,7 @@ TEST(TraceSchema, EachColumnOnceInItsGroupsOrderWithTheJointsAfterTheMeasuredOne
 }
 
 // A FrameState of random values (flags 0/1, the phase and statuses among theirs).
-FrameState randomFrame(std::mt19937_64& rng, bool measured, int next, int nq) {
+FrameState randomFrame(std::mt19937_64& rng, bool measured, bool servo, int next, int nq) {
   std::uniform_real_distribution<double> u(-3, 3);
   auto r = [&] { return u(rng) * std::pow(10.0, std::floor(u(rng))); };
   FrameState f;
@@ -58,6 +66,8 @@ FrameState randomFrame(std::mt19937_64& rng, bool measured, int next, int nq) {
   f.yaw_qp_status = "infeasible";
   f.next_count = next;
   for (int k = 0; k < next; ++k) f.next[k] = {rng() % 2 == 0, 0, r(), r(), r()};
+  f.servo.active = servo;
+  if (servo) f.servo = {true, rng() % 2 == 0, rng() % 2 == 0, {r(), r(), r()}, {r(), r(), r()}};
   f.measured = measured;
   if (!measured) return f;
   f.meas_com = {r(), r(), r()};
@@ -117,6 +127,13 @@ void expectSame(const FrameState& a, const FrameState& b) {
     EXPECT_EQ(a.next[k].y, b.next[k].y);
     EXPECT_EQ(a.next[k].yaw, b.next[k].yaw);
   }
+  ASSERT_EQ(a.servo.active, b.servo.active);
+  if (a.servo.active) {
+    EXPECT_EQ(a.servo.visible, b.servo.visible);
+    EXPECT_EQ(a.servo.reached, b.servo.reached);
+    EXPECT_EQ(a.servo.error, b.servo.error);
+    EXPECT_EQ(a.servo.command, b.servo.command);
+  }
   ASSERT_EQ(a.measured, b.measured);
   if (!a.measured) return;
   EXPECT_EQ(a.meas_com, b.meas_com);
@@ -150,14 +167,15 @@ TEST(TraceSchema, ARowWrittenReadsBackIntoTheSameFrameEveryField) {
   const fs::path dir = fs::temp_directory_path() / "walksim-test-trace-schema";
   fs::create_directories(dir);
   std::mt19937_64 rng(7);
-  for (const bool measured : {false, true}) {
-    const std::string path = (dir / (measured ? "physics.csv" : "open.csv")).string();
+  for (const bool measured : {false, true})
+  for (const bool servo : {false, true}) {
+    const std::string path = (dir / ((measured ? "physics" : "open") + std::string(servo ? "-servo" : "") + ".csv")).string();
     std::vector<FrameState> written;
     {
       CsvWriter w;
-      w.open(path, traceHeader(measured ? &model : nullptr));
+      w.open(path, traceHeader(measured ? &model : nullptr, servo));
       for (int k = 0; k < 30; ++k) {
-        written.push_back(randomFrame(rng, measured, k % 3, model.nq()));
+        written.push_back(randomFrame(rng, measured, servo, k % 3, model.nq()));
         writeTraceRow(written.back(), w);
       }
       w.close();
@@ -166,7 +184,7 @@ TEST(TraceSchema, ARowWrittenReadsBackIntoTheSameFrameEveryField) {
     const TraceRows rows(t, measured ? &model : nullptr);
     ASSERT_EQ(t.rows(), written.size());
     for (size_t r = 0; r < t.rows(); ++r) {
-      SCOPED_TRACE(testing::Message() << (measured ? "physics" : "open loop") << " row " << r);
+      SCOPED_TRACE(testing::Message() << (measured ? "physics" : "open loop") << (servo ? " servo" : "") << " row " << r);
       FrameState back;
       rows.read(r, back);
       expectSame(written[r], back);

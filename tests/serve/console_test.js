@@ -95,7 +95,13 @@ async function main() {
     s = await state();
     check(s.ref[0] > 0.18 && s.ref[2] > 0.15, `the gamepad's sticks drive it: ref vx ${s.ref[0].toFixed(3)}, wz ${s.ref[2].toFixed(3)}`);
 
-    // a push button, while it walks
+    // a push button, while it walks: just after a foot lifts (as the page's state says), so that
+    // the push acts in single support, where only the stance sole resists it
+    await page.waitForFunction(() => {
+      const was = window.__phase, now = window.walksim.lastState.phase;
+      window.__phase = now;
+      return was === 'double' && now !== 'double';
+    }, { polling: 5, timeout: 10000 });
     await page.click('#push-90-10');
     await sleep(2500);
     const log = await page.evaluate(() => window.walksim.log.map((l) => l.text));

@@ -214,7 +214,8 @@ void readImu(const YAML::Node& s, RobotDescription& r) {
                " Hz)");
 }
 
-// camera: LINK, or {link: LINK, width, height, hfov_deg, rate, noise, latency_frames}
+// camera: LINK, or {link: LINK, width, height, hfov_deg, rate, noise, latency_frames, exposure,
+// exposure_samples}
 void readCamera(const YAML::Node& c, RobotDescription& r) {
   const std::string& p = r.path;
   if (c.IsScalar()) {
@@ -224,7 +225,7 @@ void readCamera(const YAML::Node& c, RobotDescription& r) {
   }
   if (!c.IsMap() || !c["link"]) failAt(p, c, "camera: expected a link name, or {link: LINK, width, height, hfov_deg, rate}");
   walker::CameraParams& k = r.camera_params;
-  double width = k.width, height = k.height, latency = k.latency_frames;
+  double width = k.width, height = k.height, latency = k.latency_frames, samples = k.exposure_samples;
   for (const auto& kv : c) {
     const std::string key = kv.first.as<std::string>();
     if (key == "link") {
@@ -233,7 +234,8 @@ void readCamera(const YAML::Node& c, RobotDescription& r) {
     } else {
       readNumber(p, "camera", kv.first, kv.second,
                  {{"width", &width}, {"height", &height}, {"hfov_deg", &k.hfov_deg}, {"rate", &k.rate},
-                  {"noise", &k.noise}, {"latency_frames", &latency}},
+                  {"noise", &k.noise}, {"latency_frames", &latency}, {"exposure", &k.exposure},
+                  {"exposure_samples", &samples}},
                  "link");
     }
   }
@@ -246,10 +248,13 @@ void readCamera(const YAML::Node& c, RobotDescription& r) {
   k.width = whole("width", width, 16, 4096);
   k.height = whole("height", height, 16, 4096);
   k.latency_frames = whole("latency_frames", latency, 0, 30);
+  k.exposure_samples = whole("exposure_samples", samples, 2, 16);
   if (!(k.hfov_deg > 1 && k.hfov_deg < 170)) failAt(p, c["hfov_deg"], "camera.hfov_deg: expected 1 to 170 degrees");
   if (!(k.rate > 0 && k.rate <= 1.0 / r.walker.control_dt))
     failAt(p, c["rate"], "camera.rate: expected a positive number of frames a second, at most the control rate");
   if (!(k.noise >= 0 && k.noise <= 100)) failAt(p, c["noise"], "camera.noise: expected 0 to 100 grey levels");
+  if (!(k.exposure >= 0 && k.exposure < 1.0 / k.rate))
+    failAt(p, c["exposure"], "camera.exposure: expected 0 (no motion blur) or seconds shorter than a frame (1/rate)");
 }
 
 void readSensors(const YAML::Node& s, RobotDescription& r) {

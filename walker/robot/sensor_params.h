@@ -19,15 +19,18 @@ struct ImuParams {
   Eigen::Vector3d accel_bias{0, 0, 0};  // [m/s^2]
 };
 
-// The head camera (`camera: {link, width, height, hfov_deg, rate, noise, latency_frames}`, or
-// `camera: LINK` for these defaults): a pinhole without distortion, its frames rendered from the
-// link's pose in physics (x forward, z up) at `rate` a second.
+// The head camera (`camera: {link, width, height, hfov_deg, rate, noise, latency_frames,
+// exposure, exposure_samples}`, or `camera: LINK` for these defaults): a pinhole without
+// distortion, its frames rendered from the link's pose in physics (x forward, z up) at `rate` a
+// second. Motion blur: a frame is the mean of renders spread over the exposure before it.
 struct CameraParams {
   int width = 640, height = 480;     // [px]
   double hfov_deg = 60.0;            // horizontal field of view
   double rate = 30.0;                // frames per second
   double noise = 0.0;                // white noise of each pixel's grey level, standard deviation
   int latency_frames = 0;            // a frame reaches its user this many frames late
+  double exposure = 0.0;             // [s] the shutter open before each frame; 0: no motion blur
+  int exposure_samples = 4;          // renders averaged over it (evenly, the last at the frame)
 };
 
 struct SensorParams {
