@@ -107,8 +107,29 @@ int plotRun(const std::string& d) {
     series.add(f);
   }
   const std::string name = files.run["session"]["name"].get<std::string>();
-  telemetry::drawFigures(dir.string(), name, series, telemetry::readSteps(files.footsteps),
-                         {files.param("foot_length"), files.param("foot_width"), files.param("N") * files.param("T")});
+  telemetry::FigureParams fp{files.param("foot_length"), files.param("foot_width"), files.param("N") * files.param("T"), 0.0, {}};
+  // the session's pushes, in the world frame (a heading-frame one turned by the trunk's yaw then),
+  // for the push figures (which need the DCM's omega: none from a run.json without g and com_height)
+  const nlohmann::json& params = files.run["params"];
+  if (params.contains("g") && params.contains("com_height")) fp.omega = std::sqrt(files.param("g") / files.param("com_height"));
+  const nlohmann::json& session = files.run["session"];
+  for (const auto& e : session.value("events", nlohmann::json::array())) {
+    if (!e.contains("push") || !series.measured) continue;
+    const auto& push = e["push"];
+    const auto& f = push.contains("force") ? push["force"] : push["force_per_kg"];
+    const double t = e["t"].get<double>();
+    double x = f.at(0).get<double>(), y = f.at(1).get<double>();
+    if (push.value("frame", "world") == "heading") {
+      size_t k = 0;
+      while (k + 1 < series.t.size() && series.t[k + 1] <= t) ++k;
+      const double c = std::cos(series.meas_yaw[k]), s = std::sin(series.meas_yaw[k]);
+      const double wx = c * x - s * y, wy = s * x + c * y;
+      x = wx, y = wy;
+    }
+    const double n = std::hypot(x, y);
+    if (n > 0) fp.pushes.push_back({t, x / n, y / n});
+  }
+  telemetry::drawFigures(dir.string(), name, series, telemetry::readSteps(files.footsteps), fp);
   std::printf("walksim: figures of %s redrawn in %s\n", name.c_str(), dir.c_str());
   return 0;
 }

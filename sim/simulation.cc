@@ -61,7 +61,9 @@ void Simulation::observe() {
 }
 
 void Simulation::push(int link, const Eigen::Vector3d& force, double duration) {
-  if (robot_) pushes_.push_back({link, force, duration});
+  if (!robot_) return;
+  pushes_.push_back({link, force, duration});
+  if (push_log_.size() < 1024) push_log_.push_back({nextTime(), force, duration});
 }
 
 const Tick& Simulation::step(const walker::VelocityCommand& cmd) {

@@ -77,6 +77,13 @@ class Simulation {
   // A force at the CoM of `link` (world frame [N]) for `duration` seconds from the next tick;
   // ignored open loop.
   void push(int link, const Eigen::Vector3d& force, double duration);
+  // The pushes applied so far (physics), when they began, for the figures.
+  struct AppliedPush {
+    double t;
+    Eigen::Vector3d force;  // world frame [N]
+    double duration;
+  };
+  const std::vector<AppliedPush>& pushLog() const { return push_log_; }
   // What the command source's visual servo knew at the next step, for its record (the walker
   // never reads it).
   void noteServo(const ServoRecord& s) { servo_ = s; }
@@ -134,6 +141,7 @@ class Simulation {
     double duration;
   };
   std::vector<Push> pushes_;  // to apply at the next tick
+  std::vector<AppliedPush> push_log_;
   std::vector<Eigen::Vector3d> landed_;
   size_t footsteps_ = 0;  // footsteps() seen by the last tick
   int64_t n_ = 0;

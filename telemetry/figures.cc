@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "telemetry/plots.h"
 #include "walker/mpc/types.h"
@@ -148,9 +149,12 @@ void RunSeries::halve() {
   };
   for (auto* v : {&t, &ref_vx, &ref_vy, &ref_wz, &walk_vx, &walk_vy, &trunk_yaw, &com_x, &com_y, &com_vx, &com_vy, &cop_x, &cop_y,
                   &foot_x[0], &foot_x[1], &foot_y[0], &foot_y[1], &foot_yaw[0], &foot_yaw[1], &meas_com_x, &meas_com_y,
-                  &meas_vx, &meas_vy, &meas_yaw, &meas_cop_x, &meas_cop_y})
+                  &meas_vx, &meas_vy, &meas_yaw, &meas_cop_x, &meas_cop_y, &next_x[0], &next_x[1], &next_y[0], &next_y[1],
+                  &next_yaw[0], &next_yaw[1]})
     keepEven(*v);
   keepEven(phase);
+  keepEven(next_left[0]);
+  keepEven(next_left[1]);
   stride_ *= 2;
 }
 
@@ -179,6 +183,13 @@ void RunSeries::add(const FrameState& f) {
     foot_yaw[k].push_back(f.foot[k].yaw);
   }
   phase.push_back(static_cast<int>(f.phase));  // 0 double, 1 left, 2 right
+  for (int k = 0; k < 2; ++k) {
+    const bool have = k < f.next_count;
+    next_x[k].push_back(have ? f.next[k].x : NAN);
+    next_y[k].push_back(have ? f.next[k].y : NAN);
+    next_yaw[k].push_back(have ? f.next[k].yaw : NAN);
+    next_left[k].push_back(have && f.next[k].left);
+  }
   measured = f.measured;
   if (!f.measured) return;
   meas_com_x.push_back(f.meas_com.x());
@@ -190,8 +201,61 @@ void RunSeries::add(const FrameState& f) {
   meas_cop_y.push_back(f.meas_cop.y());
 }
 
+// The first push's recovery, from a second before it to 2.5 s after: seen from above, and over
+// time along the direction pushed. The footsteps "planned before" are the MPC's preview on the
+// last row before the push; "after", its preview 0.25 s later (two or three samples on).
+void pushRecovery(const std::string& dir, const std::string& title, const RunSeries& s, const std::vector<FrameStep>& steps,
+                  const FigureParams& p) {
+  if (!s.measured || p.pushes.empty() || !(p.omega > 0) || s.t.empty()) return;
+  const FigureParams::Push& push = p.pushes.front();
+  const double tp = push.t, t0 = tp - 1.0, t1 = tp + 2.5;
+  size_t before = 0, after = s.t.size() - 1;
+  for (size_t k = 0; k < s.t.size(); ++k)
+    if (s.t[k] < tp) before = k;
+  for (size_t k = s.t.size(); k-- > 0;)
+    if (s.t[k] >= tp + 0.25) after = k;
+  std::vector<FootRect> feet;
+  for (const FrameStep& st : steps)
+    if (st.measured && st.t_touchdown >= t0 - 0.8 && st.t_touchdown <= t1) feet.push_back({st.meas_x, st.meas_y, st.meas_yaw, st.left, true});
+  for (const size_t row : {before, after})
+    for (int k = 0; k < 2; ++k)
+      if (std::isfinite(s.next_x[k][row]))
+        feet.push_back({s.next_x[k][row], s.next_y[k][row], s.next_yaw[k][row], s.next_left[k][row] != 0, false, row == before});
+  Series com = line({}, {}, 30, 30, 220, "planned CoM", 2), meas = line({}, {}, 0, 150, 255, "measured CoM", 2),
+         dcm = line({}, {}, 160, 40, 160, "measured DCM", 1);
+  // over time, along the push (from where the CoM was as it began)
+  const double c0 = push.dx * s.meas_com_x[before] + push.dy * s.meas_com_y[before];
+  const auto along = [&](double x, double y) { return push.dx * x + push.dy * y - c0; };
+  Series t_dcm = line({}, {}, 160, 40, 160, "measured DCM", 2), t_pdcm = line({}, {}, 220, 160, 220, "planned DCM", 2),
+         t_cop = line({}, {}, 0, 0, 0, "measured CoP", 1), t_pcop = line({}, {}, 150, 150, 150, "planned CoP", 1),
+         t_mark = line({tp, tp}, {}, 40, 40, 220, "the push", 1);
+  double lo = 0, hi = 0;
+  for (size_t k = 0; k < s.t.size(); ++k) {
+    if (s.t[k] < t0 || s.t[k] > t1) continue;
+    const double xi_x = s.meas_com_x[k] + s.meas_vx[k] / p.omega, xi_y = s.meas_com_y[k] + s.meas_vy[k] / p.omega;
+    com.x.push_back(s.com_x[k]), com.y.push_back(s.com_y[k]);
+    meas.x.push_back(s.meas_com_x[k]), meas.y.push_back(s.meas_com_y[k]);
+    dcm.x.push_back(xi_x), dcm.y.push_back(xi_y);
+    const double v[4] = {along(xi_x, xi_y), along(s.com_x[k] + s.com_vx[k] / p.omega, s.com_y[k] + s.com_vy[k] / p.omega),
+                         along(s.meas_cop_x[k], s.meas_cop_y[k]), along(s.cop_x[k], s.cop_y[k])};
+    Series* to[4] = {&t_dcm, &t_pdcm, &t_cop, &t_pcop};
+    for (int j = 0; j < 4; ++j) {
+      to[j]->x.push_back(s.t[k]), to[j]->y.push_back(v[j]);
+      lo = std::min(lo, v[j]), hi = std::max(hi, v[j]);
+    }
+  }
+  t_mark.y = {lo, hi};
+  char when[160];
+  std::snprintf(when, sizeof when, "%s, push at %.2f s: steps planned before (grey), after (outlined), landed (filled)",
+                title.c_str(), tp);
+  plotTopView(dir + "/push-recovery.png", when, {com, meas, dcm}, feet, p.foot_length, p.foot_width);
+  std::snprintf(when, sizeof when, "%s, push at %.2f s: DCM and CoP along the push, from the CoM at the push", title.c_str(), tp);
+  plotLines(dir + "/push-recovery-dcm.png", when, "t [s]", "m", {t_mark, t_pcop, t_cop, t_pdcm, t_dcm});
+}
+
 void drawFigures(const std::string& dir, const std::string& title, const RunSeries& s,
                  const std::vector<FrameStep>& steps, const FigureParams& p) {
+  pushRecovery(dir, title, s, steps, p);
   topView(dir, title, s, steps, p);
   velocityAndYaw(dir, title, s);
   trunkFrameSpeeds(dir, title, s, p);

@@ -12,6 +12,11 @@
 //   cop-in-sole.png          the CoP along the stance sole over each single support ("heels
 //                            to toes"), planned and measured
 //   cop-measured.png         physics: the measured CoP against the planned one
+//   push-recovery.png        physics, a run with a push: around the first push, seen from
+//                            above, the footsteps the walker planned before it (grey), after it
+//                            (outlined) and where they landed (filled), with the CoM and the DCM
+//   push-recovery-dcm.png    the same push over time: the DCM and the CoP along the push's
+//                            direction, planned and measured
 #include <string>
 #include <vector>
 
@@ -29,6 +34,8 @@ struct RunSeries {
   std::vector<double> foot_x[2], foot_y[2], foot_yaw[2];
   std::vector<int> phase;  // 0 double, 1 left, 2 right
   std::vector<double> meas_com_x, meas_com_y, meas_vx, meas_vy, meas_yaw, meas_cop_x, meas_cop_y;
+  std::vector<double> next_x[2], next_y[2], next_yaw[2];  // the previewed footsteps (NaN: none)
+  std::vector<int> next_left[2];
   void add(const FrameState& f);  // one trace row
 
  private:
@@ -39,6 +46,12 @@ struct RunSeries {
 struct FigureParams {
   double foot_length = 0.22, foot_width = 0.14;
   double horizon = 1.6;  // N T [s]
+  double omega = 0;      // the LIPM's sqrt(g / h) [1/s], for the DCM (0: no push figures)
+  struct Push {
+    double t;
+    double dx, dy;  // the direction pushed, world frame (unit)
+  };
+  std::vector<Push> pushes;  // the run's pushes, in time order
 };
 
 // Writes every figure into `dir`; `title` names the run.

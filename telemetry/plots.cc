@@ -168,6 +168,7 @@ void plotTopView(const std::string& path, const std::string& title, const std::v
     }
     const cv::Scalar col = r.left ? cv::Scalar(200, 140, 60) : cv::Scalar(60, 160, 60);
     if (r.filled) cv::fillConvexPoly(img, poly, r.left ? cv::Scalar(245, 215, 185) : cv::Scalar(195, 235, 195), cv::LINE_AA);
+    else if (r.faded) cv::polylines(img, poly, true, cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
     else cv::polylines(img, poly, true, col, 2, cv::LINE_AA);
   }
   draw(img, f, series);

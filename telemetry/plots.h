@@ -16,6 +16,7 @@ struct FootRect {
   double x, y, yaw;
   bool left;
   bool filled = false;  // a measured footprint, filled pale under the planned outlines
+  bool faded = false;   // an outline thin and grey: a plan that another replaced
 };
 
 // A line chart: series over a shared x axis.

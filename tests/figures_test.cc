@@ -13,6 +13,7 @@
 #include "sim/simulation.h"
 #include "telemetry/trace_sink.h"
 
+#include "tests/acceptance.h"
 #include "tests/cli_helpers.h"
 
 namespace {
@@ -117,6 +118,45 @@ TEST(Figures, TheLiveRunsFiguresAreThoseRedrawnFromItsFiles) {
     ASSERT_EQ(a.size(), b.size()) << f;
     EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << f;
   }
+  fs::remove_all(dir);
+}
+
+// A push's recovery figures (push-recovery.png, push-recovery-dcm.png): drawn for a run with a
+// push, live and redrawn from its files alike; not for a run without one. With the measured state
+// in the MPC the footsteps it previews move across the push, and the figure has both plans.
+TEST(Figures, APushsRecoveryIsDrawnLiveAndFromItsFilesAlike) {
+  const fs::path dir = fs::temp_directory_path() / ("walksim-figures-push-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path session = dir / "push.yaml";  // 8 N s to the left in right single support
+  std::ofstream(session) << "duration: 6.0\nevents:\n  - {t: 0.0, set: {vx: 0.2}}\n"
+                            "  - {t: 3.1, push: {force: [0, 80, 0], duration: 0.1}}\n";
+  ASSERT_EQ(run("run " + session.string() + " --com-feedback --quiet --out " + (dir / "run").string()), 0);
+  const fs::path live = dir / "run";
+  const fs::path again = dir / "again";
+  fs::create_directories(again);
+  for (const char* f : {"trace.csv", "footsteps.csv", "run.json"}) fs::copy_file(live / f, again / f);
+  ASSERT_EQ(run("plot " + again.string()), 0);
+  for (const char* f : {"push-recovery.png", "push-recovery-dcm.png"}) {
+    const cv::Mat a = telemetry::readPng((live / f).string()), b = telemetry::readPng((again / f).string());
+    ASSERT_FALSE(a.empty()) << f;
+    ASSERT_EQ(a.size(), b.size()) << f;
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << f;
+  }
+  // the previewed landing before the push (3.1 s) and 0.25 s after it: 5 cm further left
+  const walksim_test::Trace tr(live / "trace.csv");
+  size_t before = 1, after = 0;
+  for (size_t r = 1; r < tr.rows.size(); ++r) {  // (row 0: the header)
+    if (tr.at(r, "t") < 3.1 - 1e-9) before = r;
+    if (!after && tr.at(r, "t") >= 3.35 - 1e-9) after = r;
+  }
+  ASSERT_EQ(tr.rows[before][tr.col("next1_foot")], tr.rows[after][tr.col("next1_foot")]);
+  EXPECT_GT(std::hypot(tr.at(after, "next1_x") - tr.at(before, "next1_x"), tr.at(after, "next1_y") - tr.at(before, "next1_y")),
+            0.03);
+  fs::remove_all(dir);
+  // no push, no push figures
+  ASSERT_EQ(run("run " + kSrc + "/assets/sessions/stand.yaml --quiet --out " + dir.string()), 0);
+  EXPECT_FALSE(fs::exists(dir / "push-recovery.png"));
   fs::remove_all(dir);
 }
 
