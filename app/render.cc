@@ -122,9 +122,8 @@ int plotRun(const std::string& d) {
     if (push.value("frame", "world") == "heading") {
       size_t k = 0;
       while (k + 1 < series.t.size() && series.t[k + 1] <= t) ++k;
-      const double c = std::cos(series.meas_yaw[k]), s = std::sin(series.meas_yaw[k]);
-      const double wx = c * x - s * y, wy = s * x + c * y;
-      x = wx, y = wy;
+      const Eigen::Vector2d w = walker::rot2(series.meas_yaw[k]) * Eigen::Vector2d(x, y);
+      x = w.x(), y = w.y();
     }
     const double n = std::hypot(x, y);
     if (n > 0) fp.pushes.push_back({t, x / n, y / n});

@@ -152,7 +152,7 @@ void VisualServo::onEnd(const Simulation& sim) {
     lines.push_back(blind);
     lines.push_back(with);
   }
-  telemetry::Series truth = truth_[0];
+  telemetry::Series truth = truth_;
   truth.label = "distance, the truth";
   truth.thickness = 3;
   lines.push_back(truth);
@@ -199,16 +199,19 @@ Eigen::Isometry3d VisualServo::view(const Simulation& sim, cv::Mat& image) {
   return planned_camera;
 }
 
-// One of a blurred frame's renders before its last.
-void VisualServo::exposeSample(const Simulation& sim) {
-  const auto t0 = Clock::now();
-  const walker::CameraParams& c = robot_.camera_params;
-  if (exposed_.empty()) exposed_ = cv::Mat::zeros(c.height, c.width, CV_32FC3);
-  cv::Mat image;
-  view(sim, image);
+// A render added to the blurred frame's sum.
+void VisualServo::expose(const cv::Mat& image) {
+  if (exposed_.empty()) exposed_ = cv::Mat::zeros(image.rows, image.cols, CV_32FC3);
   image.convertTo(sample_, CV_32FC3);
   exposed_ += sample_;
   ++exposure_k_;
+}
+
+// One of a blurred frame's renders before its last.
+void VisualServo::exposeSample(const Simulation& sim) {
+  const auto t0 = Clock::now();
+  view(sim, sample_image_);
+  expose(sample_image_);
   render_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
@@ -221,11 +224,9 @@ void VisualServo::capture(const Simulation& sim, double t) {
   const Eigen::Isometry3d planned_camera = view(sim, fr.image);
   const walker::CameraParams& c = robot_.camera_params;
   if (c.exposure > 0) {  // motion blur: the mean of the exposure's renders, this one the last
-    if (exposed_.empty()) exposed_ = cv::Mat::zeros(c.height, c.width, CV_32FC3);
     fr.image.copyTo(sharp_);
-    fr.image.convertTo(sample_, CV_32FC3);
-    exposed_ += sample_;
-    exposed_.convertTo(fr.image, CV_8UC3, 1.0 / (exposure_k_ + 1));
+    expose(fr.image);
+    exposed_.convertTo(fr.image, CV_8UC3, 1.0 / exposure_k_);
     exposed_.setTo(0);
     exposure_k_ = 0;
   }
@@ -361,7 +362,7 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
       cv::polylines(shown_, poly, true, green, 2, cv::LINE_AA);
       cv::circle(shown_, poly[0], 4, red, -1, cv::LINE_AA);
     }
-    drawServoState(shown_, f.t, marker_.id, {true, found, state_.reached, state_.error, {cmd.vx, cmd.vy, cmd.wz}});
+    drawServoState(shown_, f.t, marker_.id, record());
     if (video_) video_->write(shown_);
   }
   // the ground truth, for the telemetry only: the goal from the real feet
@@ -388,7 +389,7 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
       plot_[3 + c].x.push_back(f.t), plot_[3 + c].y.push_back(k[c] * blind_error_[c]);
     }
   }
-  truth_[0].x.push_back(f.t), truth_[0].y.push_back(100 * et.norm());
+  truth_.x.push_back(f.t), truth_.y.push_back(100 * et.norm());
   path_.x.push_back(mid.x()), path_.y.push_back(mid.y());
 }
 
@@ -422,11 +423,11 @@ void VisualServo::next(double t, const Simulation& sim, TickCommand& out) {
   ramped_.vy = towards(ramped_.vy, state_.command.vy, kAccel * dt);
   ramped_.wz = towards(ramped_.wz, state_.command.wz, kYawAccel * dt);
   out.velocity = ramped_;
-  out.servo.active = true;
-  out.servo.visible = state_.visible;
-  out.servo.reached = state_.reached;
-  out.servo.error = state_.error;
-  out.servo.command = {state_.command.vx, state_.command.vy, state_.command.wz};
+  out.servo = record();
+}
+
+ServoRecord VisualServo::record() const {
+  return {true, state_.visible, state_.reached, state_.error, {state_.command.vx, state_.command.vy, state_.command.wz}};
 }
 
 void VisualServo::report(nlohmann::json& summary) const {

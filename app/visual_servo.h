@@ -71,6 +71,8 @@ class VisualServo : public CommandSource, public Sink {
   ~VisualServo() override;
   void next(double t, const Simulation& sim, TickCommand& out) override;
   const ServoState& state() const { return state_; }
+  // The same as the trace has it (sim/tick_record.h).
+  ServoRecord record() const;
   // run.json's summary.servo: the events (found, lost, reached, stopped) and the perception's
   // cost per frame.
   void onTick(const Simulation& sim, const Tick& tick) override;
@@ -93,6 +95,7 @@ class VisualServo : public CommandSource, public Sink {
     double t = 0;
   };
   Eigen::Isometry3d view(const Simulation& sim, cv::Mat& image);
+  void expose(const cv::Mat& image);
   void exposeSample(const Simulation& sim);
   void capture(const Simulation& sim, double t);
   void perceive(const Frame& f, const Simulation& sim);
@@ -113,6 +116,7 @@ class VisualServo : public CommandSource, public Sink {
   cv::RNG noise_rng_;  // the pixels' noise, seeded from the robot's sensors: a run stays a pure function of its inputs
   cv::Mat noise_;
   cv::Mat exposed_, sample_, sharp_;  // motion blur: the exposure's renders summed, one as floats, the last
+  cv::Mat sample_image_;              // an earlier render of the exposure (reused)
   int exposure_k_ = 0;        // renders summed for the next frame
   cv::Mat last_capture_;      // the last frame taken (shares its pixels with the pipeline's)
   double period_, next_frame_ = 0;
@@ -126,7 +130,7 @@ class VisualServo : public CommandSource, public Sink {
   Eigen::Vector3d world_normal_{0, 0, 0};  // where the marker's face looked at the last sighting
   bool have_normal_ = false;
   Eigen::Vector3d blind_error_{0, 0, 0};  // the error as a servo blind to the sway takes it
-  telemetry::Series plot_[6], truth_[1], path_;  // the figures' lines
+  telemetry::Series plot_[6], truth_, path_;  // the figures' lines
   std::vector<FrameStep> steps_;
   bool gave_up_ = false;
   nlohmann::json events_ = nlohmann::json::array();

@@ -27,12 +27,7 @@ Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams
   if (robot) {
     robot_ = std::make_unique<SimulatedRobot>(*robot, p_.g, p_.control_dt);
     if (o_.world)
-      for (const Box& b : o_.world->boxes) {
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        pose.linear() = Eigen::AngleAxisd(b.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        pose.translation() = b.centre;
-        robot_->addObstacle(b.size, pose, Eigen::Vector3d(b.velocity.x(), b.velocity.y(), 0));
-      }
+      for (const Box& b : o_.world->boxes) robot_->addObstacle(b.size, b.poseAt(0), Eigen::Vector3d(b.velocity.x(), b.velocity.y(), 0));
     controller_ = std::make_unique<WholeBodyController>(*robot, p_, o_.control);
     estimator_ = std::make_unique<StateEstimator>(*robot, p_.g, p_.control_dt);
     estimator_->reset(robot_->humanoid().basePose(), robot_->humanoid().q());

@@ -36,6 +36,13 @@ struct Box {
   double yaw = 0;  // [rad]
   Eigen::Vector2d velocity{0, 0};       // it slides along the ground [m/s] (an occluder crossing the view)
   Eigen::Vector3d centreAt(double t) const { return centre + Eigen::Vector3d(velocity.x(), velocity.y(), 0) * t; }
+  // Its pose at time t: at centreAt(t), turned by yaw about z.
+  Eigen::Isometry3d poseAt(double t) const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T.translation() = centreAt(t);
+    return T;
+  }
 };
 
 struct World {

@@ -357,6 +357,15 @@ struct MiniBiped {
     }
     return "no error";
   }
+  // Each section's error says its message and names the file at `where` ("m.yaml:" or a line).
+  template <size_t N>
+  void expectErrors(const std::pair<std::string, std::string> (&bad)[N], const std::string& where) const {
+    for (const auto& [section, message] : bad) {
+      const std::string e = error(section);
+      EXPECT_NE(e.find(message), std::string::npos) << section << " gave: " << e;
+      EXPECT_NE(e.find(where), std::string::npos) << e;
+    }
+  }
 };
 
 TEST(RobotDescription, ItsWalkerSectionIsReadWithItOnTheDefaultsAndItsErrorsNameTheFile) {
@@ -472,11 +481,7 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
       {"sensors: {seed: 1.5}\n", "sensors.seed: expected a whole number >= 0"},
       {"sensors: {lidar: 1}\n", "sensors: unknown key 'lidar' (expected encoder_noise, imu, seed)"},
   };
-  for (const auto& [section, message] : bad) {
-    const std::string e = mb.error(section);
-    EXPECT_NE(e.find(message), std::string::npos) << section << " gave: " << e;
-    EXPECT_NE(e.find("m.yaml:"), std::string::npos) << e;
-  }
+  mb.expectErrors(bad, "m.yaml:");
 }
 
 TEST(RobotDescription, ItsCameraIsReadAndItsErrorsNameTheFileLineAndKey) {
@@ -514,11 +519,7 @@ TEST(RobotDescription, ItsCameraIsReadAndItsErrorsNameTheFileLineAndKey) {
       {"camera: {link: hips, exposure: 0.01, exposure_samples: 1}\n", "camera.exposure_samples: expected a whole number from 2 to 16"},
       {"camera: {link: hips, shutter: 1}\n", "unknown key 'shutter'"},
   };
-  for (const auto& [section, message] : bad) {
-    const std::string e = mb.error(section);
-    EXPECT_NE(e.find(message), std::string::npos) << section << " gave: " << e;
-    EXPECT_NE(e.find("m.yaml:6"), std::string::npos) << e;
-  }
+  mb.expectErrors(bad, "m.yaml:6");
 }
 
 }  // namespace

@@ -125,8 +125,7 @@ void FrameRenderer::worldItems(double t) {
   }
   for (const walksim::Box& b : world_->boxes) {
     SceneItem it;
-    const Eigen::Vector3d c = b.centreAt(t);
-    it.pose = flatPose(c.x(), c.y(), c.z(), b.yaw);
+    it.pose = b.poseAt(t);
     it.scale = b.size;
     it.rgba = Eigen::Vector4f(0.62f, 0.50f, 0.38f, 1.0f);
     solid_.push_back(it);
