@@ -15,7 +15,17 @@ SimulatedSensors::SimulatedSensors(const RobotDescription& robot, double gravity
   out_.q = h.q();
   out_.gyro.setZero();
   out_.accel = prev_.linear().transpose() * Eigen::Vector3d(0, 0, g_);
-  for (int f = 0; f < 2; ++f) out_.sole_fz[f] = h.foot(f).force.z();
+  for (int f = 0; f < 2; ++f) readSole(h, f);
+}
+
+// A sole's force sensor (its ankle's F/T): the ground's force in the sole's frame, with its
+// noise; the load the contact detection reads is its normal force.
+void SimulatedSensors::readSole(const physics::Humanoid& h, int f) {
+  Eigen::Vector3d noise(0, 0, 0);
+  if (r_.sensors.force_noise > 0)
+    for (int k = 0; k < 3; ++k) noise[k] = r_.sensors.force_noise * unit_(rng_);
+  out_.sole_force[f] = h.linkPose(r_.feet[f].link_index).linear().transpose() * h.foot(f).force + noise;
+  out_.sole_fz[f] = h.foot(f).force.z() + noise.z();
 }
 
 const SensorReadings& SimulatedSensors::read(const physics::Humanoid& h) {
@@ -42,7 +52,7 @@ const SensorReadings& SimulatedSensors::read(const physics::Humanoid& h) {
   out_.q = h.q();
   if (r_.sensors.encoder_noise > 0)
     for (int k = 0; k < out_.q.size(); ++k) out_.q[k] += r_.sensors.encoder_noise * unit_(rng_);
-  for (int f = 0; f < 2; ++f) out_.sole_fz[f] = h.foot(f).force.z();
+  for (int f = 0; f < 2; ++f) readSole(h, f);
   return out_;
 }
 

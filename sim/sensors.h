@@ -3,8 +3,8 @@
 // (walker/robot/sensor_params.h): an IMU on a link -- its gyroscope the link's angular
 // velocity in its own frame, its accelerometer the link's acceleration less gravity in its own
 // frame, both from Bullet's link poses of consecutive physics steps, at the IMU's rate, with
-// their bias and white noise -- the joint encoders with their noise, and each sole's normal
-// force. What the state estimator reads (walker/control/state_estimator.h).
+// their bias and white noise -- the joint encoders with their noise, and each sole's force
+// sensor (the ground's force in the sole's frame) with its noise. What the state estimator reads (walker/control/state_estimator.h).
 #include <random>
 
 #include "physics/humanoid.h"
@@ -22,6 +22,8 @@ class SimulatedSensors {
   const SensorReadings& readings() const { return out_; }
 
  private:
+  void readSole(const physics::Humanoid& h, int f);
+
   const RobotDescription& r_;
   const double g_, dt_;
   const int every_;  // control ticks per IMU sample

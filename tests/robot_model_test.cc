@@ -458,9 +458,10 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
   EXPECT_EQ(plain.sensors.imu.rate, 1000.0);
   EXPECT_EQ(plain.sensors.imu.gyro_noise, 0.0);
   EXPECT_EQ(plain.sensors.encoder_noise, 0.0);
+  EXPECT_EQ(plain.sensors.force_noise, 0.0);
   const walksim::RobotDescription r = mb.load(
       "sensors:\n  imu: {link: left_sole_link, rate: 500, gyro_noise: 0.001, gyro_bias: [0.01, 0, -0.02],\n"
-      "        accel_noise: 0.05, accel_bias: [0, 0.1, 0]}\n  encoder_noise: 0.0001\n  seed: 7\n");
+      "        accel_noise: 0.05, accel_bias: [0, 0.1, 0]}\n  encoder_noise: 0.0001\n  force_noise: 2.5\n  seed: 7\n");
   EXPECT_EQ(r.sensors.imu.link, "left_sole_link");
   EXPECT_EQ(r.sensors.imu.link_index, r.feet[0].link_index);
   EXPECT_EQ(r.sensors.imu.rate, 500.0);
@@ -468,6 +469,7 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
   EXPECT_EQ(r.sensors.imu.gyro_bias, Eigen::Vector3d(0.01, 0, -0.02));
   EXPECT_EQ(r.sensors.imu.accel_bias, Eigen::Vector3d(0, 0.1, 0));
   EXPECT_EQ(r.sensors.encoder_noise, 0.0001);
+  EXPECT_EQ(r.sensors.force_noise, 2.5);
   EXPECT_EQ(r.sensors.seed, 7u);
   const std::pair<std::string, std::string> bad[] = {
       {"sensors: 3\n", "m.yaml:6: sensors: expected a map"},
@@ -479,7 +481,8 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
       {"sensors: {imu: {magnetometer: 1}}\n", "sensors.imu: unknown key 'magnetometer'"},
       {"sensors: {encoder_noise: x}\n", "encoder_noise: expected a number"},
       {"sensors: {seed: 1.5}\n", "sensors.seed: expected a whole number >= 0"},
-      {"sensors: {lidar: 1}\n", "sensors: unknown key 'lidar' (expected encoder_noise, imu, seed)"},
+      {"sensors: {force_noise: -2}\n", "sensors.force_noise: expected a finite number >= 0"},
+      {"sensors: {lidar: 1}\n", "sensors: unknown key 'lidar' (expected encoder_noise, force_noise, imu, seed)"},
   };
   mb.expectErrors(bad, "m.yaml:");
 }

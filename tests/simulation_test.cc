@@ -543,25 +543,35 @@ TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInf
 // catch the push the capturability rows give way first, recorded). One direction a test. At
 // 20 N s the push to the right at the start of single support falls 2.7 s later, so the test can
 // fail (it survived 20 while Bullet's torsional rows held the soles against any spin).
-class PushGrid : public ::testing::TestWithParam<int> {};
-
-TEST_P(PushGrid, APushOf18p75NewtonSecondsIsSurvivedAtEveryPhaseWithoutAQpFailure) {
-  const walker::WalkerParams p = paramsFor(&humanoid());
-  const double a = GetParam() * M_PI / 180.0;
-  const Eigen::Vector3d f = 187.5 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-  for (const double t0 : {4.4, 4.7, 5.0}) {
-    SCOPED_TRACE(testing::Message() << GetParam() << " deg at " << t0 << " s");
-    Simulation sim(&humanoid(), p);
-    for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
-      if (n == std::llround(t0 / p.control_dt)) sim.push(humanoid().trunk_index, f, 0.1);
-      sim.step({0.2, 0.0, 0.0});
+class PushGrid : public ::testing::TestWithParam<int> {
+ protected:
+  void survives(StateSource state) {
+    const walker::WalkerParams p = paramsFor(&humanoid());
+    const double a = GetParam() * M_PI / 180.0;
+    const Eigen::Vector3d f = 187.5 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    SimulationOptions o;
+    o.state = state;
+    for (const double t0 : {4.4, 4.7, 5.0}) {
+      SCOPED_TRACE(testing::Message() << GetParam() << " deg at " << t0 << " s");
+      Simulation sim(&humanoid(), p, o);
+      for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
+        if (n == std::llround(t0 / p.control_dt)) sim.push(humanoid().trunk_index, f, 0.1);
+        sim.step({0.2, 0.0, 0.0});
+      }
+      EXPECT_FALSE(sim.fallen()) << "fell at " << sim.fallTime() << " s";
+      EXPECT_EQ(sim.walker().qpFailures(), 0);
+      for (const auto& e : sim.walker().events())
+        EXPECT_EQ(e.what.find("following the previous plan"), std::string::npos) << e.t << ": " << e.what;
     }
-    EXPECT_FALSE(sim.fallen()) << "fell at " << sim.fallTime() << " s";
-    EXPECT_EQ(sim.walker().qpFailures(), 0);
-    for (const auto& e : sim.walker().events())
-      EXPECT_EQ(e.what.find("following the previous plan"), std::string::npos) << e.t << ": " << e.what;
   }
-}
+};
+
+TEST_P(PushGrid, APushOf18p75NewtonSecondsIsSurvivedAtEveryPhaseWithoutAQpFailure) { survives(StateSource::Truth); }
+
+// The same on the robot's own state estimate (--state estimated), which sees a push late: no
+// sensor measures it. Before its CoM filter on the soles' force sensors it survived 22.5 N s in 3 of
+// the 24 cells of the push map (now 17, the truth 21).
+TEST_P(PushGrid, OnItsOwnEstimateTooAPushOf18p75NewtonSecondsIsSurvived) { survives(StateSource::Estimated); }
 
 INSTANTIATE_TEST_SUITE_P(EveryDirection, PushGrid, ::testing::Values(0, 45, 90, 135, 180, 225, 270, 315));
 

@@ -45,7 +45,8 @@ TEST(StateEstimator, WalkingItFollowsTheTruthWithinACentimetreAndFiveCentimetres
   const Worst w = walk(humanoid(), StateSource::Truth, 8.0);
   EXPECT_FALSE(w.fell);
   EXPECT_LT(w.com, 0.01);
-  EXPECT_LT(w.vel, 0.05);
+  // the CoM filter on the soles' forces: without it (the kinematic velocity, low-passed) 2.2 cm/s
+  EXPECT_LT(w.vel, 0.01);
   EXPECT_LT(w.tilt, 0.005);
   std::printf("worst error, truth in the loop: CoM %.4f m, velocity %.4f m/s, tilt %.5f rad\n", w.com, w.vel, w.tilt);
 }
@@ -54,7 +55,7 @@ TEST(StateEstimator, ItsOwnEstimateInTheLoopWalksAndStaysOnTheTruth) {
   const Worst w = walk(humanoid(), StateSource::Estimated, 8.0);
   EXPECT_FALSE(w.fell);
   EXPECT_LT(w.com, 0.01);
-  EXPECT_LT(w.vel, 0.05);
+  EXPECT_LT(w.vel, 0.01);
   std::printf("worst error, estimate in the loop: CoM %.4f m, velocity %.4f m/s, tilt %.5f rad\n", w.com, w.vel, w.tilt);
 }
 
@@ -66,12 +67,48 @@ TEST(StateEstimator, NoisyAndBiasedSensorsMoveItByMillimetresNotCentimetres) {
   imu.accel_noise = 0.05;
   imu.accel_bias = {0.02, -0.02, 0.0};
   robot.sensors.encoder_noise = 1e-4;          // a 16-bit encoder's
+  robot.sensors.force_noise = 2.0;             // a 6-axis F/T sensor's, per axis [N]
   const Worst w = walk(robot, StateSource::Truth, 8.0);
   EXPECT_FALSE(w.fell);
   EXPECT_LT(w.com, 0.02);
-  EXPECT_LT(w.vel, 0.1);
+  EXPECT_LT(w.vel, 0.05);
   EXPECT_LT(w.tilt, 0.01);
   std::printf("worst error, noisy sensors: CoM %.4f m, velocity %.4f m/s, tilt %.5f rad\n", w.com, w.vel, w.tilt);
+}
+
+// A push no sensor measures: the estimate's velocity lags the truth's while the push lasts (it
+// sees it through the kinematic CoM only), and is back on it soon after.
+TEST(StateEstimator, PushedItCatchesTheUnmeasuredPushWithinATenthOfASecond) {
+  for (const StateSource state : {StateSource::Truth, StateSource::Estimated}) {
+    const RobotDescription& robot = humanoid();
+    SimulationOptions o;
+    o.state = state;
+    Simulation sim(&robot, paramsFor(&robot), o);
+    const double dt = sim.params().control_dt, push_at = 3.1, push_for = 0.1;
+    double during = 0, settled = 1, after = 0, change = 0;
+    Eigen::Vector3d before = Eigen::Vector3d::Zero();
+    for (int64_t n = 0; n <= 6000 && !sim.fallen(); ++n) {
+      const double t = n * dt;
+      if (n == std::llround(push_at / dt)) {
+        sim.push(robot.trunk_index, {0, 150, 0}, push_for);  // 15 N s to the left
+        before = sim.measured().com_vel;
+      }
+      sim.step(walker::VelocityCommand{0.2, 0, 0});
+      const double e = (sim.estimate().com_vel - sim.measured().com_vel).head<2>().norm();
+      if (t >= push_at && t < push_at + push_for + 0.1) during = std::max(during, e);
+      if (std::abs(t - (push_at + push_for + 0.1)) < 0.5 * dt) settled = e;
+      if (t >= push_at + push_for + 0.1) after = std::max(after, e);
+      if (std::abs(t - (push_at + push_for)) < 0.5 * dt) change = (sim.measured().com_vel - before).y();
+    }
+    EXPECT_FALSE(sim.fallen());
+    EXPECT_GT(change, 0.15);   // the push is real: the CoM's sideways velocity changed
+    EXPECT_LT(during, 0.6 * change);  // the lag: 0.13 m/s of 0.25 at the push's end
+    EXPECT_LT(settled, 0.02);         // caught 0.1 s after it
+    EXPECT_LT(after, 0.05);           // and from then on within the walk's 5 cm/s (a landing's impact: 3 cm/s)
+    std::printf("%s in the loop: velocity change %.3f m/s, error while pushed %.3f m/s, 0.1 s after %.4f m/s, "
+                "then at most %.4f m/s\n",
+                state == StateSource::Truth ? "truth" : "estimate", change, during, settled, after);
+  }
 }
 
 TEST(SimulatedSensors, StandingTheImuReadsGravityAndItsBiasAtItsRateAndTheNoiseIsSeeded) {
@@ -94,7 +131,12 @@ TEST(SimulatedSensors, StandingTheImuReadsGravityAndItsBiasAtItsRateAndTheNoiseI
       accel += a.sensors().accel / 250.0;
     }
     EXPECT_EQ(a.sensors().q, a.humanoid().q());
-    for (int f = 0; f < 2; ++f) EXPECT_EQ(a.sensors().sole_fz[f], a.humanoid().foot(f).force.z());
+    for (int f = 0; f < 2; ++f) {
+      EXPECT_EQ(a.sensors().sole_fz[f], a.humanoid().foot(f).force.z());
+      // the force sensor reads the ground's force in the sole's frame
+      const Eigen::Matrix3d R = a.humanoid().linkPose(robot.feet[f].link_index).linear();
+      EXPECT_LT((R * a.sensors().sole_force[f] - a.humanoid().foot(f).force).norm(), 1e-9);
+    }
   }
   EXPECT_EQ(fresh, 500);
   EXPECT_LT((gyro - robot.sensors.imu.gyro_bias).norm(), 1e-4) << gyro.transpose();
@@ -106,6 +148,7 @@ TEST(SimulatedSensors, StandingTheImuReadsGravityAndItsBiasAtItsRateAndTheNoiseI
   // the same seed, the same noise; another seed, another
   robot.sensors.imu.gyro_noise = 0.01;
   robot.sensors.encoder_noise = 1e-3;
+  robot.sensors.force_noise = 2.0;
   SimulatedRobot b(robot, p.g, p.control_dt), c(robot, p.g, p.control_dt);
   robot.sensors.seed = 2;
   SimulatedRobot d(robot, p.g, p.control_dt);
@@ -116,6 +159,8 @@ TEST(SimulatedSensors, StandingTheImuReadsGravityAndItsBiasAtItsRateAndTheNoiseI
   }
   EXPECT_EQ(b.sensors().gyro, c.sensors().gyro);
   EXPECT_EQ(b.sensors().q, c.sensors().q);
+  EXPECT_EQ(b.sensors().sole_force[0], c.sensors().sole_force[0]);
+  EXPECT_NE(b.sensors().sole_force[0], d.sensors().sole_force[0]);
   EXPECT_NE(b.sensors().gyro, d.sensors().gyro);
   EXPECT_NE(b.sensors().q, b.humanoid().q());
   EXPECT_LT((b.sensors().q - b.humanoid().q()).cwiseAbs().maxCoeff(), 6e-3);  // 6 sigma

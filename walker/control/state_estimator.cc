@@ -15,6 +15,16 @@ Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
 
 // One scalar Kalman measurement z of the state [p, v]: of the position (i = 0) or of the
 // velocity (i = 1), with variance R.
+// The prediction of [p, v] over dt by the acceleration a, with process noise sigma [m/s^2].
+void predictKalman(Eigen::Matrix2d& P, double& p, double& v, double a, double dt, double sigma) {
+  Eigen::Matrix2d F;
+  F << 1, dt, 0, 1;
+  const Eigen::Vector2d B(0.5 * dt * dt, dt);
+  p += v * dt + B[0] * a;
+  v += B[1] * a;
+  P = F * P * F.transpose() + B * B.transpose() * (sigma * sigma);
+}
+
 void measureKalman(Eigen::Matrix2d& P, double& p, double& v, int i, double z, double R) {
   const Eigen::Vector2d K = P.col(i) / (P(i, i) + R);
   const double innovation = z - (i == 0 ? p : v);
@@ -41,15 +51,17 @@ void StateEstimator::reset(const Eigen::Isometry3d& base, const Eigen::VectorXd&
   acc_.setZero();
   for (auto& P : P_) P = Eigen::Vector2d(1e-8, 1e-8).asDiagonal();  // known to within 0.1 mm
   kinematics(q);
-  com_rel_prev_ = com_rel_;
   for (int f = 0; f < 2; ++f) sole_rel_prev_[f] = sole_rel_[f];
   for (int f = 0; f < 2; ++f) {
     anchor_[f] = p_ + sole_rel_[f];
     e_.contact[f] = true;
   }
-  first_ = true;
   e_.base.linear() = base.linear();
-  e_.com_vel.setZero();
+  c_ = p_ + com_rel_;
+  cv_.setZero();
+  com_rel_prev_ = com_rel_;
+  kinematic_rate_ = false;
+  for (auto& P : Pc_) P = Eigen::Vector2d(1e-8, 1e-8).asDiagonal();
   publish();
 }
 
@@ -57,7 +69,8 @@ void StateEstimator::reset(const Eigen::Isometry3d& base, const Eigen::VectorXd&
 void StateEstimator::publish() {
   e_.base.translation() = p_;
   e_.base_vel = v_;
-  e_.com = p_ + com_rel_;
+  e_.com = c_;
+  e_.com_vel = cv_;
   for (int f = 0; f < 2; ++f) {
     const Eigen::Vector3d c = p_ + sole_rel_[f];
     e_.sole[f] = {c.x(), c.y(), c.z(), yawOf(sole_R_[f])};
@@ -102,15 +115,7 @@ void StateEstimator::kinematics(const Eigen::VectorXd& q) {
 }
 
 void StateEstimator::predict(const Eigen::Vector3d& acc) {
-  Eigen::Matrix2d F;
-  F << 1, dt_, 0, 1;
-  const Eigen::Vector2d B(0.5 * dt_ * dt_, dt_);
-  const Eigen::Matrix2d Q = B * B.transpose() * (cfg_.accel_noise * cfg_.accel_noise);
-  for (int k = 0; k < 3; ++k) {
-    p_[k] += v_[k] * dt_ + B[0] * acc[k];
-    v_[k] += B[1] * acc[k];
-    P_[k] = F * P_[k] * F.transpose() + Q;
-  }
+  for (int k = 0; k < 3; ++k) predictKalman(P_[k], p_[k], v_[k], acc[k], dt_, cfg_.accel_noise);
 }
 
 // Leg odometry: a loaded sole stays at its anchor (set when it became loaded), so the base is
@@ -132,6 +137,24 @@ void StateEstimator::correct(const SensorReadings& s) {
   }
 }
 
+// The CoM: accelerated by the soles' measured forces (turned to the world by the soles'
+// estimated orientations) and gravity, measured where the kinematics put it, and loosely at the
+// kinematic velocity: the base's (which the IMU has) plus the rate of the CoM's offset from it.
+void StateEstimator::filterCom(const SensorReadings& s) {
+  Eigen::Vector3d force(0, 0, 0);
+  for (int f = 0; f < 2; ++f) force += sole_R_[f] * s.sole_force[f];
+  const Eigen::Vector3d acc = force / r_.model.mass() - Eigen::Vector3d(0, 0, g_), kinematic = p_ + com_rel_;
+  const double R = cfg_.com_position_noise * cfg_.com_position_noise,
+               Rv = cfg_.com_velocity_noise * cfg_.com_velocity_noise;
+  for (int k = 0; k < 3; ++k) {
+    predictKalman(Pc_[k], c_[k], cv_[k], acc[k], dt_, cfg_.com_accel_noise);
+    measureKalman(Pc_[k], c_[k], cv_[k], 0, kinematic[k], R);
+    if (kinematic_rate_) measureKalman(Pc_[k], c_[k], cv_[k], 1, v_[k] + (com_rel_[k] - com_rel_prev_[k]) / dt_, Rv);
+  }
+  com_rel_prev_ = com_rel_;
+  kinematic_rate_ = true;
+}
+
 const StateEstimate& StateEstimator::update(const SensorReadings& s) {
   integrateGyro(s);
   for (int f = 0; f < 2; ++f) sole_rel_prev_[f] = sole_rel_[f];
@@ -141,10 +164,7 @@ const StateEstimate& StateEstimator::update(const SensorReadings& s) {
   const double k = std::min(1.0, dt_ / cfg_.accel_filter);
   acc_ += k * ((v_ - v_prev_) / dt_ - acc_);
   v_prev_ = v_;
-  const Eigen::Vector3d com_vel = v_ + (first_ ? Eigen::Vector3d::Zero() : Eigen::Vector3d((com_rel_ - com_rel_prev_) / dt_));
-  e_.com_vel += dt_ / (cfg_.velocity_filter + dt_) * (com_vel - e_.com_vel);
-  com_rel_prev_ = com_rel_;
-  first_ = false;
+  filterCom(s);
   publish();
   return e_;
 }

@@ -13,11 +13,19 @@
 //     at the anchor less the sole's position from the base by the encoders' kinematics, and
 //     moves at the rate that position changes (measured too: a position alone left the
 //     velocity 45 ms late, and the stabiliser fed by it made the robot shake itself over).
-//   - CoM: the model's on the estimated base pose and the encoders; its velocity the base's plus
-//     the rate of the CoM's offset from the base (finite differences of the kinematics).
-// Why this one: it is the standard filter of legged robots (leg odometry fused with an IMU),
-// each part is a few lines that can be checked against the simulator's truth, and it needs no
-// model of the contacts beyond "a loaded sole does not slide". Plain Eigen: no physics here.
+//   - CoM: a Kalman filter of its own per world axis, [c, c'], predicted by Newton's law on the
+//     soles' force sensors (the ground's force is all that accelerates the CoM, but gravity and
+//     a push) and corrected by the kinematic CoM: the model's on the estimated base pose and the
+//     encoders. The kinematic velocity (the base's plus the rate of the CoM's offset from it)
+//     carries the stiff soles' contact chatter, several cm/s, which the DCM stabiliser fed by it
+//     amplified: pushed, 44 of 48 runs fell where 14 fall on the truth, and a low-pass that took
+//     the chatter out was 40 ms late (23). This filter has no chatter and no lag but a push's,
+//     which no sensor measures but the IMU: the kinematic velocity, a loose second measurement,
+//     takes a fifth off that lag, and the kinematic CoM catches it within about 0.1 s (23 fell).
+// Why this one: it is the standard filter of legged robots (leg odometry fused with an IMU, the
+// CoM's dynamics from the feet's force sensors), each part is a few lines that can be checked
+// against the simulator's truth, and it needs no model of the contacts beyond "a loaded sole does
+// not slide". Plain Eigen: no physics here.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -33,6 +41,8 @@ struct SensorReadings {
   Eigen::Vector3d accel{0, 0, 0};   // specific force (acceleration less gravity) in its frame [m/s^2]
   Eigen::VectorXd q;                // the joint encoders
   double sole_fz[2] = {0, 0};       // left, right: normal force under each sole [N]
+  Eigen::Vector3d sole_force[2] = {{0, 0, 0}, {0, 0, 0}};  // the ground's force on each sole, in
+                                                          // the sole's frame (its ankle's F/T sensor) [N]
 };
 
 struct StateEstimate {
@@ -47,7 +57,11 @@ struct StateEstimatorParams {
   double tilt_time_constant = 20.0;  // of the accelerometer's pull on roll and pitch [s]
   double tilt_accel_band = 0.05;    // it pulls only when |accel| is within this fraction of g of
                                     // what the estimated motion makes it
-  double velocity_filter = 0.01;    // time constant of the low-pass on the CoM velocity it gives [s]
+  double com_accel_noise = 2.0;     // the CoM filter's process noise [m/s^2]: the force sensors'
+                                    // errors and what they do not see (a push)
+  double com_position_noise = 0.002;  // the kinematic CoM's noise as its measurement [m]
+  double com_velocity_noise = 0.1;  // the kinematic velocity's, a loose measurement: it has the
+                                    // push at once through the IMU, and the contact's chatter [m/s]
   double accel_filter = 0.02;       // time constant of the estimated acceleration the pull expects [s]
   double accel_noise = 1.0;         // the Kalman filter's process noise [m/s^2]: the IMU's lever arm and impacts
   double odometry_noise = 0.002;    // the leg odometry's position noise [m]
@@ -70,6 +84,7 @@ class StateEstimator {
   void integrateGyro(const SensorReadings& s);
   void predict(const Eigen::Vector3d& acc_world);
   void correct(const SensorReadings& s);
+  void filterCom(const SensorReadings& s);
   void kinematics(const Eigen::VectorXd& q);
   void publish();
 
@@ -85,8 +100,11 @@ class StateEstimator {
   Eigen::Vector3d anchor_[2];                   // where each loaded sole stands
   Eigen::Vector3d sole_rel_[2], sole_rel_prev_[2];  // each sole centre from the base, world frame
   Eigen::Matrix3d sole_R_[2];
-  Eigen::Vector3d com_rel_{0, 0, 0}, com_rel_prev_{0, 0, 0};
-  bool first_ = true;
+  Eigen::Vector3d com_rel_{0, 0, 0};
+  Eigen::Vector3d c_{0, 0, 0}, cv_{0, 0, 0};    // the CoM filter's state: position and velocity
+  Eigen::Matrix2d Pc_[3];                       // its covariance, per axis
+  Eigen::Vector3d com_rel_prev_{0, 0, 0};        // the last tick's, for the kinematic velocity
+  bool kinematic_rate_ = false;                 // com_rel_prev_ is a tick old (not the reset's)
   StateEstimate e_;
 };
 

@@ -188,7 +188,7 @@ Eigen::Vector3d vec3(const std::string& path, const YAML::Node& n, const std::st
   return {num(path, n[0], what), num(path, n[1], what), num(path, n[2], what)};
 }
 
-// sensors: {imu: {link, rate, gyro_noise, gyro_bias, accel_noise, accel_bias}, encoder_noise, seed}
+// sensors: {imu: {link, rate, gyro_noise, gyro_bias, accel_noise, accel_bias}, encoder_noise, force_noise, seed}
 void readImu(const YAML::Node& s, RobotDescription& r) {
   const std::string& p = r.path;
   if (!s.IsMap()) failAt(p, s, "sensors.imu: expected a map");
@@ -259,7 +259,7 @@ void readCamera(const YAML::Node& c, RobotDescription& r) {
 
 void readSensors(const YAML::Node& s, RobotDescription& r) {
   const std::string& p = r.path;
-  if (!s.IsMap()) failAt(p, s, "sensors: expected a map (imu, encoder_noise, seed)");
+  if (!s.IsMap()) failAt(p, s, "sensors: expected a map (imu, encoder_noise, force_noise, seed)");
   for (const auto& kv : s) {
     const std::string k = kv.first.as<std::string>();
     if (k == "imu") {
@@ -270,7 +270,8 @@ void readSensors(const YAML::Node& s, RobotDescription& r) {
         failAt(p, kv.second, "sensors.seed: expected a whole number >= 0");
       r.sensors.seed = static_cast<uint64_t>(v);
     } else {
-      readNumber(p, "sensors", kv.first, kv.second, {{"encoder_noise", &r.sensors.encoder_noise}}, "imu, seed");
+      readNumber(p, "sensors", kv.first, kv.second,
+                 {{"encoder_noise", &r.sensors.encoder_noise}, {"force_noise", &r.sensors.force_noise}}, "imu, seed");
     }
   }
 }

@@ -36,6 +36,7 @@ struct CameraParams {
 struct SensorParams {
   ImuParams imu;
   double encoder_noise = 0.0;        // white noise of each joint's position [rad or m]
+  double force_noise = 0.0;          // white noise of each sole force sensor's axes [N]
   uint64_t seed = 1;                 // of the noise: a run stays a pure function of its inputs
 };
 
