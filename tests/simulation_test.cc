@@ -490,15 +490,15 @@ TEST(Simulation, OurHumanoidWithFortyFourJointsWalksForwardSidewaysAndTurning) {
   EXPECT_EQ(sim.walker().qpFailures(), 0);
 }
 
-TEST(Simulation, FortyWildSessionsWalkInPhysicsWithoutAFallAndOnTheirIkTargets) {
-  // the wild sessions of the open-loop property test (tests/wild_sessions.h), the first 40, with
-  // our humanoid in physics: no fall, no QP failure, the IK on its targets within 1 mm
+// The wild sessions of the open-loop property test (tests/wild_sessions.h), the first 40, with
+// our humanoid in physics: no fall, no QP failure, the IK on its targets within 1 mm.
+void wildInPhysics(const SimulationOptions& o, double duration) {
   const walker::WalkerParams p = paramsFor(&humanoid());
   double worst_ik = 0;
   for (uint64_t seed = 1; seed <= 40; ++seed) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
-    const Session s = parseSession(walksim_test::wildSession(seed), "wild.yaml");
-    Simulation sim(&humanoid(), p);
+    const Session s = parseSession(walksim_test::wildSession(seed, duration), "wild.yaml");
+    Simulation sim(&humanoid(), p, o);
     SessionPlayer player(s, p.control_dt);
     const int64_t ticks = std::llround(s.duration / p.control_dt);
     for (int64_t n = 0; n <= ticks && !sim.fallen(); ++n) {
@@ -509,6 +509,17 @@ TEST(Simulation, FortyWildSessionsWalkInPhysicsWithoutAFallAndOnTheirIkTargets) 
     EXPECT_EQ(sim.walker().qpFailures(), 0);
   }
   EXPECT_LT(worst_ik, 0.001);  // measured: 1 um, the IK's tolerance
+}
+
+TEST(Simulation, FortyWildSessionsWalkInPhysicsWithoutAFallAndOnTheirIkTargets) { wildInPhysics({}, 12.0); }
+
+// The same, 20 s each, with the loop closed: the controller on the robot's own state estimate
+// and the MPC starting each sample from the estimated CoM (--state estimated --com-feedback).
+TEST(Simulation, FortyWildSessionsOfTwentySecondsWalkWithTheLoopClosedOnTheEstimate) {
+  SimulationOptions o;
+  o.state = StateSource::Estimated;
+  o.control.com_feedback = true;
+  wildInPhysics(o, 20.0);
 }
 
 TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInfeasiblePlan) {

@@ -8,14 +8,16 @@
 namespace walksim_test {
 
 // A wild session, as a careless user writes or types one: 40 events 0.05 to 0.5 s apart --
-// commands far beyond the limits, stops, and key presses (held, repeated, opposite keys).
-inline std::string wildSession(uint64_t seed) {
+// commands far beyond the limits, stops, and key presses (held, repeated, opposite keys) -- over
+// `duration` seconds (events until half a second before its end; at 20 s, 40 of them take about
+// 11 s, the rest of the session walks the last command).
+inline std::string wildSession(uint64_t seed, double duration = 12.0) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0), gap(0.05, 0.5);
   const char* keys[] = {"up", "down", "left", "right", "space", "i", ",", "j", "l", "u", "o", "m", ".", "k", "J", "L"};
-  std::string text = "duration: 12\nevents:\n";
+  std::string text = "duration: " + std::to_string(duration) + "\nevents:\n";
   double t = 0;
-  for (int k = 0; k < 40 && t < 11.5; ++k, t += gap(rng)) {
+  for (int k = 0; k < 40 && t < duration - 0.5; ++k, t += gap(rng)) {
     char ev[160];
     const int kind = static_cast<int>(rng() % 4);
     if (kind == 0)
