@@ -29,6 +29,10 @@ void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tic
     ik_.add(tick.times.ik);
     physics_.add(tick.times.physics);
     fall_.watch(sim);
+    const walksim::StateEstimate& e = sim.estimate();
+    const walksim::Measurement& m = sim.measured();
+    est_com_error_ = std::max(est_com_error_, (e.com - m.com).norm());
+    est_vel_error_ = std::max(est_vel_error_, (e.com_vel - m.com_vel).head<2>().norm());
   }
   if (tick.sample) {
     qp_.add(tick.times.qp);
@@ -102,6 +106,10 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
     if (sim.fallen()) j_["summary"]["fall_leads"] = fall_.leads(sim.fallTime());
     j_["summary"]["realtime_factor"] = sim_time / wall;
     j_["summary"]["physics_tick_us"] = physics_.json();
+    // which state the controller and the walker took, and how far the estimate was from the truth
+    j_["summary"]["state"] = {{"source", sim.stateSource() == walksim::StateSource::Truth ? "truth" : "estimated"},
+                              {"com_error_max_m", est_com_error_},
+                              {"com_vel_error_max_m", est_vel_error_}};
   }
   for (const walksim::Sink* s : reporting) s->report(j_["summary"]);
   std::ofstream f(path_);

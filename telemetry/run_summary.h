@@ -44,6 +44,7 @@ class RunSummary : public walksim::Sink {
   int short_ = 0, short_x_ = 0, short_y_ = 0;  // samples whose command was not reached on average
   double T_ = 0.0;                             // the MPC's sample period [s]
   double max_violation_ = 0.0;
+  double est_com_error_ = 0.0, est_vel_error_ = 0.0;  // the state estimate's worst, against the truth (physics)
   std::string interrupted_;
   FallLeads fall_;  // what the run saw before a fall
 };

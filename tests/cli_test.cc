@@ -227,6 +227,19 @@ TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
     EXPECT_GT(cop, 0.02) << name;
     const auto j = nlohmann::json::parse(slurp(out / "run.json"));
     EXPECT_EQ(j["summary"]["fallen"], false) << name;
+    // the estimate's worst error, over every tick: at least the traced rows', within 1 cm and 5 cm/s
+    const auto& st = j["summary"]["state"];
+    EXPECT_EQ(st["source"], "truth") << name;
+    double com_err = 0, vel_err = 0;
+    for (size_t r = 1; r < tr.rows.size(); ++r) {
+      com_err = std::max(com_err, tr.at(r, "est_com_error"));
+      vel_err = std::max(vel_err, tr.at(r, "est_com_vel_error"));
+    }
+    EXPECT_GE(st["com_error_max_m"].get<double>(), com_err - 1e-6) << name;
+    EXPECT_GE(st["com_vel_error_max_m"].get<double>(), vel_err - 1e-6) << name;
+    EXPECT_GT(vel_err, 0.0) << name;
+    EXPECT_LT(st["com_error_max_m"].get<double>(), 0.01) << name;
+    EXPECT_LT(st["com_vel_error_max_m"].get<double>(), 0.05) << name;
     // given per kilogram of the robot (the same push for a 5 kg robot), 50 N on our humanoid
     const auto& per_kg = j["session"]["events"][1]["push"]["force_per_kg"];
     ASSERT_EQ(per_kg.size(), 3u) << name;
