@@ -4,7 +4,8 @@
 // velocity in its own frame, its accelerometer the link's acceleration less gravity in its own
 // frame, both from Bullet's link poses of consecutive physics steps, at the IMU's rate, with
 // their bias and white noise -- the joint encoders with their noise, and each sole's force
-// sensor (the ground's force in the sole's frame) with its noise. What the state estimator reads (walker/control/state_estimator.h).
+// sensor (the ground's force in the sole's frame) with its noise. What the state estimator
+// reads (walker/control/state_estimator.h).
 #include <random>
 
 #include "physics/humanoid.h"

@@ -1,5 +1,6 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -53,6 +54,15 @@ void Simulation::observe() {
     observed_.com_vel = e.com_vel;
     for (int f = 0; f < 2; ++f) observed_.sole[f] = e.sole[f];
   }
+}
+
+Simulation::EstimateError Simulation::estimateError() const {
+  const StateEstimate& e = estimator_->estimate();
+  const Measurement& m = robot_->measured();
+  const Eigen::Vector3d up = e.base.linear().transpose().row(2),
+                        true_up = robot_->humanoid().basePose().linear().transpose().row(2);
+  return {(e.com - m.com).norm(), (e.com_vel - m.com_vel).head<2>().norm(),
+          std::acos(std::clamp(up.dot(true_up), -1.0, 1.0))};
 }
 
 void Simulation::push(int link, const Eigen::Vector3d& force, double duration) {

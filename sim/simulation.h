@@ -114,6 +114,13 @@ class Simulation {
   const WholeBodyController* controller() const { return controller_.get(); }
   const Measurement& measured() const { return robot_->measured(); }  // the truth
   const StateEstimate& estimate() const { return estimator_->estimate(); }
+  // How far the estimate is from the truth now: the CoM (m), its horizontal velocity (m/s), and
+  // the angle between the estimated and the true "up" of the base (rad). The trace and the run's
+  // summary both report it.
+  struct EstimateError {
+    double com = 0, com_vel = 0, tilt = 0;
+  };
+  EstimateError estimateError() const;
   // What the controller and the walker took as the robot's state on the last tick (physics).
   const ObservedState& observed() const { return observed_; }
   StateSource stateSource() const { return o_.state; }

@@ -62,15 +62,13 @@ void fillRecord(const Simulation& sim, FrameState& f) {
   f.base_pos = h.basePose().translation();
   f.q = h.q();
   const StateEstimate& e = sim.estimate();
-  const Eigen::Matrix3d& Rb = e.base.linear();
   f.est_com = e.com;
   f.est_com_vel = e.com_vel.head<2>();
-  f.est_base_rpy = rollPitchYaw(Rb);
-  f.est_com_error = (e.com - m.com).norm();
-  f.est_com_vel_error = (e.com_vel - m.com_vel).head<2>().norm();
-  // the angle between the estimated and the true "up" of the base
-  const Eigen::Vector3d up = Rb.transpose().row(2), true_up = h.basePose().linear().transpose().row(2);
-  f.est_tilt_error = std::acos(std::clamp(up.dot(true_up), -1.0, 1.0));
+  f.est_base_rpy = rollPitchYaw(e.base.linear());
+  const Simulation::EstimateError err = sim.estimateError();
+  f.est_com_error = err.com;
+  f.est_com_vel_error = err.com_vel;
+  f.est_tilt_error = err.tilt;
   f.state_truth = sim.stateSource() == StateSource::Truth;
   f.com_correction = s.com_correction;
 }

@@ -29,10 +29,9 @@ void RunSummary::onTick(const walksim::Simulation& sim, const walksim::Tick& tic
     ik_.add(tick.times.ik);
     physics_.add(tick.times.physics);
     fall_.watch(sim);
-    const walksim::StateEstimate& e = sim.estimate();
-    const walksim::Measurement& m = sim.measured();
-    est_com_error_ = std::max(est_com_error_, (e.com - m.com).norm());
-    est_vel_error_ = std::max(est_vel_error_, (e.com_vel - m.com_vel).head<2>().norm());
+    const walksim::Simulation::EstimateError err = sim.estimateError();
+    est_com_error_ = std::max(est_com_error_, err.com);
+    est_vel_error_ = std::max(est_vel_error_, err.com_vel);
   }
   if (tick.sample) {
     qp_.add(tick.times.qp);

@@ -81,10 +81,6 @@ void CholeskyFloor(benchmark::State& st) {
 }
 BENCHMARK(CholeskyFloor)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
 
-// Two summaries of the same timings. Per QP (the measure, robust to a loaded
-// machine): each QP of the session timed in every run, its median over the runs, then the
-// median and p99 of those medians over the session's QPs. Pooled: every solve of every run in
-// one distribution, the machine's own jitter (interrupts, another process) included.
 // Each MPC sample's timings of a run, kept per QP index over the runs and pooled.
 struct QpTimings {
   telemetry::TimingStats qp, mpc, llt_us, iters;  // pooled: exact below 8192 samples (30 runs of 201 QPs: 6030)

@@ -13,9 +13,7 @@ Eigen::Matrix3d expSo3(const Eigen::Vector3d& w) {
   return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
 }
 
-// One scalar Kalman measurement z of the state [p, v]: of the position (i = 0) or of the
-// velocity (i = 1), with variance R.
-// The prediction of [p, v] over dt by the acceleration a, with process noise sigma [m/s^2].
+// The prediction of the state [p, v] over dt by the acceleration a, with process noise sigma [m/s^2].
 void predictKalman(Eigen::Matrix2d& P, double& p, double& v, double a, double dt, double sigma) {
   Eigen::Matrix2d F;
   F << 1, dt, 0, 1;
@@ -25,6 +23,8 @@ void predictKalman(Eigen::Matrix2d& P, double& p, double& v, double a, double dt
   P = F * P * F.transpose() + B * B.transpose() * (sigma * sigma);
 }
 
+// One scalar Kalman measurement z of the state [p, v]: of the position (i = 0) or of the
+// velocity (i = 1), with variance R.
 void measureKalman(Eigen::Matrix2d& P, double& p, double& v, int i, double z, double R) {
   const Eigen::Vector2d K = P.col(i) / (P(i, i) + R);
   const double innovation = z - (i == 0 ? p : v);
