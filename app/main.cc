@@ -29,7 +29,7 @@ namespace {
 struct RunFlags {
   bool no_physics = false, hold = false, drive = false, no_stabilizer = false, no_foot_feedback = false,
        no_feedforward = false, com_feedback = false, no_plots = false;
-  std::string state = "truth";  // --state
+  std::string state;  // --state: estimated (the default, in physics) or truth
   std::string options;  // run --options FILE
 };
 
@@ -47,11 +47,10 @@ void addSimulationFlags(CLI::App* cmd, walksim::RunOptions& opt, RunFlags& f) {
                 "Physics (experimental): the walker's MPC starts each sample from the robot's CoM state beyond "
                 "com_feedback_band, so that its footsteps react to a push");
   cmd->add_option("--state", f.state,
-                  "Physics: the robot's state the controller and walker use: truth (the simulator's own) or "
-                  "estimated (experimental: from its IMU, encoders and contact forces); the estimate and its "
-                  "error are traced either way")
-      ->check(CLI::IsMember({"estimated", "truth"}))
-      ->capture_default_str();
+                  "Physics: the robot's state the controller and walker use: estimated (the default: the state "
+                  "estimator's, from its IMU, encoders and sole force sensors, as a real robot knows it) or truth "
+                  "(the simulator's own); the estimate and its error are traced either way")
+      ->check(CLI::IsMember({"estimated", "truth"}));
   cmd->add_option("--robot", opt.robot_path, "Robot description YAML (default: the walksim humanoid)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", opt.out_dir, "Output folder (default: out/<session name>/)");
@@ -70,6 +69,8 @@ void applyFlags(const RunFlags& f, walksim::RunOptions& opt) {
   opt.foot_feedback = !f.no_foot_feedback;
   opt.feedforward = !f.no_feedforward;
   opt.com_feedback = f.com_feedback;
+  if (!f.state.empty() && f.no_physics)  // a flag that would change nothing is a mistake worth hearing about
+    throw std::invalid_argument("--state " + f.state + ": only with physics, not with --no-physics");
   opt.state_truth = f.state == "truth";
 }
 
@@ -345,8 +346,8 @@ int main(int argc, char** argv) {
       telemetry::parseVideoSize(serve_size, sopt.run.video.view.width, sopt.run.video.view.height);
       return walksim::runServe(sopt);
     });
-  applyFlags(f, opt);
   return dispatch([&] {
+    applyFlags(f, opt);
     if (!f.options.empty()) opt = fromOptionsFile(f.options, *run_cmd, opt);
     else if (opt.session_path.empty()) throw std::invalid_argument("run: a session file (or --options FILE) is required");
     telemetry::parseVideoSize(run_size, opt.video.view.width, opt.video.view.height);

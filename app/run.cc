@@ -76,8 +76,7 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
                                                          {!opt.stabilizer, "--no-stabilizer"},
                                                          {!opt.foot_feedback, "--no-foot-feedback"},
                                                          {!opt.feedforward, "--no-feedforward"},
-                                                         {opt.com_feedback, "--com-feedback"},
-                                                         {!opt.state_truth, "--state estimated"}};
+                                                         {opt.com_feedback, "--com-feedback"}};
     for (const auto& [given, flag] : physics_only)
       if (given) throw std::invalid_argument(std::string(flag) + ": only with physics, not with --no-physics");
   }

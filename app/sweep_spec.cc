@@ -400,6 +400,7 @@ void checkWhole(const std::string& path, const YAML::Node& root, SweepSpec& s) {
   if (!s.physics) {  // open loop the walker plans for its config alone: a robot would change nothing
     const std::string why = ": the robot acts in physics only (physics: false plans from the config alone)";
     if (root["robot"]) fail(path, root["robot"], "robot" + why);
+    if (root["state"]) fail(path, root["state"], "state: the robot's state acts in physics only (physics: false plans from the config alone)");
     for (const auto& a : s.axes)
       if (a.name.rfind("robot.", 0) == 0) throw SweepError(path, a.line, std::string("axis ") + a.name + why);
     for (const auto& [name, value] : s.fixed)

@@ -36,7 +36,7 @@ enum class StateSource {
 struct SimulationOptions {
   bool drive_robot = true;  // walker -> IK -> servo targets; false: the servo holds half-sitting
   ControllerOptions control;
-  StateSource state = StateSource::Truth;
+  StateSource state = StateSource::Estimated;
   const World* world = nullptr;  // its boxes stand (or slide) in physics as solid obstacles; must outlive it
 };
 

@@ -229,7 +229,7 @@ TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
     EXPECT_EQ(j["summary"]["fallen"], false) << name;
     // the estimate's worst error, over every tick: at least the traced rows', within 1 cm and 5 cm/s
     const auto& st = j["summary"]["state"];
-    EXPECT_EQ(st["source"], "truth") << name;
+    EXPECT_EQ(st["source"], "estimated") << name;  // the default
     double com_err = 0, vel_err = 0;
     for (size_t r = 1; r < tr.rows.size(); ++r) {
       com_err = std::max(com_err, tr.at(r, "est_com_error"));
@@ -247,6 +247,17 @@ TEST_F(Cli, PushesOfFiftyNewtonsWhileWalkingDoNotFellTheRobot) {
     EXPECT_NEAR((f * j["robot"]["mass"].get<double>()).norm(), 50.0, 0.01) << name;
     EXPECT_NEAR(f.head<2>().normalized().dot(dir2), 1.0, 1e-12) << name;
   }
+  // --state truth: the simulator's state in the loop, said so in run.json and the trace; the
+  // estimate still traced beside it
+  const auto truth = dir / "push-sideways-truth";
+  ASSERT_EQ(run("run " + kSrc + "/assets/sessions/push-sideways.yaml --state truth --no-plots --out " + truth.string()), 0);
+  const auto j = nlohmann::json::parse(slurp(truth / "run.json"));
+  EXPECT_EQ(j["summary"]["state"]["source"], "truth");
+  EXPECT_EQ(j["run_options"]["state_truth"], true);
+  EXPECT_EQ(j["summary"]["fallen"], false);
+  const Trace tr(truth / "trace.csv");
+  EXPECT_EQ(tr.at(1, "state_truth"), 1.0);
+  EXPECT_GT(tr.at(tr.rows.size() - 1, "est_com_error"), 0.0);
 }
 
 // `walksim robot-info URDF --describe > YAML`: the starter description of a bare URDF; the exit status.
@@ -824,7 +835,7 @@ TEST_F(Cli, EveryBadInputIsExitTwoNamingTheCulprit) {
   EXPECT_EQ(run("run " + (dir / "long.yaml").string() + " --no-physics"), 2);
   // physics-only flags with --no-physics
   for (const char* flag : {"--hold", "--no-stabilizer", "--no-foot-feedback", "--no-feedforward", "--com-feedback",
-                           "--state estimated"}) {
+                           "--state estimated", "--state truth"}) {
     std::tie(rc, msg) = error("run " + session + " --no-physics " + flag);
     EXPECT_EQ(rc, 2) << flag;
     EXPECT_NE(msg.find(std::string(flag) + ": only with physics"), std::string::npos) << msg;

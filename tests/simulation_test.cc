@@ -361,10 +361,15 @@ TEST(Robots, ASmallRobotOfOtherProportionsWithOnlyItsDescriptionWalksEveryShippe
 // Walks forward at 0.2 m/s until `sideways` s, sideways at vy until `turning` s, then turns at
 // 0.3 rad/s until `end` s: no fall (a fatal failure ends it), every landing within 2 cm of its
 // plan; `landings` counts them.
-void walkForwardSidewaysTurning(Simulation& sim, double sideways, double vy, double turning, double end, int& landings) {
+// sideways_by: how far the robot's CoM went to the left while it was told to walk sideways.
+void walkForwardSidewaysTurning(Simulation& sim, double sideways, double vy, double turning, double end, int& landings,
+                                double* sideways_by = nullptr) {
   landings = 0;
+  double y0 = 0;
   for (int64_t n = 0; n <= std::llround(end / sim.params().control_dt); ++n) {
     const double t = sim.nextTime();
+    if (n == std::llround(sideways / sim.params().control_dt)) y0 = sim.measured().com.y();
+    if (sideways_by && n == std::llround(turning / sim.params().control_dt)) *sideways_by = sim.measured().com.y() - y0;
     const walker::VelocityCommand c = t < sideways  ? walker::VelocityCommand{0.2, 0.0, 0.0}
                                       : t < turning ? walker::VelocityCommand{0.0, vy, 0.0}
                                                     : walker::VelocityCommand{0.0, 0.0, 0.3};
@@ -467,10 +472,11 @@ TEST(Simulation, ASmallRobotWalksForwardSidewaysAndTurningWithEitherWalkingDampi
     const walker::WalkerParams p = paramsFor(&r);
     Simulation sim(&r, p);
     int landings = 0;
-    walkForwardSidewaysTurning(sim, 8.0, 0.08, 12.0, 16.0, landings);
+    double sideways_by = 0;
+    walkForwardSidewaysTurning(sim, 8.0, 0.08, 12.0, 16.0, landings, &sideways_by);
     if (HasFatalFailure()) return;
     EXPECT_GE(landings, 18);
-    EXPECT_GT(sim.measured().com.y(), 0.04);  // it went sideways (measured 4.9 cm hard, 6.9 soft)
+    EXPECT_GT(sideways_by, 0.08);  // it went sideways in its 4 s of it (measured 12.0 cm hard, 14.4 soft)
   }
 }
 
@@ -522,15 +528,19 @@ TEST(Simulation, FortyWildSessionsOfTwentySecondsWalkWithTheLoopClosedOnTheEstim
   wildInPhysics(o, 20.0);
 }
 
-TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInfeasiblePlan) {
-  // two 150 N x 0.1 s pushes on the trunk 0.3 s apart while walking 0.2 m/s forward, each way,
-  // from three moments of the gait; and one forward while walking sideways to the right: no
-  // fall, and no translation QP relaxed or infeasible after them
+// Two pushes on the trunk 0.3 s apart while walking 0.2 m/s forward, each way, from three moments
+// of the gait, and one forward while walking sideways to the right: no fall, and no translation
+// QP relaxed or infeasible after them. Each mode at the largest whole newton-second it takes in
+// every case: the truth 15 N s each (at 16, 3 of the 13 fall), its own estimate 14 (at 14.5,
+// one falls: a push reaches the estimate late, no sensor measuring it).
+void twoPushes(StateSource state, double force) {
   const walker::WalkerParams p = paramsFor(&humanoid());
+  SimulationOptions o;
+  o.state = state;
   int cases = 0;
   const auto pushed = [&](const walker::VelocityCommand& walk, const Eigen::Vector3d& f, double t0, int times) {
     SCOPED_TRACE(testing::Message() << "force " << f.transpose() << " from " << t0 << " s, " << times << " times");
-    Simulation sim(&humanoid(), p);
+    Simulation sim(&humanoid(), p, o);
     for (int64_t n = 0; n <= 8000 && !sim.fallen(); ++n) {
       for (int k = 0; k < times; ++k)
         if (n == std::llround((t0 + 0.3 * k) / p.control_dt)) sim.push(humanoid().trunk_index, f, 0.1);
@@ -541,11 +551,19 @@ TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInf
     for (const auto& e : sim.walker().events()) ADD_FAILURE() << e.t << ": " << e.what;
     ++cases;
   };
-  for (const Eigen::Vector3d& f : {Eigen::Vector3d(150, 0, 0), Eigen::Vector3d(-150, 0, 0), Eigen::Vector3d(0, 150, 0),
-                                  Eigen::Vector3d(0, -150, 0)})
+  for (const Eigen::Vector3d& f : {Eigen::Vector3d(force, 0, 0), Eigen::Vector3d(-force, 0, 0), Eigen::Vector3d(0, force, 0),
+                                  Eigen::Vector3d(0, -force, 0)})
     for (double t0 : {3.1, 3.5, 3.9}) pushed({0.2, 0.0, 0.0}, f, t0, 2);
-  pushed({0.0, -0.1, 0.0}, Eigen::Vector3d(150, 0, 0), 3.1, 1);
+  pushed({0.0, -0.1, 0.0}, Eigen::Vector3d(force, 0, 0), 3.1, 1);
   EXPECT_EQ(cases, 13);
+}
+
+TEST(Simulation, TwoPushesOfFifteenNewtonSecondsApartAreTakenWithoutAFallOrAnInfeasiblePlan) {
+  twoPushes(StateSource::Truth, 150);
+}
+
+TEST(Simulation, OnItsOwnEstimateTwoPushesOfFourteenNewtonSecondsApartAreTakenWithoutAFall) {
+  twoPushes(StateSource::Estimated, 140);
 }
 
 // The push map's grid at 18.75 N s (assets/sweeps/push-map.yaml: walking 0.2 m/s forward, a

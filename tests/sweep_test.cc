@@ -86,6 +86,8 @@ TEST(SweepSpec, BadSpecsAreRefusedNamingTheLineAndTheField) {
        "3:", "the robot acts in physics only"},
       {head + "physics: false\nfixed: {robot.servos.kp_leg: 1}\naxes:\n  - {name: walker.alpha, values: [1]}\n", "3:",
        "fixed robot.servos.kp_leg: the robot acts in physics only"},
+      {head + "physics: false\nstate: truth\naxes:\n  - {name: walker.alpha, values: [1]}\n", "3:",
+       "state: the robot's state acts in physics only"},
   };
   for (const auto& c : cases) {
     const std::string e = specError(c.text);
