@@ -32,4 +32,4 @@ contact:          # the robot's contacts with the ground: a stiff rubber sole th
 stabilizer:       # DCM stabiliser (walker/control/dcm_stabilizer.h); --no-stabilizer switches it off
   dcm_gain: 0.6
   velocity_filter: 0.01
-  max_offset: 0.05
+  max_offset: 0.15  # [m]: a push of 20 N s and more needs more than 5 cm (the push map: +40 N s summed over its 24 cells)
