@@ -182,6 +182,37 @@ INSTANTIATE_TEST_SUITE_P(EveryShippedSession, Golden, ::testing::ValuesIn(golden
                            return n;
                          });
 
+// The same acceptance on the simulator's own state (--state truth): the golden runs above take
+// the default, the robot's own estimate, and the walker keeps its figures on either.
+class OnTheTruth : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OnTheTruth, TheSessionWalksOnItsPlanInPhysics) {
+  const std::string session = GetParam();
+  const fs::path dir = tempDir(session + "-truth");
+  EXPECT_EQ(run("run " + kSrc + "/assets/sessions/" + session + ".yaml --state truth --trace-rate 1000 --no-plots --quiet --out " +
+                dir.string()),
+            0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "run.json"))["summary"]["state"]["source"], "truth");
+  expectEndsAsMeant(session, dir / "trace.csv", true);
+  expectWalksOnItsPlan(session, dir);
+  fs::remove_all(dir);
+}
+
+std::vector<std::string> sessions() {
+  std::vector<std::string> v;
+  for (const auto& e : fs::directory_iterator(kSrc + "/assets/sessions")) v.push_back(e.path().stem().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryShippedSession, OnTheTruth, ::testing::ValuesIn(sessions()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
 TEST(Golden, EveryShippedSessionHasBothGoldens) {
   for (const auto& e : fs::directory_iterator(kSrc + "/assets/sessions")) {
     const std::string s = e.path().stem().string();
