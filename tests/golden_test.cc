@@ -167,6 +167,14 @@ TEST_P(Golden, TheSessionWalksAsItsGoldenTraceSays) {
   fs::remove_all(dir);
 }
 
+// A session's name as a test's (gtest takes letters, digits and '_')
+std::string testName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string n = info.param;
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
 std::vector<std::string> goldens() {
   std::vector<std::string> v;
   for (const auto& e : fs::directory_iterator(kSrc + "/tests/golden/sessions")) v.push_back(e.path().filename().string());
@@ -175,12 +183,7 @@ std::vector<std::string> goldens() {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryShippedSession, Golden, ::testing::ValuesIn(goldens()),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+                         testName);
 
 // The same acceptance on the simulator's own state (--state truth): the golden runs above take
 // the default, the robot's own estimate, and the walker keeps its figures on either.
@@ -206,12 +209,7 @@ std::vector<std::string> sessions() {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryShippedSession, OnTheTruth, ::testing::ValuesIn(sessions()),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+                         testName);
 
 TEST(Golden, EveryShippedSessionHasBothGoldens) {
   for (const auto& e : fs::directory_iterator(kSrc + "/assets/sessions")) {
