@@ -32,23 +32,17 @@ def main():
     w = math.sqrt(9.81 / o.com_height)
     edge = o.stance_y + o.side * o.half_width
 
-    def dcm_after(c, v, impulse, dt=1e-5):
-        force = o.side * impulse / o.duration / o.mass
-        for _ in range(int(round(o.duration / dt))):
-            v += (w * w * (c - edge) + force) * dt
-            c += v * dt
-        return c + v / w
-
+    # With the CoP p on the edge and the push's acceleration a over its duration T, the DCM moves
+    # by xi' = omega (xi - p) + a / omega, so xi(T) - p = (xi0 - p) e^(omega T) + a (e^(omega T) - 1) / omega^2:
+    # it ends on the edge for the impulse m a T below.
+    grow = math.exp(w * o.duration)
     for t0 in o.times:
         r = min(rows, key=lambda x: abs(float(x["t"]) - t0))
         c, v = float(r["meas_com_y"]), float(r["meas_com_vy"])
-        lo, hi = 0.0, 200.0
-        for _ in range(60):  # the DCM ends on the edge
-            mid = 0.5 * (lo + hi)
-            if o.side * (dcm_after(c, v, mid) - edge) <= 0: lo = mid
-            else: hi = mid
+        margin = -o.side * (c + v / w - edge)  # the DCM's distance inside the edge
+        impulse = max(0.0, o.mass * w * w * o.duration * margin * grow / (grow - 1.0))
         print(f"t {t0:.3f} s: CoM y {c:+.4f} m, vy {v:+.4f} m/s, DCM {c + v / w:+.4f} m, edge {edge:+.4f} m: "
-              f"the sole takes up to {lo:.1f} N s")
+              f"the sole takes up to {impulse:.1f} N s")
 
 
 if __name__ == "__main__":
