@@ -34,7 +34,8 @@ struct RunOptions {
   bool foot_feedback = true; // the walker plans from the measured soles on the ground
   bool feedforward = true;   // the servo adds the static torques of the planned ground reaction
   bool com_feedback = false; // the MPC starts each sample from the robot's CoM state (beyond its dead band)
-  bool state_truth = false;  // the controller and the walker take Bullet's state, not the estimator's
+  // the controller and the walker take Bullet's state, not the estimator's (the simulation's default)
+  bool state_truth = SimulationOptions{}.state == StateSource::Truth;
   std::string robot_path;    // empty: the default humanoid
   bool quiet = false;        // no progress line on a terminal
   telemetry::VideoOptions video;  // path empty and no snapshots: no rendering

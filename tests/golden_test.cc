@@ -175,15 +175,16 @@ std::string testName(const ::testing::TestParamInfo<std::string>& info) {
   return n;
 }
 
-std::vector<std::string> goldens() {
+// The names in a folder of the source tree, sorted: its entries' (stem: without their extension).
+std::vector<std::string> namesIn(const std::string& folder, bool stem) {
   std::vector<std::string> v;
-  for (const auto& e : fs::directory_iterator(kSrc + "/tests/golden/sessions")) v.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(kSrc + "/" + folder))
+    v.push_back((stem ? e.path().stem() : e.path().filename()).string());
   std::sort(v.begin(), v.end());
   return v;
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryShippedSession, Golden, ::testing::ValuesIn(goldens()),
-                         testName);
+INSTANTIATE_TEST_SUITE_P(EveryShippedSession, Golden, ::testing::ValuesIn(namesIn("tests/golden/sessions", false)), testName);
 
 // The same acceptance on the simulator's own state (--state truth): the golden runs above take
 // the default, the robot's own estimate, and the walker keeps its figures on either.
@@ -201,19 +202,10 @@ TEST_P(OnTheTruth, TheSessionWalksOnItsPlanInPhysics) {
   fs::remove_all(dir);
 }
 
-std::vector<std::string> sessions() {
-  std::vector<std::string> v;
-  for (const auto& e : fs::directory_iterator(kSrc + "/assets/sessions")) v.push_back(e.path().stem().string());
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryShippedSession, OnTheTruth, ::testing::ValuesIn(sessions()),
-                         testName);
+INSTANTIATE_TEST_SUITE_P(EveryShippedSession, OnTheTruth, ::testing::ValuesIn(namesIn("assets/sessions", true)), testName);
 
 TEST(Golden, EveryShippedSessionHasBothGoldens) {
-  for (const auto& e : fs::directory_iterator(kSrc + "/assets/sessions")) {
-    const std::string s = e.path().stem().string();
+  for (const std::string& s : namesIn("assets/sessions", true)) {
     EXPECT_TRUE(fs::exists(kSrc + "/tests/golden/sessions/" + s + "-physics/trace.csv")) << s;
     EXPECT_TRUE(fs::exists(kSrc + "/tests/golden/sessions/" + s + "-open-loop/footsteps.csv")) << s;
   }
