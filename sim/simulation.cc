@@ -40,6 +40,7 @@ Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams
   }
   pushes_.reserve(16);
   landed_.reserve(1024);
+  landed_est_.reserve(1024);
 }
 
 void Simulation::observe() {
@@ -112,8 +113,10 @@ const Tick& Simulation::step(const walker::VelocityCommand& cmd) {
     // the measured sole of each footstep that landed
     const auto& steps = pg_->footsteps();
     while (landed_.size() < steps.size()) {
-      const Eigen::Vector4d& so = robot_->measured().sole[static_cast<int>(steps[landed_.size()].foot)];
+      const int f = static_cast<int>(steps[landed_.size()].foot);
+      const Eigen::Vector4d &so = robot_->measured().sole[f], &se = estimator_->estimate().sole[f];
       landed_.emplace_back(so[0], so[1], so[3]);
+      landed_est_.emplace_back(se[0], se[1], se[3]);
     }
     if (fall_tick_ < 0 && robot_->measured().fallen) {
       fall_tick_ = n_;

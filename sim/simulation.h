@@ -126,6 +126,10 @@ class Simulation {
   StateSource stateSource() const { return o_.state; }
   // the measured sole (x, y, yaw) of each footstep when it touched down, by its index
   const std::vector<Eigen::Vector3d>& landings() const { return landed_; }
+  // and where the robot's own state estimator put it then (the frame its plan lives in when it
+  // walks on its estimate: against the plan, this is how well it put its foot where it meant to,
+  // without the odometry's drift)
+  const std::vector<Eigen::Vector3d>& estimatedLandings() const { return landed_est_; }
   bool fallen() const { return fall_tick_ >= 0; }
   double fallTime() const { return fall_tick_ * p_.control_dt; }
   // A non-finite number in the walker's reference or the robot's measurement: the run must end.
@@ -149,7 +153,7 @@ class Simulation {
   };
   std::vector<Push> pushes_;  // to apply at the next tick
   std::vector<AppliedPush> push_log_;
-  std::vector<Eigen::Vector3d> landed_;
+  std::vector<Eigen::Vector3d> landed_, landed_est_;
   size_t footsteps_ = 0;  // footsteps() seen by the last tick
   int64_t n_ = 0;
   int64_t fall_tick_ = -1;

@@ -4,7 +4,7 @@ namespace telemetry {
 
 FootstepsSink::FootstepsSink(const std::string& path, const walksim::Simulation& sim) {
   std::vector<std::string> cols = {"index", "foot", "t_liftoff", "t_touchdown", "x", "y", "yaw"};
-  if (sim.physics()) cols.insert(cols.end(), {"meas_x", "meas_y", "meas_yaw"});
+  if (sim.physics()) cols.insert(cols.end(), {"meas_x", "meas_y", "meas_yaw", "est_x", "est_y", "est_yaw"});
   csv_.open(path, cols);
 }
 
@@ -23,8 +23,8 @@ void FootstepsSink::writeUpTo(const walksim::Simulation& sim, size_t end) {
     else csv_.num(s.t_liftoff);
     csv_.num(s.t_touchdown).num(s.x).num(s.y).num(s.yaw);
     if (sim.physics()) {
-      const Eigen::Vector3d& m = sim.landings()[s.index];
-      csv_.num(m.x()).num(m.y()).num(m.z());
+      const Eigen::Vector3d &m = sim.landings()[s.index], &e = sim.estimatedLandings()[s.index];
+      csv_.num(m.x()).num(m.y()).num(m.z()).num(e.x()).num(e.y()).num(e.z());
     }
     csv_.endRow();
   }

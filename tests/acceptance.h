@@ -63,6 +63,9 @@ struct Trace {
 // CoP against the stance sole over the ticks the plan has in single support.
 struct Acceptance {
   double worst_landing = 0, worst_landing_yaw = 0;  // [m], [rad]
+  // the same landings as the robot's own state estimator put them (the frame of a plan made on
+  // the estimate: how well the foot went where it was meant to, less the odometry's drift) [m]
+  double worst_estimated_landing = 0;
   double cop_inside = 1.0;                          // fraction of single-support ticks
   // the same over the single-support ticks where the stance sole alone carries a load (not a
   // swing sole still unloading or already touching down), within Bullet's contact scatter
@@ -130,6 +133,10 @@ class AcceptanceMeter {
     a_.worst_landing_yaw = std::max(a_.worst_landing_yaw, std::abs(std::remainder(dyaw, 2 * M_PI)));
     ++a_.landings;
   }
+  // the same landing where the state estimator put it, less its plan
+  void estimatedLanding(double dx, double dy) {
+    a_.worst_estimated_landing = std::max(a_.worst_estimated_landing, std::hypot(dx, dy));
+  }
 
   void tick(const AcceptanceTick& t) {
     a_.worst_ik_residual = std::max(a_.worst_ik_residual, t.ik_residual);
@@ -185,9 +192,11 @@ inline Acceptance measure(const std::filesystem::path& out) {
   const auto j = nlohmann::json::parse(slurp(out / "run.json"));
   AcceptanceMeter meter(j["params"]["foot_length"].get<double>(), j["params"]["foot_width"].get<double>());
   const auto steps = readCsv(out / "footsteps.csv");
-  for (size_t k = 3; k < steps.size(); ++k)  // rows 1 and 2: the initial stances
+  for (size_t k = 3; k < steps.size(); ++k) {  // rows 1 and 2: the initial stances
     meter.landing(std::stod(steps[k][7]) - std::stod(steps[k][4]), std::stod(steps[k][8]) - std::stod(steps[k][5]),
                   std::stod(steps[k][9]) - std::stod(steps[k][6]));
+    meter.estimatedLanding(std::stod(steps[k][10]) - std::stod(steps[k][4]), std::stod(steps[k][11]) - std::stod(steps[k][5]));
+  }
   const Trace tr(out / "trace.csv");
   for (size_t r = 1; r < tr.rows.size(); ++r) {
     AcceptanceTick t;

@@ -352,14 +352,16 @@ TEST_F(Cli, DrivingTheRobotThroughIkRecordsAFallAsItsOwnExit) {
   const double ticks = j["summary"]["sim_time_s"].get<double>() / 0.001 + 1;  // control_dt = 1 ms
   EXPECT_LT(sum * ticks * 1e-6, j["summary"]["wall_time_s"].get<double>());
   for (size_t r = 1; r < rows.size() && r < 200; ++r) EXPECT_LT(std::stod(rows[r][ik]), 1e-5) << "row " << r;
-  // footsteps: the measured landing beside the planned one; the initial stances match exactly
+  // footsteps: the measured landing and the estimated one beside the planned one; the initial
+  // stances match exactly (the estimator starts where the robot stands)
   const auto steps = readCsv(dir / "footsteps.csv");
-  ASSERT_EQ(steps[0], (std::vector<std::string>{"index", "foot", "t_liftoff", "t_touchdown", "x", "y", "yaw",
-                                                "meas_x", "meas_y", "meas_yaw"}));
-  for (int k = 1; k <= 2; ++k) {
-    EXPECT_NEAR(std::stod(steps[k][7]), std::stod(steps[k][4]), 1e-6);
-    EXPECT_NEAR(std::stod(steps[k][8]), std::stod(steps[k][5]), 1e-6);
-  }
+  ASSERT_EQ(steps[0], (std::vector<std::string>{"index", "foot", "t_liftoff", "t_touchdown", "x", "y", "yaw", "meas_x",
+                                                "meas_y", "meas_yaw", "est_x", "est_y", "est_yaw"}));
+  for (int k = 1; k <= 2; ++k)
+    for (int c : {7, 10}) {
+      EXPECT_NEAR(std::stod(steps[k][c]), std::stod(steps[k][4]), 1e-6);
+      EXPECT_NEAR(std::stod(steps[k][c + 1]), std::stod(steps[k][5]), 1e-6);
+    }
   for (const char* c : {"meas_com_vx", "meas_com_vy", "meas_trunk_roll", "meas_trunk_pitch", "meas_trunk_yaw",
                         "meas_lfoot_x", "meas_lfoot_y", "meas_lfoot_z", "meas_lfoot_yaw", "meas_rfoot_x",
                         "meas_rfoot_y", "meas_rfoot_z", "meas_rfoot_yaw"})

@@ -49,7 +49,8 @@ void decimateTo10Hz(const fs::path& from, const fs::path& to) {
 
 // In physics, the same run is also the walking acceptance: the whole of the session at 1 kHz,
 // walker -> IK -> Bullet with the DCM stabiliser and the foot feedback: no fall; every landed
-// foot within 2 cm and 3 degrees of its planned landing; the measured CoP inside the stance
+// foot within 2 cm and 3 degrees of its planned landing (within 3.4 mm in the plan's own frame
+// where nothing pushes); the measured CoP inside the stance
 // sole on at least 95% of the single-support ticks, on 99.9% of those where it alone is loaded,
 // and never more than 1 cm outside it; the Fig. 3 run at its reference speed and ending standing still in double support, the feet side
 // by side. (One run for both: the trace at 1 kHz, its 10 Hz rows against the golden.)
@@ -60,6 +61,17 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   const Acceptance a = measure(out);
   EXPECT_LT(a.worst_landing, 0.02) << name;
   EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
+  // where nothing pushes, every foot lands within 3.4 mm of its plan in the frame the plan was
+  // made in: the simulator's on the truth, the robot's own on its estimate. The estimate's
+  // odometry drifts from the truth (up to 4.5 mm on the 40 s tour: the stance soles creep in
+  // Bullet's contacts, 0.1-0.4 mm a step, which no sensor of the robot sees), and within 2 cm
+  // above is how far the feet land from the plan as the simulator sees them.
+  bool pushed = false;
+  for (const auto& e : j["session"]["events"]) pushed = pushed || e.contains("push");
+  if (!pushed) {
+    const bool truth = j["summary"]["state"]["source"] == "truth";
+    EXPECT_LT(truth ? a.worst_landing : a.worst_estimated_landing, 0.0034) << name << (truth ? " (truth)" : " (estimate)");
+  }
   EXPECT_GE(a.cop_inside, 0.95) << name << " (" << a.single_ticks << " single-support ticks)";
   // where the stance sole alone carries a load, within Bullet's contact scatter (acceptance.h)
   EXPECT_GE(a.cop_inside_alone, 0.999) << name << " (" << a.alone_ticks << " single-support ticks on one sole)";

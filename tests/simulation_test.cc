@@ -227,8 +227,9 @@ class AcceptanceSink : public Sink {
   void onEnd(const Simulation& sim) override {
     for (const walker::Footstep& s : sim.walker().footsteps()) {
       if (s.index < 2) continue;  // the initial stances
-      const Eigen::Vector3d& m = sim.landings()[s.index];
+      const Eigen::Vector3d &m = sim.landings()[s.index], &e = sim.estimatedLandings()[s.index];
       meter_.landing(m.x() - s.x, m.y() - s.y, m.z() - s.yaw);
+      meter_.estimatedLanding(e.x() - s.x, e.y() - s.y);
     }
   }
   walksim_test::Acceptance result() const { return meter_.result(); }

@@ -113,10 +113,11 @@ TEST(TraceSink, InPhysicsTheMeasuredColumnsAndEveryJointFollow) {
   EXPECT_EQ(std::stod(rows[3][31]), sim.measured().com.x());  // %.17g reads back exactly
   const auto steps = readCsv(dir / "footsteps.csv");
   ASSERT_EQ(steps.size(), 3u);  // header, the two initial stances
-  EXPECT_EQ(steps[0].back(), "meas_yaw");
+  EXPECT_EQ(steps[0].back(), "est_yaw");
   EXPECT_EQ(steps[1][1], "left");
   EXPECT_EQ(steps[1][2], "");  // no lift-off
   EXPECT_EQ(std::stod(steps[2][7]), sim.landings()[1].x());
+  EXPECT_EQ(std::stod(steps[2][10]), sim.estimatedLandings()[1].x());
 }
 
 TEST(TraceSink, AnUnwritablePathIsAnErrorNamingIt) {
