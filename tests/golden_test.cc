@@ -63,9 +63,9 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
   // where nothing pushes, every foot lands within 3.4 mm of its plan in the frame the plan was
   // made in: the simulator's on the truth, the robot's own on its estimate. The estimate's
-  // odometry drifts from the truth (up to 4.5 mm on the 40 s tour: the stance soles creep in
-  // Bullet's contacts, 0.1-0.4 mm a step, which no sensor of the robot sees), and within 2 cm
-  // above is how far the feet land from the plan as the simulator sees them.
+  // odometry drifts from the truth (up to 4.3 mm at a landing, on the 40 s tour and on
+  // servo-approach: the stance soles creep in Bullet's contacts, 0.1-0.5 mm a stance, which no
+  // sensor of the robot sees); the 2 cm above bounds the landings as the simulator sees them.
   bool pushed = false;
   for (const auto& e : j["session"]["events"]) pushed = pushed || e.contains("push");
   if (!pushed) {
