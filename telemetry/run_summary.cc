@@ -1,6 +1,7 @@
 #include "telemetry/run_summary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -109,6 +110,18 @@ void RunSummary::onEnd(const walksim::Simulation& sim, const std::vector<walksim
     j_["summary"]["state"] = {{"source", sim.stateSource() == walksim::StateSource::Truth ? "truth" : "estimated"},
                               {"com_error_max_m", est_com_error_},
                               {"com_vel_error_max_m", est_vel_error_}};
+    // the landed feet against their plan (not the initial stances): where the simulator measures
+    // them, and where the robot's own estimate put them (the frame a plan made on it lives in)
+    double worst = 0, worst_estimated = 0;
+    int n = 0;
+    for (const walker::Footstep& s : sim.walker().footsteps()) {
+      if (s.index < 2) continue;
+      const Eigen::Vector3d &m = sim.landings()[s.index], &e = sim.estimatedLandings()[s.index];
+      worst = std::max(worst, std::hypot(m.x() - s.x, m.y() - s.y));
+      worst_estimated = std::max(worst_estimated, std::hypot(e.x() - s.x, e.y() - s.y));
+      ++n;
+    }
+    j_["summary"]["landings"] = {{"count", n}, {"error_max_m", worst}, {"estimated_error_max_m", worst_estimated}};
   }
   for (const walksim::Sink* s : reporting) s->report(j_["summary"]);
   std::ofstream f(path_);

@@ -59,6 +59,11 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   EXPECT_EQ(j["summary"]["fallen"], false) << name;
   EXPECT_NEAR(j["summary"]["sim_time_s"].get<double>(), j["session"]["duration"].get<double>(), 1e-9) << name;
   const Acceptance a = measure(out);
+  // run.json says the same of the landings as footsteps.csv does
+  const auto& landed = j["summary"]["landings"];
+  EXPECT_EQ(landed["count"].get<int>(), a.landings) << name;
+  EXPECT_NEAR(landed["error_max_m"].get<double>(), a.worst_landing, 1e-12) << name;
+  EXPECT_NEAR(landed["estimated_error_max_m"].get<double>(), a.worst_estimated_landing, 1e-12) << name;
   EXPECT_LT(a.worst_landing, 0.02) << name;
   EXPECT_LT(a.worst_landing_yaw, 3.0 * M_PI / 180) << name;
   // where nothing pushes, every foot lands within 3.4 mm of its plan in the frame the plan was
