@@ -224,3 +224,43 @@ TEST(ComFeedback, APushBeyondCaptureDropsTheTerminalRowsAndEveryQpIsStillSolved)
 
 }  // namespace
 }  // namespace walker
+
+namespace walker {
+namespace {
+
+// The stance sole measured 50 cm out with 0.2 s of swing left (a robot rolling over its edge, a
+// sole that slid): no point of the swing foot's placement polygon around it lies within the
+// swing's reach in the time left, whatever else gives way. Its placement rows go, the landing
+// stays within reach, and every QP is still solved (KKT, recomputed on the relaxed problem);
+// the walker says so. (Without that last level the QP was infeasible: 5 failures in 48 pushed
+// runs with --com-feedback and a 5 cm band, all in the 0.5 s before a fall.)
+TEST(FootFeedback, AStanceSoleMeasuredBeyondTheSwingsReachDropsThatFootstepsPlacementRowsAndNoQpFails) {
+  const WalkerParams p;
+  PatternGenerator pg(p);
+  double worst_kkt = 0;
+  bool unplaced = false;
+  for (int64_t n = 0; n < 2500; ++n) {
+    pg.setCommand({0.2, 0.0, 0.0});
+    const SupportState& s = pg.support();
+    // the first sample 0.5 s into a single support after the walk has started (0.2 s of swing left)
+    if (!unplaced && n > 1500 && n % p.ticksPerSample() == 0 && s.phase == SupportPhase::Single &&
+        n / p.ticksPerSample() == s.start + 5) {
+      const FootReference& g = pg.reference().foot[static_cast<int>(s.foot)];
+      pg.setMeasuredFoot(s.foot, {g.x, g.y + (s.foot == Foot::Left ? 0.5 : -0.5), g.yaw});
+      unplaced = true;
+    }
+    const WalkingReference& r = pg.tick();
+    if (n % p.ticksPerSample() != 0) continue;
+    ASSERT_EQ(pg.lastSample().status, QpStatus::Optimal) << r.t;
+    worst_kkt = std::max(worst_kkt, test::kkt(pg.translation().problem(), pg.translation().result()).worstRelative());
+  }
+  ASSERT_TRUE(unplaced);
+  EXPECT_EQ(pg.qpFailures(), 0);
+  EXPECT_LT(worst_kkt, 1e-6);
+  bool said = false;
+  for (const WalkerEvent& e : pg.events()) said = said || e.what.find("placement rows dropped") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+}  // namespace
+}  // namespace walker

@@ -292,6 +292,8 @@ void PatternGenerator::followSolution(int64_t now) {
     if (sol_.no_terminal)
       what = "translation QP relaxed: the terminal capturability rows dropped (no plan brings the DCM back "
              "within the horizon), every other constraint loosened by " + mm(sol_.loosened) + " mm";
+    if (sol_.unplaced_swing)
+      what += "; the swing foot's placement rows dropped (no point of its polygon within its reach)";
     event(now * p_.control_dt, what);
   }
   if (yaw_.relaxed > 0)

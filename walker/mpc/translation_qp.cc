@@ -1,6 +1,7 @@
 #include "walker/mpc/translation_qp.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace walker {
@@ -292,7 +293,7 @@ void TranslationQp::solve(const Preview& pv, const OrientationPlan& yaw, const T
   if (periodic) shifted_ = ago.active;
   solver_.solve(qp_, shifted_, res_);
   out.iterations = res_.iterations;
-  out.relaxed = out.soft_terminal = out.no_terminal = false;
+  out.relaxed = out.soft_terminal = out.no_terminal = out.unplaced_swing = false;
   out.loosened = out.terminal_excess = 0.0;
   if (res_.status != QpStatus::Optimal) relax(pv, yaw, in, nterm, out);
   out.status = res_.status;
@@ -394,8 +395,9 @@ void TranslationQp::relax(const Preview& pv, const OrientationPlan& yaw, const T
   }
   if (!ok && nterm > 0) {
     // the soft rows' slack grows with the DCM's divergence over the horizon (metres after a
-    // push) until the solver cannot tell it from rounding: the CoP and placement rows alone are
-    // always feasible (any CoP path has its jerks, eq. 8), so the plan is made without them
+    // push) until the solver cannot tell it from rounding: the CoP rows alone are always
+    // feasible (any CoP path has its jerks, eq. 8), and the placement rows are unless the swing
+    // foot's reach misses its polygon (below), so the plan is made without them
     const int keep = 2 * (4 * m_.N + 5 * pv.steps());
     shifted_.erase(std::remove_if(shifted_.begin(), shifted_.end(), [&](int id) { return id >= keep; }),
                    shifted_.end());
@@ -404,6 +406,15 @@ void TranslationQp::relax(const Preview& pv, const OrientationPlan& yaw, const T
     out.no_terminal = true;
     out.terminal_excess = 0.0;
     uA0_ = qp_.uA;
+    ok = retry(0.0);
+    if (!ok) ok = retry(0.008);
+  }
+  if (!ok && in.swing_lands_as_step1 && pv.steps() >= 1) {
+    // the swing foot can reach no point of its placement polygon in the time left (the stance
+    // sole was measured elsewhere, or the robot is falling): it lands within its reach, and
+    // the polygon gives way for that footstep alone
+    for (int r = 4 * m_.N; r < 4 * m_.N + 5; ++r) uA0_[r] = std::numeric_limits<double>::infinity();
+    out.unplaced_swing = true;
     ok = retry(0.0);
     if (!ok) ok = retry(0.008);
   }

@@ -36,8 +36,9 @@ struct TranslationSolution {
   // The constraints gave way, the least that made the QP feasible: every row loosened by
   // `loosened` (m), and when that was not enough the terminal capturability rows made soft:
   // the DCM at the horizon's end lies `terminal_excess` (m) outside its polygon; and when even
-  // that failed (a push far beyond capture) the terminal rows dropped (no_terminal).
-  bool relaxed = false, soft_terminal = false, no_terminal = false;
+  // that failed (a push far beyond capture) the terminal rows dropped (no_terminal); last, the
+  // swing foot's placement rows dropped, its landing kept within its reach (unplaced_swing).
+  bool relaxed = false, soft_terminal = false, no_terminal = false, unplaced_swing = false;
   double loosened = 0.0, terminal_excess = 0.0;
 };
 
