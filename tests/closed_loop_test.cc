@@ -193,6 +193,13 @@ namespace {
 // support): the terminal capturability rows cannot hold, hard, loosened or soft, and are
 // dropped; every QP after it is still solved (its KKT conditions, recomputed from the relaxed
 // problem), the planned CoP stays in the soles, the walker says what it did, and no QP fails.
+// Whether one of the walker's events says `what`.
+bool said(const PatternGenerator& pg, const std::string& what) {
+  for (const WalkerEvent& e : pg.events())
+    if (e.what.find(what) != std::string::npos) return true;
+  return false;
+}
+
 constexpr double kPush = 0.4;  // [m/s]: the hard, loosened and soft terminal rows all infeasible
 TEST(ComFeedback, APushBeyondCaptureDropsTheTerminalRowsAndEveryQpIsStillSolved) {
   const WalkerParams p;
@@ -217,9 +224,7 @@ TEST(ComFeedback, APushBeyondCaptureDropsTheTerminalRowsAndEveryQpIsStillSolved)
   EXPECT_EQ(pg.qpFailures(), 0);
   EXPECT_GT(dropped, 0);
   EXPECT_LT(worst_kkt, 1e-6);
-  bool said = false;
-  for (const WalkerEvent& e : pg.events()) said = said || e.what.find("terminal capturability rows dropped") != std::string::npos;
-  EXPECT_TRUE(said);
+  EXPECT_TRUE(said(pg, "terminal capturability rows dropped"));
 }
 
 }  // namespace
@@ -257,9 +262,7 @@ TEST(FootFeedback, AStanceSoleMeasuredBeyondTheSwingsReachDropsThatFootstepsPlac
   ASSERT_TRUE(unplaced);
   EXPECT_EQ(pg.qpFailures(), 0);
   EXPECT_LT(worst_kkt, 1e-6);
-  bool said = false;
-  for (const WalkerEvent& e : pg.events()) said = said || e.what.find("placement rows dropped") != std::string::npos;
-  EXPECT_TRUE(said);
+  EXPECT_TRUE(said(pg, "placement rows dropped"));
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #include "walker/mpc/translation_qp.h"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 
 namespace walker {
 
