@@ -45,7 +45,8 @@ void addSimulationFlags(CLI::App* cmd, walksim::RunOptions& opt, RunFlags& f) {
                 "Physics: the joint servo without the static torques of the planned ground reaction (PD alone)");
   cmd->add_flag("--com-feedback", f.com_feedback,
                 "Physics (experimental): the walker's MPC starts each sample from the robot's CoM state beyond "
-                "com_feedback_band, so that its footsteps react to a push");
+                "com_feedback_band, so that its footsteps react to a push, and a swing lands early when the "
+                "measured DCM runs beyond the stance sole (early_touchdown)");
   cmd->add_option("--state", f.state,
                   "Physics: the robot's state the controller and walker use: estimated (the default: the state "
                   "estimator's, from its IMU, encoders and sole force sensors, as a real robot knows it) or truth "

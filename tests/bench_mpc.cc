@@ -163,14 +163,16 @@ BENCHMARK_CAPTURE(SessionQps, fig4_fast, "paper-fig4-fast")->Iterations(30)->Uni
 BENCHMARK_CAPTURE(SessionQps, fig6, "paper-fig6-turn-in-place")->Iterations(30)->Unit(benchmark::kMillisecond);
 
 // The same sessions with the loop closed: our humanoid in physics on its own state estimate,
-// the MPC starting each sample from the estimated CoM (--state estimated --com-feedback), so
-// that the QPs are those of a plan that the robot's state moves. The physics runs untimed
+// the MPC starting each sample from the estimated CoM (--state estimated --com-feedback) beyond
+// a 1 cm band (com_feedback_band; at its default 10 cm no unpushed session ever moves the plan),
+// so that the QPs are those of a plan that the robot's state moves. The physics runs untimed
 // between the samples; the counters are SessionQps's.
 void ClosedLoopSessionQps(benchmark::State& st, const char* session) {
   const walksim::Session s = shipped(session);
   static const walksim::RobotDescription robot = walksim::loadRobot(walksim::defaultRobotPath());
   walker::WalkerParams p;
   walksim::adaptToRobot(robot, p, {});
+  p.com_feedback_band = 0.01;
   walker::validate(p);
   walksim::SimulationOptions o;
   o.state = walksim::StateSource::Estimated;

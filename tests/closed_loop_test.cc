@@ -136,8 +136,15 @@ struct ComWalk {
   std::vector<Footstep> steps;
   int64_t failures = 0;
 };
+// The band's arithmetic at a 1 cm band, the footsteps' timing kept (early_touchdown off).
+WalkerParams bandParams() {
+  WalkerParams p;
+  p.com_feedback_band = 0.01;
+  p.early_touchdown = false;
+  return p;
+}
 ComWalk comWalk(const ComWalk* plan, int64_t at, double dp, double dv) {
-  const WalkerParams p;
+  const WalkerParams p = bandParams();
   PatternGenerator pg(p);
   ComWalk w;
   for (int64_t n = 0; n < 3000; ++n) {
@@ -155,7 +162,7 @@ ComWalk comWalk(const ComWalk* plan, int64_t at, double dp, double dv) {
 }
 
 TEST(ComFeedback, WithinItsBandThePlanKeepsItsOwnStateBeyondItMovesByTheExcessAndSaysSo) {
-  const WalkerParams p;
+  const WalkerParams p = bandParams();
   const int64_t at = 15 * p.ticksPerSample();
   const ComWalk plain = comWalk(nullptr, -1, 0, 0);
   // within the dead band (a DCM error of 0.5 cm, band 1 cm): nothing changes, bit for bit
@@ -202,7 +209,7 @@ bool said(const PatternGenerator& pg, const std::string& what) {
 
 constexpr double kPush = 0.4;  // [m/s]: the hard, loosened and soft terminal rows all infeasible
 TEST(ComFeedback, APushBeyondCaptureDropsTheTerminalRowsAndEveryQpIsStillSolved) {
-  const WalkerParams p;
+  const WalkerParams p = bandParams();
   PatternGenerator pg(p);
   const CopPolygons cop(p);
   const int64_t at = 15 * p.ticksPerSample();
@@ -263,6 +270,115 @@ TEST(FootFeedback, AStanceSoleMeasuredBeyondTheSwingsReachDropsThatFootstepsPlac
   EXPECT_EQ(pg.qpFailures(), 0);
   EXPECT_LT(worst_kkt, 1e-6);
   EXPECT_TRUE(said(pg, "placement rows dropped"));
+}
+
+}  // namespace
+}  // namespace walker
+
+namespace walker {
+namespace {
+
+// The step timing that adapts (PatternGenerator::landEarlyIfPushed). Walks forward 0.2 m/s;
+// `at` ticks after the lift-off of the step after 2.5 s, the CoM is measured at the plan's
+// state there but faster by dv forward (a push on the trunk); the references, the footsteps.
+struct EarlyWalk {
+  std::vector<WalkingReference> refs;
+  std::vector<Footstep> steps;
+  int64_t pushed_at = -1, failures = 0;
+  Foot swing = Foot::Left;
+  bool early = false;  // the walker said "early touch-down"
+};
+EarlyWalk earlyWalk(const WalkerParams& p, int64_t after_liftoff, double dv) {
+  PatternGenerator pg(p);
+  EarlyWalk w;
+  for (int64_t n = 0; n < 5000; ++n) {
+    pg.setCommand({0.2, 0.0, 0.0});
+    const SupportState& s = pg.support();
+    if (w.pushed_at < 0 && n > 2500 && n % p.ticksPerSample() == 0 && s.phase == SupportPhase::Single &&
+        n == s.start * p.ticksPerSample() + after_liftoff) {
+      const WalkingReference& r = pg.reference();
+      pg.setMeasuredCom(r.com.head<2>(), {r.com_vel.x() + dv, r.com_vel.y()});
+      w.pushed_at = n;
+      w.swing = other(s.foot);
+    }
+    w.refs.push_back(pg.tick());
+    if (n % p.ticksPerSample() == 0) EXPECT_EQ(pg.lastSample().status, QpStatus::Optimal) << n;
+  }
+  w.steps = pg.footsteps();
+  w.failures = pg.qpFailures();
+  w.early = said(pg, "early touch-down");
+  return w;
+}
+
+// The footstep of `w` whose swing was in the air at tick n.
+const Footstep& stepAt(const EarlyWalk& w, int64_t n) {
+  for (const Footstep& s : w.steps)
+    if (s.t_liftoff >= 0 && s.t_liftoff * 1000 <= n && n < s.t_touchdown * 1000 + 0.5) return s;
+  ADD_FAILURE() << "no swing at tick " << n;
+  return w.steps.front();
+}
+
+// 0.3 s into a 0.7 s swing (as soon as early_touchdown_after lets it) the DCM is measured
+// 0.2 m ahead of the plan's (a push of 0.7 m/s, 40 N s on our 57 kg humanoid), far beyond the
+// stance sole's toe: the swing lands early_touchdown_lead (0.2 s) later, 0.2 s before its time,
+// where the QP put it; its foot goes on from where it was, its velocity
+// continuous on every axis (no step of it in a tick above what 50 m/s^2 makes), never below the
+// ground, and on the ground from its landing on; the support ends with it; every QP is solved,
+// and the walker says what it did. (Open loop, a push far beyond what steps can catch, 0.9 m/s,
+// leaves the plan's CoM to run away until its QP fails, metres on: a robot would have fallen.)
+TEST(EarlyTouchdown, APushFarBeyondTheStanceSoleLandsTheSwingSoonerAndItsFootMovesOnSmoothly) {
+  const WalkerParams p;
+  const int64_t after = p.earlyAfterSamples() * p.ticksPerSample();
+  const EarlyWalk plain = earlyWalk(p, after, 0.0), pushed = earlyWalk(p, after, 0.7);
+  ASSERT_GE(pushed.pushed_at, 0);
+  const Footstep &was = stepAt(plain, pushed.pushed_at), &is = stepAt(pushed, pushed.pushed_at);
+  EXPECT_NEAR(was.t_touchdown - was.t_liftoff, p.step_period - p.double_support, 1e-9);
+  EXPECT_NEAR(is.t_touchdown, pushed.pushed_at * p.control_dt + p.early_touchdown_lead, 1e-9);
+  EXPECT_NEAR(is.t_liftoff, was.t_liftoff, 1e-9);
+  EXPECT_TRUE(pushed.early);
+  EXPECT_FALSE(plain.early);
+  EXPECT_EQ(pushed.failures, 0);
+  // the support ends with it: the next step lifts off a double support after it, not as planned
+  ASSERT_LT(static_cast<size_t>(is.index + 1), pushed.steps.size());
+  EXPECT_NEAR(pushed.steps[is.index + 1].t_liftoff, is.t_touchdown + p.double_support, 1e-9);
+  const int f = static_cast<int>(pushed.swing);
+  const int64_t lift = static_cast<int64_t>(std::lround(is.t_liftoff * 1000)),
+                touch = static_cast<int64_t>(std::lround(is.t_touchdown * 1000));
+  const double dt = p.control_dt;
+  double worst_dv = 0;
+  for (int64_t n = lift + 1; n + 1 < touch + 50; ++n) {
+    const FootReference &a = pushed.refs[n - 1].foot[f], &b = pushed.refs[n].foot[f], &c = pushed.refs[n + 1].foot[f];
+    const Eigen::Vector3d pa(a.x, a.y, a.z), pb(b.x, b.y, b.z), pc(c.x, c.y, c.z);
+    EXPECT_GE(b.z, 0.0) << n;
+    worst_dv = std::max(worst_dv, ((pc - pb) - (pb - pa)).norm() / dt);
+    if (n >= touch) {
+      EXPECT_TRUE(b.contact) << n;
+      EXPECT_EQ(b.z, 0.0) << n;
+      EXPECT_NEAR(b.x, is.x, 1e-9) << n;
+      EXPECT_NEAR(b.y, is.y, 1e-9) << n;
+    } else {
+      EXPECT_FALSE(b.contact) << n;
+    }
+  }
+  EXPECT_LT(worst_dv, 0.05);
+}
+
+// Nothing changes the steps' timing where no push is: a DCM error within early_touchdown_dcm_error
+// (8 of its 10 cm), or the push above with early_touchdown off.
+TEST(EarlyTouchdown, WithoutAPushOrSwitchedOffEveryStepKeepsItsDuration) {
+  WalkerParams p;
+  const int64_t after = p.earlyAfterSamples() * p.ticksPerSample();
+  const double omega = std::sqrt(p.g / p.com_height);
+  const EarlyWalk small = earlyWalk(p, after, 0.8 * p.early_touchdown_dcm_error * omega);
+  p.early_touchdown = false;
+  const EarlyWalk off = earlyWalk(p, after, 0.7);
+  for (const EarlyWalk* w : {&small, &off}) {
+    EXPECT_FALSE(w->early);
+    EXPECT_EQ(w->failures, 0);
+    for (const Footstep& s : w->steps)
+      if (s.t_liftoff >= 0 && s.t_touchdown < 4.5)
+        EXPECT_NEAR(s.t_touchdown - s.t_liftoff, p.step_period - p.double_support, 1e-9) << s.index;
+  }
 }
 
 }  // namespace

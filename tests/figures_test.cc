@@ -123,7 +123,8 @@ TEST(Figures, TheLiveRunsFiguresAreThoseRedrawnFromItsFiles) {
 
 // A push's recovery figures (push-recovery.png, push-recovery-dcm.png): drawn for a run with a
 // push, live and redrawn from its files alike; not for a run without one. With the measured state
-// in the MPC the footsteps it previews move across the push, and the figure has both plans.
+// in the MPC (beyond a 1 cm band: this push is within the default 10 cm) the footsteps it
+// previews move across the push, and the figure has both plans.
 TEST(Figures, APushsRecoveryIsDrawnLiveAndFromItsFilesAlike) {
   const fs::path dir = fs::temp_directory_path() / ("walksim-figures-push-" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -131,7 +132,11 @@ TEST(Figures, APushsRecoveryIsDrawnLiveAndFromItsFilesAlike) {
   const fs::path session = dir / "push.yaml";  // 8 N s to the left in right single support
   std::ofstream(session) << "duration: 6.0\nevents:\n  - {t: 0.0, set: {vx: 0.2}}\n"
                             "  - {t: 3.1, push: {force: [0, 80, 0], duration: 0.1}}\n";
-  ASSERT_EQ(run("run " + session.string() + " --com-feedback --quiet --out " + (dir / "run").string()), 0);
+  const fs::path config = dir / "band.yaml";
+  std::ofstream(config) << "com_feedback_band: 0.01\n";
+  ASSERT_EQ(run("run " + session.string() + " --com-feedback --config " + config.string() + " --quiet --out " +
+                (dir / "run").string()),
+            0);
   const fs::path live = dir / "run";
   const fs::path again = dir / "again";
   fs::create_directories(again);

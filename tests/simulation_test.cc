@@ -499,8 +499,9 @@ TEST(Simulation, OurHumanoidWithFortyFourJointsWalksForwardSidewaysAndTurning) {
 
 // The wild sessions of the open-loop property test (tests/wild_sessions.h), the first 40, with
 // our humanoid in physics: no fall, no QP failure, the IK on its targets within 1 mm.
-void wildInPhysics(const SimulationOptions& o, double duration) {
-  const walker::WalkerParams p = paramsFor(&humanoid());
+void wildInPhysics(const SimulationOptions& o, double duration, double com_feedback_band = -1.0) {
+  walker::WalkerParams p = paramsFor(&humanoid());
+  if (com_feedback_band >= 0) p.com_feedback_band = com_feedback_band;
   double worst_ik = 0;
   for (uint64_t seed = 1; seed <= 40; ++seed) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
@@ -521,12 +522,13 @@ void wildInPhysics(const SimulationOptions& o, double duration) {
 TEST(Simulation, FortyWildSessionsWalkInPhysicsWithoutAFallAndOnTheirIkTargets) { wildInPhysics({}, 12.0); }
 
 // The same, 20 s each, with the loop closed: the controller on the robot's own state estimate
-// and the MPC starting each sample from the estimated CoM (--state estimated --com-feedback).
+// and the MPC starting each sample from the estimated CoM (--state estimated --com-feedback),
+// beyond a 1 cm band (at the default 10 cm no unpushed session ever moves the plan).
 TEST(Simulation, FortyWildSessionsOfTwentySecondsWalkWithTheLoopClosedOnTheEstimate) {
   SimulationOptions o;
   o.state = StateSource::Estimated;
   o.control.com_feedback = true;
-  wildInPhysics(o, 20.0);
+  wildInPhysics(o, 20.0, 0.01);
 }
 
 // Two pushes on the trunk 0.3 s apart while walking 0.2 m/s forward, each way, from three moments

@@ -38,18 +38,20 @@ TEST(Quintic, MeetsItsEndsAndItsRatesAreItsDerivatives) {
 
 TEST(SwingHeight, LeavesAndMeetsTheGroundAtRestAndPeaksAtTheSwingHeightHalfway) {
   const double h = 0.07, D = 0.7;
-  EXPECT_EQ(swingHeight(h, 0.0, D), Eigen::Vector2d(0, 0));
-  EXPECT_EQ(swingHeight(h, 1.0, D), Eigen::Vector2d(0, 0));
+  EXPECT_EQ(swingHeight(h, 0.0, D), Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(swingHeight(h, 1.0, D), Eigen::Vector3d(0, 0, 0));
   EXPECT_NEAR(swingHeight(h, 0.5, D)[0], h, 1e-15);
   EXPECT_NEAR(swingHeight(h, 0.5, D)[1], 0, 1e-15);
   double top = 0;
   for (double s = 0.001; s < 1; s += 0.001) {
-    const Eigen::Vector2d z = swingHeight(h, s, D);
+    const Eigen::Vector3d z = swingHeight(h, s, D);
     top = std::max(top, z[0]);
     EXPECT_GE(z[0], 0) << s;
     // the rate is d/dt of the height (s = t / D)
     const double ds = 1e-7;
     EXPECT_NEAR((swingHeight(h, s + ds, D)[0] - swingHeight(h, s - ds, D)[0]) / (2 * ds * D), z[1], 1e-6) << s;
+    // and the acceleration d/dt of the rate (an early touch-down re-plans the height from all three)
+    EXPECT_NEAR((swingHeight(h, s + ds, D)[1] - swingHeight(h, s - ds, D)[1]) / (2 * ds * D), z[2], 1e-5) << s;
   }
   EXPECT_LE(top, h + 1e-15);
   EXPECT_LT(swingHeight(h, 0.01, D)[0], 1e-4 * h);  // it leaves flat: 64 h s^3 at s = 0.01

@@ -53,6 +53,12 @@ void validate(const WalkerParams& p) {
   require(finite(p.mean_velocity_correction_max) && p.mean_velocity_correction_max >= 0, "mean_velocity_correction_max",
           "a non-negative speed [m/s]");
   require(finite(p.com_feedback_band) && p.com_feedback_band >= 0, "com_feedback_band", "a non-negative distance [m]");
+  for (const auto& [v, n] : {std::pair{p.early_touchdown_margin, "early_touchdown_margin"},
+                             {p.early_touchdown_dcm_error, "early_touchdown_dcm_error"},
+                             {p.early_touchdown_after, "early_touchdown_after"}})
+    require(finite(v) && v >= 0, n, "a non-negative number");
+  require(finite(p.early_touchdown_lead) && p.early_touchdown_lead > 0 && multiple(p.early_touchdown_lead, p.T),
+          "early_touchdown_lead", "a positive multiple of T [s]");
   require(p.qp_max_iter >= 1, "qp_max_iter", "a positive integer");
 }
 

@@ -79,7 +79,18 @@ struct WalkerParams {
   // the measured state in the MPC (ours; PatternGenerator::setMeasuredCom): at each sample the
   // plan's CoM moves to the measured one by what its DCM error exceeds this band [m]; within
   // it the plan keeps its own prediction (the stabiliser takes small errors)
-  double com_feedback_band = 0.01;
+  double com_feedback_band = 0.1;
+  // the step timing that adapts (ours; the paper's steps keep their durations): fed the measured
+  // CoM, when its DCM lies beyond the stance sole by more than early_touchdown_margin and away
+  // from the plan's by more than early_touchdown_dcm_error, no step landing when planned can
+  // catch it (the DCM diverges as e^(omega t), (7)-(8)), so a swing in the air for
+  // early_touchdown_after at least lands early_touchdown_lead later, where the QP puts it
+  // (on the push map at 5 cm rather than 10 the estimate fell at 12.5 N s: the swing thrown down)
+  bool early_touchdown = true;
+  double early_touchdown_margin = 0.1;     // [m]
+  double early_touchdown_dcm_error = 0.1;  // [m]
+  double early_touchdown_after = 0.3;      // [s]
+  double early_touchdown_lead = 0.2;       // [s], a multiple of T
 
   // solver
   int qp_max_iter = 200;  // active-set iterations before giving up
@@ -91,6 +102,8 @@ struct WalkerParams {
   int samplesPerStep() const { return static_cast<int>(std::lround(step_period / T)); }
   int dsSamples() const { return static_cast<int>(std::lround(double_support / T)); }
   int dsToSsSamples() const { return static_cast<int>(std::lround(ds_to_ss_delay / T)); }
+  int earlyAfterSamples() const { return static_cast<int>(std::lround(early_touchdown_after / T)); }
+  int earlyLeadSamples() const { return static_cast<int>(std::lround(early_touchdown_lead / T)); }
 };
 
 void validate(const WalkerParams& p);  // throws ParamError

@@ -48,6 +48,11 @@ void forEachParam(P& p, F&& f) {
   f("mean_velocity_gain_y", p.mean_velocity_gain_y);
   f("mean_velocity_correction_max", p.mean_velocity_correction_max);
   f("com_feedback_band", p.com_feedback_band);
+  f("early_touchdown", p.early_touchdown);
+  f("early_touchdown_margin", p.early_touchdown_margin);
+  f("early_touchdown_dcm_error", p.early_touchdown_dcm_error);
+  f("early_touchdown_after", p.early_touchdown_after);
+  f("early_touchdown_lead", p.early_touchdown_lead);
 }
 
 }  // namespace walker

@@ -1,5 +1,6 @@
 #include "walker/mpc/pattern_generator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -149,6 +150,7 @@ const WalkingReference& PatternGenerator::tick() {
           footyaw_[f] = {yaw, 0.0, 0.0};  // a foot on the ground does not turn
         }
       }
+    landEarlyIfPushed(n / tps_, n);  // before the plan takes the measured CoM: their DCMs differ
     const double moved = takeMeasuredCom();
     runMpc(n / tps_);
     stats_.com_correction = moved;
@@ -176,6 +178,48 @@ double PatternGenerator::takeMeasuredCom() {
     c_[a][1] += s * ev[a];
   }
   return dcm - p_.com_feedback_band;
+}
+
+// The step timing that adapts (ours): the measured DCM beyond the stance sole and away from the
+// plan's (a push) leaves no landing at the planned time that catches it, as the DCM runs away
+// from any CoP at e^(omega t) ((7)-(8)); so the swing, in the air long enough to have cleared the
+// ground, lands early_touchdown_lead from now instead. The support ends there (the preview, the
+// CoP rows and the QP's reach of the swing all follow), the swing's x and y are re-aimed from
+// where they are as at every sample, and its height glides down from where it is.
+void PatternGenerator::landEarlyIfPushed(int64_t i, int64_t now) {
+  if (!p_.early_touchdown || !have_measured_com_ || !swinging_ || support_.phase != SupportPhase::Single) return;
+  const int64_t soon = i + p_.earlyLeadSamples();
+  if (i - support_.start < p_.earlyAfterSamples() || touch_tick_ <= soon * tps_) return;
+  const double omega = p_.omega();
+  const Eigen::Vector2d xi = measured_com_ + measured_com_vel_ / omega;
+  const Eigen::Vector2d planned(c_[0][0] + c_[0][1] / omega, c_[1][0] + c_[1][1] / omega);
+  if (!((xi - planned).norm() > p_.early_touchdown_dcm_error)) return;  // (a NaN is refused too)
+  const FootPose& g = ground_[static_cast<int>(support_.foot)];
+  const Eigen::Vector2d l = rot2(g.yaw).transpose() * (xi - Eigen::Vector2d(g.x, g.y));
+  const double beyond = std::hypot(std::max(0.0, std::abs(l.x()) - p_.foot_length / 2),
+                                   std::max(0.0, std::abs(l.y()) - p_.foot_width / 2));
+  if (!(beyond > p_.early_touchdown_margin)) return;
+  const Eigen::Vector3d z = swingZ(now);
+  const int64_t planned_touch = touch_tick_;
+  touch_tick_ = soon * tps_;
+  support_.end = soon + p_.dsSamples();
+  qz_.plan(z[0], z[1], z[2], 0.0, (touch_tick_ - now) * p_.control_dt);
+  zplan_tick_ = now;
+  z_replanned_ = true;
+  char what[160];
+  std::snprintf(what, sizeof what,
+                "early touch-down: the measured DCM %.1f cm beyond the stance sole; the swing lands at %.2f s, "
+                "not %.2f s",
+                100.0 * beyond, touch_tick_ * p_.control_dt, planned_touch * p_.control_dt);
+  event(now * p_.control_dt, what);
+}
+
+// The swing foot's height, rate and acceleration at tick n: the swing's profile, or after an early
+// touch-down its re-plan.
+Eigen::Vector3d PatternGenerator::swingZ(int64_t n) const {
+  if (z_replanned_) return qz_.at((n - zplan_tick_) * p_.control_dt);
+  const double D = (touch_tick_ - lift_tick_) * p_.control_dt;
+  return swingHeight(p_.swing_height, (n - lift_tick_) * p_.control_dt / D, D);
 }
 
 void PatternGenerator::runMpc(int64_t i) {
@@ -214,6 +258,7 @@ void PatternGenerator::runMpc(int64_t i) {
 void PatternGenerator::liftOff(int64_t i, int64_t now) {
   swing_ = other(support_.foot);
   swinging_ = true;
+  z_replanned_ = false;
   lift_tick_ = now;
   touch_tick_ = (i + fsm_.swingSamples()) * tps_;
   const FootPose& g = ground_[static_cast<int>(swing_)];
@@ -351,8 +396,7 @@ void PatternGenerator::interpolate(int64_t n) {
       const double tq = (n - plan_tick_) * p_.control_dt;
       fr.x = qx_.at(tq)[0];
       fr.y = qy_.at(tq)[0];
-      const double D = (touch_tick_ - lift_tick_) * p_.control_dt;
-      fr.z = swingHeight(p_.swing_height, (n - lift_tick_) * p_.control_dt / D, D)[0];
+      fr.z = std::max(0.0, swingZ(n)[0]);  // (a re-planned descent may dip below the ground)
       fr.contact = false;
     } else {
       fr.x = ground_[f].x;

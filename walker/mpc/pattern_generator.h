@@ -176,6 +176,8 @@ class PatternGenerator {
   void reaimSwing(const TranslationInput& in, int64_t now, const Eigen::Vector3d& sx, const Eigen::Vector3d& sy);
   void prepareStart();
   double takeMeasuredCom();
+  void landEarlyIfPushed(int64_t i, int64_t now);
+  Eigen::Vector3d swingZ(int64_t n) const;
   void interpolate(int64_t n);
   FootPose stanceBeside(Foot stance) const;
   void event(double t, std::string what);
@@ -224,6 +226,9 @@ class PatternGenerator {
   int64_t lift_tick_ = 0, touch_tick_ = 0;
   Quintic qx_, qy_;
   int64_t plan_tick_ = 0;       // tick at which the quintics start
+  Quintic qz_;                  // the height after an early touch-down's re-plan (landEarlyIfPushed)
+  int64_t zplan_tick_ = 0;      // tick at which qz_ starts
+  bool z_replanned_ = false;    // this swing's height follows qz_, not swingHeight()
   Eigen::Vector2d target_{0, 0};
 
   WalkingReference ref_;

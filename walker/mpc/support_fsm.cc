@@ -10,7 +10,7 @@ void SupportFsm::advance(SupportState& st, int64_t s, bool reference) const {
   // feet, and lifting a foot then would have to throw it onto the other within a sample)
   if (!reference && st.phase == SupportPhase::Double) st.end = std::numeric_limits<int64_t>::max();
   if (reference && st.phase == SupportPhase::Single && st.steps_left == 0 && !st.resumed) {
-    if (s - st.start < step_ - ds_) {
+    if (s < st.end - ds_) {
       st.resumed = true;  // the swing foot is still in the air: the QP re-aims it and the walk goes on
     } else {
       // The last step of a stop has landed beside the stance foot and the CoM is on its way to

@@ -45,7 +45,7 @@ class SupportFsm {
 
   // Whether `f` is in the air during the interval [s, s+1) that starts in state st.
   bool swinging(const SupportState& st, int64_t s, Foot f) const {
-    return st.phase == SupportPhase::Single && st.foot != f && s - st.start < step_ - ds_;
+    return st.phase == SupportPhase::Single && st.foot != f && s < st.end - ds_;
   }
   int samplesPerStep() const { return step_; }
   int swingSamples() const { return step_ - ds_; }

@@ -20,11 +20,13 @@ class Quintic {
   double D_ = 0.0;
 };
 
-// Height of the swing foot and its rate at phase s in [0, 1] of a swing of duration D.
-inline Eigen::Vector2d swingHeight(double h, double s, double D) {
-  if (s <= 0.0 || s >= 1.0) return {0.0, 0.0};
+// Height of the swing foot, its rate and its acceleration at phase s in [0, 1] of a swing of
+// duration D: 64 h s^3 (1 - s)^3, from the ground to h halfway and back, at rest at both ends.
+inline Eigen::Vector3d swingHeight(double h, double s, double D) {
+  if (s <= 0.0 || s >= 1.0) return {0.0, 0.0, 0.0};
   const double u = 1.0 - s;
-  return {64.0 * h * s * s * s * u * u * u, 64.0 * h * 3.0 * s * s * u * u * (u - s) / D};
+  return {64.0 * h * s * s * s * u * u * u, 64.0 * h * 3.0 * s * s * u * u * (u - s) / D,
+          64.0 * h * 6.0 * s * u * (1.0 - 5.0 * s + 5.0 * s * s) / (D * D)};
 }
 
 }  // namespace walker
