@@ -302,7 +302,9 @@ EarlyWalk earlyWalk(const WalkerParams& p, int64_t after_liftoff, double dv) {
       w.swing = other(s.foot);
     }
     w.refs.push_back(pg.tick());
-    if (n % p.ticksPerSample() == 0) EXPECT_EQ(pg.lastSample().status, QpStatus::Optimal) << n;
+    if (n % p.ticksPerSample() == 0) {
+      EXPECT_EQ(pg.lastSample().status, QpStatus::Optimal) << n;
+    }
   }
   w.steps = pg.footsteps();
   w.failures = pg.qpFailures();
@@ -375,9 +377,11 @@ TEST(EarlyTouchdown, WithoutAPushOrSwitchedOffEveryStepKeepsItsDuration) {
   for (const EarlyWalk* w : {&small, &off}) {
     EXPECT_FALSE(w->early);
     EXPECT_EQ(w->failures, 0);
-    for (const Footstep& s : w->steps)
-      if (s.t_liftoff >= 0 && s.t_touchdown < 4.5)
+    for (const Footstep& s : w->steps) {
+      if (s.t_liftoff >= 0) {
         EXPECT_NEAR(s.t_touchdown - s.t_liftoff, p.step_period - p.double_support, 1e-9) << s.index;
+      }
+    }
   }
 }
 
