@@ -150,9 +150,10 @@ const WalkingReference& PatternGenerator::tick() {
           footyaw_[f] = {yaw, 0.0, 0.0};  // a foot on the ground does not turn
         }
       }
-    landEarlyIfPushed(n / tps_, n);  // before the plan takes the measured CoM: their DCMs differ
+    const int64_t i = n / tps_;
+    landEarlyIfPushed(i, n);  // before the plan takes the measured CoM: their DCMs differ
     const double moved = takeMeasuredCom();
-    runMpc(n / tps_);
+    runMpc(i);
     stats_.com_correction = moved;
     ref_.replanned = moved > 0;
   }
@@ -167,10 +168,8 @@ const WalkingReference& PatternGenerator::tick() {
 double PatternGenerator::takeMeasuredCom() {
   if (!have_measured_com_) return 0.0;
   have_measured_com_ = false;
-  const double omega = p_.omega();
-  const Eigen::Vector2d ep = measured_com_ - Eigen::Vector2d(c_[0][0], c_[1][0]);
-  const Eigen::Vector2d ev = measured_com_vel_ - Eigen::Vector2d(c_[0][1], c_[1][1]);
-  const double dcm = (ep + ev / omega).norm();
+  Eigen::Vector2d ep, ev;
+  const double dcm = measuredComError(ep, ev);
   if (!(dcm > p_.com_feedback_band)) return 0.0;  // (a NaN measurement is refused too)
   const double s = 1.0 - p_.com_feedback_band / dcm;
   for (int a = 0; a < 2; ++a) {
@@ -178,6 +177,14 @@ double PatternGenerator::takeMeasuredCom() {
     c_[a][1] += s * ev[a];
   }
   return dcm - p_.com_feedback_band;
+}
+
+// How far the measured CoM (setMeasuredCom) lies from the plan's at this sample: in position ep
+// and velocity ev, and in DCM terms, |ep + ev / omega| (returned) [m].
+double PatternGenerator::measuredComError(Eigen::Vector2d& ep, Eigen::Vector2d& ev) const {
+  ep = measured_com_ - Eigen::Vector2d(c_[0][0], c_[1][0]);
+  ev = measured_com_vel_ - Eigen::Vector2d(c_[0][1], c_[1][1]);
+  return (ep + ev / p_.omega()).norm();
 }
 
 // The step timing that adapts (ours): the measured DCM beyond the stance sole and away from the
@@ -190,10 +197,9 @@ void PatternGenerator::landEarlyIfPushed(int64_t i, int64_t now) {
   if (!p_.early_touchdown || !have_measured_com_ || !swinging_ || support_.phase != SupportPhase::Single) return;
   const int64_t soon = i + p_.earlyLeadSamples();
   if (i - support_.start < p_.earlyAfterSamples() || touch_tick_ <= soon * tps_) return;
-  const double omega = p_.omega();
-  const Eigen::Vector2d xi = measured_com_ + measured_com_vel_ / omega;
-  const Eigen::Vector2d planned(c_[0][0] + c_[0][1] / omega, c_[1][0] + c_[1][1] / omega);
-  if (!((xi - planned).norm() > p_.early_touchdown_dcm_error)) return;  // (a NaN is refused too)
+  Eigen::Vector2d ep, ev;
+  if (!(measuredComError(ep, ev) > p_.early_touchdown_dcm_error)) return;  // (a NaN is refused too)
+  const Eigen::Vector2d xi = measured_com_ + measured_com_vel_ / p_.omega();
   const FootPose& g = ground_[static_cast<int>(support_.foot)];
   const Eigen::Vector2d l = rot2(g.yaw).transpose() * (xi - Eigen::Vector2d(g.x, g.y));
   const double beyond = std::hypot(std::max(0.0, std::abs(l.x()) - p_.foot_length / 2),

@@ -176,6 +176,7 @@ class PatternGenerator {
   void reaimSwing(const TranslationInput& in, int64_t now, const Eigen::Vector3d& sx, const Eigen::Vector3d& sy);
   void prepareStart();
   double takeMeasuredCom();
+  double measuredComError(Eigen::Vector2d& ep, Eigen::Vector2d& ev) const;
   void landEarlyIfPushed(int64_t i, int64_t now);
   Eigen::Vector3d swingZ(int64_t n) const;
   void interpolate(int64_t n);
