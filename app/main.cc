@@ -45,8 +45,9 @@ void addSimulationFlags(CLI::App* cmd, walksim::RunOptions& opt, RunFlags& f) {
                 "Physics: the joint servo without the static torques of the planned ground reaction (PD alone)");
   cmd->add_flag("--com-feedback", f.com_feedback,
                 "Physics (experimental): the walker's MPC starts each sample from the robot's CoM state beyond "
-                "com_feedback_band, so that its footsteps react to a push, and a swing lands early when the "
-                "measured DCM runs beyond the stance sole (early_touchdown)");
+                "com_feedback_band, so that its footsteps react to a push, a swing lands early when the "
+                "measured DCM runs beyond the stance sole (early_touchdown), and a foot stays down while it lies "
+                "far beyond the other sole (late_liftoff)");
   cmd->add_option("--state", f.state,
                   "Physics: the robot's state the controller and walker use: estimated (the default: the state "
                   "estimator's, from its IMU, encoders and sole force sensors, as a real robot knows it) or truth "

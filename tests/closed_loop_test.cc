@@ -278,19 +278,24 @@ TEST(FootFeedback, AStanceSoleMeasuredBeyondTheSwingsReachDropsThatFootstepsPlac
 namespace walker {
 namespace {
 
-// The step timing that adapts (PatternGenerator::landEarlyIfPushed). Walks forward 0.2 m/s;
-// `at` ticks after the lift-off of the step after 2.5 s, the CoM is measured at the plan's
-// state there but faster by dv forward (a push on the trunk); the references, the footsteps.
-struct EarlyWalk {
+// A walk pushed once (the step timing that adapts): the references, the footsteps, and what the
+// walker did.
+struct PushedWalk {
   std::vector<WalkingReference> refs;
   std::vector<Footstep> steps;
   int64_t pushed_at = -1, failures = 0;
   Foot swing = Foot::Left;
-  bool early = false;  // the walker said "early touch-down"
+  bool early = false, late = false;  // the walker said "early touch-down", "late lift-off"
+  bool optimal = true;               // every translation QP
+  double worst_kkt = 0;              // of every translation QP, recomputed from its problem
 };
-EarlyWalk earlyWalk(const WalkerParams& p, int64_t after_liftoff, double dv) {
+
+// PatternGenerator::landEarlyIfPushed. Walks forward 0.2 m/s; `at` ticks after the lift-off of
+// the step after 2.5 s, the CoM is measured at the plan's state there but faster by dv forward
+// (a push on the trunk).
+PushedWalk earlyWalk(const WalkerParams& p, int64_t after_liftoff, double dv) {
   PatternGenerator pg(p);
-  EarlyWalk w;
+  PushedWalk w;
   for (int64_t n = 0; n < 5000; ++n) {
     pg.setCommand({0.2, 0.0, 0.0});
     const SupportState& s = pg.support();
@@ -313,7 +318,7 @@ EarlyWalk earlyWalk(const WalkerParams& p, int64_t after_liftoff, double dv) {
 }
 
 // The footstep of `w` whose swing was in the air at tick n.
-const Footstep& stepAt(const EarlyWalk& w, int64_t n) {
+const Footstep& stepAt(const PushedWalk& w, int64_t n) {
   for (const Footstep& s : w.steps)
     if (s.t_liftoff >= 0 && s.t_liftoff * 1000 <= n && n < s.t_touchdown * 1000 + 0.5) return s;
   ADD_FAILURE() << "no swing at tick " << n;
@@ -331,7 +336,7 @@ const Footstep& stepAt(const EarlyWalk& w, int64_t n) {
 TEST(EarlyTouchdown, APushFarBeyondTheStanceSoleLandsTheSwingSoonerAndItsFootMovesOnSmoothly) {
   const WalkerParams p;
   const int64_t after = p.earlyAfterSamples() * p.ticksPerSample();
-  const EarlyWalk plain = earlyWalk(p, after, 0.0), pushed = earlyWalk(p, after, 0.7);
+  const PushedWalk plain = earlyWalk(p, after, 0.0), pushed = earlyWalk(p, after, 0.7);
   ASSERT_GE(pushed.pushed_at, 0);
   const Footstep &was = stepAt(plain, pushed.pushed_at), &is = stepAt(pushed, pushed.pushed_at);
   EXPECT_NEAR(was.t_touchdown - was.t_liftoff, p.step_period - p.double_support, 1e-9);
@@ -371,16 +376,102 @@ TEST(EarlyTouchdown, WithoutAPushOrSwitchedOffEveryStepKeepsItsDuration) {
   WalkerParams p;
   const int64_t after = p.earlyAfterSamples() * p.ticksPerSample();
   const double omega = std::sqrt(p.g / p.com_height);
-  const EarlyWalk small = earlyWalk(p, after, 0.8 * p.early_touchdown_dcm_error * omega);
+  const PushedWalk small = earlyWalk(p, after, 0.8 * p.early_touchdown_dcm_error * omega);
   p.early_touchdown = false;
-  const EarlyWalk off = earlyWalk(p, after, 0.7);
-  for (const EarlyWalk* w : {&small, &off}) {
+  const PushedWalk off = earlyWalk(p, after, 0.7);
+  for (const PushedWalk* w : {&small, &off}) {
     EXPECT_FALSE(w->early);
     EXPECT_EQ(w->failures, 0);
     for (const Footstep& s : w->steps) {
       if (s.t_liftoff >= 0) {
         EXPECT_NEAR(s.t_touchdown - s.t_liftoff, p.step_period - p.double_support, 1e-9) << s.index;
       }
+    }
+  }
+}
+
+// PatternGenerator::liftLateIfPushed. Walks forward 0.2 m/s; at the first sample after 2.5 s
+// that is the last before a lift-off (its swing landed), the CoM is measured at the plan's state
+// there but `dy` toward the foot due to lift (a push toward the stance side).
+PushedWalk lateWalk(const WalkerParams& p, double dy) {
+  PatternGenerator pg(p);
+  PushedWalk w;
+  const int tps = p.ticksPerSample();
+  for (int64_t n = 0; n < 6000; ++n) {
+    pg.setCommand({0.2, 0.0, 0.0});
+    const SupportState& s = pg.support();
+    if (w.pushed_at < 0 && n > 2500 && n % tps == 0 && s.phase == SupportPhase::Single && n / tps == s.end - 1 &&
+        n / tps >= s.touch) {
+      const WalkingReference& r = pg.reference();
+      pg.setMeasuredCom({r.com.x(), r.com.y() + side(s.foot) * dy}, r.com_vel.head<2>());
+      w.pushed_at = n;
+    }
+    w.refs.push_back(pg.tick());
+    if (n % tps == 0) {
+      w.optimal = w.optimal && pg.lastSample().status == QpStatus::Optimal;
+      w.worst_kkt =
+          std::max(w.worst_kkt, test::kkt(pg.translation().problem(), pg.translation().result()).worstRelative());
+    }
+  }
+  w.steps = pg.footsteps();
+  w.failures = pg.qpFailures();
+  w.late = said(pg, "late lift-off");
+  return w;
+}
+
+// The footstep that lifts off first after tick n.
+const Footstep& liftingAfter(const PushedWalk& w, int64_t n) {
+  for (const Footstep& s : w.steps)
+    if (s.t_liftoff * 1000 > n + 0.5) return s;
+  ADD_FAILURE() << "no lift-off after tick " << n;
+  return w.steps.front();
+}
+
+// The DCM measured 15 cm toward the stance foot as the swing has landed, far beyond the sole that
+// would carry the robot alone: the foot stays down late_liftoff_hold longer, both feet on the
+// ground meanwhile and the planned CoP within both soles, every QP solved (its KKT conditions
+// recomputed on the held rows); the walker says so,
+// and the swing that follows lasts as long as any.
+TEST(LateLiftoff, APushTowardTheStanceSideHoldsTheDoubleSupportWithTheCopBetweenBothSoles) {
+  const WalkerParams p;
+  const PushedWalk plain = lateWalk(p, 0.0), pushed = lateWalk(p, 0.15);
+  ASSERT_GE(pushed.pushed_at, 0);
+  ASSERT_EQ(plain.pushed_at, pushed.pushed_at);
+  EXPECT_TRUE(pushed.late);
+  EXPECT_FALSE(plain.late);
+  EXPECT_TRUE(pushed.optimal);
+  EXPECT_LT(pushed.worst_kkt, 1e-6);
+  EXPECT_EQ(pushed.failures, 0);
+  const Footstep &was = liftingAfter(plain, pushed.pushed_at), &is = liftingAfter(pushed, pushed.pushed_at);
+  EXPECT_NEAR(was.t_liftoff, pushed.pushed_at * p.control_dt + p.T, 1e-9);
+  EXPECT_NEAR(is.t_liftoff, was.t_liftoff + p.late_liftoff_hold, 1e-9);
+  EXPECT_NEAR(is.t_touchdown - is.t_liftoff, p.step_period - p.double_support, 1e-9);
+  const CopPolygons cop(p);
+  double worst = -1;
+  for (int64_t n = pushed.pushed_at; n < std::lround(is.t_liftoff * 1000); ++n) {
+    const WalkingReference& r = pushed.refs[static_cast<size_t>(n)];
+    EXPECT_TRUE(r.foot[0].contact && r.foot[1].contact) << n;
+    EXPECT_EQ(r.phase, Phase::Double) << n;
+    if (n % p.ticksPerSample() == 0) worst = std::max(worst, r.copOutside(cop));  // the QP's rows hold at samples
+  }
+  EXPECT_LE(worst, 1e-9);
+}
+
+// Nothing holds a foot down where no push is: a DCM 5 cm off (within late_liftoff_margin's 8),
+// or the push above with late_liftoff off; every double support lasts double_support. (Off, the
+// plan lifts the foot under the measured CoM: its own CoM then runs away sideways, the terminal
+// rows dropped, until its QP fails 1.6 s later; with the hold, above, none fails.)
+TEST(LateLiftoff, WithoutAPushOrSwitchedOffEveryDoubleSupportKeepsItsDuration) {
+  WalkerParams p;
+  const PushedWalk small = lateWalk(p, 0.05);
+  EXPECT_EQ(small.failures, 0);
+  p.late_liftoff = false;
+  const PushedWalk off = lateWalk(p, 0.15);
+  for (const PushedWalk* w : {&small, &off}) {
+    ASSERT_GE(w->pushed_at, 0);
+    EXPECT_FALSE(w->late);
+    for (size_t k = 3; k < w->steps.size(); ++k) {
+      EXPECT_NEAR(w->steps[k].t_liftoff - w->steps[k - 1].t_touchdown, p.double_support, 1e-9) << k;
     }
   }
 }

@@ -133,6 +133,14 @@ TEST(Config, ErrorsNameFileLineAndField) {
             "c.yaml: parameter 'epsilon': expected a positive weight (it keeps the QP strictly convex)");
   EXPECT_EQ(configError("placement_x: [1, 2]\n"), "c.yaml:1: placement_x: expected a list of 5 numbers");
   EXPECT_EQ(configError("N: 4\n"), "c.yaml: parameter 'N': expected at least one step of samples (step_period / T)");
+  // the step timing that adapts
+  EXPECT_EQ(configError("late_liftoff_hold: 0.25\n"),
+            "c.yaml: parameter 'late_liftoff_hold': expected a positive multiple of T [s]");
+  EXPECT_EQ(configError("late_liftoff_hold: 0\n"),
+            "c.yaml: parameter 'late_liftoff_hold': expected a positive multiple of T [s]");
+  EXPECT_EQ(configError("late_liftoff_margin: -0.01\n"),
+            "c.yaml: parameter 'late_liftoff_margin': expected a non-negative number");
+  EXPECT_EQ(configError("late_liftoff: maybe\n"), "c.yaml:1: late_liftoff: expected true or false, got 'maybe'");
 }
 
 TEST(InputError, EveryParserThrowsTheOneInputErrorTypeWithItsFileAndLineWhereItKnowsThem) {

@@ -55,10 +55,13 @@ void validate(const WalkerParams& p) {
   require(finite(p.com_feedback_band) && p.com_feedback_band >= 0, "com_feedback_band", "a non-negative distance [m]");
   for (const auto& [v, n] : {std::pair{p.early_touchdown_margin, "early_touchdown_margin"},
                              {p.early_touchdown_dcm_error, "early_touchdown_dcm_error"},
-                             {p.early_touchdown_after, "early_touchdown_after"}})
+                             {p.early_touchdown_after, "early_touchdown_after"},
+                             {p.late_liftoff_margin, "late_liftoff_margin"}})
     require(finite(v) && v >= 0, n, "a non-negative number");
   require(finite(p.early_touchdown_lead) && p.early_touchdown_lead > 0 && multiple(p.early_touchdown_lead, p.T),
           "early_touchdown_lead", "a positive multiple of T [s]");
+  require(finite(p.late_liftoff_hold) && p.late_liftoff_hold > 0 && multiple(p.late_liftoff_hold, p.T),
+          "late_liftoff_hold", "a positive multiple of T [s]");
   require(p.qp_max_iter >= 1, "qp_max_iter", "a positive integer");
 }
 

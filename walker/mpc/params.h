@@ -91,6 +91,16 @@ struct WalkerParams {
   double early_touchdown_dcm_error = 0.1;  // [m]
   double early_touchdown_after = 0.3;      // [s]
   double early_touchdown_lead = 0.2;       // [s], a multiple of T
+  // and the other way (ours): fed the measured CoM, when at the end of a step its DCM lies more
+  // than late_liftoff_margin beyond the sole that would carry the robot alone (a push toward the
+  // stance side tips the robot over its stance sole's outer edge: lifting the foot under the CoM
+  // drops it), the double support lasts late_liftoff_hold longer, the plan's CoP anywhere
+  // between both soles meanwhile, so that the CoM comes over before the foot lifts
+  // (10-30 N s of the push map, the sum of 24 thresholds on the truth: 632.5 at 8 cm, 630 at
+  // 5 and 10 cm, 615 at 3 cm; a hold of 0.3 or 0.5 s the same, 1 s 622.5)
+  bool late_liftoff = true;
+  double late_liftoff_margin = 0.08;  // [m]
+  double late_liftoff_hold = 0.5;     // [s], a positive multiple of T
 
   // solver
   int qp_max_iter = 200;  // active-set iterations before giving up
@@ -104,6 +114,7 @@ struct WalkerParams {
   int dsToSsSamples() const { return static_cast<int>(std::lround(ds_to_ss_delay / T)); }
   int earlyAfterSamples() const { return static_cast<int>(std::lround(early_touchdown_after / T)); }
   int earlyLeadSamples() const { return static_cast<int>(std::lround(early_touchdown_lead / T)); }
+  int lateHoldSamples() const { return static_cast<int>(std::lround(late_liftoff_hold / T)); }
 };
 
 void validate(const WalkerParams& p);  // throws ParamError

@@ -53,6 +53,9 @@ void forEachParam(P& p, F&& f) {
   f("early_touchdown_dcm_error", p.early_touchdown_dcm_error);
   f("early_touchdown_after", p.early_touchdown_after);
   f("early_touchdown_lead", p.early_touchdown_lead);
+  f("late_liftoff", p.late_liftoff);
+  f("late_liftoff_margin", p.late_liftoff_margin);
+  f("late_liftoff_hold", p.late_liftoff_hold);
 }
 
 }  // namespace walker

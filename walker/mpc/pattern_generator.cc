@@ -152,6 +152,7 @@ const WalkingReference& PatternGenerator::tick() {
       }
     const int64_t i = n / tps_;
     landEarlyIfPushed(i, n);  // before the plan takes the measured CoM: their DCMs differ
+    liftLateIfPushed(i, n);
     const double moved = takeMeasuredCom();
     runMpc(i);
     stats_.com_correction = moved;
@@ -199,15 +200,12 @@ void PatternGenerator::landEarlyIfPushed(int64_t i, int64_t now) {
   if (i - support_.start < p_.earlyAfterSamples() || touch_tick_ <= soon * tps_) return;
   Eigen::Vector2d ep, ev;
   if (!(measuredComError(ep, ev) > p_.early_touchdown_dcm_error)) return;  // (a NaN is refused too)
-  const Eigen::Vector2d xi = measured_com_ + measured_com_vel_ / p_.omega();
-  const FootPose& g = ground_[static_cast<int>(support_.foot)];
-  const Eigen::Vector2d l = rot2(g.yaw).transpose() * (xi - Eigen::Vector2d(g.x, g.y));
-  const double beyond = std::hypot(std::max(0.0, std::abs(l.x()) - p_.foot_length / 2),
-                                   std::max(0.0, std::abs(l.y()) - p_.foot_width / 2));
+  const double beyond = measuredDcmBeyond(support_.foot);
   if (!(beyond > p_.early_touchdown_margin)) return;
   const Eigen::Vector3d z = swingZ(now);
   const int64_t planned_touch = touch_tick_;
   touch_tick_ = soon * tps_;
+  support_.touch = soon;
   support_.end = soon + p_.dsSamples();
   qz_.plan(z[0], z[1], z[2], 0.0, (touch_tick_ - now) * p_.control_dt);
   zplan_tick_ = now;
@@ -217,6 +215,55 @@ void PatternGenerator::landEarlyIfPushed(int64_t i, int64_t now) {
                 "early touch-down: the measured DCM %.1f cm beyond the stance sole; the swing lands at %.2f s, "
                 "not %.2f s",
                 100.0 * beyond, touch_tick_ * p_.control_dt, planned_touch * p_.control_dt);
+  event(now * p_.control_dt, what);
+}
+
+// How far the measured DCM (setMeasuredCom) lies beyond the sole of f on the ground: its distance
+// to the sole's rectangle [m] (0 inside).
+double PatternGenerator::measuredDcmBeyond(Foot f) const {
+  const Eigen::Vector2d xi = measured_com_ + measured_com_vel_ / p_.omega();
+  const FootPose& g = ground_[static_cast<int>(f)];
+  const Eigen::Vector2d l = rot2(g.yaw).transpose() * (xi - Eigen::Vector2d(g.x, g.y));
+  return std::hypot(std::max(0.0, std::abs(l.x()) - p_.foot_length / 2),
+                    std::max(0.0, std::abs(l.y()) - p_.foot_width / 2));
+}
+
+// The step timing that adapts, at lift-off (ours): once the foot due to lift is up, the other
+// carries the robot alone, so a measured DCM far beyond that other sole (a push toward the stance
+// side tips the robot over its stance sole's outer edge, the swing landing in the air) would drop
+// the robot. At the sample before the lift-off (the last over which the plan could move its CoP
+// onto the other sole, the CoP rows constraining t_{i+1}) the double support is made
+// late_liftoff_hold longer, its CoP rows those of both soles (translationInput): the plan brings
+// the CoM over between the feet, the stabiliser's CoP with it, and the preview and the steps
+// after it all follow. The hold's length is fixed when it begins, so that every plan made during
+// it knows when the foot lifts.
+void PatternGenerator::liftLateIfPushed(int64_t i, int64_t now) {
+  // the last sample of a step that a next one follows (not the last of a stop), its swing landed
+  if (!p_.late_liftoff || !have_measured_com_ || held_ || support_.phase != SupportPhase::Single ||
+      i != support_.end - 1 || i < support_.touch || (support_.steps_left == 0 && !support_.resumed))
+    return;
+  const double beyond = measuredDcmBeyond(other(support_.foot));
+  if (!(beyond > p_.late_liftoff_margin)) return;  // (a NaN is refused too)
+  support_.end += p_.lateHoldSamples();
+  held_ = true;
+  // the parallelogram of both soles' outer edges, shrunk by the CoP margin, in the stance foot's
+  // frame (the other sole taken at the stance sole's yaw): inside their convex hull, and four
+  // edges as a sole's (the QP's rows per sample). Made once: a foot on the ground re-anchored
+  // during the hold moves by millimetres.
+  const FootPose& s = ground_[static_cast<int>(support_.foot)];
+  const FootPose& o = ground_[static_cast<int>(other(support_.foot))];
+  const Eigen::Vector2d d = rot2(s.yaw).transpose() * Eigen::Vector2d(o.x - s.x, o.y - s.y);
+  const double hl = p_.foot_length / 2 - p_.cop_margin, hw = p_.foot_width / 2 - p_.cop_margin;
+  const double sg = d.y() >= 0 ? 1.0 : -1.0;
+  held_poly_ = ConvexPolygon::fromVertices(
+      {{-hl, -sg * hw}, {hl, -sg * hw}, {d.x() + hl, d.y() + sg * hw}, {d.x() - hl, d.y() + sg * hw}});
+  held_centre_ = d / 2;
+  char what[160];
+  std::snprintf(what, sizeof what,
+                "late lift-off: the measured DCM %.1f cm beyond the sole that would carry the robot; the %s foot "
+                "lifts at %.2f s, not %.2f s",
+                100.0 * beyond, support_.foot == Foot::Left ? "left" : "right", support_.end * p_.T,
+                (support_.end - p_.lateHoldSamples()) * p_.T);
   event(now * p_.control_dt, what);
 }
 
@@ -235,6 +282,7 @@ void PatternGenerator::runMpc(int64_t i) {
   const bool reference = !walk_.isZero() || !aim_.isZero();
   const int64_t now = i * tps_;
   fsm_.advance(support_, i, reference);
+  if (support_.phase == SupportPhase::Double) held_ = false;
   if (support_.phase == SupportPhase::Single && support_.start == i) liftOff(i, now);
   preview_.build(fsm_, support_, i, p_.N, reference);
 
@@ -265,6 +313,7 @@ void PatternGenerator::liftOff(int64_t i, int64_t now) {
   swing_ = other(support_.foot);
   swinging_ = true;
   z_replanned_ = false;
+  held_ = false;
   lift_tick_ = now;
   touch_tick_ = (i + fsm_.swingSamples()) * tps_;
   const FootPose& g = ground_[static_cast<int>(swing_)];
@@ -291,6 +340,10 @@ TranslationInput PatternGenerator::translationInput(int64_t i, int64_t now, bool
   in.swing_target = swinging_ ? target_ : Eigen::Vector2d(ground_[static_cast<int>(swing_)].x,
                                                             ground_[static_cast<int>(swing_)].y);
   in.time_to_touchdown = swinging_ ? (touch_tick_ - now) * p_.control_dt : 0.0;
+  if (held_) {  // a lift-off held down (liftLateIfPushed): the CoP between both soles
+    in.held = &held_poly_;
+    in.held_centre = held_centre_;
+  }
   return in;
 }
 

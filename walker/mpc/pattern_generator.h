@@ -178,6 +178,8 @@ class PatternGenerator {
   double takeMeasuredCom();
   double measuredComError(Eigen::Vector2d& ep, Eigen::Vector2d& ev) const;
   void landEarlyIfPushed(int64_t i, int64_t now);
+  void liftLateIfPushed(int64_t i, int64_t now);
+  double measuredDcmBeyond(Foot f) const;
   Eigen::Vector3d swingZ(int64_t n) const;
   void interpolate(int64_t n);
   FootPose stanceBeside(Foot stance) const;
@@ -230,6 +232,9 @@ class PatternGenerator {
   Quintic qz_;                  // the height after an early touch-down's re-plan (landEarlyIfPushed)
   int64_t zplan_tick_ = 0;      // tick at which qz_ starts
   bool z_replanned_ = false;    // this swing's height follows qz_, not swingHeight()
+  bool held_ = false;            // the lift-off due at this step's end is held down (liftLateIfPushed)
+  ConvexPolygon held_poly_;      // its CoP polygon, between both soles, in the stance foot's frame
+  Eigen::Vector2d held_centre_{0, 0};
   Eigen::Vector2d target_{0, 0};
 
   WalkingReference ref_;

@@ -10,7 +10,7 @@ void SupportFsm::advance(SupportState& st, int64_t s, bool reference) const {
   // feet, and lifting a foot then would have to throw it onto the other within a sample)
   if (!reference && st.phase == SupportPhase::Double) st.end = std::numeric_limits<int64_t>::max();
   if (reference && st.phase == SupportPhase::Single && st.steps_left == 0 && !st.resumed) {
-    if (s < st.end - ds_) {
+    if (s < st.touch) {
       st.resumed = true;  // the swing foot is still in the air: the QP re-aims it and the walk goes on
     } else {
       // The last step of a stop has landed beside the stance foot and the CoM is on its way to
@@ -35,6 +35,7 @@ void SupportFsm::advance(SupportState& st, int64_t s, bool reference) const {
     st.phase = SupportPhase::Single;
     st.start = s;
     st.end = s + step_;
+    st.touch = st.end - ds_;
     st.steps_left = sl_;
     st.resumed = false;
   } else {
@@ -42,6 +43,7 @@ void SupportFsm::advance(SupportState& st, int64_t s, bool reference) const {
     st.foot = other(st.foot);
     st.start = s;
     st.end = s + step_;
+    st.touch = st.end - ds_;
     st.steps_left = reference ? sl_ : st.steps_left - 1;
     st.resumed = false;
     ++st.step_number;

@@ -27,6 +27,9 @@ struct SupportState {
   Foot foot = Foot::Left;
   int64_t start = 0;                                        // sample at which this phase began
   int64_t end = std::numeric_limits<int64_t>::max();        // sample at which it may change
+  // single support: the sample at which the swing foot lands (the double support from there to
+  // end; a step that adapts its timing moves one or both)
+  int64_t touch = std::numeric_limits<int64_t>::max();
   int steps_left = 0;                                       // steps still to make before stopping
   int64_t step_number = 0;                                  // foot switches so far (footsteps made)
   // a reference came back while the last step of a stop was in the air: it walks on
@@ -45,7 +48,7 @@ class SupportFsm {
 
   // Whether `f` is in the air during the interval [s, s+1) that starts in state st.
   bool swinging(const SupportState& st, int64_t s, Foot f) const {
-    return st.phase == SupportPhase::Single && st.foot != f && s < st.end - ds_;
+    return st.phase == SupportPhase::Single && st.foot != f && s < st.touch;
   }
   int samplesPerStep() const { return step_; }
   int swingSamples() const { return step_ - ds_; }

@@ -37,6 +37,11 @@ TranslationQp::TranslationQp(const WalkerParams& p, const JerkIntegration& m, co
 // (u . jerk_x + px0, u . jerk_y + py0), the polygon belongs to the support foot of column
 // `col` (f_i when 0, else footstep col of F-bar) rotated by `yaw`. Each row is the edge's
 // normal times the row `basis` of the two-axis structure, (u, -e_col).
+// Whether sample j of the preview lies in a held lift-off's double support (TranslationInput::held).
+bool TranslationQp::heldSample(const Preview& pv, const TranslationInput& in, int j) {
+  return in.held && pv.column[j] == 0 && pv.state[j].phase == SupportPhase::Single && pv.sample + j >= pv.state[j].touch;
+}
+
 void TranslationQp::supportRows(int row0, int basis, const ConvexPolygon& poly, double yaw,
                                 const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
                                 double px0, double py0, int col, const TranslationInput& in) {
@@ -97,7 +102,7 @@ void TranslationQp::references(const Preview& pv, const OrientationPlan& yaw, co
     refy_[j - 1] = v.y();
     const SupportState& s = pv.state[j];
     const double th = yaw.foot[static_cast<int>(s.foot)][j];
-    const Eigen::Vector2d c = rot2(th) * cop_.centre(s.phase, s.foot);
+    const Eigen::Vector2d c = rot2(th) * (heldSample(pv, in, j) ? in.held_centre : cop_.centre(s.phase, s.foot));
     fx_[j - 1] = c.x() + (pv.column[j] == 0 ? in.support.x : 0.0);
     fy_[j - 1] = c.y() + (pv.column[j] == 0 ? in.support.y : 0.0);
   }
@@ -200,8 +205,8 @@ void TranslationQp::constraints(const Preview& pv, const OrientationPlan& yaw, c
   for (int j = 1; j <= N; ++j) {
     const SupportState& s = pv.state[j];
     const double zx0 = m_.Sz.row(j - 1).dot(in.cx), zy0 = m_.Sz.row(j - 1).dot(in.cy);
-    supportRows(4 * (j - 1), j - 1, cop_.of(s.phase, s.foot), yaw.foot[static_cast<int>(s.foot)][j],
-                m_.Uz.row(j - 1), zx0, zy0, pv.column[j], in);
+    supportRows(4 * (j - 1), j - 1, heldSample(pv, in, j) ? *in.held : cop_.of(s.phase, s.foot),
+                yaw.foot[static_cast<int>(s.foot)][j], m_.Uz.row(j - 1), zx0, zy0, pv.column[j], in);
   }
 
   // foot placement (34)-(35): footstep k inside the polygon of the previous support

@@ -25,6 +25,11 @@ struct TranslationInput {
   double time_to_touchdown = 0.0;
   Eigen::Vector2d vref{0, 0};      // (vx, vy) in the trunk frame
   bool stopping = false;           // every reference is zero: the walk ends, or the robot stands
+  // a lift-off held down (PatternGenerator::liftLateIfPushed): from the swing's landing to the
+  // end of the present support the CoP may lie between both soles, in this polygon (the stance
+  // foot's frame), centred on `held_centre`; null otherwise
+  const ConvexPolygon* held = nullptr;
+  Eigen::Vector2d held_centre{0, 0};
 };
 
 struct TranslationSolution {
@@ -80,6 +85,7 @@ class TranslationQp {
   void hessian(const Preview& pv);
   void linearTerm(const Preview& pv, const TranslationInput& in);
   void constraints(const Preview& pv, const OrientationPlan& yaw, const TranslationInput& in, Terminal terminal);
+  static bool heldSample(const Preview& pv, const TranslationInput& in, int j);
   void supportRows(int row0, int basis, const ConvexPolygon& poly, double yaw,
                    const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u, double px0, double py0,
                    int col, const TranslationInput& in);
