@@ -607,6 +607,34 @@ TEST_P(PushGrid, OnItsOwnEstimateTooAPushOf18p75NewtonSecondsIsSurvived) { survi
 
 INSTANTIATE_TEST_SUITE_P(EveryDirection, PushGrid, ::testing::Values(0, 45, 90, 135, 180, 225, 270, 315));
 
+// The push map's weakest cell with --com-feedback before the later lift-off: 20 N s to the right
+// at the start of footstep 7's single support, the robot on its right foot, on the truth. The push
+// tips it over its right sole's outer edge; with late_liftoff the right foot stays down at the
+// step's end, the double support held, and it walks on to 10 s with no QP failure; without it
+// the plan lifts the foot under the CoM and the robot falls.
+TEST(Simulation, WithTheMeasuredCoMAPushTowardTheStanceSideIsCaughtByALaterLiftOff) {
+  SimulationOptions o;
+  o.state = StateSource::Truth;
+  o.control.com_feedback = true;
+  for (const bool late : {true, false}) {
+    SCOPED_TRACE(late ? "late_liftoff" : "late_liftoff: false");
+    walker::WalkerParams p = paramsFor(&humanoid());
+    p.late_liftoff = late;
+    Simulation sim(&humanoid(), p, o);
+    for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
+      if (n == 4400) sim.push(humanoid().trunk_index, Eigen::Vector3d(0.0, -200.0, 0.0), 0.1);
+      sim.step({0.2, 0.0, 0.0});
+    }
+    bool said = false;
+    for (const auto& e : sim.walker().events()) said = said || e.what.find("late lift-off") != std::string::npos;
+    EXPECT_EQ(said, late);
+    EXPECT_EQ(sim.fallen(), !late) << "fell at " << sim.fallTime() << " s";
+    if (late) {
+      EXPECT_EQ(sim.walker().qpFailures(), 0);
+    }
+  }
+}
+
 // Every combination of saturated commands -- vx, vy and wz each at -max, 0 or +max, far beyond
 // the walker's limits (ReferenceLimits::saturate) -- held for 8 s, for every shipped robot in
 // physics: no fall, and the IK reaching its targets (full backward turning at full rate once
