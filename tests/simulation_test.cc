@@ -577,12 +577,13 @@ TEST(Simulation, OnItsOwnEstimateTwoPushesOfFourteenNewtonSecondsApartAreTakenWi
 // fail (it survived 20 while Bullet's torsional rows held the soles against any spin).
 class PushGrid : public ::testing::TestWithParam<int> {
  protected:
-  void survives(StateSource state) {
+  void survives(StateSource state, double impulse = 18.75, bool com_feedback = false) {
     const walker::WalkerParams p = paramsFor(&humanoid());
     const double a = GetParam() * M_PI / 180.0;
-    const Eigen::Vector3d f = 187.5 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    const Eigen::Vector3d f = impulse / 0.1 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
     SimulationOptions o;
     o.state = state;
+    o.control.com_feedback = com_feedback;
     for (const double t0 : {4.4, 4.7, 5.0}) {
       SCOPED_TRACE(testing::Message() << GetParam() << " deg at " << t0 << " s");
       Simulation sim(&humanoid(), p, o);
@@ -604,6 +605,16 @@ TEST_P(PushGrid, APushOf18p75NewtonSecondsIsSurvivedAtEveryPhaseWithoutAQpFailur
 // sensor measures it. Before its CoM filter on the soles' force sensors it survived 22.5 N s in 3 of
 // the 24 cells of the push map (now 17, the truth 21).
 TEST_P(PushGrid, OnItsOwnEstimateTooAPushOf18p75NewtonSecondsIsSurvived) { survives(StateSource::Estimated); }
+
+// With the measured CoM in the plan (--com-feedback: the earlier touch-down, the later lift-off),
+// the push map's weakest cells: 20 N s on the truth (270 deg at the start of single support; at
+// 22.5 it falls there), 17.5 on the estimate (there and 90 deg in mid-step; at 20 they fall).
+TEST_P(PushGrid, WithTheMeasuredCoMAPushOf20NewtonSecondsIsSurvivedAtEveryPhase) {
+  survives(StateSource::Truth, 20.0, true);
+}
+TEST_P(PushGrid, WithTheMeasuredCoMOnItsOwnEstimateAPushOf17p5NewtonSecondsIsSurvived) {
+  survives(StateSource::Estimated, 17.5, true);
+}
 
 INSTANTIATE_TEST_SUITE_P(EveryDirection, PushGrid, ::testing::Values(0, 45, 90, 135, 180, 225, 270, 315));
 
