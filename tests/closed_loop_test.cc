@@ -286,34 +286,46 @@ struct PushedWalk {
   int64_t pushed_at = -1, failures = 0;
   Foot swing = Foot::Left;
   bool early = false, late = false;  // the walker said "early touch-down", "late lift-off"
-  bool optimal = true;               // every translation QP
+  int64_t not_optimal_at = -1;       // the first sample whose translation QP was not optimal
   double worst_kkt = 0;              // of every translation QP, recomputed from its problem
 };
 
-// PatternGenerator::landEarlyIfPushed. Walks forward 0.2 m/s; `at` ticks after the lift-off of
-// the step after 2.5 s, the CoM is measured at the plan's state there but faster by dv forward
-// (a push on the trunk).
-PushedWalk earlyWalk(const WalkerParams& p, int64_t after_liftoff, double dv) {
+// Walks forward 0.2 m/s for `ticks`; before each tick after 2.5 s until it has, push(pg, w, n)
+// may measure the CoM (setMeasuredCom) and set w.pushed_at.
+template <class Push>
+PushedWalk pushedWalk(const WalkerParams& p, int64_t ticks, Push&& push) {
   PatternGenerator pg(p);
   PushedWalk w;
-  for (int64_t n = 0; n < 5000; ++n) {
+  for (int64_t n = 0; n < ticks; ++n) {
     pg.setCommand({0.2, 0.0, 0.0});
-    const SupportState& s = pg.support();
-    if (w.pushed_at < 0 && n > 2500 && n % p.ticksPerSample() == 0 && s.phase == SupportPhase::Single &&
-        n == s.start * p.ticksPerSample() + after_liftoff) {
-      const WalkingReference& r = pg.reference();
-      pg.setMeasuredCom(r.com.head<2>(), {r.com_vel.x() + dv, r.com_vel.y()});
-      w.pushed_at = n;
-      w.swing = other(s.foot);
-    }
+    if (w.pushed_at < 0 && n > 2500 && n % p.ticksPerSample() == 0) push(pg, w, n);
     w.refs.push_back(pg.tick());
     if (n % p.ticksPerSample() == 0) {
-      EXPECT_EQ(pg.lastSample().status, QpStatus::Optimal) << n;
+      if (w.not_optimal_at < 0 && pg.lastSample().status != QpStatus::Optimal) w.not_optimal_at = n;
+      w.worst_kkt =
+          std::max(w.worst_kkt, test::kkt(pg.translation().problem(), pg.translation().result()).worstRelative());
     }
   }
   w.steps = pg.footsteps();
   w.failures = pg.qpFailures();
   w.early = said(pg, "early touch-down");
+  w.late = said(pg, "late lift-off");
+  return w;
+}
+
+// PatternGenerator::landEarlyIfPushed. Walks forward 0.2 m/s; `at` ticks after the lift-off of
+// the step after 2.5 s, the CoM is measured at the plan's state there but faster by dv forward
+// (a push on the trunk).
+PushedWalk earlyWalk(const WalkerParams& p, int64_t after_liftoff, double dv) {
+  const PushedWalk w = pushedWalk(p, 5000, [&](PatternGenerator& pg, PushedWalk& w, int64_t n) {
+    const SupportState& s = pg.support();
+    if (s.phase != SupportPhase::Single || n != s.start * p.ticksPerSample() + after_liftoff) return;
+    const WalkingReference& r = pg.reference();
+    pg.setMeasuredCom(r.com.head<2>(), {r.com_vel.x() + dv, r.com_vel.y()});
+    w.pushed_at = n;
+    w.swing = other(s.foot);
+  });
+  EXPECT_EQ(w.not_optimal_at, -1);
   return w;
 }
 
@@ -394,29 +406,14 @@ TEST(EarlyTouchdown, WithoutAPushOrSwitchedOffEveryStepKeepsItsDuration) {
 // that is the last before a lift-off (its swing landed), the CoM is measured at the plan's state
 // there but `dy` toward the foot due to lift (a push toward the stance side).
 PushedWalk lateWalk(const WalkerParams& p, double dy) {
-  PatternGenerator pg(p);
-  PushedWalk w;
-  const int tps = p.ticksPerSample();
-  for (int64_t n = 0; n < 6000; ++n) {
-    pg.setCommand({0.2, 0.0, 0.0});
+  return pushedWalk(p, 6000, [&](PatternGenerator& pg, PushedWalk& w, int64_t n) {
     const SupportState& s = pg.support();
-    if (w.pushed_at < 0 && n > 2500 && n % tps == 0 && s.phase == SupportPhase::Single && n / tps == s.end - 1 &&
-        n / tps >= s.touch) {
-      const WalkingReference& r = pg.reference();
-      pg.setMeasuredCom({r.com.x(), r.com.y() + side(s.foot) * dy}, r.com_vel.head<2>());
-      w.pushed_at = n;
-    }
-    w.refs.push_back(pg.tick());
-    if (n % tps == 0) {
-      w.optimal = w.optimal && pg.lastSample().status == QpStatus::Optimal;
-      w.worst_kkt =
-          std::max(w.worst_kkt, test::kkt(pg.translation().problem(), pg.translation().result()).worstRelative());
-    }
-  }
-  w.steps = pg.footsteps();
-  w.failures = pg.qpFailures();
-  w.late = said(pg, "late lift-off");
-  return w;
+    const int64_t i = n / p.ticksPerSample();
+    if (s.phase != SupportPhase::Single || i != s.end - 1 || i < s.touch) return;
+    const WalkingReference& r = pg.reference();
+    pg.setMeasuredCom({r.com.x(), r.com.y() + side(s.foot) * dy}, r.com_vel.head<2>());
+    w.pushed_at = n;
+  });
 }
 
 // The footstep that lifts off first after tick n.
@@ -439,7 +436,7 @@ TEST(LateLiftoff, APushTowardTheStanceSideHoldsTheDoubleSupportWithTheCopBetween
   ASSERT_EQ(plain.pushed_at, pushed.pushed_at);
   EXPECT_TRUE(pushed.late);
   EXPECT_FALSE(plain.late);
-  EXPECT_TRUE(pushed.optimal);
+  EXPECT_EQ(pushed.not_optimal_at, -1);
   EXPECT_LT(pushed.worst_kkt, 1e-6);
   EXPECT_EQ(pushed.failures, 0);
   const Footstep &was = liftingAfter(plain, pushed.pushed_at), &is = liftingAfter(pushed, pushed.pushed_at);

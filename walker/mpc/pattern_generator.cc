@@ -121,7 +121,7 @@ const WalkingReference& PatternGenerator::tick() {
       }
       trunk_ = integrateJerk(trunk_, trunk_jerk_, p_.T);
     }
-    if (swinging_ && n == touch_tick_) {  // touch-down, always on a sample instant
+    if (swinging_ && n == touchTick()) {  // touch-down, always on a sample instant
       const int f = static_cast<int>(swing_);
       footyaw_[f][1] = footyaw_[f][2] = 0.0;  // (29) made these zero up to rounding
       ground_[f] = {target_.x(), target_.y(), footyaw_[f][0]};
@@ -197,24 +197,23 @@ double PatternGenerator::measuredComError(Eigen::Vector2d& ep, Eigen::Vector2d& 
 void PatternGenerator::landEarlyIfPushed(int64_t i, int64_t now) {
   if (!p_.early_touchdown || !have_measured_com_ || !swinging_ || support_.phase != SupportPhase::Single) return;
   const int64_t soon = i + p_.earlyLeadSamples();
-  if (i - support_.start < p_.earlyAfterSamples() || touch_tick_ <= soon * tps_) return;
+  if (i - support_.start < p_.earlyAfterSamples() || support_.touch <= soon) return;
   Eigen::Vector2d ep, ev;
   if (!(measuredComError(ep, ev) > p_.early_touchdown_dcm_error)) return;  // (a NaN is refused too)
   const double beyond = measuredDcmBeyond(support_.foot);
   if (!(beyond > p_.early_touchdown_margin)) return;
   const Eigen::Vector3d z = swingZ(now);
-  const int64_t planned_touch = touch_tick_;
-  touch_tick_ = soon * tps_;
+  const int64_t planned_touch = support_.touch;
   support_.touch = soon;
   support_.end = soon + p_.dsSamples();
-  qz_.plan(z[0], z[1], z[2], 0.0, (touch_tick_ - now) * p_.control_dt);
+  qz_.plan(z[0], z[1], z[2], 0.0, (touchTick() - now) * p_.control_dt);
   zplan_tick_ = now;
   z_replanned_ = true;
   char what[160];
   std::snprintf(what, sizeof what,
                 "early touch-down: the measured DCM %.1f cm beyond the stance sole; the swing lands at %.2f s, "
                 "not %.2f s",
-                100.0 * beyond, touch_tick_ * p_.control_dt, planned_touch * p_.control_dt);
+                100.0 * beyond, soon * p_.T, planned_touch * p_.T);
   event(now * p_.control_dt, what);
 }
 
@@ -239,13 +238,12 @@ double PatternGenerator::measuredDcmBeyond(Foot f) const {
 // it knows when the foot lifts.
 void PatternGenerator::liftLateIfPushed(int64_t i, int64_t now) {
   // the last sample of a step that a next one follows (not the last of a stop), its swing landed
-  if (!p_.late_liftoff || !have_measured_com_ || held_ || support_.phase != SupportPhase::Single ||
+  if (!p_.late_liftoff || !have_measured_com_ || fsm_.heldDown(support_) || support_.phase != SupportPhase::Single ||
       i != support_.end - 1 || i < support_.touch || (support_.steps_left == 0 && !support_.resumed))
     return;
   const double beyond = measuredDcmBeyond(other(support_.foot));
   if (!(beyond > p_.late_liftoff_margin)) return;  // (a NaN is refused too)
   support_.end += p_.lateHoldSamples();
-  held_ = true;
   // the parallelogram of both soles' outer edges, shrunk by the CoP margin, in the stance foot's
   // frame (the other sole taken at the stance sole's yaw): inside their convex hull, and four
   // edges as a sole's (the QP's rows per sample). Made once: a foot on the ground re-anchored
@@ -271,7 +269,7 @@ void PatternGenerator::liftLateIfPushed(int64_t i, int64_t now) {
 // touch-down its re-plan.
 Eigen::Vector3d PatternGenerator::swingZ(int64_t n) const {
   if (z_replanned_) return qz_.at((n - zplan_tick_) * p_.control_dt);
-  const double D = (touch_tick_ - lift_tick_) * p_.control_dt;
+  const double D = (touchTick() - lift_tick_) * p_.control_dt;
   return swingHeight(p_.swing_height, (n - lift_tick_) * p_.control_dt / D, D);
 }
 
@@ -282,8 +280,7 @@ void PatternGenerator::runMpc(int64_t i) {
   const bool reference = !walk_.isZero() || !aim_.isZero();
   const int64_t now = i * tps_;
   fsm_.advance(support_, i, reference);
-  if (support_.phase == SupportPhase::Double) held_ = false;
-  if (support_.phase == SupportPhase::Single && support_.start == i) liftOff(i, now);
+  if (support_.phase == SupportPhase::Single && support_.start == i) liftOff(now);
   preview_.build(fsm_, support_, i, p_.N, reference);
 
   // §IV first: the yaws of trunk and feet over the preview
@@ -309,17 +306,15 @@ void PatternGenerator::runMpc(int64_t i) {
 }
 
 // A step begins: the foot that is not the stance foot lifts off now.
-void PatternGenerator::liftOff(int64_t i, int64_t now) {
+void PatternGenerator::liftOff(int64_t now) {
   swing_ = other(support_.foot);
   swinging_ = true;
   z_replanned_ = false;
-  held_ = false;
   lift_tick_ = now;
-  touch_tick_ = (i + fsm_.swingSamples()) * tps_;
   const FootPose& g = ground_[static_cast<int>(swing_)];
   target_ = {g.x, g.y};
-  qx_.plan(g.x, 0, 0, g.x, (touch_tick_ - now) * p_.control_dt);
-  qy_.plan(g.y, 0, 0, g.y, (touch_tick_ - now) * p_.control_dt);
+  qx_.plan(g.x, 0, 0, g.x, (touchTick() - now) * p_.control_dt);
+  qy_.plan(g.y, 0, 0, g.y, (touchTick() - now) * p_.control_dt);
   plan_tick_ = now;
 }
 
@@ -339,8 +334,8 @@ TranslationInput PatternGenerator::translationInput(int64_t i, int64_t now, bool
   in.swing_pos = {sx[0], sy[0]};
   in.swing_target = swinging_ ? target_ : Eigen::Vector2d(ground_[static_cast<int>(swing_)].x,
                                                             ground_[static_cast<int>(swing_)].y);
-  in.time_to_touchdown = swinging_ ? (touch_tick_ - now) * p_.control_dt : 0.0;
-  if (held_) {  // a lift-off held down (liftLateIfPushed): the CoP between both soles
+  in.time_to_touchdown = swinging_ ? (touchTick() - now) * p_.control_dt : 0.0;
+  if (fsm_.heldDown(support_)) {  // a lift-off held down (liftLateIfPushed): the CoP between both soles
     in.held = &held_poly_;
     in.held_centre = held_centre_;
   }
@@ -420,7 +415,7 @@ void PatternGenerator::reaimSwing(const TranslationInput& in, int64_t now, const
           break;
         }
     }
-    const double D = (touch_tick_ - now) * p_.control_dt;
+    const double D = (touchTick() - now) * p_.control_dt;
     qx_.plan(sx[0], sx[1], sx[2], target_.x(), D);
     qy_.plan(sy[0], sy[1], sy[2], target_.y(), D);
     plan_tick_ = now;
@@ -446,7 +441,7 @@ void PatternGenerator::interpolate(int64_t n) {
   const double hg = p_.com_height / p_.g;
   ref_.cop = {ref_.com[0] - hg * ref_.com_acc[0], ref_.com[1] - hg * ref_.com_acc[1]};  // (7)-(8)
 
-  const bool in_air = swinging_ && n > lift_tick_ && n < touch_tick_;
+  const bool in_air = swinging_ && n > lift_tick_ && n < touchTick();
   ref_.phase = !in_air ? Phase::Double : support_.foot == Foot::Left ? Phase::Left : Phase::Right;
   for (int f = 0; f < 2; ++f) {
     FootReference& fr = ref_.foot[f];

@@ -168,7 +168,7 @@ class PatternGenerator {
  private:
   void runMpc(int64_t i);
   // the parts of runMpc, in their order
-  void liftOff(int64_t i, int64_t now);
+  void liftOff(int64_t now);
   TranslationInput translationInput(int64_t i, int64_t now, bool reference, const Eigen::Vector3d& sx,
                                     const Eigen::Vector3d& sy);
   void recordStats(int64_t i, bool reference);
@@ -181,6 +181,7 @@ class PatternGenerator {
   void liftLateIfPushed(int64_t i, int64_t now);
   double measuredDcmBeyond(Foot f) const;
   Eigen::Vector3d swingZ(int64_t n) const;
+  int64_t touchTick() const { return support_.touch * tps_; }  // the swing's touch-down, a sample instant
   void interpolate(int64_t n);
   FootPose stanceBeside(Foot stance) const;
   void event(double t, std::string what);
@@ -226,14 +227,15 @@ class PatternGenerator {
   int64_t anchored_tick_[2] = {kNever, kNever};  // the tick of the last re-anchoring
   bool swinging_ = false;
   Foot swing_ = Foot::Right;
-  int64_t lift_tick_ = 0, touch_tick_ = 0;
+  int64_t lift_tick_ = 0;      // the swing's lift-off; it lands at touchTick()
   Quintic qx_, qy_;
   int64_t plan_tick_ = 0;       // tick at which the quintics start
   Quintic qz_;                  // the height after an early touch-down's re-plan (landEarlyIfPushed)
   int64_t zplan_tick_ = 0;      // tick at which qz_ starts
   bool z_replanned_ = false;    // this swing's height follows qz_, not swingHeight()
-  bool held_ = false;            // the lift-off due at this step's end is held down (liftLateIfPushed)
-  ConvexPolygon held_poly_;      // its CoP polygon, between both soles, in the stance foot's frame
+  // a lift-off held down (liftLateIfPushed, SupportFsm::heldDown): its CoP polygon, between both
+  // soles, in the stance foot's frame, and its centre
+  ConvexPolygon held_poly_;
   Eigen::Vector2d held_centre_{0, 0};
   Eigen::Vector2d target_{0, 0};
 

@@ -50,6 +50,10 @@ class SupportFsm {
   bool swinging(const SupportState& st, int64_t s, Foot f) const {
     return st.phase == SupportPhase::Single && st.foot != f && s < st.touch;
   }
+  // Whether st's double support was made longer than a step's (a lift-off held down).
+  bool heldDown(const SupportState& st) const {
+    return st.phase == SupportPhase::Single && st.end - st.touch > ds_;
+  }
   int samplesPerStep() const { return step_; }
   int swingSamples() const { return step_ - ds_; }
 

@@ -33,15 +33,15 @@ TranslationQp::TranslationQp(const WalkerParams& p, const JerkIntegration& m, co
   pattern_.reserve(static_cast<size_t>(m.N + 1));
 }
 
-// Rows row0.. of "point inside the support polygon" (eq. 22-26): the point is
-// (u . jerk_x + px0, u . jerk_y + py0), the polygon belongs to the support foot of column
-// `col` (f_i when 0, else footstep col of F-bar) rotated by `yaw`. Each row is the edge's
-// normal times the row `basis` of the two-axis structure, (u, -e_col).
 // Whether sample j of the preview lies in a held lift-off's double support (TranslationInput::held).
 bool TranslationQp::heldSample(const Preview& pv, const TranslationInput& in, int j) {
   return in.held && pv.column[j] == 0 && pv.state[j].phase == SupportPhase::Single && pv.sample + j >= pv.state[j].touch;
 }
 
+// Rows row0.. of "point inside the support polygon" (eq. 22-26): the point is
+// (u . jerk_x + px0, u . jerk_y + py0), the polygon belongs to the support foot of column
+// `col` (f_i when 0, else footstep col of F-bar) rotated by `yaw`. Each row is the edge's
+// normal times the row `basis` of the two-axis structure, (u, -e_col).
 void TranslationQp::supportRows(int row0, int basis, const ConvexPolygon& poly, double yaw,
                                 const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& u,
                                 double px0, double py0, int col, const TranslationInput& in) {
