@@ -111,6 +111,141 @@ TEST(StateEstimator, PushedItCatchesTheUnmeasuredPushWithinATenthOfASecond) {
   }
 }
 
+// Readings made from a prescribed motion of the model (the base's pose and the joints over
+// time), as sim/sensors.h makes them of Bullet's: the IMU link's rotation and the second
+// difference of its position over each tick; the soles' loads as the test says.
+class PrescribedSensors {
+ public:
+  PrescribedSensors(const RobotDescription& r, double g, double dt) : r_(r), g_(g), dt_(dt), d_(r.model) {}
+  const SensorReadings& read(const Eigen::Isometry3d& base, const Eigen::VectorXd& q, double fz_left, double fz_right) {
+    walker::forwardKinematics(r_.model, base, q, d_);
+    const Eigen::Isometry3d T = d_.pose[r_.sensors.imu.link_index];
+    if (!started_) {
+      prev_ = T;
+      started_ = true;
+    }
+    const Eigen::AngleAxisd turn(prev_.linear().transpose() * T.linear());
+    const Eigen::Vector3d v = (T.translation() - prev_.translation()) / dt_;
+    s_.gyro = turn.angle() * turn.axis() / dt_;
+    s_.accel = T.linear().transpose() * ((v - vel_) / dt_ + Eigen::Vector3d(0, 0, g_)) + accel_error;
+    prev_ = T;
+    vel_ = v;
+    s_.q = q;
+    s_.sole_fz[0] = fz_left;
+    s_.sole_fz[1] = fz_right;
+    for (int f = 0; f < 2; ++f)  // the load straight up, in the sole's frame
+      s_.sole_force[f] = d_.pose[r_.feet[f].link_index].linear().transpose() * Eigen::Vector3d(0, 0, s_.sole_fz[f]);
+    return s_;
+  }
+  // where the sole centres are
+  Eigen::Vector3d sole(int f) const { return d_.pose[r_.feet[f].link_index] * r_.feet[f].center; }
+  Eigen::Vector3d accel_error{0, 0, 0};  // added to the accelerometer's reading (its frame)
+
+ private:
+  const RobotDescription& r_;
+  const double g_, dt_;
+  walker::RobotData d_;
+  SensorReadings s_;
+  Eigen::Isometry3d prev_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d vel_{0, 0, 0};
+  bool started_ = false;
+};
+
+// Off the ground the base is where the accelerometer's integration puts it: the IMU sits on the
+// trunk 6 cm above the base's origin, and the filter integrates that point's acceleration, not
+// the base's. Taking the one for the other (as it once did) put the IMU's own swing into the
+// base: 1.6 cm here.
+TEST(StateEstimator, OffTheGroundItIntegratesTheImusOwnPointWhileTheTrunkRocks) {
+  const RobotDescription& robot = humanoid();
+  const walker::WalkerParams p = paramsFor(&robot);
+  const double dt = p.control_dt, A = 0.15, W = 2 * M_PI * 2;  // roll A (1 - cos W t), from rest
+  StateEstimator est(robot, p.g, dt);
+  PrescribedSensors sensors(robot, p.g, dt);
+  const Eigen::Isometry3d start = robot.half_sitting_base;
+  est.reset(start, robot.half_sitting);
+  // the apex of a hop: the sensors' finite differences start from the tick before it
+  Eigen::Isometry3d before = start;
+  before.translation().z() -= 0.5 * p.g * dt * dt;
+  sensors.read(before, robot.half_sitting, 0, 0);
+  sensors.read(start, robot.half_sitting, 0, 0);
+  double worst = 0, worst_sole = 0, tilt = 0;
+  Eigen::Vector3d imu_moved(0, 0, 0);
+  for (int n = 1; n <= 200; ++n) {  // 0.2 s in the air
+    const double t = n * dt;
+    Eigen::Isometry3d base = start;
+    base.translation().z() -= 0.5 * p.g * t * t;  // falling
+    base.linear() = Eigen::AngleAxisd(A * (1 - std::cos(W * t)), Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                    start.linear();
+    const StateEstimate& e = est.update(sensors.read(base, robot.half_sitting, 0, 0));
+    EXPECT_FALSE(e.contact[0] || e.contact[1]) << t;
+    worst = std::max(worst, (e.base.translation() - base.translation()).norm());
+    tilt = std::max(tilt, Eigen::AngleAxisd(e.base.linear().transpose() * base.linear()).angle());
+    for (int f = 0; f < 2; ++f) worst_sole = std::max(worst_sole, (e.sole[f].head<3>() - sensors.sole(f)).norm());
+    imu_moved = base.linear() * (start.linear().transpose() * Eigen::Vector3d(0, 0, 0.06)) - Eigen::Vector3d(0, 0, 0.06);
+  }
+  EXPECT_GT(imu_moved.norm(), 0.015);  // the lever arm's motion the base must not take
+  EXPECT_LT(worst, 2e-4) << "the base, off by " << worst << " m";
+  EXPECT_LT(worst_sole, 2e-4);
+  // the accelerometer reads no gravity in the air: it pulls no tilt
+  EXPECT_LT(tilt, 1e-4);
+  std::printf("in the air 0.2 s, the trunk rolled 0.27 rad: the base within %.5f m, the soles %.5f m, the tilt "
+              "%.6f rad (the IMU swung %.4f m about the base)\n",
+              worst, worst_sole, tilt, imu_moved.norm());
+}
+
+// Standing still, both soles lose their load for a while, and meanwhile the accelerometer reads
+// 2 m/s^2 it should not (an impact's error), so the estimate drifts. A sole loaded again within
+// bounce_time bounced where it stood: its anchor brings the estimate back. After a longer spell
+// (a swing's) it takes a new anchor where the estimate puts it. A strike shorter than
+// settle_time is no contact at all: the estimate is the one that saw no load.
+TEST(StateEstimator, ASoleThatBouncedKeepsItsAnchorOneThatSwungTakesANewOneAndAStrikeIsNoContact) {
+  const RobotDescription& robot = humanoid();
+  const walker::WalkerParams p = paramsFor(&robot);
+  const double dt = p.control_dt, half = 0.5 * robot.model.mass() * p.g;
+  const Eigen::Isometry3d base = robot.half_sitting_base;
+  const StateEstimatorParams cfg;
+  struct Spell {
+    double air;       // both soles unloaded [s]
+    double strike;    // then a load this long [s], then unloaded as long, then loaded for good
+  };
+  for (const Spell sp : {Spell{0.06, 0.0}, Spell{0.3, 0.0}, Spell{0.06, 0.005}}) {
+    StateEstimator est(robot, p.g, dt), unloaded(robot, p.g, dt);
+    PrescribedSensors sensors(robot, p.g, dt), sensors2(robot, p.g, dt);
+    est.reset(base, robot.half_sitting);
+    unloaded.reset(base, robot.half_sitting);
+    sensors.read(base, robot.half_sitting, half, half);
+    sensors2.read(base, robot.half_sitting, half, half);
+    const double off_at = 0.1, strike_at = off_at + sp.air, on_at = strike_at + 2 * sp.strike;
+    double drift = 0, end_error = 0;
+    bool contact_before_settled = false;
+    for (int n = 1; n <= 1000; ++n) {
+      const double t = n * dt;
+      const bool air = t > off_at && t <= on_at, strike = t > strike_at && t <= strike_at + sp.strike;
+      const bool loaded = !air || strike;
+      sensors.accel_error = sensors2.accel_error = (t > off_at && t <= strike_at) ? Eigen::Vector3d(0, 2, 0)
+                                                                                    : Eigen::Vector3d::Zero();
+      const StateEstimate& e = est.update(sensors.read(base, robot.half_sitting, loaded ? half : 0, loaded ? half : 0));
+      const StateEstimate& u = unloaded.update(sensors2.read(base, robot.half_sitting, air ? 0 : half, air ? 0 : half));
+      if (strike) {
+        EXPECT_FALSE(e.contact[0]) << t;
+        EXPECT_EQ(e.base.translation(), u.base.translation()) << t;  // the strike moved nothing
+      }
+      if (t > on_at && t < on_at + cfg.settle_time - 0.5 * dt) contact_before_settled |= e.contact[0] || e.contact[1];
+      if (std::abs(t - (on_at + cfg.settle_time)) < 0.5 * dt) EXPECT_TRUE(e.contact[0] && e.contact[1]) << t;
+      if (std::abs(t - on_at) < 0.5 * dt) drift = (e.base.translation() - base.translation()).norm();
+      end_error = (e.base.translation() - base.translation()).norm();
+    }
+    EXPECT_FALSE(contact_before_settled);
+    EXPECT_GT(drift, 0.003);  // the estimate drifted while nothing was loaded
+    if (sp.air < cfg.bounce_time)
+      EXPECT_LT(end_error, 3e-4) << "bounced " << sp.air << " s: back on its anchors";
+    else
+      EXPECT_GT(end_error, 0.5 * drift) << "swung " << sp.air << " s: a new anchor";
+    std::printf("unloaded %.2f s (a strike of %.3f s): drifted %.4f m, then %.5f m off\n", sp.air, sp.strike, drift,
+                end_error);
+  }
+}
+
 TEST(SimulatedSensors, StandingTheImuReadsGravityAndItsBiasAtItsRateAndTheNoiseIsSeeded) {
   RobotDescription robot = humanoid();
   robot.sensors.imu.rate = 250;  // every 4th control tick

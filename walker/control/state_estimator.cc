@@ -45,16 +45,19 @@ void StateEstimator::reset(const Eigen::Isometry3d& base, const Eigen::VectorXd&
   R_imu_ = base.linear() * d_.pose[r_.sensors.imu.link_index].linear();
   gyro_.setZero();
   accel_ = R_imu_.transpose() * Eigen::Vector3d(0, 0, g_);  // at rest
-  p_ = base.translation();
   v_.setZero();
   v_prev_.setZero();
   acc_.setZero();
   for (auto& P : P_) P = Eigen::Vector2d(1e-8, 1e-8).asDiagonal();  // known to within 0.1 mm
   kinematics(q);
+  imu_rel_prev_ = imu_rel_;
+  p_ = base.translation() + imu_rel_;
   for (int f = 0; f < 2; ++f) sole_rel_prev_[f] = sole_rel_[f];
   for (int f = 0; f < 2; ++f) {
     anchor_[f] = p_ + sole_rel_[f];
     e_.contact[f] = true;
+    unloaded_[f] = 0.0;
+    loaded_[f] = cfg_.settle_time;
   }
   e_.base.linear() = base.linear();
   c_ = p_ + com_rel_;
@@ -67,8 +70,8 @@ void StateEstimator::reset(const Eigen::Isometry3d& base, const Eigen::VectorXd&
 
 // The estimate of the filter's state and the kinematics: the base, the CoM, the soles.
 void StateEstimator::publish() {
-  e_.base.translation() = p_;
-  e_.base_vel = v_;
+  e_.base.translation() = p_ - imu_rel_;
+  e_.base_vel = v_ - (imu_rel_ - imu_rel_prev_) / dt_;
   e_.com = c_;
   e_.com_vel = cv_;
   for (int f = 0; f < 2; ++f) {
@@ -88,7 +91,8 @@ void StateEstimator::integrateGyro(const SensorReadings& s) {
   // the specific force the estimated motion makes, and the one measured, in the world frame
   const Eigen::Vector3d expected = acc_ + Eigen::Vector3d(0, 0, g_);
   const double a = accel_.norm();
-  if (s.imu_fresh && std::abs(a - expected.norm()) < cfg_.tilt_accel_band * g_) {
+  // (not in the air, where it reads no gravity at all: both are about 0 there)
+  if (s.imu_fresh && a > 0.5 * g_ && std::abs(a - expected.norm()) < cfg_.tilt_accel_band * g_) {
     const Eigen::Vector3d measured = R_imu_ * accel_ / a;
     // the rotation taking measured onto expected, its horizontal part only: yaw untouched
     Eigen::Vector3d axis = measured.cross(expected.normalized());
@@ -106,27 +110,37 @@ void StateEstimator::kinematics(const Eigen::VectorXd& q) {
   walker::forwardKinematics(r_.model, Eigen::Isometry3d::Identity(), q, d_);
   const Eigen::Matrix3d R_base = R_imu_ * d_.pose[r_.sensors.imu.link_index].linear().transpose();
   e_.base.linear() = R_base;
+  imu_rel_ = R_base * d_.pose[r_.sensors.imu.link_index].translation();
   for (int f = 0; f < 2; ++f) {
     const Eigen::Isometry3d& T = d_.pose[r_.feet[f].link_index];
-    sole_rel_[f] = R_base * (T * r_.feet[f].center);
+    sole_rel_[f] = R_base * (T * r_.feet[f].center) - imu_rel_;
     sole_R_[f] = R_base * T.linear();
   }
-  com_rel_ = R_base * walker::centerOfMass(r_.model, d_);
+  com_rel_ = R_base * walker::centerOfMass(r_.model, d_) - imu_rel_;
 }
 
+// The accelerometer's acceleration is its own point's: the filter's state is that point, so no
+// lever arm to the base (the trunk's rocking on the hips put 5 mm into the CoM walking, and 10 cm
+// into a hopping robot's height within 0.1 s of flight).
 void StateEstimator::predict(const Eigen::Vector3d& acc) {
   for (int k = 0; k < 3; ++k) predictKalman(P_[k], p_[k], v_[k], acc[k], dt_, cfg_.accel_noise);
 }
 
-// Leg odometry: a loaded sole stays at its anchor (set when it became loaded), so the base is
-// the anchor less the sole's offset; one Kalman update per loaded sole.
+// Leg odometry: a loaded sole stays at its anchor (set when it became loaded), so the IMU is
+// at the anchor less the sole's offset from it; one Kalman update per loaded sole. A sole counts
+// once it has carried load for settle_time (a strike's first milliseconds bounce and slide), and
+// one loaded again within bounce_time of its last contact keeps its anchor: it bounced where it
+// stood, while the estimate, with no odometry meanwhile, drifted (a hopping robot's did 2 cm).
 void StateEstimator::correct(const SensorReadings& s) {
   const double loaded = cfg_.contact_fraction * r_.model.mass() * g_;
   const double R = cfg_.odometry_noise * cfg_.odometry_noise,
                Rv = cfg_.odometry_velocity_noise * cfg_.odometry_velocity_noise;
   for (int f = 0; f < 2; ++f) {
-    const bool contact = s.sole_fz[f] > loaded;
-    if (contact && !e_.contact[f]) anchor_[f] = p_ + sole_rel_[f];
+    const bool loaded_now = s.sole_fz[f] > loaded;
+    loaded_[f] = loaded_now ? loaded_[f] + dt_ : 0.0;
+    const bool contact = loaded_now && loaded_[f] > cfg_.settle_time - 0.5 * dt_;
+    if (contact && !e_.contact[f] && unloaded_[f] > cfg_.bounce_time) anchor_[f] = p_ + sole_rel_[f];
+    unloaded_[f] = contact ? 0.0 : unloaded_[f] + dt_;
     e_.contact[f] = contact;
     if (!contact) continue;
     const Eigen::Vector3d z = anchor_[f] - sole_rel_[f], zv = (sole_rel_prev_[f] - sole_rel_[f]) / dt_;
@@ -158,6 +172,7 @@ void StateEstimator::filterCom(const SensorReadings& s) {
 const StateEstimate& StateEstimator::update(const SensorReadings& s) {
   integrateGyro(s);
   for (int f = 0; f < 2; ++f) sole_rel_prev_[f] = sole_rel_[f];
+  imu_rel_prev_ = imu_rel_;
   kinematics(s.q);
   predict(R_imu_ * accel_ - Eigen::Vector3d(0, 0, g_));
   correct(s);

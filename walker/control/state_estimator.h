@@ -7,12 +7,15 @@
 //     says gravity is -- once the estimated acceleration of the walk is taken out of it: the
 //     sway's +-1 m/s^2 alone tilted the estimate by 3 degrees and the CoM by 2 cm. Yaw is the
 //     gyroscope's alone (nothing observes it).
-//   - Base position and velocity: a Kalman filter per world axis, [p, v], predicted by the
-//     accelerometer's acceleration in the world frame and corrected by leg odometry: each sole
-//     that carries load stays where it was when it touched down (its anchor), so the base is
-//     at the anchor less the sole's position from the base by the encoders' kinematics, and
-//     moves at the rate that position changes (measured too: a position alone left the
-//     velocity 45 ms late, and the stabiliser fed by it made the robot shake itself over).
+//   - Base position and velocity: a Kalman filter per world axis, [p, v] of the IMU (where the
+//     accelerometer measures: no lever arm), predicted by the accelerometer's acceleration in
+//     the world frame and corrected by leg odometry: each sole that carries load stays where it
+//     was when it touched down (its anchor), so the IMU is at the anchor less the sole's position
+//     from it by the encoders' kinematics, and moves at the rate that position changes (measured
+//     too: a position alone left the velocity 45 ms late, and the stabiliser fed by it made the
+//     robot shake itself over). A sole counts as loaded once it has carried load for a few
+//     milliseconds (a strike bounces and slides), and a sole that bounced keeps its anchor. The
+//     base is the IMU less its offset by the kinematics.
 //   - CoM: a Kalman filter of its own per world axis, [c, c'], predicted by Newton's law on the
 //     soles' force sensors (the ground's force is all that accelerates the CoM, but gravity and
 //     a push) and corrected by the kinematic CoM: the model's on the estimated base pose and the
@@ -63,10 +66,14 @@ struct StateEstimatorParams {
   double com_velocity_noise = 0.1;  // the kinematic velocity's, a loose measurement: it has the
                                     // push at once through the IMU, and the contact's chatter [m/s]
   double accel_filter = 0.02;       // time constant of the estimated acceleration the pull expects [s]
-  double accel_noise = 1.0;         // the Kalman filter's process noise [m/s^2]: the IMU's lever arm and impacts
+  double accel_noise = 1.0;         // the Kalman filter's process noise [m/s^2]: impacts and the IMU's own errors
   double odometry_noise = 0.002;    // the leg odometry's position noise [m]
   double odometry_velocity_noise = 0.001;  // and its velocity's [m/s]
   double contact_fraction = 0.1;    // a sole carries load above this fraction of the robot's weight
+  double settle_time = 0.01;        // a sole counts as loaded once it has carried load this long:
+                                    // a strike's first milliseconds bounce and slide [s]
+  double bounce_time = 0.1;         // a sole loaded again within this time of its last contact
+                                    // bounced where it stood: it keeps its anchor [s]
 };
 
 class StateEstimator {
@@ -94,13 +101,16 @@ class StateEstimator {
   walker::RobotData d_;                         // the kinematics with the base at the origin, world-aligned
   Eigen::Matrix3d R_imu_ = Eigen::Matrix3d::Identity();  // the IMU link's orientation, world frame
   Eigen::Vector3d gyro_{0, 0, 0}, accel_{0, 0, 0};       // the last IMU sample
-  Eigen::Vector3d p_{0, 0, 0}, v_{0, 0, 0};     // base position and velocity (the filter's state)
+  Eigen::Vector3d p_{0, 0, 0}, v_{0, 0, 0};     // the IMU's position and velocity (the filter's state)
+  Eigen::Vector3d imu_rel_{0, 0, 0}, imu_rel_prev_{0, 0, 0};  // the IMU from the base, world frame
   Eigen::Vector3d v_prev_{0, 0, 0}, acc_{0, 0, 0};  // the base's acceleration, low-passed
   Eigen::Matrix2d P_[3];                        // its covariance, per axis
   Eigen::Vector3d anchor_[2];                   // where each loaded sole stands
-  Eigen::Vector3d sole_rel_[2], sole_rel_prev_[2];  // each sole centre from the base, world frame
+  double unloaded_[2] = {0, 0};                 // how long since each sole last counted as a contact [s]
+  double loaded_[2] = {0, 0};                   // how long it has carried load [s]
+  Eigen::Vector3d sole_rel_[2], sole_rel_prev_[2];  // each sole centre from the IMU, world frame
   Eigen::Matrix3d sole_R_[2];
-  Eigen::Vector3d com_rel_{0, 0, 0};
+  Eigen::Vector3d com_rel_{0, 0, 0};            // the CoM from the IMU, world frame
   Eigen::Vector3d c_{0, 0, 0}, cv_{0, 0, 0};    // the CoM filter's state: position and velocity
   Eigen::Matrix2d Pc_[3];                       // its covariance, per axis
   Eigen::Vector3d com_rel_prev_{0, 0, 0};        // the last tick's, for the kinematic velocity
