@@ -72,6 +72,8 @@ struct Acceptance {
   double cop_inside_alone = 1.0;
   int alone_ticks = 0;
   double cop_outside = 0;                           // farthest the CoP went out of the stance sole [m]
+  double cop_outside_alone = 0;  // the same where that sole alone carries a load [m] (where the
+                                 // swing sole still touches, the CoP lies between both soles)
   double cop_outside_support = 0;  // farthest it went out of the soles in contact, every tick [m]
   double worst_ik_residual = 0;
   double worst_com = 0;                             // measured CoM off the planned one [m]
@@ -169,6 +171,8 @@ class AcceptanceMeter {
                                                          std::max(std::abs(p.y()) - half_w_, 0.0)));
     ++a_.single_ticks;
     if (t.fz[t.phase == walker::Phase::Left ? 1 : 0] < 1.0) {
+      a_.cop_outside_alone = std::max(a_.cop_outside_alone, std::hypot(std::max(std::abs(p.x()) - half_l_, 0.0),
+                                                                       std::max(std::abs(p.y()) - half_w_, 0.0)));
       inside_alone_ += std::abs(p.x()) <= half_l_ + kContactScatter && std::abs(p.y()) <= half_w_ + kContactScatter;
       ++a_.alone_ticks;
     }

@@ -52,7 +52,7 @@ void decimateTo10Hz(const fs::path& from, const fs::path& to) {
 // foot within 2 cm and 3 degrees of its planned landing (within 3.4 mm in the plan's own frame
 // where nothing pushes); the measured CoP inside the stance
 // sole on at least 95% of the single-support ticks, on 99.9% of those where it alone is loaded,
-// and never more than 1 cm outside it; the Fig. 3 run at its reference speed and ending standing still in double support, the feet side
+// and never more than 1 cm outside it there (nor outside the loaded soles ever); the Fig. 3 run at its reference speed and ending standing still in double support, the feet side
 // by side. (One run for both: the trace at 1 kHz, its 10 Hz rows against the golden.)
 void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   const auto j = nlohmann::json::parse(slurp(out / "run.json"));
@@ -81,7 +81,11 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
   // where the stance sole alone carries a load, within Bullet's contact scatter (acceptance.h)
   EXPECT_GE(a.cop_inside_alone, 0.999) << name << " (" << a.alone_ticks << " single-support ticks on one sole)";
   testing::Test::RecordProperty("cop_inside_alone_" + name, std::to_string(a.cop_inside_alone));
-  EXPECT_LE(a.cop_outside, 0.01) << name;
+  // never more than 1 cm out of the stance sole where it alone is loaded, nor out of the soles
+  // that carry a load: a swing sole hovering 0.2 mm above the ground as it lifts may touch it
+  // for a tick (63 N on Fig. 3 at 7.601 s), and the CoP then lies between both soles
+  EXPECT_LE(a.cop_outside_alone, 0.01) << name;
+  EXPECT_LE(a.cop_outside_support, 0.01) << name;
   // standing the 30 s: the measured CoP within 5 mm of the CoM's projection after the first second
   if (name == "stand") {
     EXPECT_LT(a.worst_standing_cop, 0.005) << name;
