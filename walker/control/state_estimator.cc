@@ -120,17 +120,18 @@ void StateEstimator::kinematics(const Eigen::VectorXd& q) {
 }
 
 // The accelerometer's acceleration is its own point's: the filter's state is that point, so no
-// lever arm to the base (the trunk's rocking on the hips put 5 mm into the CoM walking, and 10 cm
-// into a hopping robot's height within 0.1 s of flight).
+// lever arm to the base. Walking, the odometry hides the difference; in the air it does not
+// (the trunk rolling 0.27 rad in 0.2 s swings the IMU 1.6 cm about the base).
 void StateEstimator::predict(const Eigen::Vector3d& acc) {
   for (int k = 0; k < 3; ++k) predictKalman(P_[k], p_[k], v_[k], acc[k], dt_, cfg_.accel_noise);
 }
 
 // Leg odometry: a loaded sole stays at its anchor (set when it became loaded), so the IMU is
 // at the anchor less the sole's offset from it; one Kalman update per loaded sole. A sole counts
-// once it has carried load for settle_time (a strike's first milliseconds bounce and slide), and
-// one loaded again within bounce_time of its last contact keeps its anchor: it bounced where it
-// stood, while the estimate, with no odometry meanwhile, drifted (a hopping robot's did 2 cm).
+// once it has carried load for settle_time: a strike's first milliseconds bounce and slide, and
+// anchored there the walking CoM was 2.7 mm off at worst, not 1.3. One loaded again within
+// bounce_time of its last contact keeps its anchor: it bounced where it stood, while the
+// estimate, with no odometry meanwhile, drifted.
 void StateEstimator::correct(const SensorReadings& s) {
   const double loaded = cfg_.contact_fraction * r_.model.mass() * g_;
   const double R = cfg_.odometry_noise * cfg_.odometry_noise,
