@@ -129,7 +129,7 @@ void StateEstimator::predict(const Eigen::Vector3d& acc) {
 // Leg odometry: a loaded sole stays at its anchor (set when it became loaded), so the IMU is
 // at the anchor less the sole's offset from it; one Kalman update per loaded sole. A sole counts
 // once it has carried load for settle_time: a strike's first milliseconds bounce and slide, and
-// anchored there the walking CoM was 2.7 mm off at worst, not 1.3. One loaded again within
+// anchored there the walking CoM was 2.7 mm off at worst, not 1.2. One loaded again within
 // bounce_time of its last contact keeps its anchor: it bounced where it stood, while the
 // estimate, with no odometry meanwhile, drifted.
 void StateEstimator::correct(const SensorReadings& s) {
