@@ -53,7 +53,7 @@ struct StateEstimate {
   Eigen::Vector3d base_vel{0, 0, 0};                       // of its origin, world frame
   Eigen::Vector3d com{0, 0, 0}, com_vel{0, 0, 0};
   Eigen::Vector4d sole[2];          // left, right: sole centre x, y, z and yaw
-  bool contact[2] = {true, true};   // the sole carries load (leg odometry uses it)
+  bool contact[2] = {true, true};   // the sole has carried load for settle_time (leg odometry uses it)
 };
 
 struct StateEstimatorParams {
