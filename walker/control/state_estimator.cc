@@ -154,7 +154,7 @@ void StateEstimator::correct(const SensorReadings& s) {
 
 // The CoM: accelerated by the soles' measured forces (turned to the world by the soles'
 // estimated orientations) and gravity, measured where the kinematics put it, and loosely at the
-// kinematic velocity: the base's (which the IMU has) plus the rate of the CoM's offset from it.
+// kinematic velocity: the IMU's (which the accelerometer has) plus the rate of the CoM's offset from it.
 void StateEstimator::filterCom(const SensorReadings& s) {
   Eigen::Vector3d force(0, 0, 0);
   for (int f = 0; f < 2; ++f) force += sole_R_[f] * s.sole_force[f];
