@@ -11,10 +11,11 @@ SimulatedSensors::SimulatedSensors(const RobotDescription& robot, double gravity
       dt_(dt),
       every_(std::max(1, static_cast<int>(std::lround(1.0 / (robot.sensors.imu.rate * dt))))),
       rng_(robot.sensors.seed) {
-  prev_ = h.linkPose(r_.sensors.imu.link_index);
+  const Eigen::Isometry3d first = h.linkPose(r_.sensors.imu.link_index);
+  imu_motion_ = LinkMotion(first);
   out_.q = h.q();
   out_.gyro.setZero();
-  out_.accel = prev_.linear().transpose() * Eigen::Vector3d(0, 0, g_);
+  out_.accel = first.linear().transpose() * Eigen::Vector3d(0, 0, g_);
   for (int f = 0; f < 2; ++f) readSole(h, f);
 }
 
@@ -31,19 +32,12 @@ void SimulatedSensors::readSole(const physics::Humanoid& h, int f) {
 const SensorReadings& SimulatedSensors::read(const physics::Humanoid& h) {
   const walker::ImuParams& imu = r_.sensors.imu;
   const Eigen::Isometry3d T = h.linkPose(imu.link_index);
-  // the link's motion over the step: its rotation as a rotation vector, its velocity and the
-  // change of velocity
-  const Eigen::AngleAxisd turn(prev_.linear().transpose() * T.linear());
-  const Eigen::Vector3d w = turn.angle() * turn.axis() / dt_;  // in the link's frame
-  const Eigen::Vector3d v = (T.translation() - prev_.translation()) / dt_;
-  const Eigen::Vector3d a = (v - vel_) / dt_;
-  prev_ = T;
-  vel_ = v;
+  imu_motion_.step(T, dt_);  // every step, sampled or not
   out_.imu_fresh = ++tick_ % every_ == 0;
   if (out_.imu_fresh) {
     const Eigen::Matrix3d Rt = T.linear().transpose();
-    out_.gyro = w + imu.gyro_bias;
-    out_.accel = Rt * (a + Eigen::Vector3d(0, 0, g_)) + imu.accel_bias;
+    out_.gyro = imu_motion_.w + imu.gyro_bias;
+    out_.accel = Rt * (imu_motion_.a + Eigen::Vector3d(0, 0, g_)) + imu.accel_bias;
     for (int k = 0; k < 3; ++k) {
       if (imu.gyro_noise > 0) out_.gyro[k] += imu.gyro_noise * unit_(rng_);
       if (imu.accel_noise > 0) out_.accel[k] += imu.accel_noise * unit_(rng_);

@@ -8,11 +8,34 @@
 // reads (walker/control/state_estimator.h).
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "physics/humanoid.h"
 #include "walker/control/state_estimator.h"
 #include "walker/robot/robot_description.h"
 
 namespace walksim {
+
+// A link's motion over one step from its poses at consecutive steps, as an IMU on it senses it:
+// its rotation over the step as an angular velocity (the link's frame), and the change of its
+// velocity over the step (world frame). Its first pose is the link at rest.
+class LinkMotion {
+ public:
+  explicit LinkMotion(const Eigen::Isometry3d& first = Eigen::Isometry3d::Identity()) : prev_(first) {}
+  void step(const Eigen::Isometry3d& T, double dt) {
+    const Eigen::AngleAxisd turn(prev_.linear().transpose() * T.linear());
+    w = turn.angle() * turn.axis() / dt;
+    const Eigen::Vector3d v = (T.translation() - prev_.translation()) / dt;
+    a = (v - vel_) / dt;
+    prev_ = T;
+    vel_ = v;
+  }
+  Eigen::Vector3d w{0, 0, 0}, a{0, 0, 0};  // of the last step
+
+ private:
+  Eigen::Isometry3d prev_;          // the link, one step ago
+  Eigen::Vector3d vel_{0, 0, 0};    // its velocity over the last step
+};
 
 class SimulatedSensors {
  public:
@@ -29,8 +52,7 @@ class SimulatedSensors {
   const double g_, dt_;
   const int every_;  // control ticks per IMU sample
   int64_t tick_ = 0;
-  Eigen::Isometry3d prev_ = Eigen::Isometry3d::Identity();  // the IMU link, one step ago
-  Eigen::Vector3d vel_{0, 0, 0};  // its velocity over the last step
+  LinkMotion imu_motion_;  // of the IMU's link
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_{0.0, 1.0};
   SensorReadings out_;

@@ -167,12 +167,11 @@ class AcceptanceMeter {
     const Eigen::Vector2d p = Eigen::Rotation2Dd(-s[3]) * (t.cop - s.head<2>());
     // inside the sole; a CoP on its edge (the robot on one edge of its sole) up to 0.1 mm of rounding
     inside_ += std::abs(p.x()) <= half_l_ + 1e-4 && std::abs(p.y()) <= half_w_ + 1e-4;
-    a_.cop_outside = std::max(a_.cop_outside, std::hypot(std::max(std::abs(p.x()) - half_l_, 0.0),
-                                                         std::max(std::abs(p.y()) - half_w_, 0.0)));
+    const double outside = std::hypot(std::max(std::abs(p.x()) - half_l_, 0.0), std::max(std::abs(p.y()) - half_w_, 0.0));
+    a_.cop_outside = std::max(a_.cop_outside, outside);
     ++a_.single_ticks;
     if (t.fz[t.phase == walker::Phase::Left ? 1 : 0] < 1.0) {
-      a_.cop_outside_alone = std::max(a_.cop_outside_alone, std::hypot(std::max(std::abs(p.x()) - half_l_, 0.0),
-                                                                       std::max(std::abs(p.y()) - half_w_, 0.0)));
+      a_.cop_outside_alone = std::max(a_.cop_outside_alone, outside);
       inside_alone_ += std::abs(p.x()) <= half_l_ + kContactScatter && std::abs(p.y()) <= half_w_ + kContactScatter;
       ++a_.alone_ticks;
     }

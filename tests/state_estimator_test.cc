@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/sensors.h"
 #include "sim/simulation.h"
 #include "tests/sim_helpers.h"
 
@@ -112,8 +113,8 @@ TEST(StateEstimator, PushedItCatchesTheUnmeasuredPushWithinATenthOfASecond) {
 }
 
 // Readings made from a prescribed motion of the model (the base's pose and the joints over
-// time), as sim/sensors.h makes them of Bullet's: the IMU link's rotation and the second
-// difference of its position over each tick; the soles' loads as the test says.
+// time) by sim/sensors.h's LinkMotion, as the simulated IMU makes them of Bullet's poses; the
+// soles' loads as the test says.
 class PrescribedSensors {
  public:
   PrescribedSensors(const RobotDescription& r, double g, double dt) : r_(r), g_(g), dt_(dt), d_(r.model) {}
@@ -121,15 +122,12 @@ class PrescribedSensors {
     walker::forwardKinematics(r_.model, base, q, d_);
     const Eigen::Isometry3d T = d_.pose[r_.sensors.imu.link_index];
     if (!started_) {
-      prev_ = T;
+      imu_ = LinkMotion(T);
       started_ = true;
     }
-    const Eigen::AngleAxisd turn(prev_.linear().transpose() * T.linear());
-    const Eigen::Vector3d v = (T.translation() - prev_.translation()) / dt_;
-    s_.gyro = turn.angle() * turn.axis() / dt_;
-    s_.accel = T.linear().transpose() * ((v - vel_) / dt_ + Eigen::Vector3d(0, 0, g_)) + accel_error;
-    prev_ = T;
-    vel_ = v;
+    imu_.step(T, dt_);
+    s_.gyro = imu_.w;
+    s_.accel = T.linear().transpose() * (imu_.a + Eigen::Vector3d(0, 0, g_)) + accel_error;
     s_.q = q;
     s_.sole_fz[0] = fz_left;
     s_.sole_fz[1] = fz_right;
@@ -146,8 +144,7 @@ class PrescribedSensors {
   const double g_, dt_;
   walker::RobotData d_;
   SensorReadings s_;
-  Eigen::Isometry3d prev_ = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d vel_{0, 0, 0};
+  LinkMotion imu_;
   bool started_ = false;
 };
 
