@@ -87,6 +87,30 @@ struct QpTimings {
   std::vector<std::vector<double>> by_qp[3];     // per QP index: its timings over the runs (qp, mpc, llt)
   Eigen::LLT<Eigen::MatrixXd> llt;
   Eigen::VectorXd x;
+  // the same QP solved again at once by a second solver from the walker's guess, its caches
+  // (and the code) warm from a first solve of it: what the QP itself costs, without the cold
+  // caches the physics between two samples leaves (closed loop only: open loop the extra solves
+  // would warm the walker's next one)
+  telemetry::TimingStats hot;
+  std::vector<std::vector<double>> hot_by_qp;
+  walker::QpSolver hot_solver;
+  walker::QpResult hot_result;
+
+  // false: the second solver found another solution (then it did not time the walker's QP)
+  bool addHot(size_t i, const walker::PatternGenerator& pg) {
+    const walker::QpProblem& q = pg.translation().problem();
+    const std::vector<int>& guess = pg.translation().guess();
+    hot_solver.solve(q, guess, hot_result);
+    const auto c0 = std::chrono::steady_clock::now();
+    hot_solver.solve(q, guess, hot_result);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count();
+    hot.add(us);
+    if (hot_by_qp.size() <= i) hot_by_qp.emplace_back();
+    hot_by_qp[i].push_back(us);
+    const walker::QpResult& walker_result = pg.translation().result();
+    return hot_result.status != walker::QpStatus::Optimal || walker_result.status != walker::QpStatus::Optimal ||
+           (hot_result.x - walker_result.x).cwiseAbs().maxCoeff() <= 1e-8 * (1.0 + walker_result.x.cwiseAbs().maxCoeff());
+  }
 
   // sample i of a run, its whole MPC tick having taken mpc_us
   void add(size_t i, const walker::PatternGenerator& pg, double mpc_us) {
@@ -119,6 +143,16 @@ struct QpTimings {
       const nlohmann::json j = medians.json();
       st.counters[std::string(names[k]) + "_median_us"] = j["median"].get<double>();
       st.counters[std::string(names[k]) + "_p99_us"] = j["p99"].get<double>();
+    }
+    if (!hot_by_qp.empty()) {
+      telemetry::TimingStats medians;
+      for (std::vector<double>& v : hot_by_qp) {
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+        medians.add(v[v.size() / 2]);
+      }
+      const nlohmann::json j = medians.json();
+      st.counters["qp_hot_median_us"] = j["median"].get<double>();
+      st.counters["qp_hot_p99_us"] = j["p99"].get<double>();
     }
     for (auto [name, stats] : {std::pair{"qp_pooled", &qp}, {"mpc_pooled", &mpc}, {"llt_pooled", &llt_us}, {"iters", &iters}}) {
       const nlohmann::json j = stats->json();
@@ -166,7 +200,7 @@ BENCHMARK_CAPTURE(SessionQps, fig6, "paper-fig6-turn-in-place")->Iterations(30)-
 // the MPC starting each sample from the estimated CoM (--state estimated --com-feedback) beyond
 // a 1 cm band (com_feedback_band; at its default 10 cm no unpushed session ever moves the plan),
 // so that the QPs are those of a plan that the robot's state moves. The physics runs untimed
-// between the samples; the counters are SessionQps's.
+// between the samples; the counters are SessionQps's, and qp_hot_*: each QP solved again hot.
 void ClosedLoopSessionQps(benchmark::State& st, const char* session) {
   const walksim::Session s = shipped(session);
   static const walksim::RobotDescription robot = walksim::loadRobot(walksim::defaultRobotPath());
@@ -185,7 +219,9 @@ void ClosedLoopSessionQps(benchmark::State& st, const char* session) {
     size_t i = 0;
     for (int64_t n = 0; n <= ticks && !sim.fallen(); ++n) {
       const walksim::Tick& t = sim.step(player.commandAt(sim.nextTime()));
-      if (t.sample) timings.add(i++, sim.walker(), t.times.walker);
+      if (!t.sample) continue;
+      timings.add(i, sim.walker(), t.times.walker);
+      if (!timings.addHot(i++, sim.walker())) st.SkipWithError("the hot re-solve found another solution");
     }
     if (sim.fallen()) st.SkipWithError("the robot fell");
   }
