@@ -39,6 +39,35 @@ TEST(DcmStabilizer, OneTickOfContactChatterInTheVelocityIsFiltered) {
   EXPECT_NEAR(d.x(), -0.6 * (0.001 / 0.011) * 1.0 / std::sqrt(9.81 / 0.81), 1e-12);
 }
 
+// The vertical strategy: the CoM target rises by lift_gain per metre of DCM error beyond
+// lift_deadband, up to max_lift, through a first-order low-pass of lift_time; within the band, or
+// with max_lift at its default 0, it never rises, and it comes back down with the error.
+TEST(DcmStabilizer, TheCoMRisesOnlyBeyondItsBandByItsGainUpToItsCapAndComesBackDown) {
+  DcmStabilizerParams p;
+  EXPECT_EQ(p.max_lift, 0.0);  // off unless the robot description sets it
+  DcmStabilizer off(p, 0.81, 9.81);
+  p.max_lift = 0.04;
+  DcmStabilizer inside(p, 0.81, 9.81), beyond(p, 0.81, 9.81), far(p, 0.81, 9.81);
+  const double dt = 0.001, a = dt / (p.lift_time + dt);
+  const Eigen::Vector2d c(0.1, 0.02), z(0, 0);
+  // the first tick: the low-pass's first step toward gain x (error - band)
+  beyond.offset(c + Eigen::Vector2d(0.1, 0), z, c, z, dt);
+  EXPECT_NEAR(beyond.lift(), a * 0.2 * (0.1 - 0.03), 1e-15);
+  for (int k = 1; k < 1000; ++k) {  // 20 time constants
+    off.offset(c + Eigen::Vector2d(1.0, 0), z, c, z, dt);
+    inside.offset(c + Eigen::Vector2d(0.0, 0.029), z, c, z, dt);
+    beyond.offset(c + Eigen::Vector2d(0.1, 0), z, c, z, dt);
+    far.offset(c + Eigen::Vector2d(1.0, 1.0), z, c, z, dt);
+  }
+  EXPECT_EQ(off.lift(), 0.0);
+  EXPECT_EQ(inside.lift(), 0.0);
+  EXPECT_NEAR(beyond.lift(), 0.2 * (0.1 - 0.03), 1e-9);
+  EXPECT_NEAR(far.lift(), p.max_lift, 1e-9);
+  for (int k = 0; k < 1000; ++k) far.offset(c, z, c, z, dt);  // back on the plan
+  EXPECT_LT(far.lift(), 1e-9);
+  EXPECT_GE(far.lift(), 0.0);
+}
+
 struct Walk {
   std::vector<WalkingReference> refs;
   std::vector<Footstep> steps;

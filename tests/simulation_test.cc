@@ -646,6 +646,42 @@ TEST(Simulation, WithTheMeasuredCoMAPushTowardTheStanceSideIsCaughtByALaterLiftO
   }
 }
 
+// The vertical strategy (walker/control/dcm_stabilizer.h; our humanoid's stabilizer: {max_lift:
+// 0.04}): 25 N s forward at the start of footstep 7's single support, on the truth with
+// --com-feedback. The stabiliser raises the CoM target against the DCM error, by up to 4 cm, and
+// the robot walks on to 10 s with no QP failure; without the rise it falls. Before the push the
+// target keeps the plan's height.
+TEST(Simulation, WithTheMeasuredCoMAForwardPushIsCaughtByRaisingTheCoM) {
+  SimulationOptions o;
+  o.state = StateSource::Truth;
+  o.control.com_feedback = true;
+  for (const bool lift : {true, false}) {
+    SCOPED_TRACE(lift ? "max_lift 0.04" : "max_lift 0");
+    RobotDescription r = humanoid();
+    ASSERT_EQ(r.stabilizer.max_lift, 0.04);
+    if (!lift) r.stabilizer.max_lift = 0.0;
+    const walker::WalkerParams p = paramsFor(&r);
+    Simulation sim(&r, p, o);
+    double before = 0, most = 0;
+    for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
+      if (n == 4400) sim.push(r.trunk_index, Eigen::Vector3d(250.0, 0.0, 0.0), 0.1);
+      sim.step({0.2, 0.0, 0.0});
+      const double rise = sim.controller()->comLift();
+      if (n < 4400) before = std::max(before, std::abs(rise));
+      else most = std::max(most, rise);
+    }
+    EXPECT_EQ(sim.fallen(), !lift) << "fell at " << sim.fallTime() << " s";
+    EXPECT_EQ(before, 0.0);
+    if (lift) {
+      EXPECT_EQ(sim.walker().qpFailures(), 0);
+      EXPECT_GT(most, 0.01);
+      EXPECT_LE(most, 0.04);
+    } else {
+      EXPECT_EQ(most, 0.0);
+    }
+  }
+}
+
 // Every combination of saturated commands -- vx, vy and wz each at -max, 0 or +max, far beyond
 // the walker's limits (ReferenceLimits::saturate) -- held for 8 s, for every shipped robot in
 // physics: no fall, and the IK reaching its targets (full backward turning at full rate once

@@ -228,7 +228,9 @@ TEST(StateEstimator, ASoleThatBouncedKeepsItsAnchorOneThatSwungTakesANewOneAndAS
         EXPECT_EQ(e.base.translation(), u.base.translation()) << t;  // the strike moved nothing
       }
       if (t > on_at && t < on_at + cfg.settle_time - 0.5 * dt) contact_before_settled |= e.contact[0] || e.contact[1];
-      if (std::abs(t - (on_at + cfg.settle_time)) < 0.5 * dt) EXPECT_TRUE(e.contact[0] && e.contact[1]) << t;
+      if (std::abs(t - (on_at + cfg.settle_time)) < 0.5 * dt) {
+        EXPECT_TRUE(e.contact[0] && e.contact[1]) << t;
+      }
       if (std::abs(t - on_at) < 0.5 * dt) drift = (e.base.translation() - base.translation()).norm();
       end_error = (e.base.translation() - base.translation()).norm();
     }

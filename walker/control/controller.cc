@@ -32,9 +32,11 @@ std::optional<WholeBodyController::FootFeedback> WholeBodyController::footFeedba
 const ServoTargets& WholeBodyController::track(const walker::WalkingReference& r, const Eigen::Vector3d& com,
                                                const Eigen::Vector3d& com_vel, double dt) {
   targets_.com = r.com;
-  if (stabilizer_)
+  if (stabilizer_) {
     targets_.com.head<2>() +=
         stabilizer_->offset(com.head<2>(), com_vel.head<2>(), r.com.head<2>(), r.com_vel.head<2>(), dt);
+    targets_.com.z() += stabilizer_->lift();
+  }
   if (r.replanned && tracked_) {
     glide_ = last_com_target_ - targets_.com.head<2>();
     glide_tick_ = 0;

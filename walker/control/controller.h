@@ -75,6 +75,8 @@ class WholeBodyController {
   const walker::RobotData& ikData() const { return ik_->data(); }
   // Which loops run (the stabiliser also needs the robot description to enable it).
   bool stabilizing() const { return stabilizer_ != nullptr; }
+  // How far the stabiliser raised the CoM target above the plan's at the last track() [m].
+  double comLift() const { return stabilizer_ ? stabilizer_->lift() : 0.0; }
   const ControllerOptions& options() const { return o_; }
 
  private:

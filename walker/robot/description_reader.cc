@@ -178,7 +178,9 @@ void readStabilizer(const YAML::Node& s, RobotDescription& r) {
     }
     auto& st = r.stabilizer;
     readNumber(p, "stabilizer", kv.first, kv.second,
-               {{"dcm_gain", &st.gain}, {"velocity_filter", &st.velocity_filter}, {"max_offset", &st.max_offset}},
+               {{"dcm_gain", &st.gain}, {"velocity_filter", &st.velocity_filter}, {"max_offset", &st.max_offset},
+                {"lift_gain", &st.lift_gain}, {"lift_deadband", &st.lift_deadband}, {"max_lift", &st.max_lift},
+                {"lift_time", &st.lift_time}},
                "enabled");
   }
 }
