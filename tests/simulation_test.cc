@@ -646,8 +646,8 @@ TEST(Simulation, WithTheMeasuredCoMAPushTowardTheStanceSideIsCaughtByALaterLiftO
   }
 }
 
-// The vertical strategy (walker/control/dcm_stabilizer.h; our humanoid's stabilizer: {max_lift:
-// 0.04}): 25 N s forward at the start of footstep 7's single support, on the truth with
+// The vertical strategy (walker/control/dcm_stabilizer.h, stabilizer: {max_lift: 0.04}, off by
+// default): 25 N s forward at the start of footstep 7's single support, on the truth with
 // --com-feedback. The stabiliser raises the CoM target against the DCM error, by up to 4 cm, and
 // the robot walks on to 10 s with no QP failure; without the rise it falls. Before the push the
 // target keeps the plan's height.
@@ -658,8 +658,8 @@ TEST(Simulation, WithTheMeasuredCoMAForwardPushIsCaughtByRaisingTheCoM) {
   for (const bool lift : {true, false}) {
     SCOPED_TRACE(lift ? "max_lift 0.04" : "max_lift 0");
     RobotDescription r = humanoid();
-    ASSERT_EQ(r.stabilizer.max_lift, 0.04);
-    if (!lift) r.stabilizer.max_lift = 0.0;
+    ASSERT_EQ(r.stabilizer.max_lift, 0.0);
+    if (lift) r.stabilizer.max_lift = 0.04;
     const walker::WalkerParams p = paramsFor(&r);
     Simulation sim(&r, p, o);
     double before = 0, most = 0;

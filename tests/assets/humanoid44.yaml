@@ -32,4 +32,4 @@ stabilizer:       # DCM stabiliser (walker/control/dcm_stabilizer.h); --no-stabi
   dcm_gain: 0.6
   velocity_filter: 0.01
   max_offset: 0.15  # [m]: a push of 20 N s and more needs more than 5 cm (the push map: +40 N s summed over its 24 cells)
-  max_lift: 0.04    # [m]: the CoM rises up to 4 cm against a push's DCM error (lift_gain 0.2 beyond lift_deadband 0.03 m)
+  # max_lift: 0.04  # the vertical strategy, off: with --com-feedback it survives more pushes, alone on the estimate fewer (README)
