@@ -71,6 +71,8 @@ void fillRecord(const Simulation& sim, FrameState& f) {
   f.est_tilt_error = err.tilt;
   f.state_truth = sim.stateSource() == StateSource::Truth;
   f.com_correction = s.com_correction;
+  const WholeBodyController& c = *sim.controller();
+  f.ik_com_offset = c.tracking() ? Eigen::Vector3d(c.comTarget() - f.com) : Eigen::Vector3d::Zero();
 }
 
 void stepsOf(const Simulation& sim, std::vector<FrameStep>& steps) {

@@ -77,6 +77,8 @@ struct FrameState {
   double est_com_error = 0, est_com_vel_error = 0, est_tilt_error = 0;
   bool state_truth = false;
   double com_correction = 0;  // how far the MPC moved its CoM to the robot's at the last sample [m]
+  Eigen::Vector3d ik_com_offset{0, 0, 0};  // the IK's CoM target less the plan's (com): the DCM
+                                           // stabiliser's offset and rise, a re-plan's glide [m]
   ServoRecord servo;          // the command source's servo, if one drives
   // timings of the last MPC sample (timings.csv; NaN where unknown)
   double qp_us = NAN, realtime_factor = NAN;

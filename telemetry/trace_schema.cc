@@ -103,6 +103,9 @@ const std::vector<TraceColumn> kSchema = {
     NUM(G::Estimated, "est_com_error", "m", est_com_error), NUM(G::Estimated, "est_com_vel_error", "m/s", est_com_vel_error),
     NUM(G::Estimated, "est_base_tilt_error", "rad", est_tilt_error), INT(G::Estimated, "state_truth", state_truth),
     NUM(G::Estimated, "mpc_com_correction", "m", com_correction),
+    // the IK's CoM target less the plan's: what the DCM stabiliser (and a re-plan's glide) did
+    NUM(G::Estimated, "ik_com_dx", "m", ik_com_offset.x()), NUM(G::Estimated, "ik_com_dy", "m", ik_com_offset.y()),
+    NUM(G::Estimated, "ik_com_dz", "m", ik_com_offset.z()),
     // a visual servo's (app/visual_servo.h): the marker in its last frame, the goal reached, the goal's error it
     // estimated in the feet's frame, and its command before the ramp (ref_* is after)
     INT(G::Servo, "servo_visible", servo.visible), INT(G::Servo, "servo_reached", servo.reached), NUM(G::Servo, "servo_err_x", "m", servo.error.x()),

@@ -22,6 +22,7 @@
 #include "tests/sim_helpers.h"
 #include "sim/driver.h"
 #include "sim/simulation.h"
+#include "sim/tick_record.h"
 
 namespace walksim {
 namespace {
@@ -650,7 +651,8 @@ TEST(Simulation, WithTheMeasuredCoMAPushTowardTheStanceSideIsCaughtByALaterLiftO
 // default): 25 N s forward at the start of footstep 7's single support, on the truth with
 // --com-feedback. The stabiliser raises the CoM target against the DCM error, by up to 4 cm, and
 // the robot walks on to 10 s with no QP failure; without the rise it falls. Before the push the
-// target keeps the plan's height.
+// target keeps the plan's height. The trace's ik_com_dz (the tick record's ik_com_offset) is that
+// rise.
 TEST(Simulation, WithTheMeasuredCoMAForwardPushIsCaughtByRaisingTheCoM) {
   SimulationOptions o;
   o.state = StateSource::Truth;
@@ -662,16 +664,20 @@ TEST(Simulation, WithTheMeasuredCoMAForwardPushIsCaughtByRaisingTheCoM) {
     if (lift) r.stabilizer.max_lift = 0.04;
     const walker::WalkerParams p = paramsFor(&r);
     Simulation sim(&r, p, o);
-    double before = 0, most = 0;
+    double before = 0, most = 0, traced = 0;
+    FrameState f;
     for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
       if (n == 4400) sim.push(r.trunk_index, Eigen::Vector3d(250.0, 0.0, 0.0), 0.1);
       sim.step({0.2, 0.0, 0.0});
       const double rise = sim.controller()->comLift();
+      fillRecord(sim, f);
+      traced = std::max(traced, std::abs(f.ik_com_offset.z() - rise));
       if (n < 4400) before = std::max(before, std::abs(rise));
       else most = std::max(most, rise);
     }
     EXPECT_EQ(sim.fallen(), !lift) << "fell at " << sim.fallTime() << " s";
     EXPECT_EQ(before, 0.0);
+    EXPECT_LT(traced, 1e-12);
     if (lift) {
       EXPECT_EQ(sim.walker().qpFailures(), 0);
       EXPECT_GT(most, 0.01);

@@ -87,14 +87,15 @@ TEST(TraceSink, InPhysicsTheMeasuredColumnsAndEveryJointFollow) {
   walksim::Simulation sim(&robot, p);
   const auto c = TraceSink::columns(sim);
   // walker 31, measured 29, joints, preview 8, walking 3 + 2, estimated 13
-  EXPECT_EQ(c.size(), 31u + 29u + static_cast<size_t>(robot.model.nq()) + 8u + 3u + 2u + 13u);
+  EXPECT_EQ(c.size(), 31u + 29u + static_cast<size_t>(robot.model.nq()) + 8u + 3u + 2u + 16u);
   EXPECT_EQ(c[31], "meas_com_x");
-  EXPECT_EQ(c[c.size() - 27], "q_" + robot.model.qJoint(robot.model.nq() - 1).name);
-  EXPECT_EQ(c[c.size() - 19], "next2_yaw");
-  EXPECT_EQ(c[c.size() - 16], "walk_wz");
-  EXPECT_EQ(c[c.size() - 14], "short_vy");
-  EXPECT_EQ(c[c.size() - 13], "est_com_x");
-  EXPECT_EQ(c.back(), "mpc_com_correction");
+  EXPECT_EQ(c[c.size() - 30], "q_" + robot.model.qJoint(robot.model.nq() - 1).name);
+  EXPECT_EQ(c[c.size() - 22], "next2_yaw");
+  EXPECT_EQ(c[c.size() - 19], "walk_wz");
+  EXPECT_EQ(c[c.size() - 17], "short_vy");
+  EXPECT_EQ(c[c.size() - 16], "est_com_x");
+  EXPECT_EQ(c[c.size() - 4], "mpc_com_correction");
+  EXPECT_EQ(c.back(), "ik_com_dz");
   const auto dir = tempDir("trace-physics");
   {
     TraceSink trace((dir / "trace.csv").string(), sim, 1);

@@ -21,8 +21,8 @@ TEST(TraceSchema, EachColumnOnceInItsGroupsOrderWithTheJointsAfterTheMeasuredOne
   const walker::RobotModel& model = walksim_test::humanoid().model;
   const auto open = traceHeader(nullptr), physics = traceHeader(&model);
   EXPECT_EQ(std::set<std::string>(physics.begin(), physics.end()).size(), physics.size());
-  EXPECT_EQ(physics.size(), open.size() + 29 + model.nq() + 13);  // measured, joints, estimated
-  EXPECT_EQ(physics.back(), "mpc_com_correction");
+  EXPECT_EQ(physics.size(), open.size() + 29 + model.nq() + 16);  // measured, joints, estimated
+  EXPECT_EQ(physics.back(), "ik_com_dz");
   EXPECT_EQ(open.front(), "t");
   EXPECT_EQ(open.back(), "short_vy");
   const auto servo = traceHeader(&model, true), open_servo = traceHeader(nullptr, true);
@@ -92,6 +92,7 @@ FrameState randomFrame(std::mt19937_64& rng, bool measured, bool servo, int next
   f.est_tilt_error = r();
   f.state_truth = rng() % 2;
   f.com_correction = r();
+  f.ik_com_offset = {r(), r(), r()};
   return f;
 }
 
@@ -160,6 +161,7 @@ void expectSame(const FrameState& a, const FrameState& b) {
   EXPECT_EQ(a.est_tilt_error, b.est_tilt_error);
   EXPECT_EQ(a.state_truth, b.state_truth);
   EXPECT_EQ(a.com_correction, b.com_correction);
+  EXPECT_EQ(a.ik_com_offset, b.ik_com_offset);
 }
 
 TEST(TraceSchema, ARowWrittenReadsBackIntoTheSameFrameEveryField) {

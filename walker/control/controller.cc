@@ -89,6 +89,7 @@ const ServoTargets& WholeBodyController::hold() {
   out_.dq.setZero();
   out_.tau.setZero();
   ik_result_ = {};
+  tracked_ = false;
   return out_;
 }
 

@@ -77,6 +77,10 @@ class WholeBodyController {
   bool stabilizing() const { return stabilizer_ != nullptr; }
   // How far the stabiliser raised the CoM target above the plan's at the last track() [m].
   double comLift() const { return stabilizer_ ? stabilizer_->lift() : 0.0; }
+  // The IK's CoM target of the last track(): the plan's, moved by the stabiliser and a re-plan's
+  // glide; tracking(): the last tick was a track(), not a hold().
+  const Eigen::Vector3d& comTarget() const { return targets_.com; }
+  bool tracking() const { return tracked_; }
   const ControllerOptions& options() const { return o_; }
 
  private:
