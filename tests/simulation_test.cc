@@ -619,24 +619,36 @@ TEST_P(PushGrid, WithTheMeasuredCoMOnItsOwnEstimateAPushOf17p5NewtonSecondsIsSur
 
 INSTANTIATE_TEST_SUITE_P(EveryDirection, PushGrid, ::testing::Values(0, 45, 90, 135, 180, 225, 270, 315));
 
+// On the truth with --com-feedback.
+SimulationOptions truthWithComFeedback() {
+  SimulationOptions o;
+  o.state = StateSource::Truth;
+  o.control.com_feedback = true;
+  return o;
+}
+// Walks 0.2 m/s forward until 10 s or a fall, pushed on the trunk by force for 0.1 s at 4.4 s (the
+// start of footstep 7's single support); each_tick(n) after every tick n.
+void walkPushedAtFootstep7(Simulation& sim, const RobotDescription& r, const Eigen::Vector3d& force,
+                           const std::function<void(int64_t)>& each_tick = {}) {
+  for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
+    if (n == 4400) sim.push(r.trunk_index, force, 0.1);
+    sim.step({0.2, 0.0, 0.0});
+    if (each_tick) each_tick(n);
+  }
+}
+
 // The push map's weakest cell with --com-feedback before the later lift-off: 20 N s to the right
 // at the start of footstep 7's single support, the robot on its right foot, on the truth. The push
 // tips it over its right sole's outer edge; with late_liftoff the right foot stays down at the
 // step's end, the double support held, and it walks on to 10 s with no QP failure; without it
 // the plan lifts the foot under the CoM and the robot falls.
 TEST(Simulation, WithTheMeasuredCoMAPushTowardTheStanceSideIsCaughtByALaterLiftOff) {
-  SimulationOptions o;
-  o.state = StateSource::Truth;
-  o.control.com_feedback = true;
   for (const bool late : {true, false}) {
     SCOPED_TRACE(late ? "late_liftoff" : "late_liftoff: false");
     walker::WalkerParams p = paramsFor(&humanoid());
     p.late_liftoff = late;
-    Simulation sim(&humanoid(), p, o);
-    for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
-      if (n == 4400) sim.push(humanoid().trunk_index, Eigen::Vector3d(0.0, -200.0, 0.0), 0.1);
-      sim.step({0.2, 0.0, 0.0});
-    }
+    Simulation sim(&humanoid(), p, truthWithComFeedback());
+    walkPushedAtFootstep7(sim, humanoid(), Eigen::Vector3d(0.0, -200.0, 0.0));
     bool said = false;
     for (const auto& e : sim.walker().events()) said = said || e.what.find("late lift-off") != std::string::npos;
     EXPECT_EQ(said, late);
@@ -654,27 +666,22 @@ TEST(Simulation, WithTheMeasuredCoMAPushTowardTheStanceSideIsCaughtByALaterLiftO
 // target keeps the plan's height. The trace's ik_com_dz (the tick record's ik_com_offset) is that
 // rise.
 TEST(Simulation, WithTheMeasuredCoMAForwardPushIsCaughtByRaisingTheCoM) {
-  SimulationOptions o;
-  o.state = StateSource::Truth;
-  o.control.com_feedback = true;
   for (const bool lift : {true, false}) {
     SCOPED_TRACE(lift ? "max_lift 0.04" : "max_lift 0");
     RobotDescription r = humanoid();
     ASSERT_EQ(r.stabilizer.max_lift, 0.0);
     if (lift) r.stabilizer.max_lift = 0.04;
     const walker::WalkerParams p = paramsFor(&r);
-    Simulation sim(&r, p, o);
+    Simulation sim(&r, p, truthWithComFeedback());
     double before = 0, most = 0, traced = 0;
     FrameState f;
-    for (int64_t n = 0; n <= 10000 && !sim.fallen(); ++n) {
-      if (n == 4400) sim.push(r.trunk_index, Eigen::Vector3d(250.0, 0.0, 0.0), 0.1);
-      sim.step({0.2, 0.0, 0.0});
+    walkPushedAtFootstep7(sim, r, Eigen::Vector3d(250.0, 0.0, 0.0), [&](int64_t n) {
       const double rise = sim.controller()->comLift();
       fillRecord(sim, f);
       traced = std::max(traced, std::abs(f.ik_com_offset.z() - rise));
       if (n < 4400) before = std::max(before, std::abs(rise));
       else most = std::max(most, rise);
-    }
+    });
     EXPECT_EQ(sim.fallen(), !lift) << "fell at " << sim.fallTime() << " s";
     EXPECT_EQ(before, 0.0);
     EXPECT_LT(traced, 1e-12);
