@@ -65,6 +65,7 @@ void fillRecord(const Simulation& sim, FrameState& f) {
   f.est_com = e.com;
   f.est_com_vel = e.com_vel.head<2>();
   f.est_base_rpy = rollPitchYaw(e.base.linear());
+  f.est_push = e.push;
   const Simulation::EstimateError err = sim.estimateError();
   f.est_com_error = err.com;
   f.est_com_vel_error = err.com_vel;

@@ -79,6 +79,7 @@ struct FrameState {
   double com_correction = 0;  // how far the MPC moved its CoM to the robot's at the last sample [m]
   Eigen::Vector3d ik_com_offset{0, 0, 0};  // the IK's CoM target less the plan's (com): the DCM
                                            // stabiliser's offset and rise, a re-plan's glide [m]
+  Eigen::Vector3d est_push{0, 0, 0};       // the push the estimator measured, world frame [N]
   ServoRecord servo;          // the command source's servo, if one drives
   // timings of the last MPC sample (timings.csv; NaN where unknown)
   double qp_us = NAN, realtime_factor = NAN;

@@ -106,6 +106,9 @@ const std::vector<TraceColumn> kSchema = {
     // the IK's CoM target less the plan's: what the DCM stabiliser (and a re-plan's glide) did
     NUM(G::Estimated, "ik_com_dx", "m", ik_com_offset.x()), NUM(G::Estimated, "ik_com_dy", "m", ik_com_offset.y()),
     NUM(G::Estimated, "ik_com_dz", "m", ik_com_offset.z()),
+    // the push the estimator measured: the force beyond the soles' and gravity
+    NUM(G::Estimated, "est_push_x", "N", est_push.x()), NUM(G::Estimated, "est_push_y", "N", est_push.y()),
+    NUM(G::Estimated, "est_push_z", "N", est_push.z()),
     // a visual servo's (app/visual_servo.h): the marker in its last frame, the goal reached, the goal's error it
     // estimated in the feet's frame, and its command before the ramp (ref_* is after)
     INT(G::Servo, "servo_visible", servo.visible), INT(G::Servo, "servo_reached", servo.reached), NUM(G::Servo, "servo_err_x", "m", servo.error.x()),

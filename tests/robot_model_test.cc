@@ -459,9 +459,11 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
   EXPECT_EQ(plain.sensors.imu.gyro_noise, 0.0);
   EXPECT_EQ(plain.sensors.encoder_noise, 0.0);
   EXPECT_EQ(plain.sensors.force_noise, 0.0);
+  EXPECT_EQ(plain.sensors.push_time, 0.0);  // no push measured
   const walksim::RobotDescription r = mb.load(
       "sensors:\n  imu: {link: left_sole_link, rate: 500, gyro_noise: 0.001, gyro_bias: [0.01, 0, -0.02],\n"
-      "        accel_noise: 0.05, accel_bias: [0, 0.1, 0]}\n  encoder_noise: 0.0001\n  force_noise: 2.5\n  seed: 7\n");
+      "        accel_noise: 0.05, accel_bias: [0, 0.1, 0]}\n  encoder_noise: 0.0001\n  force_noise: 2.5\n  seed: 7\n"
+      "  push_time: 0.02\n");
   EXPECT_EQ(r.sensors.imu.link, "left_sole_link");
   EXPECT_EQ(r.sensors.imu.link_index, r.feet[0].link_index);
   EXPECT_EQ(r.sensors.imu.rate, 500.0);
@@ -471,6 +473,7 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
   EXPECT_EQ(r.sensors.encoder_noise, 0.0001);
   EXPECT_EQ(r.sensors.force_noise, 2.5);
   EXPECT_EQ(r.sensors.seed, 7u);
+  EXPECT_EQ(r.sensors.push_time, 0.02);
   const std::pair<std::string, std::string> bad[] = {
       {"sensors: 3\n", "m.yaml:6: sensors: expected a map"},
       {"sensors: {imu: {link: nowhere}}\n", "sensors.imu.link: no link 'nowhere'"},
@@ -482,7 +485,9 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
       {"sensors: {encoder_noise: x}\n", "encoder_noise: expected a number"},
       {"sensors: {seed: 1.5}\n", "sensors.seed: expected a whole number >= 0"},
       {"sensors: {force_noise: -2}\n", "sensors.force_noise: expected a finite number >= 0"},
-      {"sensors: {lidar: 1}\n", "sensors: unknown key 'lidar' (expected encoder_noise, force_noise, imu, seed)"},
+      {"sensors: {push_time: -0.01}\n", "sensors.push_time: expected a finite number >= 0"},
+      {"sensors: {push_time: 2}\n", "sensors.push_time: expected 0 (no push measured) or a time constant under 1 s"},
+      {"sensors: {lidar: 1}\n", "sensors: unknown key 'lidar' (expected encoder_noise, force_noise, push_time, imu, seed)"},
   };
   mb.expectErrors(bad, "m.yaml:");
 }

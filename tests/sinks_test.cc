@@ -86,16 +86,17 @@ TEST(TraceSink, InPhysicsTheMeasuredColumnsAndEveryJointFollow) {
   walksim::adaptToRobot(robot, p, {});
   walksim::Simulation sim(&robot, p);
   const auto c = TraceSink::columns(sim);
-  // walker 31, measured 29, joints, preview 8, walking 3 + 2, estimated 13
-  EXPECT_EQ(c.size(), 31u + 29u + static_cast<size_t>(robot.model.nq()) + 8u + 3u + 2u + 16u);
+  // walker 31, measured 29, joints, preview 8, walking 3 + 2, estimated 19
+  EXPECT_EQ(c.size(), 31u + 29u + static_cast<size_t>(robot.model.nq()) + 8u + 3u + 2u + 19u);
   EXPECT_EQ(c[31], "meas_com_x");
-  EXPECT_EQ(c[c.size() - 30], "q_" + robot.model.qJoint(robot.model.nq() - 1).name);
-  EXPECT_EQ(c[c.size() - 22], "next2_yaw");
-  EXPECT_EQ(c[c.size() - 19], "walk_wz");
-  EXPECT_EQ(c[c.size() - 17], "short_vy");
-  EXPECT_EQ(c[c.size() - 16], "est_com_x");
-  EXPECT_EQ(c[c.size() - 4], "mpc_com_correction");
-  EXPECT_EQ(c.back(), "ik_com_dz");
+  EXPECT_EQ(c[c.size() - 33], "q_" + robot.model.qJoint(robot.model.nq() - 1).name);
+  EXPECT_EQ(c[c.size() - 25], "next2_yaw");
+  EXPECT_EQ(c[c.size() - 22], "walk_wz");
+  EXPECT_EQ(c[c.size() - 20], "short_vy");
+  EXPECT_EQ(c[c.size() - 19], "est_com_x");
+  EXPECT_EQ(c[c.size() - 7], "mpc_com_correction");
+  EXPECT_EQ(c[c.size() - 4], "ik_com_dz");
+  EXPECT_EQ(c.back(), "est_push_z");
   const auto dir = tempDir("trace-physics");
   {
     TraceSink trace((dir / "trace.csv").string(), sim, 1);

@@ -77,38 +77,84 @@ TEST(StateEstimator, NoisyAndBiasedSensorsMoveItByMillimetresNotCentimetres) {
   std::printf("worst error, noisy sensors: CoM %.4f m, velocity %.4f m/s, tilt %.5f rad\n", w.com, w.vel, w.tilt);
 }
 
-// A push no sensor measures: the estimate's velocity lags the truth's while the push lasts (it
-// sees it through the kinematic CoM only), and is back on it soon after.
+// 15 N s to the left on the trunk in mid-step, walking 0.2 m/s forward: the estimate's velocity
+// error against the truth while pushed and for 0.1 s after, at that moment, and from then on; the
+// CoM's velocity change by the push; the push the estimator measured over its second half (the
+// first is the low-pass's rise), and the largest in the second before it (the contacts' chatter).
+struct PushedWalk {
+  bool fell = false;
+  double during = 0, settled = 1, after = 0, change = 0, quiet = 0;
+  Eigen::Vector3d felt{0, 0, 0};
+};
+const Eigen::Vector3d kPush(0, 150, 0);
+
+PushedWalk pushedWalk(const RobotDescription& robot, StateSource state) {
+  SimulationOptions o;
+  o.state = state;
+  Simulation sim(&robot, paramsFor(&robot), o);
+  const double dt = sim.params().control_dt, push_at = 3.1, push_for = 0.1;
+  PushedWalk w;
+  Eigen::Vector3d before = Eigen::Vector3d::Zero();
+  int felt_ticks = 0;
+  for (int64_t n = 0; n <= 6000 && !sim.fallen(); ++n) {
+    const double t = n * dt;
+    if (n == std::llround(push_at / dt)) {
+      sim.push(robot.trunk_index, kPush, push_for);
+      before = sim.measured().com_vel;
+    }
+    sim.step(walker::VelocityCommand{0.2, 0, 0});
+    const double e = (sim.estimate().com_vel - sim.measured().com_vel).head<2>().norm();
+    if (t >= push_at && t < push_at + push_for + 0.1) w.during = std::max(w.during, e);
+    if (std::abs(t - (push_at + push_for + 0.1)) < 0.5 * dt) w.settled = e;
+    if (t >= push_at + push_for + 0.1) w.after = std::max(w.after, e);
+    if (std::abs(t - (push_at + push_for)) < 0.5 * dt) w.change = (sim.measured().com_vel - before).y();
+    if (t >= push_at + 0.5 * push_for && t < push_at + push_for) {
+      w.felt += sim.estimate().push;
+      ++felt_ticks;
+    }
+    if (t > push_at - 1 && t < push_at) w.quiet = std::max(w.quiet, sim.estimate().push.head<2>().norm());
+  }
+  w.felt /= std::max(1, felt_ticks);
+  w.fell = sim.fallen();
+  std::printf("%s in the loop: velocity change %.3f m/s, push measured %.1f, %.1f N (walking, at most %.0f N), error "
+              "while pushed %.3f m/s, 0.1 s after %.4f m/s, then at most %.4f m/s\n",
+              state == StateSource::Truth ? "truth" : "estimate", w.change, w.felt.x(), w.felt.y(), w.quiet, w.during,
+              w.settled, w.after);
+  return w;
+}
+
+// By default (sensors.push_time 0) a push no sensor measures: the estimate's velocity lags the
+// truth's while the push lasts (it sees it through the kinematic CoM only), and is back on it
+// soon after.
 TEST(StateEstimator, PushedItCatchesTheUnmeasuredPushWithinATenthOfASecond) {
   for (const StateSource state : {StateSource::Truth, StateSource::Estimated}) {
-    const RobotDescription& robot = humanoid();
-    SimulationOptions o;
-    o.state = state;
-    Simulation sim(&robot, paramsFor(&robot), o);
-    const double dt = sim.params().control_dt, push_at = 3.1, push_for = 0.1;
-    double during = 0, settled = 1, after = 0, change = 0;
-    Eigen::Vector3d before = Eigen::Vector3d::Zero();
-    for (int64_t n = 0; n <= 6000 && !sim.fallen(); ++n) {
-      const double t = n * dt;
-      if (n == std::llround(push_at / dt)) {
-        sim.push(robot.trunk_index, {0, 150, 0}, push_for);  // 15 N s to the left
-        before = sim.measured().com_vel;
-      }
-      sim.step(walker::VelocityCommand{0.2, 0, 0});
-      const double e = (sim.estimate().com_vel - sim.measured().com_vel).head<2>().norm();
-      if (t >= push_at && t < push_at + push_for + 0.1) during = std::max(during, e);
-      if (std::abs(t - (push_at + push_for + 0.1)) < 0.5 * dt) settled = e;
-      if (t >= push_at + push_for + 0.1) after = std::max(after, e);
-      if (std::abs(t - (push_at + push_for)) < 0.5 * dt) change = (sim.measured().com_vel - before).y();
-    }
-    EXPECT_FALSE(sim.fallen());
-    EXPECT_GT(change, 0.15);   // the push is real: the CoM's sideways velocity changed
-    EXPECT_LT(during, 0.6 * change);  // the lag: 0.13 m/s of 0.25 at the push's end
-    EXPECT_LT(settled, 0.02);         // caught 0.1 s after it
-    EXPECT_LT(after, 0.05);           // and from then on within the walk's 5 cm/s (a landing's impact: 3 cm/s)
-    std::printf("%s in the loop: velocity change %.3f m/s, error while pushed %.3f m/s, 0.1 s after %.4f m/s, "
-                "then at most %.4f m/s\n",
-                state == StateSource::Truth ? "truth" : "estimate", change, during, settled, after);
+    const PushedWalk w = pushedWalk(humanoid(), state);
+    EXPECT_FALSE(w.fell);
+    EXPECT_GT(w.change, 0.15);   // the push is real: the CoM's sideways velocity changed
+    EXPECT_EQ(w.felt, Eigen::Vector3d::Zero());  // nothing measured it
+    EXPECT_LT(w.during, 0.6 * w.change);  // the lag: 0.13 m/s of 0.25 at the push's end
+    EXPECT_LT(w.settled, 0.02);           // caught 0.1 s after it
+    EXPECT_LT(w.after, 0.05);             // and from then on within the walk's 5 cm/s (a landing's impact: 3 cm/s)
+  }
+}
+
+// With sensors.push_time the estimator measures the push (Newton's law on the CoM's acceleration
+// as the IMU and the encoders have it, less the soles' forces), so the estimate's velocity stays
+// near the truth's while the push lasts, and on it after: 3 cm/s behind at worst, where the one
+// above, its CoM predicted by the soles alone, is 13 cm/s behind at the push's end.
+TEST(StateEstimator, PushedItMeasuresThePushAndFollowsTheTruthThroughIt) {
+  RobotDescription robot = humanoid();
+  robot.sensors.push_time = 0.02;  // as assets/sweeps/push-map-estimated-push.yaml
+  for (const StateSource state : {StateSource::Truth, StateSource::Estimated}) {
+    const PushedWalk w = pushedWalk(robot, state);
+    EXPECT_FALSE(w.fell);
+    EXPECT_GT(w.change, 0.15);
+    EXPECT_NEAR(w.felt.y(), kPush.y(), 0.2 * kPush.y());
+    EXPECT_LT(std::abs(w.felt.x()), 0.2 * kPush.y());
+    EXPECT_LT(w.quiet, 0.5 * kPush.y());  // a landing's strike, low-passed
+    EXPECT_LT(w.during, 0.25 * w.change);  // the lag: 3 cm/s of 0.24 (13 without the measured push)
+    EXPECT_LT(w.settled, 0.02);            // caught 0.1 s after it
+    EXPECT_LT(w.after, 0.05);              // and from then on within the walk's 5 cm/s (a landing's impact: 2 cm/s)
   }
 }
 
@@ -188,6 +234,55 @@ TEST(StateEstimator, OffTheGroundItIntegratesTheImusOwnPointWhileTheTrunkRocks) 
   std::printf("in the air 0.2 s, the trunk rolled 0.27 rad: the base within %.5f m, the soles %.5f m, the tilt "
               "%.6f rad (the IMU swung %.4f m about the base)\n",
               worst, worst_sole, tilt, imu_moved.norm());
+}
+
+// The push is Newton's law on what the sensors say: the robot's mass times the CoM's acceleration
+// plus gravity, less the soles' forces. Standing on both soles it is 0; then held in the air and
+// accelerated sideways (no sole loaded) it is all that holds and moves the robot, m (a + g). It
+// is measured only once the robot has stood on the ground for bounce_time after the reset.
+TEST(StateEstimator, ThePushIsTheForceThatAcceleratesTheRobotBeyondItsSoles) {
+  const RobotDescription& robot = humanoid();
+  const walker::WalkerParams p = paramsFor(&robot);
+  const double dt = p.control_dt, m = robot.model.mass(), standing = 0.2;  // [s]
+  StateEstimatorParams cfg;
+  cfg.push_time = 0.02;
+  const Eigen::Vector3d a(1.5, -0.8, 0), held = m * (a + Eigen::Vector3d(0, 0, p.g));
+  const Eigen::Isometry3d start = robot.half_sitting_base;
+  // the base standing, then k ticks after it left the ground accelerated by a from rest (as a
+  // step of the simulator integrates it: its velocity a k dt)
+  auto at = [&](int k) {
+    Eigen::Isometry3d base = start;
+    if (k > 0) base.translation() += 0.5 * a * dt * dt * k * (k + 1);
+    return base;
+  };
+  StateEstimator est(robot, p.g, dt, cfg);
+  PrescribedSensors sensors(robot, p.g, dt);
+  const double weight = 0.5 * m * p.g;
+  // held in the air at once: no push measured, the robot never stood
+  {
+    StateEstimator lifted(robot, p.g, dt, cfg);
+    for (int n = 0; n < 100; ++n) lifted.update(sensors.read(start, robot.half_sitting, 0, 0));
+    EXPECT_EQ(lifted.estimate().push, Eigen::Vector3d::Zero());
+  }
+  sensors.read(start, robot.half_sitting, weight, weight);
+  sensors.read(start, robot.half_sitting, weight, weight);
+  const int first = std::lround(standing / dt);
+  for (int n = 1; n <= first + 200; ++n) {
+    const double t = n * dt;
+    const bool air = n > first;
+    const Eigen::Vector3d push = est.update(sensors.read(at(n - first), robot.half_sitting, air ? 0 : weight, air ? 0 : weight)).push;
+    if (!air) {
+      EXPECT_LT(push.norm(), 1e-6 * m * p.g) << t;
+      continue;
+    }
+    // the low-pass's rise: 1 - exp(-t / push_time), within 0.5% (the accelerometer's pull on the
+    // tilt turns the estimate a little)
+    const double rise = 1 - std::pow(1 - dt / cfg.push_time, n - first);
+    EXPECT_LT((push - rise * held).norm(), 5e-3 * held.norm()) << t;
+  }
+  std::printf("held in the air, accelerated by (%.1f, %.1f) m/s^2: the push measured %.2f, %.2f, %.2f N (m (a + g) = "
+              "%.2f, %.2f, %.2f)\n", a.x(), a.y(), est.estimate().push.x(), est.estimate().push.y(),
+              est.estimate().push.z(), held.x(), held.y(), held.z());
 }
 
 // Standing still, both soles lose their load for a while, and meanwhile the accelerometer reads

@@ -21,8 +21,8 @@ TEST(TraceSchema, EachColumnOnceInItsGroupsOrderWithTheJointsAfterTheMeasuredOne
   const walker::RobotModel& model = walksim_test::humanoid().model;
   const auto open = traceHeader(nullptr), physics = traceHeader(&model);
   EXPECT_EQ(std::set<std::string>(physics.begin(), physics.end()).size(), physics.size());
-  EXPECT_EQ(physics.size(), open.size() + 29 + model.nq() + 16);  // measured, joints, estimated
-  EXPECT_EQ(physics.back(), "ik_com_dz");
+  EXPECT_EQ(physics.size(), open.size() + 29 + model.nq() + 19);  // measured, joints, estimated
+  EXPECT_EQ(physics.back(), "est_push_z");
   EXPECT_EQ(open.front(), "t");
   EXPECT_EQ(open.back(), "short_vy");
   const auto servo = traceHeader(&model, true), open_servo = traceHeader(nullptr, true);

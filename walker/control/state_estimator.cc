@@ -64,6 +64,11 @@ void StateEstimator::reset(const Eigen::Isometry3d& base, const Eigen::VectorXd&
   cv_.setZero();
   com_rel_prev_ = com_rel_;
   kinematic_rate_ = false;
+  com_rate_prev_.setZero();
+  rate_ticks_ = 0;
+  push_.setZero();
+  push_on_ = false;
+  stood_ = 0.0;
   for (auto& P : Pc_) P = Eigen::Vector2d(1e-8, 1e-8).asDiagonal();
   publish();
 }
@@ -74,6 +79,7 @@ void StateEstimator::publish() {
   e_.base_vel = v_ - (imu_rel_ - imu_rel_prev_) / dt_;
   e_.com = c_;
   e_.com_vel = cv_;
+  e_.push = push_;
   for (int f = 0; f < 2; ++f) {
     const Eigen::Vector3d c = p_ + sole_rel_[f];
     e_.sole[f] = {c.x(), c.y(), c.z(), yawOf(sole_R_[f])};
@@ -153,12 +159,13 @@ void StateEstimator::correct(const SensorReadings& s) {
 }
 
 // The CoM: accelerated by the soles' measured forces (turned to the world by the soles'
-// estimated orientations) and gravity, measured where the kinematics put it, and loosely at the
-// kinematic velocity: the IMU's (which the accelerometer has) plus the rate of the CoM's offset from it.
+// estimated orientations), the measured push and gravity; measured where the kinematics put it,
+// and loosely at the kinematic velocity: the IMU's plus the rate of the CoM's offset from it.
 void StateEstimator::filterCom(const SensorReadings& s) {
   Eigen::Vector3d force(0, 0, 0);
   for (int f = 0; f < 2; ++f) force += sole_R_[f] * s.sole_force[f];
-  const Eigen::Vector3d acc = force / r_.model.mass() - Eigen::Vector3d(0, 0, g_), kinematic = p_ + com_rel_;
+  measurePush(force);
+  const Eigen::Vector3d acc = (force + push_) / r_.model.mass() - Eigen::Vector3d(0, 0, g_), kinematic = p_ + com_rel_;
   const double R = cfg_.com_position_noise * cfg_.com_position_noise,
                Rv = cfg_.com_velocity_noise * cfg_.com_velocity_noise;
   for (int k = 0; k < 3; ++k) {
@@ -168,6 +175,34 @@ void StateEstimator::filterCom(const SensorReadings& s) {
   }
   com_rel_prev_ = com_rel_;
   kinematic_rate_ = true;
+}
+
+// The push: the force that accelerates the CoM beyond the soles' and gravity, by Newton's law on
+// the CoM's acceleration as the IMU and the encoders measure it, low-passed over push_time. A
+// low-pass keeps the push's impulse whole, so the velocity does not overshoot once it ends (a
+// random-walk force in the filter did, by 2-4 cm/s); and it takes out the contacts' chatter:
+// tick to tick, walking, the measured force is 30-40 N rms and 1.5 kN at a strike, whose
+// rebound follows. 10 ms let that chatter into the stabiliser through the estimate (a 15 N s
+// push then felled the robot at its next landing); 20 ms lags a 15 N s push by 3 cm/s, where
+// the filter without it lagged 13. It is measured once the robot has stood on the ground for
+// bounce_time after the reset: Bullet drops a robot spawned onto its soles in its first
+// milliseconds, which reads as a push of 60-80 N (and on the mesh robot made its first lift-off's
+// sole tap the ground for 60 ms).
+void StateEstimator::measurePush(const Eigen::Vector3d& sole_force) {
+  const Eigen::Vector3d rate = (com_rel_ - com_rel_prev_) / dt_;
+  // from the first bounce_time the robot has stood on the ground
+  if (!push_on_) {
+    stood_ = e_.contact[0] || e_.contact[1] ? stood_ + dt_ : 0.0;
+    push_on_ = stood_ > cfg_.bounce_time - 0.5 * dt_;
+  }
+  if (rate_ticks_ >= 2 && cfg_.push_time > 0 && push_on_) {
+    // m (c'' + g) less the soles' force; the accelerometer reads its point's specific force (its
+    // acceleration less gravity), and the CoM's acceleration adds that of its offset from it
+    const Eigen::Vector3d measured = r_.model.mass() * (R_imu_ * accel_ + (rate - com_rate_prev_) / dt_) - sole_force;
+    push_ += std::min(1.0, dt_ / cfg_.push_time) * (measured - push_);
+  }
+  com_rate_prev_ = rate;
+  rate_ticks_ = std::min(rate_ticks_ + 1, 2);
 }
 
 const StateEstimate& StateEstimator::update(const SensorReadings& s) {

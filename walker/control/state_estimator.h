@@ -17,14 +17,18 @@
 //     milliseconds (a strike bounces and slides), and a sole that bounced keeps its anchor. The
 //     base is the IMU less its offset by the kinematics.
 //   - CoM: a Kalman filter of its own per world axis, [c, c'], predicted by Newton's law on the
-//     soles' force sensors (the ground's force is all that accelerates the CoM, but gravity and
-//     a push) and corrected by the kinematic CoM: the model's on the estimated base pose and the
-//     encoders. The kinematic velocity (the base's plus the rate of the CoM's offset from it)
-//     carries the stiff soles' contact chatter, several cm/s, which the DCM stabiliser fed by it
-//     amplified: pushed, 44 of 48 runs fell where 14 fall on the truth, and a low-pass that took
-//     the chatter out was 40 ms late (23). This filter has no chatter and no lag but a push's,
-//     which no sensor measures but the IMU: the kinematic velocity, a loose second measurement,
-//     takes a fifth off that lag, and the kinematic CoM catches it within about 0.1 s (23 fell).
+//     soles' force sensors and the measured push, and corrected by the kinematic CoM: the
+//     model's on the estimated base pose and the encoders. The kinematic velocity (the base's plus
+//     the rate of the CoM's offset from it) carries the stiff soles' contact chatter, several
+//     cm/s, which the DCM stabiliser fed by it amplified: pushed, 44 of 48 runs fell where 14 fall
+//     on the truth, and a low-pass that took the chatter out was 40 ms late (23). This filter has
+//     no chatter; it is only as late as the push's measurement, and loosely measures the kinematic
+//     velocity besides.
+//   - The push: the force on the robot beyond the soles' and gravity, m c'' + m g less the soles'
+//     force, c'' the IMU's acceleration plus the encoders' of the CoM from it, low-passed over
+//     push_time. Predicted by the soles alone, the CoM slowed down while a push sped it up (the
+//     stance sole braces against it), and the estimate was 13 cm/s behind a 15 N s push at its end.
+//     It is measured once the robot has stood on the ground for bounce_time after the reset.
 // Why this one: it is the standard filter of legged robots (leg odometry fused with an IMU, the
 // CoM's dynamics from the feet's force sensors), each part is a few lines that can be checked
 // against the simulator's truth, and it needs no model of the contacts beyond "a loaded sole does
@@ -52,6 +56,7 @@ struct StateEstimate {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // the root link's pose
   Eigen::Vector3d base_vel{0, 0, 0};                       // of its origin, world frame
   Eigen::Vector3d com{0, 0, 0}, com_vel{0, 0, 0};
+  Eigen::Vector3d push{0, 0, 0};    // the external force measured on the robot, world frame [N]
   Eigen::Vector4d sole[2];          // left, right: sole centre x, y, z and yaw
   bool contact[2] = {true, true};   // the sole has carried load for settle_time (leg odometry uses it)
 };
@@ -61,10 +66,12 @@ struct StateEstimatorParams {
   double tilt_accel_band = 0.05;    // it pulls only when |accel| is within this fraction of g of
                                     // what the estimated motion makes it
   double com_accel_noise = 2.0;     // the CoM filter's process noise [m/s^2]: the force sensors'
-                                    // errors and what they do not see (a push)
+                                    // errors and the push's, late by push_time
   double com_position_noise = 0.002;  // the kinematic CoM's noise as its measurement [m]
   double com_velocity_noise = 0.1;  // the kinematic velocity's, a loose measurement: it has the
                                     // push at once through the IMU, and the contact's chatter [m/s]
+  double push_time = 0.0;           // time constant of the measured push [s] (0: none measured;
+                                    // the description's sensors.push_time, 0.02 measured best)
   double accel_filter = 0.02;       // time constant of the estimated acceleration the pull expects [s]
   double accel_noise = 1.0;         // the Kalman filter's process noise [m/s^2]: impacts and the IMU's own errors
   double odometry_noise = 0.002;    // the leg odometry's position noise [m]
@@ -92,6 +99,7 @@ class StateEstimator {
   void predict(const Eigen::Vector3d& acc_world);
   void correct(const SensorReadings& s);
   void filterCom(const SensorReadings& s);
+  void measurePush(const Eigen::Vector3d& sole_force);
   void kinematics(const Eigen::VectorXd& q);
   void publish();
 
@@ -115,6 +123,11 @@ class StateEstimator {
   Eigen::Matrix2d Pc_[3];                       // its covariance, per axis
   Eigen::Vector3d com_rel_prev_{0, 0, 0};        // the last tick's, for the kinematic velocity
   bool kinematic_rate_ = false;                 // com_rel_prev_ is a tick old (not the reset's)
+  Eigen::Vector3d com_rate_prev_{0, 0, 0};      // the last tick's rate of com_rel_
+  int rate_ticks_ = 0;                          // ticks of that rate since the reset (2: a second difference)
+  Eigen::Vector3d push_{0, 0, 0};               // the measured push, low-passed [N]
+  bool push_on_ = false;                        // measured: the robot has stood on the ground
+  double stood_ = 0;                            // how long it has, since the reset [s]
   StateEstimate e_;
 };
 

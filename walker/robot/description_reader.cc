@@ -190,7 +190,8 @@ Eigen::Vector3d vec3(const std::string& path, const YAML::Node& n, const std::st
   return {num(path, n[0], what), num(path, n[1], what), num(path, n[2], what)};
 }
 
-// sensors: {imu: {link, rate, gyro_noise, gyro_bias, accel_noise, accel_bias}, encoder_noise, force_noise, seed}
+// sensors: {imu: {link, rate, gyro_noise, gyro_bias, accel_noise, accel_bias}, encoder_noise, force_noise, seed,
+//           push_time}
 void readImu(const YAML::Node& s, RobotDescription& r) {
   const std::string& p = r.path;
   if (!s.IsMap()) failAt(p, s, "sensors.imu: expected a map");
@@ -261,7 +262,7 @@ void readCamera(const YAML::Node& c, RobotDescription& r) {
 
 void readSensors(const YAML::Node& s, RobotDescription& r) {
   const std::string& p = r.path;
-  if (!s.IsMap()) failAt(p, s, "sensors: expected a map (imu, encoder_noise, force_noise, seed)");
+  if (!s.IsMap()) failAt(p, s, "sensors: expected a map (imu, encoder_noise, force_noise, seed, push_time)");
   for (const auto& kv : s) {
     const std::string k = kv.first.as<std::string>();
     if (k == "imu") {
@@ -273,9 +274,13 @@ void readSensors(const YAML::Node& s, RobotDescription& r) {
       r.sensors.seed = static_cast<uint64_t>(v);
     } else {
       readNumber(p, "sensors", kv.first, kv.second,
-                 {{"encoder_noise", &r.sensors.encoder_noise}, {"force_noise", &r.sensors.force_noise}}, "imu, seed");
+                 {{"encoder_noise", &r.sensors.encoder_noise}, {"force_noise", &r.sensors.force_noise},
+                  {"push_time", &r.sensors.push_time}},
+                 "imu, seed");
     }
   }
+  if (!(r.sensors.push_time >= 0 && r.sensors.push_time < 1))
+    failAt(p, s["push_time"], "sensors.push_time: expected 0 (no push measured) or a time constant under 1 s");
 }
 
 void readHalfSitting(const YAML::Node& hs, RobotDescription& r) {
