@@ -17,17 +17,19 @@
 //     milliseconds (a strike bounces and slides), and a sole that bounced keeps its anchor. The
 //     base is the IMU less its offset by the kinematics.
 //   - CoM: a Kalman filter of its own per world axis, [c, c'], predicted by Newton's law on the
-//     soles' force sensors and the measured push, and corrected by the kinematic CoM: the
-//     model's on the estimated base pose and the encoders. The kinematic velocity (the base's plus
-//     the rate of the CoM's offset from it) carries the stiff soles' contact chatter, several
-//     cm/s, which the DCM stabiliser fed by it amplified: pushed, 44 of 48 runs fell where 14 fall
-//     on the truth, and a low-pass that took the chatter out was 40 ms late (23). This filter has
-//     no chatter; it is only as late as the push's measurement, and loosely measures the kinematic
-//     velocity besides.
-//   - The push: the force on the robot beyond the soles' and gravity, m c'' + m g less the soles'
-//     force, c'' the IMU's acceleration plus the encoders' of the CoM from it, low-passed over
-//     push_time. Predicted by the soles alone, the CoM slowed down while a push sped it up (the
-//     stance sole braces against it), and the estimate was 13 cm/s behind a 15 N s push at its end.
+//     soles' force sensors (and the measured push, when push_time asks for it), and corrected by
+//     the kinematic CoM: the model's on the estimated base pose and the encoders. The kinematic
+//     velocity (the base's plus the rate of the CoM's offset from it) carries the stiff soles'
+//     contact chatter, several cm/s, which the DCM stabiliser fed by it amplified: pushed, 44 of
+//     48 runs fell where 14 fall on the truth, and a low-pass that took the chatter out was 40 ms
+//     late (23). This filter has no chatter and no lag but a push's: unmeasured (the default), the
+//     kinematic velocity, a loose second measurement, takes a fifth off that lag, and the
+//     kinematic CoM catches it within about 0.1 s.
+//   - The push (push_time > 0, the description's sensors.push_time; off by default, README): the
+//     force on the robot beyond the soles' and gravity, m c'' + m g less the soles' force, c'' the
+//     IMU's acceleration plus the encoders' of the CoM from it, low-passed over push_time.
+//     Predicted by the soles alone, the CoM slows down while a push speeds it up (the stance sole
+//     braces against it): the estimate is 13 cm/s behind a 15 N s push at its end, 3 measured.
 //     It is measured once the robot has stood on the ground for bounce_time after the reset.
 // Why this one: it is the standard filter of legged robots (leg odometry fused with an IMU, the
 // CoM's dynamics from the feet's force sensors), each part is a few lines that can be checked
