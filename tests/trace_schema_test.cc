@@ -93,6 +93,7 @@ FrameState randomFrame(std::mt19937_64& rng, bool measured, bool servo, int next
   f.state_truth = rng() % 2;
   f.com_correction = r();
   f.ik_com_offset = {r(), r(), r()};
+  f.est_push = {r(), r(), r()};
   return f;
 }
 
@@ -162,6 +163,7 @@ void expectSame(const FrameState& a, const FrameState& b) {
   EXPECT_EQ(a.state_truth, b.state_truth);
   EXPECT_EQ(a.com_correction, b.com_correction);
   EXPECT_EQ(a.ik_com_offset, b.ik_com_offset);
+  EXPECT_EQ(a.est_push, b.est_push);
 }
 
 TEST(TraceSchema, ARowWrittenReadsBackIntoTheSameFrameEveryField) {

@@ -63,11 +63,9 @@ void StateEstimator::reset(const Eigen::Isometry3d& base, const Eigen::VectorXd&
   c_ = p_ + com_rel_;
   cv_.setZero();
   com_rel_prev_ = com_rel_;
-  kinematic_rate_ = false;
+  com_updates_ = 0;
   com_rate_prev_.setZero();
-  rate_ticks_ = 0;
   push_.setZero();
-  push_on_ = false;
   stood_ = 0.0;
   for (auto& P : Pc_) P = Eigen::Vector2d(1e-8, 1e-8).asDiagonal();
   publish();
@@ -159,22 +157,24 @@ void StateEstimator::correct(const SensorReadings& s) {
 }
 
 // The CoM: accelerated by the soles' measured forces (turned to the world by the soles'
-// estimated orientations), the measured push and gravity; measured where the kinematics put it,
+// estimated orientations), the measured push (if any) and gravity; measured where the kinematics put it,
 // and loosely at the kinematic velocity: the IMU's plus the rate of the CoM's offset from it.
 void StateEstimator::filterCom(const SensorReadings& s) {
   Eigen::Vector3d force(0, 0, 0);
   for (int f = 0; f < 2; ++f) force += sole_R_[f] * s.sole_force[f];
-  measurePush(force);
+  const Eigen::Vector3d rate = (com_rel_ - com_rel_prev_) / dt_;  // of the CoM's offset from the IMU
+  measurePush(force, rate);
   const Eigen::Vector3d acc = (force + push_) / r_.model.mass() - Eigen::Vector3d(0, 0, g_), kinematic = p_ + com_rel_;
   const double R = cfg_.com_position_noise * cfg_.com_position_noise,
                Rv = cfg_.com_velocity_noise * cfg_.com_velocity_noise;
   for (int k = 0; k < 3; ++k) {
     predictKalman(Pc_[k], c_[k], cv_[k], acc[k], dt_, cfg_.com_accel_noise);
     measureKalman(Pc_[k], c_[k], cv_[k], 0, kinematic[k], R);
-    if (kinematic_rate_) measureKalman(Pc_[k], c_[k], cv_[k], 1, v_[k] + (com_rel_[k] - com_rel_prev_[k]) / dt_, Rv);
+    if (com_updates_ >= 1) measureKalman(Pc_[k], c_[k], cv_[k], 1, v_[k] + rate[k], Rv);
   }
   com_rel_prev_ = com_rel_;
-  kinematic_rate_ = true;
+  com_rate_prev_ = rate;
+  com_updates_ = std::min(com_updates_ + 1, 2);
 }
 
 // The push: the force that accelerates the CoM beyond the soles' and gravity, by Newton's law on
@@ -188,21 +188,16 @@ void StateEstimator::filterCom(const SensorReadings& s) {
 // bounce_time after the reset: Bullet drops a robot spawned onto its soles in its first
 // milliseconds, which reads as a push of 60-80 N (and on the mesh robot made its first lift-off's
 // sole tap the ground for 60 ms).
-void StateEstimator::measurePush(const Eigen::Vector3d& sole_force) {
-  const Eigen::Vector3d rate = (com_rel_ - com_rel_prev_) / dt_;
-  // from the first bounce_time the robot has stood on the ground
-  if (!push_on_) {
-    stood_ = e_.contact[0] || e_.contact[1] ? stood_ + dt_ : 0.0;
-    push_on_ = stood_ > cfg_.bounce_time - 0.5 * dt_;
-  }
-  if (rate_ticks_ >= 2 && cfg_.push_time > 0 && push_on_) {
+void StateEstimator::measurePush(const Eigen::Vector3d& sole_force, const Eigen::Vector3d& rate) {
+  // from the first bounce_time the robot has stood on the ground (counted until then)
+  const double stood = cfg_.bounce_time - 0.5 * dt_;
+  if (stood_ <= stood) stood_ = e_.contact[0] || e_.contact[1] ? stood_ + dt_ : 0.0;
+  if (com_updates_ >= 2 && cfg_.push_time > 0 && stood_ > stood) {
     // m (c'' + g) less the soles' force; the accelerometer reads its point's specific force (its
     // acceleration less gravity), and the CoM's acceleration adds that of its offset from it
     const Eigen::Vector3d measured = r_.model.mass() * (R_imu_ * accel_ + (rate - com_rate_prev_) / dt_) - sole_force;
     push_ += std::min(1.0, dt_ / cfg_.push_time) * (measured - push_);
   }
-  com_rate_prev_ = rate;
-  rate_ticks_ = std::min(rate_ticks_ + 1, 2);
 }
 
 const StateEstimate& StateEstimator::update(const SensorReadings& s) {

@@ -101,7 +101,7 @@ class StateEstimator {
   void predict(const Eigen::Vector3d& acc_world);
   void correct(const SensorReadings& s);
   void filterCom(const SensorReadings& s);
-  void measurePush(const Eigen::Vector3d& sole_force);
+  void measurePush(const Eigen::Vector3d& sole_force, const Eigen::Vector3d& rate);
   void kinematics(const Eigen::VectorXd& q);
   void publish();
 
@@ -124,12 +124,13 @@ class StateEstimator {
   Eigen::Vector3d c_{0, 0, 0}, cv_{0, 0, 0};    // the CoM filter's state: position and velocity
   Eigen::Matrix2d Pc_[3];                       // its covariance, per axis
   Eigen::Vector3d com_rel_prev_{0, 0, 0};        // the last tick's, for the kinematic velocity
-  bool kinematic_rate_ = false;                 // com_rel_prev_ is a tick old (not the reset's)
+  int com_updates_ = 0;                         // CoM updates since the reset, up to 2: from the
+                                                // second com_rel_prev_ is a tick old (not the
+                                                // reset's), from the third its rate's too
   Eigen::Vector3d com_rate_prev_{0, 0, 0};      // the last tick's rate of com_rel_
-  int rate_ticks_ = 0;                          // ticks of that rate since the reset (2: a second difference)
   Eigen::Vector3d push_{0, 0, 0};               // the measured push, low-passed [N]
-  bool push_on_ = false;                        // measured: the robot has stood on the ground
-  double stood_ = 0;                            // how long it has, since the reset [s]
+  double stood_ = 0;                            // how long the robot has stood on the ground since
+                                                // the reset, counted up to bounce_time [s]
   StateEstimate e_;
 };
 
