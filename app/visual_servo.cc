@@ -18,6 +18,8 @@ using Clock = std::chrono::steady_clock;
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 constexpr double kNear = 0.1;  // [m] from the goal: the error from where the feet will stop
+constexpr double kRecheck = 1.5;  // [tolerances] standing, a goal further than this is walked to again
+constexpr double kSettle = 0.5;   // [s] standing this long first (the CoM settled over the feet)
 constexpr double kAccel = 0.5, kYawAccel = 1.0;  // the command's ramp [m/s^2], [rad/s^2], the teleop's
 
 vision::Intrinsics intrinsicsOf(const walker::CameraParams& c) {
@@ -312,6 +314,16 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
     yaw_at_seen_ = sim.record().trunk_yaw;
     const double dist = goal.norm(), yaw_err = std::abs(goal_yaw);
     if (state_.reached && (dist > 3 * p_.tolerance || yaw_err > 3 * p_.yaw_tolerance * M_PI / 180.0)) state_.reached = false;
+    // the stopping steps carry the feet on past where the stop was called (a centimetre or so):
+    // once it stands still, a goal left beyond kRecheck tolerances is walked to again
+    const bool standing = sim.walker().support().standing();
+    if (!standing) standing_since_ = -1;
+    else if (standing_since_ < 0) standing_since_ = t;
+    if (state_.reached && standing_since_ >= 0 && t - standing_since_ >= kSettle &&
+        (dist > kRecheck * p_.tolerance || yaw_err > kRecheck * p_.yaw_tolerance * M_PI / 180.0)) {
+      state_.reached = false;
+      event(t, "standing " + std::to_string(dist) + " m from the goal by the camera: walks on to it");
+    }
     if (!state_.reached && dist < p_.tolerance && yaw_err < p_.yaw_tolerance * M_PI / 180.0) {
       state_.reached = true;
       event(t, "goal reached: the feet within " + std::to_string(dist) + " m of it by the camera");

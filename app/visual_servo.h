@@ -6,7 +6,8 @@
 //   the goal: the feet's middle `distance` in front of the marker, along the direction its face
 //   looks, the trunk facing it; the error in the walking frame
 //   v = gain * (position error), wz = yaw_gain * (the marker's bearing), both saturated, and
-//   zero once within tolerance (the walker stops in double support).
+//   zero once within tolerance (the walker stops in double support); walked on past three
+//   tolerances, or past 1.5 once it has stood still (its stopping steps carry the feet on).
 // Sway cancellation (Dune et al., IROS 2010, the paper's ref. [5]): the servo works with a
 // virtual camera fixed to the walking frame (walkingFrame: the feet's middle, moving on to the
 // next two's as the step goes), which does not sway: the marker seen by
@@ -133,6 +134,7 @@ class VisualServo : public CommandSource, public Sink {
   telemetry::Series plot_[6], truth_, path_;  // the figures' lines
   std::vector<FrameStep> steps_;
   bool gave_up_ = false;
+  double standing_since_ = -1;  // when the walker last came to stand (-1: walking)
   nlohmann::json events_ = nlohmann::json::array();
   double render_ms_ = 0, detect_ms_ = 0;
   telemetry::CsvWriter csv_;

@@ -459,11 +459,11 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
   EXPECT_EQ(plain.sensors.imu.gyro_noise, 0.0);
   EXPECT_EQ(plain.sensors.encoder_noise, 0.0);
   EXPECT_EQ(plain.sensors.force_noise, 0.0);
-  EXPECT_EQ(plain.sensors.push_time, 0.0);  // no push measured
+  EXPECT_EQ(plain.sensors.push_time, 0.02);  // the push measured
   const walksim::RobotDescription r = mb.load(
       "sensors:\n  imu: {link: left_sole_link, rate: 500, gyro_noise: 0.001, gyro_bias: [0.01, 0, -0.02],\n"
       "        accel_noise: 0.05, accel_bias: [0, 0.1, 0]}\n  encoder_noise: 0.0001\n  force_noise: 2.5\n  seed: 7\n"
-      "  push_time: 0.02\n");
+      "  push_time: 0\n");
   EXPECT_EQ(r.sensors.imu.link, "left_sole_link");
   EXPECT_EQ(r.sensors.imu.link_index, r.feet[0].link_index);
   EXPECT_EQ(r.sensors.imu.rate, 500.0);
@@ -473,7 +473,7 @@ TEST(RobotDescription, ItsSensorsSectionIsReadAndItsErrorsNameTheFileLineAndKey)
   EXPECT_EQ(r.sensors.encoder_noise, 0.0001);
   EXPECT_EQ(r.sensors.force_noise, 2.5);
   EXPECT_EQ(r.sensors.seed, 7u);
-  EXPECT_EQ(r.sensors.push_time, 0.02);
+  EXPECT_EQ(r.sensors.push_time, 0.0);  // no push measured
   const std::pair<std::string, std::string> bad[] = {
       {"sensors: 3\n", "m.yaml:6: sensors: expected a map"},
       {"sensors: {imu: {link: nowhere}}\n", "sensors.imu.link: no link 'nowhere'"},

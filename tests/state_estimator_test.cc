@@ -123,12 +123,13 @@ PushedWalk pushedWalk(const RobotDescription& robot, StateSource state) {
   return w;
 }
 
-// By default (sensors.push_time 0) a push no sensor measures: the estimate's velocity lags the
-// truth's while the push lasts (it sees it through the kinematic CoM only), and is back on it
-// soon after.
+// With sensors.push_time 0 a push no sensor measures: the estimate's velocity lags the truth's
+// while the push lasts (it sees it through the kinematic CoM only), and is back on it soon after.
 TEST(StateEstimator, PushedItCatchesTheUnmeasuredPushWithinATenthOfASecond) {
+  RobotDescription robot = humanoid();
+  robot.sensors.push_time = 0;  // as assets/sweeps/push-map-estimated-unmeasured.yaml
   for (const StateSource state : {StateSource::Truth, StateSource::Estimated}) {
-    const PushedWalk w = pushedWalk(humanoid(), state);
+    const PushedWalk w = pushedWalk(robot, state);
     EXPECT_FALSE(w.fell);
     EXPECT_GT(w.change, 0.15);   // the push is real: the CoM's sideways velocity changed
     EXPECT_EQ(w.felt, Eigen::Vector3d::Zero());  // nothing measured it
@@ -138,13 +139,13 @@ TEST(StateEstimator, PushedItCatchesTheUnmeasuredPushWithinATenthOfASecond) {
   }
 }
 
-// With sensors.push_time the estimator measures the push (Newton's law on the CoM's acceleration
-// as the IMU and the encoders have it, less the soles' forces), so the estimate's velocity stays
-// near the truth's while the push lasts, and on it after: 3 cm/s behind at worst, where the one
-// above, its CoM predicted by the soles alone, is 13 cm/s behind at the push's end.
+// By default (sensors.push_time 0.02) the estimator measures the push (Newton's law on the CoM's
+// acceleration as the IMU and the encoders have it, less the soles' forces), so the estimate's
+// velocity stays near the truth's while the push lasts, and on it after: 3 cm/s behind at worst,
+// where the one above, its CoM predicted by the soles alone, is 13 cm/s behind at the push's end.
 TEST(StateEstimator, PushedItMeasuresThePushAndFollowsTheTruthThroughIt) {
-  RobotDescription robot = humanoid();
-  robot.sensors.push_time = 0.02;  // as assets/sweeps/push-map-estimated-push.yaml
+  const RobotDescription robot = humanoid();
+  EXPECT_EQ(robot.sensors.push_time, 0.02);  // the shipped description's
   for (const StateSource state : {StateSource::Truth, StateSource::Estimated}) {
     const PushedWalk w = pushedWalk(robot, state);
     EXPECT_FALSE(w.fell);

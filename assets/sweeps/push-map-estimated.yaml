@@ -1,6 +1,6 @@
 # The push-survival map of push-map.yaml with the robot on its own state estimate (--state
 # estimated, the default: the controller and the walker on the estimator's state from the IMU,
-# the encoders and the soles' force sensors). 8 x 17 x 3 = 408 runs in physics.
+# the encoders and the soles' force sensors, the push measured). 8 x 17 x 3 = 408 runs in physics.
 #   walksim sweep assets/sweeps/push-map-estimated.yaml
 session: ../sessions/paper-fig4-slow.yaml
 state: estimated

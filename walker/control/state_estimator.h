@@ -22,10 +22,10 @@
 //     velocity (the base's plus the rate of the CoM's offset from it) carries the stiff soles'
 //     contact chatter, several cm/s, which the DCM stabiliser fed by it amplified: pushed, 44 of
 //     48 runs fell where 14 fall on the truth, and a low-pass that took the chatter out was 40 ms
-//     late (23). This filter has no chatter and no lag but a push's: unmeasured (the default), the
+//     late (23). This filter has no chatter and no lag but a push's: unmeasured (push_time 0), the
 //     kinematic velocity, a loose second measurement, takes a fifth off that lag, and the
 //     kinematic CoM catches it within about 0.1 s.
-//   - The push (push_time > 0, the description's sensors.push_time; off by default, README): the
+//   - The push (the description's sensors.push_time, 0.02 by default; 0 turns it off): the
 //     force on the robot beyond the soles' and gravity, m c'' + m g less the soles' force, c'' the
 //     IMU's acceleration plus the encoders' of the CoM from it, low-passed over push_time.
 //     Predicted by the soles alone, the CoM slows down while a push speeds it up (the stance sole
@@ -72,7 +72,7 @@ struct StateEstimatorParams {
   double com_position_noise = 0.002;  // the kinematic CoM's noise as its measurement [m]
   double com_velocity_noise = 0.1;  // the kinematic velocity's, a loose measurement: it has the
                                     // push at once through the IMU, and the contact's chatter [m/s]
-  double push_time = 0.0;           // time constant of the measured push [s] (0: none measured;
+  double push_time = 0.02;          // time constant of the measured push [s] (0: none measured;
                                     // the description's sensors.push_time, 0.02 measured best)
   double accel_filter = 0.02;       // time constant of the estimated acceleration the pull expects [s]
   double accel_noise = 1.0;         // the Kalman filter's process noise [m/s^2]: impacts and the IMU's own errors

@@ -40,8 +40,8 @@ struct SensorParams {
   uint64_t seed = 1;                 // of the noise: a run stays a pure function of its inputs
   // > 0: the state estimator measures the push (the force beyond the soles' and gravity) from
   // these sensors, low-passed over this time constant, and predicts the CoM by it [s]; 0.02
-  // measured best (README). 0 (the default): the CoM is predicted by the soles' forces alone.
-  double push_time = 0.0;
+  // (the default) measured best (README). 0: the CoM is predicted by the soles' forces alone.
+  double push_time = 0.02;
 };
 
 }  // namespace walker
