@@ -125,14 +125,15 @@ void expectWalksOnItsPlan(const std::string& name, const fs::path& out) {
 // goal (3, 1) and facing it as seen from the start, standing; the tour standing. Standing: both
 // feet down, the planned CoM still but for the slow creep of a stopped walker (2 mm/s).
 // The visual servo's sessions, by their trace's servo columns: the marker in view at the end, the
-// goal's estimated error within 2 cm and 2 degrees (it stops within 1 cm and 1 degree, and the
-// robot settles after) and its command zero (reached); the
+// goal's estimated error within 1.5 cm and 2 degrees (it stops within 1 cm and 1 degree, and
+// walks on to a goal its stopping steps left beyond 1.5 cm or 1.5 degrees once it stands) and its
+// command zero (reached); the
 // occluded marker out of view for a while, then seen again.
 void expectServoEndsAsMeant(const std::string& session, const Trace& tr) {
   const size_t last = tr.rows.size() - 1;
   EXPECT_EQ(tr.rows[last][tr.col("servo_visible")], "1") << session;
   EXPECT_EQ(tr.rows[last][tr.col("servo_reached")], "1") << session;
-  EXPECT_LT(std::hypot(tr.at(last, "servo_err_x"), tr.at(last, "servo_err_y")), 0.02) << session;
+  EXPECT_LT(std::hypot(tr.at(last, "servo_err_x"), tr.at(last, "servo_err_y")), 0.015) << session;
   EXPECT_LT(std::abs(tr.at(last, "servo_err_yaw")), 2 * M_PI / 180) << session;
   for (const char* c : {"servo_vx", "servo_vy", "servo_wz", "ref_vx", "ref_vy", "ref_wz"}) EXPECT_EQ(tr.at(last, c), 0.0) << session << " " << c;
   double hidden_from = -1, seen_again = -1, hidden = 0;  // the first time out of view after the marker was seen; in all
