@@ -28,7 +28,7 @@ namespace {
 // The flags of `walksim run` that are switched off, named for what they switch off.
 struct RunFlags {
   bool no_physics = false, hold = false, drive = false, no_stabilizer = false, no_foot_feedback = false,
-       no_feedforward = false, com_feedback = false, no_plots = false;
+       no_feedforward = false, com_feedback = false, no_com_feedback = false, no_plots = false;
   std::string state;  // --state: estimated (the default, in physics) or truth
   std::string options;  // run --options FILE
 };
@@ -44,10 +44,13 @@ void addSimulationFlags(CLI::App* cmd, walksim::RunOptions& opt, RunFlags& f) {
   cmd->add_flag("--no-feedforward", f.no_feedforward,
                 "Physics: the joint servo without the static torques of the planned ground reaction (PD alone)");
   cmd->add_flag("--com-feedback", f.com_feedback,
-                "Physics (experimental): the walker's MPC starts each sample from the robot's CoM state beyond "
+                "Physics: the walker's MPC starts each sample from the robot's CoM state beyond "
                 "com_feedback_band, so that its footsteps react to a push, a swing lands early when the "
                 "measured DCM runs beyond the stance sole (early_touchdown), and a foot stays down while it lies "
-                "far beyond the other sole (late_liftoff)");
+                "far beyond the other sole (late_liftoff) (the default)");
+  cmd->add_flag("--no-com-feedback", f.no_com_feedback,
+                "Physics: the walker plans from its own CoM state, the robot's reaching it only through the "
+                "measured soles and the DCM stabiliser (to measure what the feedback does)");
   cmd->add_option("--state", f.state,
                   "Physics: the robot's state the controller and walker use: estimated (the default: the state "
                   "estimator's, from its IMU, encoders and sole force sensors, as a real robot knows it) or truth "
@@ -70,8 +73,12 @@ void applyFlags(const RunFlags& f, walksim::RunOptions& opt) {
   opt.stabilizer = !f.no_stabilizer;
   opt.foot_feedback = !f.no_foot_feedback;
   opt.feedforward = !f.no_feedforward;
-  opt.com_feedback = f.com_feedback;
-  if (!f.state.empty() && f.no_physics)  // a flag that would change nothing is a mistake worth hearing about
+  if (f.com_feedback && f.no_com_feedback) throw std::invalid_argument("--com-feedback and --no-com-feedback: give one");
+  // a flag that would change nothing is a mistake worth hearing about
+  for (const auto& [given, flag] : {std::pair{f.com_feedback, "--com-feedback"}, std::pair{f.no_com_feedback, "--no-com-feedback"}})
+    if (given && f.no_physics) throw std::invalid_argument(std::string(flag) + ": only with physics, not with --no-physics");
+  opt.com_feedback = !f.no_physics && !f.no_com_feedback;  // open loop there is no measured CoM
+  if (!f.state.empty() && f.no_physics)
     throw std::invalid_argument("--state " + f.state + ": only with physics, not with --no-physics");
   opt.state_truth = f.state == "truth";
 }

@@ -75,8 +75,7 @@ WalkerSetup readWalkerSetup(const RunOptions& opt) {
     const std::pair<bool, const char*> physics_only[] = {{!opt.drive_robot, "--hold"},
                                                          {!opt.stabilizer, "--no-stabilizer"},
                                                          {!opt.foot_feedback, "--no-foot-feedback"},
-                                                         {!opt.feedforward, "--no-feedforward"},
-                                                         {opt.com_feedback, "--com-feedback"}};
+                                                         {!opt.feedforward, "--no-feedforward"}};
     for (const auto& [given, flag] : physics_only)
       if (given) throw std::invalid_argument(std::string(flag) + ": only with physics, not with --no-physics");
   }

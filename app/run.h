@@ -33,7 +33,7 @@ struct RunOptions {
   bool stabilizer = true;    // the DCM stabiliser (when the robot description enables it)
   bool foot_feedback = true; // the walker plans from the measured soles on the ground
   bool feedforward = true;   // the servo adds the static torques of the planned ground reaction
-  bool com_feedback = false; // the MPC starts each sample from the robot's CoM state (beyond its dead band)
+  bool com_feedback = true;  // the MPC starts each sample from the robot's CoM state (beyond its dead band)
   // the controller and the walker take Bullet's state, not the estimator's (the simulation's default)
   bool state_truth = SimulationOptions{}.state == StateSource::Truth;
   std::string robot_path;    // empty: the default humanoid

@@ -193,7 +193,7 @@ RunOptions runOptions(const SweepSpec& s, const fs::path& dir, const std::string
   o.stabilizer = s.stabilizer;
   o.foot_feedback = s.foot_feedback;
   o.feedforward = s.feedforward;
-  o.com_feedback = s.com_feedback;
+  o.com_feedback = s.physics && s.com_feedback;  // open loop there is no measured CoM
   o.state_truth = s.state_truth;
   o.trace_rate = s.trace_rate;
   o.plots = s.plots;

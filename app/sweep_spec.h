@@ -58,7 +58,7 @@ struct SweepSpec {
   std::string path;  // the spec file
   std::string session_path, robot_path, config_path;  // absolute; robot, config empty: defaults
   bool physics = true, stabilizer = true, foot_feedback = true, feedforward = true, plots = false;
-  bool com_feedback = false, state_truth = false;  // com_feedback:, state: estimated (the default) | truth
+  bool com_feedback = true, state_truth = false;  // com_feedback: (true by default), state: estimated (the default) | truth
   double trace_rate = 200.0;
   SweepPush push;
   std::vector<std::pair<std::string, std::string>> fixed;  // axis name, value

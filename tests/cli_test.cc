@@ -58,6 +58,7 @@ TEST_F(Cli, ARunsRunJsonRunsItAgainAndAnOptionsFileIsCheckedLikeTheCommandLine) 
             0);
   const auto j = nlohmann::json::parse(slurp(dir / "a" / "run.json"));
   EXPECT_EQ(j["run_options"]["stabilizer"], false);
+  EXPECT_EQ(j["run_options"]["com_feedback"], true);  // the default in physics
   EXPECT_EQ(j["run_options"]["trace_rate"], 100.0);
   // as the run took them: its folder and its robot named, not left to the defaults
   EXPECT_EQ(j["run_options"]["out"], fs::absolute(dir / "a").lexically_normal().string());
@@ -837,11 +838,15 @@ TEST_F(Cli, EveryBadInputIsExitTwoNamingTheCulprit) {
   EXPECT_EQ(run("run " + (dir / "long.yaml").string() + " --no-physics"), 2);
   // physics-only flags with --no-physics
   for (const char* flag : {"--hold", "--no-stabilizer", "--no-foot-feedback", "--no-feedforward", "--com-feedback",
-                           "--state estimated", "--state truth"}) {
+                           "--no-com-feedback", "--state estimated", "--state truth"}) {
     std::tie(rc, msg) = error("run " + session + " --no-physics " + flag);
     EXPECT_EQ(rc, 2) << flag;
     EXPECT_NE(msg.find(std::string(flag) + ": only with physics"), std::string::npos) << msg;
   }
+  // the CoM feedback both on and off
+  std::tie(rc, msg) = error("run " + session + " --com-feedback --no-com-feedback");
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(msg.find("--com-feedback and --no-com-feedback: give one"), std::string::npos) << msg;
   // --robot open loop: the plan for that robot, no physics
   ASSERT_EQ(run("run " + session + " --no-physics --no-plots --robot " + kSrc + "/assets/robots/walksim_small.yaml --out " +
                 (dir / "small-open").string()),
@@ -849,6 +854,7 @@ TEST_F(Cli, EveryBadInputIsExitTwoNamingTheCulprit) {
   const auto small = nlohmann::json::parse(slurp(dir / "small-open" / "run.json"));
   EXPECT_LT(small["params"]["com_height"].get<double>(), 0.35);  // ours: 0.81 m
   EXPECT_EQ(small["mode"], "open_loop");
+  EXPECT_EQ(small["run_options"]["com_feedback"], false);  // open loop there is no measured CoM
   // a state source that is neither
   std::tie(rc, msg) = error("run " + session + " --state guessed");
   EXPECT_EQ(rc, 2);

@@ -535,8 +535,10 @@ TEST(Simulation, FortyWildSessionsOfTwentySecondsWalkWithTheLoopClosedOnTheEstim
 // Two pushes on the trunk 0.3 s apart while walking 0.2 m/s forward, each way, from three moments
 // of the gait, and one forward while walking sideways to the right: no fall, and no translation
 // QP relaxed or infeasible after them. Each mode at the largest whole newton-second it takes in
-// every case: the truth 15 N s each (at 16, 3 of the 13 fall), its own estimate 14 (at 14.5,
-// one falls: a push reaches the estimate late, no sensor measuring it).
+// every case: the truth 15 N s each, its own estimate 14 (a push reaches the estimate late,
+// measured through a 20 ms low-pass). At 16 on the truth and 15 on the estimate none of the 13
+// falls, but the push to the left from 3.5 s has its translation QP relaxed (by 8 and 4 mm);
+// without the CoM feedback 3 and 2 of them fell there.
 void twoPushes(StateSource state, double force) {
   const walker::WalkerParams p = paramsFor(&humanoid());
   SimulationOptions o;
@@ -552,7 +554,8 @@ void twoPushes(StateSource state, double force) {
     }
     EXPECT_FALSE(sim.fallen()) << "fell at " << sim.fallTime() << " s";
     EXPECT_EQ(sim.walker().qpFailures(), 0);
-    for (const auto& e : sim.walker().events()) ADD_FAILURE() << e.t << ": " << e.what;
+    for (const auto& e : sim.walker().events())  // the reactions to a push (a later lift-off, an earlier touch-down) may come
+      if (e.what.find("QP") != std::string::npos) ADD_FAILURE() << e.t << ": " << e.what;
     ++cases;
   };
   for (const Eigen::Vector3d& f : {Eigen::Vector3d(force, 0, 0), Eigen::Vector3d(-force, 0, 0), Eigen::Vector3d(0, force, 0),
@@ -578,7 +581,7 @@ TEST(Simulation, OnItsOwnEstimateTwoPushesOfFourteenNewtonSecondsApartAreTakenWi
 // fail (it survived 20 while Bullet's torsional rows held the soles against any spin).
 class PushGrid : public ::testing::TestWithParam<int> {
  protected:
-  void survives(StateSource state, double impulse = 18.75, bool com_feedback = false) {
+  void survives(StateSource state, double impulse, bool com_feedback) {
     const walker::WalkerParams p = paramsFor(&humanoid());
     const double a = GetParam() * M_PI / 180.0;
     const Eigen::Vector3d f = impulse / 0.1 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
@@ -600,21 +603,24 @@ class PushGrid : public ::testing::TestWithParam<int> {
   }
 };
 
-TEST_P(PushGrid, APushOf18p75NewtonSecondsIsSurvivedAtEveryPhaseWithoutAQpFailure) { survives(StateSource::Truth); }
+// The walker planning from its own CoM state (--no-com-feedback): the stabiliser alone catches it.
+TEST_P(PushGrid, APushOf18p75NewtonSecondsIsSurvivedAtEveryPhaseWithoutAQpFailure) {
+  survives(StateSource::Truth, 18.75, false);
+}
 
-// The same on the robot's own state estimate (--state estimated), which sees a push late: no
-// sensor measures it. Before its CoM filter on the soles' force sensors it survived 22.5 N s in 3 of
-// the 24 cells of the push map (now 17, the truth 21).
-TEST_P(PushGrid, OnItsOwnEstimateTooAPushOf18p75NewtonSecondsIsSurvived) { survives(StateSource::Estimated); }
+// The same on the robot's own state estimate (--state estimated), which has a push late. Before
+// its CoM filter on the soles' force sensors it survived 22.5 N s in 3 of the 24 cells of the
+// push map (now 21, the truth 21).
+TEST_P(PushGrid, OnItsOwnEstimateTooAPushOf18p75NewtonSecondsIsSurvived) { survives(StateSource::Estimated, 18.75, false); }
 
-// With the measured CoM in the plan (--com-feedback: the earlier touch-down, the later lift-off),
-// the push map's weakest cells: 20 N s on the truth (270 deg at the start of single support; at
-// 22.5 it falls there), 17.5 on the estimate (there and 90 deg in mid-step; at 20 they fall).
+// The default walker, the measured CoM in its plan (--com-feedback: the earlier touch-down, the
+// later lift-off): the push map's weakest cells, 20 N s on either state (270 deg at the start of
+// single support, and on the estimate 90 deg in mid-step; at 22.5 they fall).
 TEST_P(PushGrid, WithTheMeasuredCoMAPushOf20NewtonSecondsIsSurvivedAtEveryPhase) {
   survives(StateSource::Truth, 20.0, true);
 }
-TEST_P(PushGrid, WithTheMeasuredCoMOnItsOwnEstimateAPushOf17p5NewtonSecondsIsSurvived) {
-  survives(StateSource::Estimated, 17.5, true);
+TEST_P(PushGrid, WithTheMeasuredCoMOnItsOwnEstimateAPushOf20NewtonSecondsIsSurvived) {
+  survives(StateSource::Estimated, 20.0, true);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryDirection, PushGrid, ::testing::Values(0, 45, 90, 135, 180, 225, 270, 315));

@@ -1,6 +1,6 @@
-# The push-survival map of push-map-estimated.yaml with the walker fed the measured CoM
-# (--com-feedback) and the stabiliser's vertical strategy on (stabilizer: {max_lift: 0.04}, off
-# by default): the README's best row. state: truth for the simulator's state. 408 runs in physics.
+# The push-survival map of push-map-estimated.yaml (the walker fed the measured CoM, the
+# default) with the stabiliser's vertical strategy on (stabilizer: {max_lift: 0.04}, off by
+# default): the README's best row on the truth (state: truth). 408 runs in physics.
 #   walksim sweep assets/sweeps/push-map-lift.yaml
 session: ../sessions/paper-fig4-slow.yaml
 state: estimated

@@ -33,7 +33,7 @@ struct ControllerOptions {
   bool stabilizer = true;     // the DCM stabiliser (when the robot description enables it)
   bool foot_feedback = true;  // the walker plans from the measured soles on the ground
   bool feedforward = true;    // the servo adds the static torques of the planned ground reaction
-  bool com_feedback = false;  // the walker's MPC starts each sample from the robot's CoM state
+  bool com_feedback = true;   // the walker's MPC starts each sample from the robot's CoM state
                               // (beyond its dead band, walker::WalkerParams::com_feedback_band)
 };
 
