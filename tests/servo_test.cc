@@ -236,7 +236,7 @@ TEST(Servo, AMarkerHiddenByAnOccluderIsSearchedForFoundAgainAndReached) {
   EXPECT_TRUE(has("marker 11 lost"));
   EXPECT_TRUE(has("marker 11 seen again"));
   EXPECT_TRUE(r.reached);
-  EXPECT_LT(r.error, 0.02);
+  EXPECT_LT(r.error, 0.015);  // its stopping steps left it 2 cm away; standing, it walked on to the goal
   EXPECT_FALSE(r.fell);
 }
 

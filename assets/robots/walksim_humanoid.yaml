@@ -32,6 +32,6 @@ stabilizer:       # DCM stabiliser (walker/control/dcm_stabilizer.h); --no-stabi
   dcm_gain: 0.6
   velocity_filter: 0.01
   max_offset: 0.15  # [m]: a push of 20 N s and more needs more than 5 cm (the push map: +40 N s summed over its 24 cells)
-  # max_lift: 0.04  # the vertical strategy, off: with --com-feedback it survives more pushes, alone on the estimate fewer (README)
+  # max_lift: 0.04  # the vertical strategy, off: on the truth it survives more pushes, on the estimate fewer (README)
 sensors:          # what the state estimator reads (walker/control/state_estimator.h): ideal, on the trunk
   push_time: 0.02   # the estimator measures the push, low-passed over this [s], and predicts the CoM by it (0: off)
