@@ -313,14 +313,15 @@ void VisualServo::perceive(const Frame& f, const Simulation& sim) {
     last_bearing_ = bearing;
     yaw_at_seen_ = sim.record().trunk_yaw;
     const double dist = goal.norm(), yaw_err = std::abs(goal_yaw);
-    if (state_.reached && (dist > 3 * p_.tolerance || yaw_err > 3 * p_.yaw_tolerance * M_PI / 180.0)) state_.reached = false;
+    const auto beyond = [&](double tolerances) {
+      return dist > tolerances * p_.tolerance || yaw_err > tolerances * p_.yaw_tolerance * M_PI / 180.0;
+    };
+    if (state_.reached && beyond(3)) state_.reached = false;
     // the stopping steps carry the feet on past where the stop was called (a centimetre or so):
     // once it stands still, a goal left beyond kRecheck tolerances is walked to again
-    const bool standing = sim.walker().support().standing();
-    if (!standing) standing_since_ = -1;
+    if (!sim.walker().support().standing()) standing_since_ = -1;
     else if (standing_since_ < 0) standing_since_ = t;
-    if (state_.reached && standing_since_ >= 0 && t - standing_since_ >= kSettle &&
-        (dist > kRecheck * p_.tolerance || yaw_err > kRecheck * p_.yaw_tolerance * M_PI / 180.0)) {
+    if (state_.reached && standing_since_ >= 0 && t - standing_since_ >= kSettle && beyond(kRecheck)) {
       state_.reached = false;
       event(t, "standing " + std::to_string(dist) + " m from the goal by the camera: walks on to it");
     }

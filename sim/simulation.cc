@@ -30,9 +30,7 @@ Simulation::Simulation(const RobotDescription* robot, const walker::WalkerParams
     if (o_.world)
       for (const Box& b : o_.world->boxes) robot_->addObstacle(b.size, b.poseAt(0), Eigen::Vector3d(b.velocity.x(), b.velocity.y(), 0));
     controller_ = std::make_unique<WholeBodyController>(*robot, p_, o_.control);
-    StateEstimatorParams e;
-    e.push_time = robot->sensors.push_time;
-    estimator_ = std::make_unique<StateEstimator>(*robot, p_.g, p_.control_dt, e);
+    estimator_ = std::make_unique<StateEstimator>(*robot, p_.g, p_.control_dt);
     estimator_->reset(robot_->humanoid().basePose(), robot_->humanoid().q());
     observe();
     // the walker starts from the simulated robot's stance

@@ -245,8 +245,7 @@ TEST(StateEstimator, ThePushIsTheForceThatAcceleratesTheRobotBeyondItsSoles) {
   const RobotDescription& robot = humanoid();
   const walker::WalkerParams p = paramsFor(&robot);
   const double dt = p.control_dt, m = robot.model.mass(), standing = 0.2;  // [s]
-  StateEstimatorParams cfg;
-  cfg.push_time = 0.02;
+  const double push_time = robot.sensors.push_time;  // the description's, 0.02
   const Eigen::Vector3d a(1.5, -0.8, 0), held = m * (a + Eigen::Vector3d(0, 0, p.g));
   const Eigen::Isometry3d start = robot.half_sitting_base;
   // the base standing, then k ticks after it left the ground accelerated by a from rest (as a
@@ -256,12 +255,12 @@ TEST(StateEstimator, ThePushIsTheForceThatAcceleratesTheRobotBeyondItsSoles) {
     if (k > 0) base.translation() += 0.5 * a * dt * dt * k * (k + 1);
     return base;
   };
-  StateEstimator est(robot, p.g, dt, cfg);
+  StateEstimator est(robot, p.g, dt);
   PrescribedSensors sensors(robot, p.g, dt);
   const double weight = 0.5 * m * p.g;
   // held in the air at once: no push measured, the robot never stood
   {
-    StateEstimator lifted(robot, p.g, dt, cfg);
+    StateEstimator lifted(robot, p.g, dt);
     for (int n = 0; n < 100; ++n) lifted.update(sensors.read(start, robot.half_sitting, 0, 0));
     EXPECT_EQ(lifted.estimate().push, Eigen::Vector3d::Zero());
   }
@@ -278,7 +277,7 @@ TEST(StateEstimator, ThePushIsTheForceThatAcceleratesTheRobotBeyondItsSoles) {
     }
     // the low-pass's rise: 1 - exp(-t / push_time), within 0.5% (the accelerometer's pull on the
     // tilt turns the estimate a little)
-    const double rise = 1 - std::pow(1 - dt / cfg.push_time, n - first);
+    const double rise = 1 - std::pow(1 - dt / push_time, n - first);
     EXPECT_LT((push - rise * held).norm(), 5e-3 * held.norm()) << t;
   }
   std::printf("held in the air, accelerated by (%.1f, %.1f) m/s^2: the push measured %.2f, %.2f, %.2f N (m (a + g) = "

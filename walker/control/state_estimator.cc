@@ -192,11 +192,12 @@ void StateEstimator::measurePush(const Eigen::Vector3d& sole_force, const Eigen:
   // from the first bounce_time the robot has stood on the ground (counted until then)
   const double stood = cfg_.bounce_time - 0.5 * dt_;
   if (stood_ <= stood) stood_ = e_.contact[0] || e_.contact[1] ? stood_ + dt_ : 0.0;
-  if (com_updates_ >= 2 && cfg_.push_time > 0 && stood_ > stood) {
+  const double push_time = r_.sensors.push_time;  // the description's
+  if (com_updates_ >= 2 && push_time > 0 && stood_ > stood) {
     // m (c'' + g) less the soles' force; the accelerometer reads its point's specific force (its
     // acceleration less gravity), and the CoM's acceleration adds that of its offset from it
     const Eigen::Vector3d measured = r_.model.mass() * (R_imu_ * accel_ + (rate - com_rate_prev_) / dt_) - sole_force;
-    push_ += std::min(1.0, dt_ / cfg_.push_time) * (measured - push_);
+    push_ += std::min(1.0, dt_ / push_time) * (measured - push_);
   }
 }
 

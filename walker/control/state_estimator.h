@@ -72,8 +72,6 @@ struct StateEstimatorParams {
   double com_position_noise = 0.002;  // the kinematic CoM's noise as its measurement [m]
   double com_velocity_noise = 0.1;  // the kinematic velocity's, a loose measurement: it has the
                                     // push at once through the IMU, and the contact's chatter [m/s]
-  double push_time = 0.02;          // time constant of the measured push [s] (0: none measured;
-                                    // the description's sensors.push_time, 0.02 measured best)
   double accel_filter = 0.02;       // time constant of the estimated acceleration the pull expects [s]
   double accel_noise = 1.0;         // the Kalman filter's process noise [m/s^2]: impacts and the IMU's own errors
   double odometry_noise = 0.002;    // the leg odometry's position noise [m]
